@@ -1,0 +1,123 @@
+"""The one exception family of minidiarc.
+
+Every failure a user can cause or meet is a subclass of :class:`MinidiarcError`, carrying structured
+attributes (what was found, what was expected, where) so that the CLI, the REPL and the language
+generator can each render it their own way. Messages name the bad value, the expectation and the place.
+"""
+
+from __future__ import annotations
+
+
+class MinidiarcError(Exception):
+    """Root of every error minidiarc raises on purpose."""
+
+
+# --- text and files -------------------------------------------------------------------------------
+
+class FormulaSyntaxError(MinidiarcError, ValueError):
+    """A term or formula text is not in the canonical form."""
+
+    def __init__(self, text: str, column: int, expected: str, found: str):
+        self.text, self.column, self.expected, self.found = text, column, expected, found
+        caret = " " * max(column - 1, 0) + "^"
+        super().__init__(
+            f"cannot parse {text!r} at column {column}: expected {expected}, found {found}\n  {text}\n  {caret}")
+
+
+class ScriptFileError(MinidiarcError):
+    """A script, types or transcript file is malformed; names the file and line."""
+
+    def __init__(self, path: str, line: int | None, problem: str):
+        self.path, self.line, self.problem = path, line, problem
+        where = f"{path}:{line}" if line else str(path)
+        super().__init__(f"{where}: {problem}")
+
+
+# --- types and scripts ----------------------------------------------------------------------------
+
+class TypeCheckError(MinidiarcError):
+    """An argument, constant or condition does not fit the declared types."""
+
+
+class ArgumentTypeError(TypeCheckError):
+    """A step's argument has the wrong type."""
+
+    def __init__(self, step: str, index: int, argument: str, expected: str, actual: str, script: str = ""):
+        self.step, self.index, self.argument = step, index, argument
+        self.expected, self.actual, self.script = expected, actual, script
+        where = f" in {script}" if script else ""
+        super().__init__(
+            f"step {step}{where}: argument {index + 1} ({argument}) must be of type {expected}, "
+            f"but it is of type {actual}")
+
+
+class ArityError(TypeCheckError):
+    """A step or condition has the wrong number of arguments."""
+
+    def __init__(self, what: str, name: str, expected: int, actual: int, script: str = ""):
+        self.what, self.name, self.expected, self.actual, self.script = what, name, expected, actual, script
+        where = f" in {script}" if script else ""
+        super().__init__(f"{what} {name}{where} takes {expected} argument(s), but {actual} were given")
+
+
+class UnknownNameError(TypeCheckError):
+    """A type, constant, predicate or action name is not declared."""
+
+    def __init__(self, kind: str, name: str, known: tuple[str, ...] = (), where: str = ""):
+        self.kind, self.name, self.known, self.where = kind, name, tuple(known), where
+        hint = ""
+        if known:
+            import difflib
+            close = difflib.get_close_matches(name, known, n=3)
+            if close:
+                hint = f" (did you mean {', '.join(close)}?)"
+        loc = f" in {where}" if where else ""
+        super().__init__(f"unknown {kind} {name!r}{loc}{hint}")
+
+
+class ScriptError(MinidiarcError):
+    """An action script value would be invalid (duplicate parameter, a primitive with steps, ...)."""
+
+
+# --- modifications --------------------------------------------------------------------------------
+
+class ModificationError(MinidiarcError):
+    """A modification could not be made; the store is unchanged."""
+
+
+class MalformedModificationError(ModificationError):
+    """A modifyAction predicate is not of one of the accepted forms."""
+
+
+class NoMatchError(ModificationError):
+    """Nothing in the script matches the step or condition the modification names."""
+
+    def __init__(self, what: str, wanted: str, script: str, candidates: tuple[str, ...] = ()):
+        self.what, self.wanted, self.script, self.candidates = what, wanted, script, tuple(candidates)
+        listed = f"; it has: {', '.join(candidates)}" if candidates else f"; it has none"
+        super().__init__(f"no {what} of {script} matches {wanted}{listed}")
+
+
+class UnknownActionError(ModificationError):
+    """The script to modify (or to base a new one on) is not known."""
+
+    def __init__(self, name: str, known: tuple[str, ...] = ()):
+        self.name, self.known = name, tuple(known)
+        super().__init__(str(UnknownNameError("action", name, known)))
+
+
+# --- store ----------------------------------------------------------------------------------------
+
+class StoreError(MinidiarcError):
+    """The script store on disk cannot be read or written as asked."""
+
+
+class StoreLockedError(StoreError):
+    """Another process holds the store open for writing."""
+
+
+class NotFoundError(StoreError, KeyError):
+    """No script (or version) of that name in the store."""
+
+    def __str__(self) -> str:  # KeyError quotes its message; we do not want that
+        return str(self.args[0]) if self.args else "not found"

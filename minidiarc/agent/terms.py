@@ -1,0 +1,310 @@
+"""Terms and formulas, and their canonical text form.
+
+A term is a constant (``knife``), a variable (``?obj``) or a compound (``toward(?act2)``). Formulas are
+compounds too: a predicate over terms, or ``not(formula)``; goal predicates and modification predicates
+are the same values. Terms are immutable and hashable (their hash is computed once), so condition sets
+are plain sets and terms can be dictionary keys. ``parse_term(str(t)) == t`` for every term.
+
+Parsing uses the lark grammar ``grammars/terms.lark`` (LALR, built once, with the tree-to-term
+transformation done inside the parser), and remembers recent texts, because stores and bus messages
+repeat the same formulas many times.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from importlib import resources
+from typing import Iterator, Mapping, Union
+
+import lark
+
+from .errors import FormulaSyntaxError
+
+NAME_RE = re.compile(r"[A-Za-z0-9_]+(-[A-Za-z0-9_]+)*\Z")
+
+
+def _check_name(name: str, what: str) -> None:
+    if not isinstance(name, str) or not NAME_RE.match(name):
+        raise ValueError(f"invalid {what} name {name!r}: letters, digits, '_' and inner '-' only")
+
+
+class Const:
+    """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
+
+    __slots__ = ("name", "_hash")
+
+    def __init__(self, name: str):
+        _check_name(name, "constant")
+        object.__setattr__(self, "name", name)
+        object.__setattr__(self, "_hash", hash(("c", name)))
+
+    def __setattr__(self, key, value):
+        raise AttributeError("terms are immutable")
+
+    def __eq__(self, other):
+        return self is other or (type(other) is Const and other.name == self.name)
+
+    def __hash__(self):
+        return self._hash
+
+    def __str__(self):
+        return self.name
+
+    def __repr__(self):
+        return f"Const({self.name!r})"
+
+    def __reduce__(self):
+        return (Const, (self.name,))
+
+
+class Var:
+    """A variable, written ``?name``; in a script, a parameter."""
+
+    __slots__ = ("name", "_hash")
+
+    def __init__(self, name: str):
+        _check_name(name, "variable")
+        object.__setattr__(self, "name", name)
+        object.__setattr__(self, "_hash", hash(("v", name)))
+
+    def __setattr__(self, key, value):
+        raise AttributeError("terms are immutable")
+
+    def __eq__(self, other):
+        return self is other or (type(other) is Var and other.name == self.name)
+
+    def __hash__(self):
+        return self._hash
+
+    def __str__(self):
+        return "?" + self.name
+
+    def __repr__(self):
+        return f"Var({self.name!r})"
+
+    def __reduce__(self):
+        return (Var, (self.name,))
+
+
+class Compound:
+    """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``."""
+
+    __slots__ = ("functor", "args", "_hash", "_text")
+
+    def __init__(self, functor: str, args: tuple = ()):
+        _check_name(functor, "functor")
+        args = tuple(args)
+        for a in args:
+            if type(a) not in _TERM_TYPES:
+                raise TypeError(f"argument {a!r} of {functor} is not a term")
+        object.__setattr__(self, "functor", functor)
+        object.__setattr__(self, "args", args)
+        object.__setattr__(self, "_hash", hash((functor, args)))
+        object.__setattr__(self, "_text", None)
+
+    def __setattr__(self, key, value):
+        raise AttributeError("terms are immutable")
+
+    def __eq__(self, other):
+        return self is other or (type(other) is Compound and other._hash == self._hash
+                                 and other.functor == self.functor and other.args == self.args)
+
+    def __hash__(self):
+        return self._hash
+
+    def __str__(self):
+        text = self._text
+        if text is None:
+            text = f"{self.functor}({','.join(map(str, self.args))})"
+            object.__setattr__(self, "_text", text)
+        return text
+
+    def __repr__(self):
+        return f"Compound({self.functor!r}, {self.args!r})"
+
+    def __reduce__(self):
+        return (Compound, (self.functor, self.args))
+
+    @property
+    def arity(self) -> int:
+        return len(self.args)
+
+
+Term = Union[Const, Var, Compound]
+_TERM_TYPES = (Const, Var, Compound)
+
+
+def is_term(x) -> bool:
+    return type(x) in _TERM_TYPES
+
+
+# --- constructors that read well --------------------------------------------------------------------
+
+def pred(functor: str, *args: Term | str) -> Compound:
+    """``pred("holding", "?a", "knife")``: strings starting with ``?`` become variables, others constants."""
+    return Compound(functor, tuple(_coerce(a) for a in args))
+
+
+def _coerce(a) -> Term:
+    if type(a) in _TERM_TYPES:
+        return a
+    if isinstance(a, str):
+        return Var(a[1:]) if a.startswith("?") else Const(a)
+    raise TypeError(f"cannot make a term of {a!r}")
+
+
+def negate(formula: Compound) -> Compound:
+    """``not(f)``, and ``f`` again for ``not(f)``: double negation is removed."""
+    if formula.functor == "not" and len(formula.args) == 1 and type(formula.args[0]) is Compound:
+        return formula.args[0]
+    return Compound("not", (formula,))
+
+
+def is_negation(formula: Term) -> bool:
+    return type(formula) is Compound and formula.functor == "not" and len(formula.args) == 1
+
+
+# --- structure --------------------------------------------------------------------------------------
+
+def walk(term: Term) -> Iterator[Term]:
+    """Every sub-term, the term itself first (pre-order)."""
+    yield term
+    if type(term) is Compound:
+        for a in term.args:
+            yield from walk(a)
+
+
+def variables(term: Term) -> set[Var]:
+    return {t for t in walk(term) if type(t) is Var}
+
+
+def constants(term: Term) -> set[Const]:
+    return {t for t in walk(term) if type(t) is Const}
+
+
+def is_ground(term: Term) -> bool:
+    return not any(type(t) is Var for t in walk(term))
+
+
+def substitute(term: Term, binding: Mapping[Term, Term]) -> Term:
+    """Replace every sub-term found as a key of ``binding`` (variables to ground, constants to lift)."""
+    if not binding:
+        return term
+    hit = binding.get(term)
+    if hit is not None:
+        return hit
+    if type(term) is Compound and term.args:
+        new_args = tuple(substitute(a, binding) for a in term.args)
+        if new_args != term.args:
+            return Compound(term.functor, new_args)
+    return term
+
+
+def unify(a: Term, b: Term, binding: dict[Var, Term] | None = None) -> dict[Var, Term] | None:
+    """Most general unifier of ``a`` and ``b`` extending ``binding`` (a new dict), or None."""
+    theta = dict(binding or {})
+    stack = [(a, b)]
+    while stack:
+        x, y = stack.pop()
+        x, y = _walk_var(x, theta), _walk_var(y, theta)
+        if x == y:
+            continue
+        if type(x) is Var:
+            if _occurs(x, y, theta):
+                return None
+            theta[x] = y
+        elif type(y) is Var:
+            if _occurs(y, x, theta):
+                return None
+            theta[y] = x
+        elif type(x) is Compound and type(y) is Compound and x.functor == y.functor and len(x.args) == len(y.args):
+            stack.extend(zip(x.args, y.args))
+        else:
+            return None
+    return theta
+
+
+def resolve(term: Term, theta: Mapping[Var, Term]) -> Term:
+    """Apply a unifier fully (bindings may chain)."""
+    if type(term) is Var:
+        seen = term
+        while type(seen) is Var and seen in theta:
+            seen = theta[seen]
+        return seen if type(seen) is not Compound else resolve(seen, theta)
+    if type(term) is Compound and term.args:
+        return Compound(term.functor, tuple(resolve(a, theta) for a in term.args))
+    return term
+
+
+def _walk_var(t: Term, theta):
+    while type(t) is Var and t in theta:
+        t = theta[t]
+    return t
+
+
+def _occurs(v: Var, t: Term, theta) -> bool:
+    t = _walk_var(t, theta)
+    if t == v:
+        return True
+    return type(t) is Compound and any(_occurs(v, a, theta) for a in t.args)
+
+
+# --- parsing ----------------------------------------------------------------------------------------
+
+class _ToTerm(lark.Transformer):
+    def compound(self, items):
+        name, *args = items
+        if args == [None]:
+            args = []
+        return Compound(str(name), tuple(args))
+
+    def var(self, items):
+        return Var(str(items[0]))
+
+    def const(self, items):
+        return Const(str(items[0]))
+
+
+def load_grammar(name: str) -> str:
+    """The text of a grammar shipped in ``minidiarc/grammars``."""
+    return resources.files("minidiarc.grammars").joinpath(name).read_text(encoding="utf-8")
+
+
+_PARSER = lark.Lark(load_grammar("terms.lark"), parser="lalr", transformer=_ToTerm(),
+                    maybe_placeholders=True)
+
+
+@lru_cache(maxsize=1 << 16)
+def parse_term(text: str) -> Term:
+    """Parse the canonical text of a term; raise :class:`FormulaSyntaxError` saying where and why."""
+    if not isinstance(text, str):
+        raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
+    try:
+        return _PARSER.parse(text)
+    except lark.exceptions.UnexpectedCharacters as e:
+        raise FormulaSyntaxError(text, e.column, _describe(e.allowed), repr(text[e.pos_in_stream])) from None
+    except lark.exceptions.UnexpectedToken as e:
+        found = "the end" if e.token.type == "$END" else repr(str(e.token))
+        at_end = e.token.type == "$END"
+        column = len(text) + 1 if at_end or not isinstance(e.column, int) or e.column < 1 else e.column
+        raise FormulaSyntaxError(text, column, _describe(e.expected), found) from None
+    except lark.exceptions.UnexpectedEOF as e:
+        raise FormulaSyntaxError(text, len(text) + 1, _describe(e.expected), "the end") from None
+
+
+def parse_formula(text: str) -> Compound:
+    """Parse a formula: a predicate or ``not(...)`` — a compound, never a bare constant or variable."""
+    term = parse_term(text)
+    if type(term) is not Compound:
+        raise FormulaSyntaxError(text, 1, "a predicate such as holding(?a,?o)", repr(text))
+    return term
+
+
+_TOKEN_WORDS = {"NAME": "a name", "LPAR": "'('", "RPAR": "')'", "COMMA": "','", "QMARK": "'?'",
+                "__ANON_0": "a name", "$END": "the end"}
+
+
+def _describe(expected) -> str:
+    words = sorted({_TOKEN_WORDS.get(t, t) for t in (expected or ())})
+    return " or ".join(words) if words else "a term"
