@@ -121,3 +121,39 @@ class NotFoundError(StoreError, KeyError):
 
     def __str__(self) -> str:  # KeyError quotes its message; we do not want that
         return str(self.args[0]) if self.args else "not found"
+
+
+# --- bus ------------------------------------------------------------------------------------------
+
+class BusError(MinidiarcError):
+    """The zenoh bus could not be opened, or a message could not be sent or understood."""
+
+
+class BusConfigError(BusError):
+    """A zenoh configuration is not acceptable (for example, not loopback-only where that is required)."""
+
+
+class MessageError(BusError):
+    """A bus message is malformed: not JSON, wrong version, missing or ill-typed fields."""
+
+
+class BusTimeoutError(BusError, TimeoutError):
+    """No reply came before the deadline; usually the component is gone or busy."""
+
+    def __init__(self, key: str, timeout: float):
+        self.key, self.timeout = key, timeout
+        super().__init__(f"no reply on {key} within {timeout:g} s")
+
+
+class RemoteError(BusError):
+    """The component that answered reported an error; ``kind`` names its exception class."""
+
+    def __init__(self, kind: str, message: str, key: str = ""):
+        self.kind, self.message, self.key = kind, message, key
+        super().__init__(f"{kind}: {message}" + (f" (from {key})" if key else ""))
+
+
+# --- simulation -----------------------------------------------------------------------------------
+
+class SimulationError(MinidiarcError):
+    """The simulated body or scene could not be built or driven (not a primitive's ordinary failure)."""
