@@ -1,0 +1,243 @@
+"""Bus messages: one versioned JSON envelope for every request, reply and event.
+
+On the wire a message is a UTF-8 JSON object (at most :data:`MAX_MESSAGE_BYTES`)::
+
+    {"v": 1, "kind": "lookup", "id": "3f2a...", "sender": "robot/goals", "body": {...}}
+
+- ``v``      -- the envelope version, :data:`VERSION`; anything else is refused.
+- ``kind``   -- what the message is: a request kind (``"lookup"``), :data:`REPLY` or :data:`ERROR` for
+                answers, an event kind for published events. A name: letters, digits, ``_``, ``-``, ``.``.
+- ``id``     -- a request's id; its reply (or error) carries the same id, so answers can be matched.
+- ``sender`` -- who sent it (``"<agent>/<component>"`` by convention; informative only).
+- ``body``   -- a JSON object. Goal predicates and other terms travel as strings in their canonical
+                text form (``"holding(?a1,?o1)"``); :func:`encode` writes any term, and any tuple, set
+                or frozenset of terms, that way, and the receiver parses them back with
+                :meth:`Message.formula`, :meth:`Message.term` or :meth:`Message.formulas`.
+
+An error reply has kind :data:`ERROR` and body ``{"error": "<ExceptionClassName>", "message": "..."}``.
+Unknown top-level fields are ignored (a newer sender may add some without breaking this reader).
+
+The design choice: the envelope is checked completely at the boundary (:func:`decode`), and body fields
+are checked when a handler reads them, with errors (:class:`~minidiarc.agent.errors.MessageError`) that
+name the field, what was expected and what was found -- a malformed message never reaches a handler
+as a half-valid value.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import uuid
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any, Mapping
+
+from .errors import FormulaSyntaxError, MessageError
+from .terms import Compound, Term, is_term, parse_term
+
+VERSION = 1
+"""The envelope version this module writes and accepts."""
+
+MAX_MESSAGE_BYTES = 1 << 20
+"""The largest encoded message (1 MiB) that :func:`encode` writes and :func:`decode` accepts."""
+
+REPLY = "reply"
+"""The kind of a successful answer to a request."""
+
+ERROR = "error"
+"""The kind of an error answer; its body is ``{"error": class name, "message": text}``."""
+
+KIND_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
+
+_MISSING = object()
+
+
+def new_id() -> str:
+    """A fresh message id (random, 32 hex digits)."""
+    return uuid.uuid4().hex
+
+
+@dataclass(frozen=True)
+class Message:
+    """One bus message. Built checked; the body is a read-only view of a JSON object."""
+
+    kind: str
+    body: Mapping[str, Any] = field(default_factory=dict)
+    id: str = field(default_factory=new_id)
+    sender: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.kind, str) or not KIND_RE.match(self.kind):
+            raise MessageError(f"message kind must be a name (letters, digits, '_', '-', '.'), "
+                               f"found {self.kind!r}")
+        if not isinstance(self.id, str):
+            raise MessageError(f"message id must be a string, found {type(self.id).__name__}")
+        if not isinstance(self.sender, str):
+            raise MessageError(f"message sender must be a string, found {type(self.sender).__name__}")
+        if not isinstance(self.body, Mapping):
+            raise MessageError(f"message body must be an object, found {type(self.body).__name__}")
+        for k in self.body:
+            if not isinstance(k, str):
+                raise MessageError(f"message body keys must be strings, found {k!r}")
+        if not isinstance(self.body, MappingProxyType):
+            object.__setattr__(self, "body", MappingProxyType(dict(self.body)))
+
+    # --- answers --------------------------------------------------------------------------------
+
+    @property
+    def is_error(self) -> bool:
+        return self.kind == ERROR
+
+    def reply(self, body: Mapping[str, Any] | None = None, sender: str = "") -> "Message":
+        """The successful answer to this request: kind :data:`REPLY`, the same id."""
+        return Message(REPLY, body or {}, self.id, sender)
+
+    def error_reply(self, exc: BaseException, sender: str = "") -> "Message":
+        """The error answer to this request, naming the exception's class and its message."""
+        return error_message(exc, self.id, sender)
+
+    # --- reading body fields, checked -----------------------------------------------------------
+
+    def field(self, name: str, types: type | tuple[type, ...], default: Any = _MISSING) -> Any:
+        """The body field ``name``, which must be of ``types``; without ``default`` it is required."""
+        if name not in self.body:
+            if default is not _MISSING:
+                return default
+            raise MessageError(f"{self.kind} message: missing field {name!r}")
+        value = self.body[name]
+        # bool is an int in Python, but not a number in a message
+        if isinstance(value, bool) and bool not in _as_tuple(types):
+            value_ok = False
+        else:
+            value_ok = isinstance(value, types)
+        if not value_ok:
+            raise MessageError(f"{self.kind} message: field {name!r} must be {_type_words(types)}, "
+                               f"found {_json_type(value)} {_short(value)}")
+        return value
+
+    def text(self, name: str, default: Any = _MISSING) -> str:
+        return self.field(name, str, default)
+
+    def term(self, name: str) -> Term:
+        """A term carried in canonical text form in field ``name``."""
+        return self._parse(name, self.text(name), formula=False)
+
+    def formula(self, name: str) -> Compound:
+        """A formula (a predicate or ``not(...)``) carried in canonical text form in field ``name``."""
+        return self._parse(name, self.text(name), formula=True)
+
+    def formulas(self, name: str, default: Any = _MISSING) -> tuple[Compound, ...]:
+        """A list of formulas in canonical text form in field ``name``, in order."""
+        if name not in self.body and default is not _MISSING:
+            return default
+        items = self.field(name, list)
+        out = []
+        for i, item in enumerate(items):
+            where = f"{name}[{i}]"
+            if not isinstance(item, str):
+                raise MessageError(f"{self.kind} message: field {where!r} must be a formula as text, "
+                                   f"found {_json_type(item)} {_short(item)}")
+            out.append(self._parse(where, item, formula=True))
+        return tuple(out)
+
+    def _parse(self, where: str, text: str, formula: bool):
+        try:
+            term = parse_term(text)
+        except FormulaSyntaxError as e:
+            raise MessageError(f"{self.kind} message: field {where!r} is not a canonical "
+                               f"{'formula' if formula else 'term'}: {e}") from e
+        if formula and type(term) is not Compound:
+            raise MessageError(f"{self.kind} message: field {where!r} must be a predicate such as "
+                               f"holding(?a,?o), found {text!r}")
+        return term
+
+
+def error_message(exc: BaseException, id: str = "", sender: str = "") -> Message:
+    """An error message for ``exc``: ``{"error": class name, "message": str(exc)}``."""
+    return Message(ERROR, {"error": type(exc).__name__, "message": str(exc)}, id, sender)
+
+
+# --- wire form --------------------------------------------------------------------------------------
+
+def encode(msg: Message) -> bytes:
+    """The wire form of ``msg``; terms (and tuples/sets of them) become canonical text."""
+    if not isinstance(msg, Message):
+        raise MessageError(f"can only encode a Message, not {type(msg).__name__}")
+    envelope = {"v": VERSION, "kind": msg.kind, "id": msg.id, "sender": msg.sender, "body": msg.body}
+    try:
+        data = json.dumps(envelope, default=_to_json, separators=(",", ":"), ensure_ascii=False,
+                          allow_nan=False).encode("utf-8")
+    except (TypeError, ValueError) as e:
+        raise MessageError(f"{msg.kind} message: body is not JSON-serialisable: {e}") from None
+    if len(data) > MAX_MESSAGE_BYTES:
+        raise MessageError(f"{msg.kind} message: {len(data)} bytes exceeds the limit of "
+                           f"{MAX_MESSAGE_BYTES} bytes")
+    return data
+
+
+def decode(data: bytes | bytearray | memoryview) -> Message:
+    """Parse and check the wire form; :class:`MessageError` says what is wrong."""
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise MessageError(f"a message must be bytes, found {type(data).__name__}")
+    if len(data) > MAX_MESSAGE_BYTES:
+        raise MessageError(f"message of {len(data)} bytes exceeds the limit of {MAX_MESSAGE_BYTES} bytes")
+    if len(data) == 0:
+        raise MessageError("empty message: expected a JSON object")
+    try:
+        text = bytes(data).decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise MessageError(f"message is not UTF-8 text: {e}") from None
+    try:
+        obj = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise MessageError(f"message is not JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
+    if not isinstance(obj, dict):
+        raise MessageError(f"message must be a JSON object, found {_json_type(obj)}")
+    if "v" not in obj:
+        raise MessageError(f"message has no version field 'v' (expected {VERSION})")
+    v = obj["v"]
+    if type(v) is not int or v != VERSION:
+        raise MessageError(f"unsupported message version {v!r}: expected {VERSION}")
+    for name, typ in (("kind", str), ("id", str), ("sender", str), ("body", dict)):
+        if name not in obj:
+            raise MessageError(f"message has no field {name!r}")
+        if not isinstance(obj[name], typ):
+            raise MessageError(f"message field {name!r} must be {_type_words(typ)}, "
+                               f"found {_json_type(obj[name])} {_short(obj[name])}")
+    return Message(obj["kind"], obj["body"], obj["id"], obj["sender"])
+
+
+def _to_json(value):
+    if is_term(value):
+        return str(value)
+    if isinstance(value, (set, frozenset)):
+        return sorted(_to_json(v) if not isinstance(v, (str, int, float)) else v for v in value)
+    if isinstance(value, MappingProxyType):
+        return dict(value)
+    raise TypeError(f"{type(value).__name__} {value!r} is not JSON-serialisable")
+
+
+# --- wording ----------------------------------------------------------------------------------------
+
+_JSON_NAMES = {str: "a string", int: "an integer", float: "a number", bool: "a boolean",
+               list: "a list", dict: "an object", type(None): "null"}
+
+
+def _as_tuple(types) -> tuple:
+    return types if isinstance(types, tuple) else (types,)
+
+
+def _type_words(types) -> str:
+    return " or ".join(_JSON_NAMES.get(t, t.__name__) for t in _as_tuple(types))
+
+
+def _json_type(value) -> str:
+    for t in (bool, str, int, float, list, dict, type(None)):
+        if isinstance(value, t):
+            return _JSON_NAMES[t]
+    return type(value).__name__
+
+
+def _short(value, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
