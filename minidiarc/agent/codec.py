@@ -1,0 +1,303 @@
+"""The script file format (DESIGN.md) to and from :class:`ActionScript`.
+
+Reading never executes code: YAML is composed with the safe loader into nodes, and the nodes are read
+here one by one, so every error names the file, the line, what was found and what was expected. The
+same checks serve the plain-dict form used on the bus and in the store's journal (:func:`from_dict`).
+Writing is done by hand, so files look the same whoever wrote them and ``load(dump(s)) == s``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
+from .script import CONDITION_KINDS, ActionScript, CondSet, Param
+from .terms import parse_formula
+
+import re
+
+
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """The safe loader with YAML 1.2 booleans: only true/false, so a predicate or constant named
+    ``on``, ``off``, ``yes`` or ``no`` stays a name."""
+
+
+_Loader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
+    for k, v in _Loader.yaml_implicit_resolvers.items()}
+for _first in "tTfF":
+    _Loader.yaml_implicit_resolvers.setdefault(_first, []).insert(
+        0, ("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")))
+
+KEYS = ("name", "description", "primitive", "params") + CONDITION_KINDS + ("steps",)
+_KEY_SET = frozenset(KEYS)
+
+
+@dataclass
+class SourceMap:
+    """Line numbers (1-based) of the parts of one script file, for errors found after reading."""
+    path: str
+    lines: dict[tuple, int] = field(default_factory=dict)
+
+    def line(self, *key) -> int | None:
+        return self.lines.get(tuple(key), self.lines.get(("name",)))
+
+
+# --- reading ----------------------------------------------------------------------------------------
+
+def _line(node) -> int:
+    return node.start_mark.line + 1
+
+
+def _scalar(node, path, what) -> str:
+    if not isinstance(node, yaml.ScalarNode) or node.tag == "tag:yaml.org,2002:null":
+        found = "nothing" if isinstance(node, yaml.ScalarNode) else _kind(node)
+        raise ScriptFileError(path, _line(node), f"{what}: expected text, found {found}")
+    return node.value
+
+
+def _kind(node) -> str:
+    if isinstance(node, yaml.MappingNode):
+        return "a mapping"
+    if isinstance(node, yaml.SequenceNode):
+        return "a list"
+    return f"{node.value!r}"
+
+
+def compose(text: str, path: str):
+    """The YAML node tree of ``text``, refusing anything but plain YAML (no tags that build objects)."""
+    try:
+        node = yaml.compose(text, Loader=_Loader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        raise ScriptFileError(path, mark.line + 1 if mark else None,
+                              f"not valid YAML: {getattr(e, 'problem', None) or e}") from None
+    if node is not None:
+        _refuse_tags(node, path)
+    return node
+
+
+_PLAIN_TAGS = {"tag:yaml.org,2002:" + t for t in ("str", "int", "float", "bool", "null", "map", "seq", "timestamp")}
+
+
+def _refuse_tags(node, path):
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if n.tag not in _PLAIN_TAGS:
+            raise ScriptFileError(path, _line(n), f"YAML tag {n.tag} is not allowed in script files")
+        if isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                stack += [k, v]
+        elif isinstance(n, yaml.SequenceNode):
+            stack += n.value
+
+
+def node_to_python(node):
+    """Plain Python of a composed (and tag-checked) node."""
+    if node is None:
+        return None
+    return yaml.load(yaml.serialize(node), Loader=_Loader)
+
+
+def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
+    if node is None:
+        raise ScriptFileError(path, 1, "the file is empty; expected a script with at least 'name'")
+    if not isinstance(node, yaml.MappingNode):
+        raise ScriptFileError(path, _line(node), f"expected a mapping with keys such as name, params, steps; found {_kind(node)}")
+    smap = SourceMap(path)
+    fields: dict[str, Any] = {}
+    seen = {}
+    for knode, vnode in node.value:
+        key = _scalar(knode, path, "a key")
+        if key not in _KEY_SET:
+            import difflib
+            close = difflib.get_close_matches(key, KEYS, n=1)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ScriptFileError(path, _line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
+        if key in seen:
+            raise ScriptFileError(path, _line(knode), f"key {key!r} appears twice (first on line {seen[key]})")
+        seen[key] = _line(knode)
+        smap.lines[(key,)] = _line(knode)
+        fields[key] = (vnode, _line(vnode))
+    if "name" not in fields:
+        raise ScriptFileError(path, _line(node), "missing key 'name'")
+
+    name_node = fields["name"][0]
+    name = _scalar(name_node, path, "name")
+    primitive = False
+    if "primitive" in fields:
+        pnode = fields["primitive"][0]
+        if not (isinstance(pnode, yaml.ScalarNode) and pnode.tag == "tag:yaml.org,2002:bool"):
+            raise ScriptFileError(path, _line(pnode), f"primitive: expected true or false, found {_kind(pnode)}")
+        primitive = pnode.value.lower() == "true"
+    description = None
+    if "description" in fields:
+        dnode = fields["description"][0]
+        if not (isinstance(dnode, yaml.ScalarNode) and dnode.tag == "tag:yaml.org,2002:null"):
+            description = _scalar(dnode, path, "description")
+
+    params = []
+    if "params" in fields:
+        pnode = fields["params"][0]
+        for i, item in enumerate(_seq(pnode, path, "params")):
+            smap.lines[("params", i)] = _line(item)
+            if not (isinstance(item, yaml.MappingNode) and len(item.value) == 1):
+                raise ScriptFileError(path, _line(item), f"params: expected an item 'name: type', found {_kind(item)}")
+            k, v = item.value[0]
+            pname, ptype = _scalar(k, path, "a parameter name"), _scalar(v, path, f"the type of parameter {k.value}")
+            try:
+                params.append(Param(pname.lstrip("?"), ptype))
+            except ScriptError as e:
+                raise ScriptFileError(path, _line(item), str(e)) from None
+
+    conds = {}
+    for kind in CONDITION_KINDS:
+        items = []
+        if kind in fields:
+            for i, item in enumerate(_seq(fields[kind][0], path, kind)):
+                smap.lines[(kind, i)] = _line(item)
+                items.append(_formula(item, path, kind))
+        conds[kind] = CondSet(items)
+
+    steps = []
+    if "steps" in fields:
+        if primitive:
+            raise ScriptFileError(path, fields["steps"][1], "a primitive has no steps (remove 'steps' or 'primitive: true')")
+        for i, item in enumerate(_seq(fields["steps"][0], path, "steps")):
+            smap.lines[("steps", i)] = _line(item)
+            steps.append(_formula(item, path, "steps"))
+    try:
+        script = ActionScript(name=name, params=tuple(params), steps=tuple(steps), primitive=primitive,
+                              description=description, **conds)
+    except ScriptError as e:
+        raise ScriptFileError(path, _line(name_node), str(e)) from None
+    return script, smap
+
+
+def _seq(node, path, key):
+    if isinstance(node, yaml.ScalarNode) and node.tag == "tag:yaml.org,2002:null":
+        return []
+    if not isinstance(node, yaml.SequenceNode):
+        raise ScriptFileError(path, _line(node), f"{key}: expected a list, found {_kind(node)}")
+    return node.value
+
+
+def _formula(node, path, key):
+    text = _scalar(node, path, f"an item of {key}")
+    try:
+        return parse_formula(text)
+    except FormulaSyntaxError as e:
+        raise ScriptFileError(path, _line(node), f"{key}: {e}") from None
+
+
+def loads(text: str, path: str = "<text>") -> ActionScript:
+    return script_from_node(compose(text, path), path)[0]
+
+
+def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
+    script, smap = script_from_node(compose(text, str(path)), str(path))
+    if script.name != path.stem:
+        raise ScriptFileError(str(path), smap.line("name"),
+                              f"the file of script {script.name!r} must be named {script.name}.yaml")
+    return script, smap
+
+
+def load(path: str | Path) -> ActionScript:
+    return load_with_map(path)[0]
+
+
+# --- the plain-dict form (bus, journal) -------------------------------------------------------------
+
+def to_dict(script: ActionScript) -> dict:
+    out: dict[str, Any] = {"name": script.name}
+    if script.description:
+        out["description"] = script.description
+    if script.primitive:
+        out["primitive"] = True
+    out["params"] = [{p.name: p.type} for p in script.params]
+    for kind in CONDITION_KINDS:
+        out[kind] = [str(f) for f in script.conditions(kind)]
+    if not script.primitive:
+        out["steps"] = [str(s) for s in script.steps]
+    return out
+
+
+def from_dict(data, where: str = "<script>") -> ActionScript:
+    """The inverse of :func:`to_dict`, with the same checks as reading a file (no line numbers)."""
+    if not isinstance(data, dict):
+        raise ScriptFileError(where, None, f"expected a script mapping, found {type(data).__name__}")
+    unknown = set(data) - _KEY_SET
+    if unknown:
+        raise ScriptFileError(where, None, f"unknown key(s) {sorted(unknown)}; expected some of {', '.join(KEYS)}")
+    try:
+        name = data["name"]
+        params = []
+        for item in data.get("params") or ():
+            if not (isinstance(item, dict) and len(item) == 1):
+                raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
+            (pname, ptype), = item.items()
+            params.append(Param(str(pname).lstrip("?"), ptype))
+        conds = {k: CondSet(_parse_list(data.get(k), k)) for k in CONDITION_KINDS}
+        return ActionScript(name=name, params=tuple(params), steps=tuple(_parse_list(data.get("steps"), "steps")),
+                            primitive=bool(data.get("primitive", False)), description=data.get("description"),
+                            **conds)
+    except KeyError:
+        raise ScriptFileError(where, None, "missing key 'name'") from None
+    except (ScriptError, FormulaSyntaxError) as e:
+        raise ScriptFileError(where, None, str(e)) from None
+
+
+def _parse_list(value, key):
+    if value is None:
+        return []
+    if not isinstance(value, list):
+        raise ScriptError(f"{key}: expected a list, found {type(value).__name__}")
+    out = []
+    for item in value:
+        if not isinstance(item, str):
+            raise ScriptError(f"{key}: expected a formula as text, found {item!r}")
+        out.append(parse_formula(item))
+    return out
+
+
+# --- writing ----------------------------------------------------------------------------------------
+
+def dumps(script: ActionScript) -> str:
+    """The script in the file format: block lists, one formula per line, empty sets as ``[]``."""
+    lines = [f"name: {script.name}"]
+    if script.description:
+        lines.append("description: " + yaml.safe_dump(script.description, default_style=None,
+                                                       width=1 << 16).strip().removesuffix("...").strip())
+    if script.primitive:
+        lines.append("primitive: true")
+    if script.params:
+        lines.append("params:")
+        lines += [f"  - {p.name}: {p.type}" for p in script.params]
+    else:
+        lines.append("params: []")
+    keys = CONDITION_KINDS if script.primitive else CONDITION_KINDS + ("steps",)
+    for key in keys:
+        items = script.steps if key == "steps" else script.conditions(key).items
+        if items:
+            lines.append(f"{key}:")
+            lines += [f"  - {f}" for f in items]
+        else:
+            lines.append(f"{key}: []")
+    return "\n".join(lines) + "\n"
+
+
+def dumps_all(scripts) -> str:
+    """Several scripts as YAML documents separated by ``---`` (``scripts show --all-versions``)."""
+    return "---\n".join(dumps(s) for s in scripts)

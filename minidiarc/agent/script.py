@@ -1,0 +1,225 @@
+"""Action scripts and primitives: immutable values.
+
+An :class:`ActionScript` is the paper's α(p1:t1, ..., pm:tm) with pre-conditions Π, operating conditions
+Ω, success post-conditions Σ, failure post-conditions Φ and a sequence of steps; a primitive has the same
+signature and conditions and no steps (a body performs it). Condition sets are :class:`CondSet`: sets
+for equality, but they remember insertion order, so files, descriptions and diffs read the way the person
+wrote them. Every change returns a new value (``dataclasses.replace``).
+
+:func:`check_script` type-checks a script against a :class:`TypeSystem` and the signatures of the
+actions its steps call, raising an error that names the step, the argument, the expected and actual type.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Callable, Iterable, Iterator, Mapping
+
+from .errors import ArgumentTypeError, ArityError, ScriptError, UnknownNameError
+from .terms import NAME_RE, Compound, Term, Var, is_term
+
+CONDITION_KINDS = ("pre", "operating", "post", "failure")
+"""The four condition sets Π, Ω, Σ, Φ, by their file keys."""
+
+
+class CondSet:
+    """An immutable set of formulas that keeps the order in which they were added."""
+
+    __slots__ = ("_items", "_set")
+
+    def __init__(self, items: Iterable[Compound] = ()):
+        seen, ordered = set(), []
+        for f in items:
+            if type(f) is not Compound:
+                raise ScriptError(f"a condition must be a formula such as holding(?a,?o), not {f!r}")
+            if f not in seen:
+                seen.add(f)
+                ordered.append(f)
+        object.__setattr__(self, "_items", tuple(ordered))
+        object.__setattr__(self, "_set", frozenset(seen))
+
+    def __setattr__(self, key, value):
+        raise AttributeError("condition sets are immutable")
+
+    def __iter__(self) -> Iterator[Compound]:
+        return iter(self._items)
+
+    def __len__(self):
+        return len(self._items)
+
+    def __contains__(self, f):
+        return f in self._set
+
+    def __eq__(self, other):
+        if isinstance(other, CondSet):
+            return self._set == other._set
+        if isinstance(other, (set, frozenset)):
+            return self._set == other
+        return NotImplemented
+
+    def __hash__(self):
+        return hash(self._set)
+
+    def __repr__(self):
+        return "CondSet([" + ", ".join(map(str, self._items)) + "])"
+
+    def __reduce__(self):
+        return (CondSet, (self._items,))
+
+    @property
+    def items(self) -> tuple[Compound, ...]:
+        return self._items
+
+    def add(self, f: Compound) -> "CondSet":
+        return self if f in self._set else CondSet(self._items + (f,))
+
+    def remove(self, f: Compound) -> "CondSet":
+        return CondSet(x for x in self._items if x != f)
+
+    def swap(self, old: Compound, new: Compound) -> "CondSet":
+        """``old`` replaced by ``new`` in its place (``new`` already present: ``old`` just goes)."""
+        if new in self._set:
+            return self.remove(old)
+        return CondSet(new if x == old else x for x in self._items)
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    type: str
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not NAME_RE.match(self.name):
+            raise ScriptError(f"invalid parameter name {self.name!r}")
+        if not isinstance(self.type, str) or not NAME_RE.match(self.type):
+            raise ScriptError(f"invalid type name {self.type!r} for parameter {self.name}")
+
+    @property
+    def var(self) -> Var:
+        return Var(self.name)
+
+
+Signature = tuple  # (name, (type, ...))
+
+
+@dataclass(frozen=True)
+class ActionScript:
+    """An action script (``primitive=False``) or a primitive's declaration (``primitive=True``)."""
+    name: str
+    params: tuple[Param, ...] = ()
+    pre: CondSet = field(default_factory=CondSet)
+    operating: CondSet = field(default_factory=CondSet)
+    post: CondSet = field(default_factory=CondSet)
+    failure: CondSet = field(default_factory=CondSet)
+    steps: tuple[Compound, ...] = ()
+    primitive: bool = False
+    description: str | None = None
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not NAME_RE.match(self.name) or "-" in self.name:
+            raise ScriptError(f"invalid action name {self.name!r}: letters, digits and '_' only")
+        params = tuple(self.params)
+        names = [p.name for p in params]
+        if len(set(names)) != len(names):
+            dup = next(n for n in names if names.count(n) > 1)
+            raise ScriptError(f"action {self.name}: parameter {dup} is declared twice")
+        object.__setattr__(self, "params", params)
+        for kind in CONDITION_KINDS:
+            value = getattr(self, kind)
+            if not isinstance(value, CondSet):
+                object.__setattr__(self, kind, CondSet(value))
+        steps = tuple(self.steps)
+        for s in steps:
+            if type(s) is not Compound:
+                raise ScriptError(f"action {self.name}: a step must be an action goal such as graspObj(?a,?o), not {s!r}")
+        if self.primitive and steps:
+            raise ScriptError(f"primitive {self.name} cannot have steps")
+        object.__setattr__(self, "steps", steps)
+
+    # --- derived views ----------------------------------------------------------------------------
+
+    @property
+    def signature(self) -> Signature:
+        return (self.name, tuple(p.type for p in self.params))
+
+    @property
+    def param_types(self) -> dict[str, str]:
+        return {p.name: p.type for p in self.params}
+
+    @property
+    def variables(self) -> tuple[Var, ...]:
+        return tuple(p.var for p in self.params)
+
+    @property
+    def head(self) -> Compound:
+        """The script applied to its own parameters: ``pass(?act1,?act2,?obj)``."""
+        return Compound(self.name, self.variables)
+
+    def conditions(self, kind: str) -> CondSet:
+        if kind not in CONDITION_KINDS:
+            raise ScriptError(f"unknown condition set {kind!r}; expected one of {', '.join(CONDITION_KINDS)}")
+        return getattr(self, kind)
+
+    def with_conditions(self, kind: str, value: CondSet) -> "ActionScript":
+        self.conditions(kind)
+        return replace(self, **{kind: value})
+
+    def with_steps(self, steps: Iterable[Compound]) -> "ActionScript":
+        return replace(self, steps=tuple(steps))
+
+    def renamed(self, name: str) -> "ActionScript":
+        return replace(self, name=name)
+
+    def binding(self, goal: Compound) -> dict[Var, Term]:
+        """Bind the parameters to the goal's arguments by position (``pass(self,brad,knife)``)."""
+        if goal.functor != self.name:
+            raise ScriptError(f"goal {goal} does not call {self.name}")
+        if len(goal.args) != len(self.params):
+            raise ArityError("action", self.name, len(self.params), len(goal.args))
+        return {p.var: a for p, a in zip(self.params, goal.args)}
+
+    def effects(self) -> tuple[CondSet, CondSet]:
+        return (self.post, self.failure)
+
+
+def same_interface(a: ActionScript, b: ActionScript) -> bool:
+    """Signature, pre-conditions and effects unchanged: the paper's overwrite condition."""
+    return a.signature == b.signature and a.pre == b.pre and a.post == b.post and a.failure == b.failure
+
+
+# --- checking ---------------------------------------------------------------------------------------
+
+Lookup = Callable[[str], "ActionScript | None"]
+
+
+def check_step(step: Compound, script: ActionScript, types, lookup: Lookup, known: Iterable[str] = ()) -> None:
+    """A step must call a known action with the right number and types of arguments."""
+    callee = lookup(step.functor)
+    where = script.name
+    if callee is None:
+        raise UnknownNameError("action", step.functor, tuple(known), where=f"step {step} of {where}")
+    if len(step.args) != len(callee.params):
+        raise ArityError("action", step.functor, len(callee.params), len(step.args), f"step {step} of {where}")
+    ptypes = script.param_types
+    for i, (arg, p) in enumerate(zip(step.args, callee.params)):
+        got = types.type_of(arg, ptypes, where=f"step {step} of {where}")
+        if not types.is_subtype(got, p.type):
+            raise ArgumentTypeError(str(step), i, str(arg), p.type, got, script=where)
+
+
+def check_script(script: ActionScript, types, lookup: Lookup, known: Iterable[str] = ()) -> None:
+    """Type-check a whole script: parameter types, conditions and steps."""
+    from .types import check_formula
+    for p in script.params:
+        types.require_type(p.type, where=f"parameter {p.name} of {script.name}")
+    ptypes = script.param_types
+    for kind in CONDITION_KINDS:
+        for f in script.conditions(kind):
+            check_formula(types, f, ptypes, where=f"{kind} condition {f} of {script.name}")
+    known = tuple(known)
+    for step in script.steps:
+        check_step(step, script, types, lookup, known)
+
+
+def is_action_goal(x) -> bool:
+    return is_term(x) and type(x) is Compound

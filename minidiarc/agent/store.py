@@ -1,0 +1,442 @@
+"""The script store: a directory of script files, with versions, history and crash-safe writes.
+
+Layout of a store directory::
+
+    DIR/<name>.yaml              the current version of each script, in the script file format
+    DIR/types.yaml               optional; without it the shipped types apply
+    DIR/.minidiarc/journal.jsonl append-only history: one JSON record per event, fsynced before it is
+                                 acknowledged; the authority once it exists
+    DIR/.minidiarc/lock          held (flock) by the one process that may write
+
+A plain directory of YAML files is a store too: its files are imported as version 1 when it is first
+opened for writing. Every name has *live* versions — one, or several after a change that was retained
+(DESIGN.md "Retain or overwrite") — and the newest live version is the name's *current* version. A
+script written against an older version keeps resolving to it (:meth:`ScriptStore.resolve`). Files
+are written atomically (temporary file, fsync, rename, fsync of the directory) after the journal record
+that makes the change durable, so a crash leaves every file either old or new; on open, the file of
+the last journalled change is rewritten, and a torn last journal line (never acknowledged) is dropped.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import json
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Iterator
+
+from . import codec
+from .decision import Decision, decide
+from .errors import (MinidiarcError, NotFoundError, ScriptFileError, StoreError, StoreLockedError,
+                     TypeCheckError)
+from .modification import Modification
+from .operators import ModResult, apply_modification
+from .script import ActionScript, check_script, check_step
+from .terms import Compound, Var, is_negation, unify
+from .types import TypeSystem, check_formula, load_types, shipped_types_path
+
+JOURNAL = "journal.jsonl"
+META_DIR = ".minidiarc"
+
+
+@dataclass(frozen=True)
+class Version:
+    """One stored version of a script, with why it exists."""
+    name: str
+    number: int
+    seq: int                 # store-wide order of events; the version was made at this point
+    script: ActionScript
+    event: str               # import | create | retain | overwrite
+    meta: dict = field(default_factory=dict, compare=False)
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one modification did to the store."""
+    result: ModResult
+    decision: Decision
+    version: Version | None          # the version stored (None when nothing changed)
+    replaced: Version | None         # the live version it overwrote or retained beside
+
+
+class MemoryCatalog:
+    """A catalog held in memory only (the evaluation, tests, a scratch copy)."""
+
+    def __init__(self, types: TypeSystem, scripts: Iterable[ActionScript] = ()):
+        self.types = types
+        self._scripts = {s.name: s for s in scripts}
+
+    def lookup(self, name: str) -> ActionScript | None:
+        return self._scripts.get(name)
+
+    def names(self) -> Iterable[str]:
+        return self._scripts.keys()
+
+    def put(self, script: ActionScript) -> None:
+        self._scripts[script.name] = script
+
+
+class ScriptStore:
+    """Scripts by name, their versions, and lookup by effect; persistent when it has a directory."""
+
+    def __init__(self, types: TypeSystem, directory: Path | None = None):
+        self.types = types
+        self.directory = directory
+        self._versions: dict[str, dict[int, Version]] = {}
+        self._live: dict[str, list[tuple[int, int]]] = {}      # name -> [(version, since-seq)], current last
+        self._history: list[dict] = []
+        self._effects: dict[tuple[str, bool], set[str]] = {}   # (predicate, negated) -> names whose current post has it
+        self._seq = 0
+        self._journal = None
+        self._lock = None
+
+    # --- opening ----------------------------------------------------------------------------------
+
+    @classmethod
+    def open(cls, directory: str | Path, *, writable: bool = True, types: TypeSystem | None = None,
+             check: bool = True) -> "ScriptStore":
+        d = Path(directory)
+        if not d.is_dir():
+            raise StoreError(f"store directory {d} does not exist")
+        if types is None:
+            tpath = d / "types.yaml"
+            types = load_types(tpath if tpath.exists() else shipped_types_path())
+        store = cls(types, d)
+        meta = d / META_DIR
+        try:
+            if writable:
+                meta.mkdir(exist_ok=True)
+                store._lock = open(meta / "lock", "a+")
+                try:
+                    fcntl.flock(store._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                except BlockingIOError:
+                    raise StoreLockedError(f"store {d} is open for writing by another process") from None
+            journal = meta / JOURNAL
+            if journal.exists():
+                store._replay(journal, repair=writable)
+            fresh = store._import_new_files(check=check)
+            if writable:
+                store._journal = open(journal, "ab")
+                if fresh:
+                    store._append_many(fresh)
+                store._repair_last_file()
+        except BaseException:
+            store.close()
+            raise
+        return store
+
+    @classmethod
+    def in_memory(cls, types: TypeSystem, scripts: Iterable[ActionScript] = (), check: bool = True) -> "ScriptStore":
+        store = cls(types, None)
+        scripts = list(scripts)
+        for s in scripts:
+            store._record_version(s.name, s, "import", {})
+        if check:
+            for s in scripts:
+                check_script(s, types, store.lookup, store.names())
+        return store
+
+    def close(self) -> None:
+        for f in (self._journal, self._lock):
+            if f is not None:
+                try:
+                    f.close()
+                except OSError:
+                    pass
+        self._journal = self._lock = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # --- reading ----------------------------------------------------------------------------------
+
+    def lookup(self, name: str) -> ActionScript | None:
+        live = self._live.get(name)
+        return self._versions[name][live[-1][0]].script if live else None
+
+    def names(self) -> list[str]:
+        return sorted(self._live)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._live
+
+    def __len__(self) -> int:
+        return len(self._live)
+
+    def current(self, name: str) -> Version:
+        live = self._live.get(name)
+        if not live:
+            raise NotFoundError(f"no script named {name!r}")
+        return self._versions[name][live[-1][0]]
+
+    def live_versions(self, name: str) -> tuple[Version, ...]:
+        """The versions in the database now, oldest first; the last is current."""
+        self.current(name)
+        return tuple(self._versions[name][n] for n, _ in self._live[name])
+
+    def all_versions(self, name: str) -> tuple[Version, ...]:
+        """Every version ever stored under ``name``, oldest first (overwritten ones too)."""
+        self.current(name)
+        return tuple(v for _, v in sorted(self._versions[name].items()))
+
+    def version(self, name: str, number: int) -> Version:
+        try:
+            return self._versions[name][number]
+        except KeyError:
+            raise NotFoundError(f"{name} has no version {number}") from None
+
+    def resolve(self, name: str, as_of: int | None = None) -> ActionScript | None:
+        """The version a script written at ``as_of`` (a seq) calls: the newest live one no newer than it."""
+        live = self._live.get(name)
+        if not live:
+            return None
+        if as_of is not None:
+            for number, since in reversed(live):
+                if since <= as_of:
+                    return self._versions[name][number].script
+        return self._versions[name][live[-1][0]].script
+
+    def since(self, name: str) -> int:
+        """The seq a name's current version counts as written at (for resolving its own steps)."""
+        return self._live[name][-1][1]
+
+    def by_effect(self, goal: Compound) -> list[tuple[ActionScript, dict]]:
+        """Current scripts whose success post-conditions unify with ``goal``, and the unifiers."""
+        key = (goal.args[0].functor, True) if is_negation(goal) and type(goal.args[0]) is Compound else (goal.functor, False)
+        out = []
+        for name in sorted(self._effects.get(key, ())):
+            script = self.lookup(name)
+            for f in script.post:
+                theta = unify(f, goal)
+                if theta is not None:
+                    out.append((script, theta))
+                    break
+        return out
+
+    def users_of(self, name: str) -> list[str]:
+        """Current scripts that have a step calling ``name``."""
+        return [n for n in self.names() if any(s.functor == name for s in self.lookup(n).steps)]
+
+    def history(self, name: str | None = None) -> list[dict]:
+        """The journal records (of one name, or all), oldest first."""
+        return [r for r in self._history if name is None or r["name"] == name]
+
+    @property
+    def seq(self) -> int:
+        return self._seq
+
+    # --- changing ---------------------------------------------------------------------------------
+
+    def modify(self, mod: Modification, meta: dict | None = None, *, dry_run: bool = False) -> Outcome:
+        """Apply a modification and store the result by the retain-or-overwrite rule (DESIGN.md)."""
+        result = apply_modification(mod, self)
+        decision = decide(result.original, result.script)
+        replaced = self.current(result.script.name) if result.original is not None else None
+        if decision is Decision.UNCHANGED or dry_run:
+            return Outcome(result, decision, None, replaced)
+        meta = dict(meta or {})
+        meta.setdefault("predicate", str(mod))
+        version = self._commit(result.script, decision.value, meta)
+        return Outcome(result, decision, version, replaced)
+
+    def add(self, script: ActionScript, meta: dict | None = None, *, check: bool = True) -> Version:
+        """Teach a new script (or replace one wholesale): retain-or-overwrite against the current one."""
+        if check:
+            check_script(script, self.types, self.lookup, self.names())
+        original = self.lookup(script.name)
+        if original is not None and original.primitive != script.primitive:
+            raise StoreError(f"{script.name} is a {'primitive' if original.primitive else 'script'} already")
+        decision = decide(original, script)
+        if decision is Decision.UNCHANGED:
+            return self.current(script.name)
+        return self._commit(script, decision.value, dict(meta or {}))
+
+    def restore(self, name: str, live: list[tuple[int, int]], meta: dict | None = None) -> Version:
+        """Make ``live`` the name's live versions again (undo; "use the old way")."""
+        for number, _ in live:
+            self.version(name, number)
+        rec = {"event": "restore", "name": name, "live": [list(x) for x in live], "meta": dict(meta or {})}
+        self._persist([rec])
+        return self.current(name)
+
+    def make_current(self, name: str, number: int, meta: dict | None = None) -> Version:
+        """Use an older version again: it becomes current (stays where it was if it is live)."""
+        self.version(name, number)
+        live = [x for x in self._live[name] if x[0] != number]
+        since = next((s for n, s in self._live[name] if n == number), self._seq + 1)
+        return self.restore(name, live + [(number, since)], meta)
+
+    # --- internals --------------------------------------------------------------------------------
+
+    def _commit(self, script: ActionScript, event: str, meta: dict) -> Version:
+        meta.setdefault("time", time.time())
+        rec = {"event": event, "name": script.name, "script": codec.to_dict(script), "meta": meta}
+        self._persist([rec])
+        return self.current(script.name)
+
+    def _persist(self, records: list[dict]) -> None:
+        """Journal first (durable = acknowledged), then apply in memory, then the script file."""
+        if self.directory is not None and self._journal is None:
+            raise StoreError(f"store {self.directory} is open read-only")
+        for rec in records:
+            rec["seq"] = self._seq + 1
+            self._apply_record(rec)
+        if self._journal is not None:
+            self._append_many(records)
+            for rec in records:
+                self._materialize(rec["name"])
+
+    def _append_many(self, records: list[dict]) -> None:
+        data = b"".join(json.dumps(r, separators=(",", ":"), sort_keys=True).encode() + b"\n" for r in records)
+        self._journal.write(data)
+        self._journal.flush()
+        os.fsync(self._journal.fileno())
+
+    def _apply_record(self, rec: dict) -> None:
+        name, event, seq = rec["name"], rec["event"], rec["seq"]
+        self._seq = seq
+        self._unindex(name)
+        if event == "restore":
+            self._live[name] = [tuple(x) for x in rec["live"]]
+        else:
+            script = rec.get("_script") or codec.from_dict(rec["script"], f"journal record {seq}")
+            versions = self._versions.setdefault(name, {})
+            number = max(versions, default=0) + 1
+            versions[number] = Version(name, number, seq, script, event, rec.get("meta", {}))
+            live = self._live.setdefault(name, [])
+            if event == "overwrite" and live:
+                _, since = live.pop()
+                live.append((number, since))
+            else:
+                live.append((number, seq))
+        self._history.append({k: v for k, v in rec.items() if k != "_script"})
+        self._index(name)
+
+    def _record_version(self, name: str, script: ActionScript, event: str, meta: dict) -> None:
+        rec = {"event": event, "name": name, "_script": script, "meta": meta, "seq": self._seq + 1}
+        self._apply_record(rec)
+
+    def _index(self, name: str) -> None:
+        script = self.lookup(name)
+        if script is None:
+            return
+        for f in script.post:
+            key = (f.args[0].functor, True) if is_negation(f) and type(f.args[0]) is Compound else (f.functor, False)
+            self._effects.setdefault(key, set()).add(name)
+
+    def _unindex(self, name: str) -> None:
+        script = self.lookup(name)
+        if script is None:
+            return
+        for f in script.post:
+            key = (f.args[0].functor, True) if is_negation(f) and type(f.args[0]) is Compound else (f.functor, False)
+            self._effects.get(key, set()).discard(name)
+
+    def _replay(self, journal: Path, repair: bool) -> None:
+        with open(journal, "rb") as f:
+            data = f.read()
+        good = 0
+        for lineno, raw in enumerate(data.splitlines(keepends=True), 1):
+            if not raw.endswith(b"\n"):
+                break  # torn final line: never acknowledged
+            try:
+                rec = json.loads(raw)
+                self._apply_record(rec)
+            except (ValueError, KeyError, TypeError, MinidiarcError) as e:
+                raise StoreError(f"{journal}:{lineno}: corrupt journal record ({e})") from None
+            good += len(raw)
+        if repair and good < len(data):
+            with open(journal, "r+b") as f:
+                f.truncate(good)
+                os.fsync(f.fileno())
+
+    def _import_new_files(self, check: bool) -> list[dict]:
+        """Scripts in files the journal does not know yet (a plain directory, or a file added by hand)."""
+        loaded = []
+        for path in sorted(self.directory.glob("*.yaml")):
+            if path.name == "types.yaml" or path.stem in self._live:
+                continue
+            script, smap = codec.load_with_map(path)
+            loaded.append((script, smap))
+        records = []
+        for script, _ in loaded:
+            rec = {"event": "import", "name": script.name, "_script": script,
+                   "meta": {"file": f"{script.name}.yaml"}, "seq": self._seq + 1}
+            self._apply_record(rec)
+            records.append(rec)
+        if check:
+            for script, smap in loaded:
+                self._check_file(script, smap)
+        for rec in records:
+            rec["script"] = codec.to_dict(rec.pop("_script"))
+        return records
+
+    def _check_file(self, script: ActionScript, smap: codec.SourceMap) -> None:
+        try:
+            for i, p in enumerate(script.params):
+                self.types.require_type(p.type, where=f"parameter {p.name}")
+        except TypeCheckError as e:
+            raise ScriptFileError(smap.path, smap.line("params", i), str(e)) from None
+        from .script import CONDITION_KINDS
+        for kind in CONDITION_KINDS:
+            for i, f in enumerate(script.conditions(kind)):
+                try:
+                    check_formula(self.types, f, script.param_types, where=f"{kind} condition {f}")
+                except TypeCheckError as e:
+                    raise ScriptFileError(smap.path, smap.line(kind, i), str(e)) from None
+        for i, step in enumerate(script.steps):
+            try:
+                check_step(step, script, self.types, self.lookup, self.names())
+            except TypeCheckError as e:
+                raise ScriptFileError(smap.path, smap.line("steps", i), str(e)) from None
+
+    def _repair_last_file(self) -> None:
+        """The file of the last journalled change may be stale if the process died right after it."""
+        if self._history:
+            name = self._history[-1]["name"]
+            path = self.directory / f"{name}.yaml"
+            text = codec.dumps(self.lookup(name))
+            try:
+                if path.read_text(encoding="utf-8") == text:
+                    return
+            except OSError:
+                pass
+            self._materialize(name)
+
+    def _materialize(self, name: str) -> None:
+        atomic_write(self.directory / f"{name}.yaml", codec.dumps(self.lookup(name)))
+
+
+def atomic_write(path: Path, text: str) -> None:
+    """Write, fsync, rename over, fsync the directory: readers see the old file or the new, never half."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    dfd = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(dfd)
+    finally:
+        os.close(dfd)
+
+
+def shipped_db_path() -> Path:
+    from importlib import resources
+    return Path(str(resources.files("minidiarc.scripts_db")))
+
+
+def copy_store(src: str | Path, dst: str | Path) -> Path:
+    """A fresh store at ``dst`` holding ``src``'s current scripts (and its types file)."""
+    import shutil
+    src, dst = Path(src), Path(dst)
+    dst.mkdir(parents=True, exist_ok=True)
+    for p in src.glob("*.yaml"):
+        shutil.copyfile(p, dst / p.name)
+    return dst

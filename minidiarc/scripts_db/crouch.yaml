@@ -1,0 +1,8 @@
+name: crouch
+primitive: true
+params:
+  - act: agent
+pre: []
+operating: []
+post: []
+failure: []

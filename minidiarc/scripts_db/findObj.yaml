@@ -1,0 +1,9 @@
+name: findObj
+primitive: true
+params:
+  - act: agent
+  - obj: object
+pre: []
+operating: []
+post: []
+failure: []

@@ -1,0 +1,9 @@
+name: lower
+primitive: true
+params:
+  - act: agent
+  - part: bodypart
+pre: []
+operating: []
+post: []
+failure: []

@@ -1,0 +1,9 @@
+name: raise
+primitive: true
+params:
+  - act: agent
+  - part: bodypart
+pre: []
+operating: []
+post: []
+failure: []

@@ -1,0 +1,8 @@
+name: standUp
+primitive: true
+params:
+  - act: agent
+pre: []
+operating: []
+post: []
+failure: []

@@ -1,0 +1,45 @@
+# The shipped type hierarchy, constants and predicate signatures (DESIGN.md "Types file").
+types:
+  thing: null
+  agent: thing
+  object: thing
+  direction: null
+  bodypart: null
+constants:
+  self: agent
+  brad: agent
+  andy: agent
+  tyler: agent
+  dempster: agent
+  laura: agent
+  knife: object
+  mug: object
+  ball: object
+  cup: object
+  plate: object
+  fork: object
+  spoon: object
+  trash_bin: object
+  table: object
+  up: direction
+  down: direction
+  left: direction
+  right: direction
+  forward: direction
+  arms: bodypart
+  left_arm: bodypart
+  right_arm: bodypart
+  legs: bodypart
+  head: bodypart
+functions:
+  toward: {args: [agent], type: direction}
+predicates:
+  holding: [agent, object]
+  on: [object, object]
+  touching: [thing, thing]
+  see: [agent, object]
+  within_reach: [object, agent]
+  raised: [agent, bodypart]
+  crouching: [agent]
+  standing: [agent]
+  capable: [agent, thing]
