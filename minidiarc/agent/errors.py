@@ -157,3 +157,21 @@ class RemoteError(BusError):
 
 class SimulationError(MinidiarcError):
     """The simulated body or scene could not be built or driven (not a primitive's ordinary failure)."""
+
+
+# --- language -------------------------------------------------------------------------------------
+
+class LanguageError(MinidiarcError):
+    """Language in or out went wrong."""
+
+
+class NotUnderstoodError(LanguageError):
+    """An utterance could not be understood; says where understanding stopped and what might be meant."""
+
+    def __init__(self, text: str, reason: str, word: str | None = None, position: int | None = None,
+                 suggestion: str | None = None):
+        self.text, self.reason, self.word, self.position, self.suggestion = text, reason, word, position, suggestion
+        msg = reason
+        if suggestion:
+            msg += f" Did you mean {suggestion!r}?"
+        super().__init__(msg)

@@ -41,6 +41,9 @@ VERSION = 1
 MAX_MESSAGE_BYTES = 1 << 20
 """The largest encoded message (1 MiB) that :func:`encode` writes and :func:`decode` accepts."""
 
+MAX_ERROR_TEXT = 4000
+"""The longest error text an error reply carries."""
+
 REPLY = "reply"
 """The kind of a successful answer to a request."""
 
@@ -153,8 +156,12 @@ class Message:
 
 
 def error_message(exc: BaseException, id: str = "", sender: str = "") -> Message:
-    """An error message for ``exc``: ``{"error": class name, "message": str(exc)}``."""
-    return Message(ERROR, {"error": type(exc).__name__, "message": str(exc)}, id, sender)
+    """An error message for ``exc``: ``{"error": class name, "message": str(exc)}`` (the text cut to
+    :data:`MAX_ERROR_TEXT` characters, so that an error reply always fits in a message)."""
+    text = str(exc)
+    if len(text) > MAX_ERROR_TEXT:
+        text = text[: MAX_ERROR_TEXT - 15] + "... (truncated)"
+    return Message(ERROR, {"error": type(exc).__name__, "message": text}, id, sender)
 
 
 # --- wire form --------------------------------------------------------------------------------------
