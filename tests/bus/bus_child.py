@@ -1,0 +1,52 @@
+"""Components run in child processes by the multi-process bus tests (``bus_child:Echo``)."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+from minidiarc.agent.component import Component, event_key
+
+
+class Echo(Component):
+    """Echoes, sleeps on request, counts the ticks it hears, emits events when asked."""
+
+    name = "echo"
+
+    def setup(self):
+        self.ticks = 0
+        self._lock = threading.Lock()
+
+    def requests(self):
+        return {"echo": self.echo, "sleep": self.sleep, "count": self.count, "emit": self.emit_some,
+                "goal": self.goal}
+
+    def subscriptions(self):
+        return {event_key("tester", "tick"): self.on_tick}
+
+    def echo(self, msg):
+        return dict(msg.body)
+
+    def goal(self, msg):
+        return {"goal": msg.formula("goal")}
+
+    def sleep(self, msg):
+        time.sleep(msg.field("seconds", (int, float)))
+        return {}
+
+    def count(self, msg):
+        with self._lock:
+            return {"ticks": self.ticks}
+
+    def on_tick(self, key, msg):
+        with self._lock:
+            self.ticks += 1
+
+    def emit_some(self, msg):
+        n = msg.field("n", int)
+        with self.bus.publisher(event_key(self.name, "out")) as pub:
+            if not pub.wait_for_subscribers(2.0):
+                raise TimeoutError("nobody subscribes to echo/events/out")
+            for i in range(n):
+                pub.publish("out", {"i": i})
+        return {"sent": n}
