@@ -1,0 +1,11 @@
+"""The simulated robot bodies on pybullet: scene, robots, primitives, ground truth, pictures.
+
+``World(robot, scene)`` is the whole API the rest of minidiarc needs (through the bus adapter);
+``SimThread`` keeps every pybullet call on one thread. Only this package imports pybullet.
+"""
+
+from minidiarc.sim.outcome import Outcome
+from minidiarc.sim.simthread import SimThread
+from minidiarc.sim.world import World
+
+__all__ = ["Outcome", "SimThread", "World"]

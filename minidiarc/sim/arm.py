@@ -1,0 +1,321 @@
+"""The arm robot's body ("pr2"): a Franka Panda at the table edge, and the primitives it performs.
+
+Motion is Cartesian and bounded: the gripper (link 11, ``panda_grasptarget``, pointing down with Euler
+``[pi, 0, yaw]``) follows a straight line in 1 cm waypoints, each solved by null-space IK and tracked by
+position control through physics. A grasp closes the fingers, checks that *both* touch the object, and
+only then fixes the object to the hand (see :mod:`minidiarc.sim.grip`). Directions are in the robot's
+frame (``forward`` is where its base faces). Failures are :class:`Outcome` values whose reason is the
+formula that did not hold (``not(within_reach(knife,self))``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pybullet
+
+from minidiarc.agent.terms import Compound, Const, pred
+from minidiarc.sim.grip import attach, detach, settle
+from minidiarc.sim.kitchen import TABLE_TOP, Kitchen, clamp_to_table, over_table
+from minidiarc.sim.outcome import Outcome
+from minidiarc.sim.physics import Physics
+from minidiarc.sim.truth import resting_on
+
+ARM_JOINTS = tuple(range(7))
+FINGERS = (9, 10)
+HAND_LINK = 8            # panda_hand: the link objects are fixed to
+EE_LINK = 11             # panda_grasptarget: the IK target
+FINGER_OPEN = 0.04
+LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671, 0.0, 0.0]
+UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671, 0.04, 0.04]
+RANGES = [u - l for l, u in zip(LOWER, UPPER)]
+REST = [0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785, FINGER_OPEN, FINGER_OPEN]
+SHOULDER_HEIGHT = 0.333  # joint 2 above the base
+REACH = 0.80             # the robot can grasp what is this close to its shoulder
+MAX_EE_RADIUS = 0.78     # Cartesian targets are kept this close to the shoulder ...
+MIN_EE_RADIUS = 0.25     # ... and this far from the base axis (horizontally)
+MAX_EE_HEIGHT = 0.70     # ... and this high above the base
+STEP_LENGTH = 0.01       # metres per waypoint
+STEPS_PER_WAYPOINT = 4
+ARM_FORCE = 240.0
+FINGER_FORCE = 40.0
+
+#: unit displacement (forward, left, up) in the robot's frame, and its length, per named direction
+DIRECTIONS = {"up": ((0, 0, 1), 0.20), "down": ((0, 0, -1), 0.15), "forward": ((1, 0, 0), 0.25),
+              "left": ((0, 1, 0), 0.20), "right": ((0, -1, 0), 0.20)}
+SELF = Const("self")
+
+
+class ArmBody:
+    """A Panda arm standing on the table top at ``base = (x, y, yaw)``; holds at most one object."""
+
+    KIND = "panda_arm"
+    PRIMITIVES = {"findObj": 2, "graspObj": 2, "moveObj": 3, "releaseObj": 2, "placeOn": 3, "locate": 2}
+    BODYPARTS: tuple[str, ...] = ()
+
+    def __init__(self, physics: Physics, kitchen: Kitchen, base: tuple[float, float, float]):
+        self.physics, self.kitchen = physics, kitchen
+        c = self.client = physics.client
+        bx, by, self.yaw = base
+        self.base = (bx, by, TABLE_TOP)
+        self.arm = c.loadURDF("franka_panda/panda.urdf", list(self.base), c.getQuaternionFromEuler([0, 0, self.yaw]),
+                              useFixedBase=True)
+        for j, q in zip(ARM_JOINTS + FINGERS, REST[:7] + REST[7:]):
+            c.resetJointState(self.arm, j, q)
+        self._drive(REST)
+        self._drive_fingers(FINGER_OPEN)
+        self.grip_yaw = 0.0       # the gripper's yaw relative to the robot's frame
+        self.held: str | None = None
+        self._grip: int | None = None
+        self.handlers = {"findObj": self.find, "graspObj": self.grasp, "moveObj": self.move,
+                         "releaseObj": self.release, "placeOn": self.place_on, "locate": self.locate}
+
+    # --- facts --------------------------------------------------------------------------------------
+
+    @property
+    def shoulder(self) -> tuple[float, float, float]:
+        return (self.base[0], self.base[1], self.base[2] + SHOULDER_HEIGHT)
+
+    @property
+    def reach_point(self) -> tuple[float, float, float]:
+        return self.shoulder
+
+    reach = REACH
+
+    def holding(self, obj: str) -> bool:
+        return self.held == obj
+
+    def raised(self, part: str) -> bool:
+        return False
+
+    def crouching(self) -> bool:
+        return False
+
+    def standing(self) -> bool:
+        return True
+
+    def ee_position(self) -> tuple[float, float, float]:
+        return tuple(self.client.getLinkState(self.arm, EE_LINK, computeForwardKinematics=True)[4])
+
+    def link_poses(self) -> dict[str, tuple]:
+        c = self.client
+        out = {"arm/base": c.getBasePositionAndOrientation(self.arm)}
+        for j in range(c.getNumJoints(self.arm)):
+            s = c.getLinkState(self.arm, j, computeForwardKinematics=True)
+            out[f"arm/link{j}"] = (s[4], s[5])
+        return out
+
+    # --- primitives ---------------------------------------------------------------------------------
+
+    def perform(self, functor: str, args: tuple) -> Outcome:
+        return self.handlers[functor](*args[1:])
+
+    def find(self, obj: Const) -> Outcome:
+        name = obj.name
+        if not self._sees(name):
+            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
+        x, y, z = self.kitchen.position(name)
+        return Outcome.success(f"found the {name} at ({x:.2f}, {y:.2f}, {z:.2f})")
+
+    def locate(self, who: Const) -> Outcome:
+        name = who.name
+        person = self.kitchen.people.get(name)
+        if person is None:
+            if name in self.kitchen.objects:
+                return self.find(who)
+            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see {name}")
+        x, y = person.position
+        return Outcome.success(f"{name} is at ({x:.2f}, {y:.2f})")
+
+    def grasp(self, obj: Const) -> Outcome:
+        name = obj.name
+        if not self._sees(name):
+            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
+        if self.held == name:
+            return Outcome.success(f"already holding the {name}")
+        if self.held is not None:
+            return Outcome.failure(pred("holding", "self", self.held),
+                                   f"my hand is not free: I am holding the {self.held}")
+        other = self.kitchen.person_holding(name)
+        if other is not None:
+            return Outcome.failure(pred("holding", other, name), f"{other} is holding the {name}")
+        body = self.kitchen.objects[name]
+        if math.dist(self.kitchen.position(name), self.shoulder) > REACH:
+            return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
+        c = self.client
+        pos, orn = c.getBasePositionAndOrientation(body)
+        lo, hi = c.getAABB(body)
+        yaw = _half_turn(c.getEulerFromQuaternion(orn)[2] - self.yaw)
+        grasp_z = max(pos[2] - 0.004, lo[2] + 0.012, TABLE_TOP + 0.028 if over_table(pos[0], pos[1]) else 0.0)
+        self._open()
+        self.grip_yaw = yaw
+        above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
+        self._move_ee(above)
+        self._move_ee((pos[0], pos[1], grasp_z))
+        self._drive_fingers(0.0)
+        self.physics.step(60)
+        touching = [bool(c.getContactPoints(self.arm, body, f, -1)) for f in FINGERS]
+        if not all(touching):
+            self._open()
+            self._move_ee(above)
+            return Outcome.failure(pred("not", pred("holding", "self", name)),
+                                   f"I closed my gripper on the {name} but could not hold it")
+        self._grip = attach(c, self.arm, HAND_LINK, body)
+        self.held = name
+        ee = self.ee_position()
+        self._move_ee((ee[0], ee[1], ee[2] + 0.03))
+        return Outcome.success(f"grasped the {name}")
+
+    def move(self, obj: Const, direction) -> Outcome:
+        name = obj.name
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        ee = self.ee_position()
+        if type(direction) is Const and direction.name in DIRECTIONS:
+            (f, l, u), length = DIRECTIONS[direction.name]
+            cy, sy = math.cos(self.yaw), math.sin(self.yaw)
+            target = (ee[0] + length * (f * cy - l * sy), ee[1] + length * (f * sy + l * cy), ee[2] + length * u)
+            what = direction.name
+        elif type(direction) is Compound and direction.functor == "toward" and len(direction.args) == 1 \
+                and type(direction.args[0]) is Const:
+            who = direction.args[0].name
+            if who == "self":
+                goal = self.base[:2]
+            elif who in self.kitchen.people:
+                goal = self.kitchen.people[who].hand[:2]
+            else:
+                return Outcome.failure(pred("not", pred("see", "self", who)), f"I cannot see {who}")
+            obj_xy = self.kitchen.position(name)[:2]
+            goal = clamp_to_table(goal[0], goal[1], 0.08)  # stay over the table: let go, and it lands there
+            target = (ee[0] + goal[0] - obj_xy[0], ee[1] + goal[1] - obj_xy[1], ee[2])
+            what = f"toward {who}"
+        else:
+            return Outcome.failure(pred("not", Compound("capable", (SELF, Compound("moveObj", (SELF, obj, direction))))),
+                                   f"I do not know the direction {direction}")
+        target = self._clip(target, name)
+        if math.dist(target, ee) < 0.02:
+            return Outcome.failure(pred("not", Compound("reachable", (SELF, direction))),
+                                   f"I cannot move the {name} any farther {what}")
+        before = self.kitchen.position(name)
+        self._move_ee(target)
+        after = self.kitchen.position(name)
+        return Outcome.success(f"moved the {name} {what} by {math.dist(before, after):.2f} m")
+
+    def release(self, obj: Const) -> Outcome:
+        name = obj.name
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        self._let_go()
+        return Outcome.success(f"released the {name}")
+
+    def place_on(self, obj: Const, target: Const) -> Outcome:
+        name, where = obj.name, target.name
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        if where == name or self.kitchen.body_of(where) is None or (where != "table" and not self._sees(where)):
+            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where} to put it on")
+        c = self.client
+        body = self.kitchen.objects[name]
+        ee = self.ee_position()
+        held_pos = self.kitchen.position(name)
+        hold_dz = ee[2] - c.getAABB(body)[0][2]
+        if where == "table":
+            tx, ty = clamp_to_table(held_pos[0], held_pos[1], 0.1)
+            top = TABLE_TOP
+        else:
+            tb = self.kitchen.body_of(where)
+            tx, ty = c.getBasePositionAndOrientation(tb)[0][:2]
+            top = c.getAABB(tb)[1][2]
+        dx, dy = ee[0] - held_pos[0], ee[1] - held_pos[1]
+        safe = max(ee[2], top + hold_dz + 0.10)
+        self._move_ee(self._clip((ee[0], ee[1], safe), name))
+        self._move_ee(self._clip((tx + dx, ty + dy, safe), name))
+        self._move_ee(self._clip((tx + dx, ty + dy, top + hold_dz + 0.015), name, floor=top))
+        self._let_go()
+        if not resting_on(self.client, body, self.kitchen.body_of(where)):
+            return Outcome.failure(pred("not", pred("on", name, where)), f"the {name} did not stay on the {where}")
+        return Outcome.success(f"put the {name} on the {where}")
+
+    # --- motion -------------------------------------------------------------------------------------
+
+    def _sees(self, name: str) -> bool:
+        return name in self.kitchen.objects and name not in self.kitchen.undetectable
+
+    def _let_go(self) -> None:
+        body = self.kitchen.objects[self.held]
+        detach(self.client, self._grip)
+        self._grip, self.held = None, None
+        self._open()
+        ee = self.ee_position()
+        self._move_ee((ee[0], ee[1], ee[2] + 0.06))
+        settle(self.physics, body)
+
+    def _clip(self, target, held: str | None = None, floor: float | None = None):
+        """Keep a gripper target inside the arm's workspace, and a held object above the table."""
+        sx, sy, sz = self.shoulder
+        x, y, z = target
+        if held is not None:
+            c = self.client
+            body = self.kitchen.objects[held]
+            hold_dz = self.ee_position()[2] - c.getAABB(body)[0][2]
+            ground = floor if floor is not None else (TABLE_TOP if over_table(x, y) else 0.0)
+            z = max(z, ground + hold_dz + 0.005)
+        z = min(max(z, self.base[2] + 0.02), self.base[2] + MAX_EE_HEIGHT)
+        hx, hy = x - sx, y - sy
+        h = math.hypot(hx, hy)
+        if h < MIN_EE_RADIUS:
+            scale = MIN_EE_RADIUS / max(h, 1e-9)
+            hx, hy = (hx * scale, hy * scale) if h > 1e-9 else (MIN_EE_RADIUS * math.cos(self.yaw),
+                                                                   MIN_EE_RADIUS * math.sin(self.yaw))
+        d = math.sqrt(hx * hx + hy * hy + (z - sz) ** 2)
+        if d > MAX_EE_RADIUS:
+            k = MAX_EE_RADIUS / d
+            hx, hy, z = hx * k, hy * k, sz + (z - sz) * k
+        return (sx + hx, sy + hy, z)
+
+    def _orientation(self):
+        return self.client.getQuaternionFromEuler([math.pi, 0.0, self.yaw + self.grip_yaw])
+
+    def _move_ee(self, target, settle_steps: int = 150) -> float:
+        """Follow a straight line to ``target``; return the remaining error in metres."""
+        start = self.ee_position()
+        n = max(1, math.ceil(math.dist(start, target) / STEP_LENGTH))
+        orn = self._orientation()
+        for k in range(1, n + 1):
+            t = k / n
+            self._drive(self._ik(tuple(a + (b - a) * t for a, b in zip(start, target)), orn))
+            self.physics.step(STEPS_PER_WAYPOINT)
+        q = self._ik(target, orn)
+        self._drive(q)
+        for _ in range(0, settle_steps, 10):
+            if math.dist(self.ee_position(), target) < 0.003:
+                break
+            self.physics.step(10)
+        return math.dist(self.ee_position(), target)
+
+    def _ik(self, position, orientation):
+        return self.client.calculateInverseKinematics(
+            self.arm, EE_LINK, position, orientation, lowerLimits=LOWER, upperLimits=UPPER,
+            jointRanges=RANGES, restPoses=REST, maxNumIterations=20, residualThreshold=1e-4)
+
+    def _drive(self, q) -> None:
+        self.client.setJointMotorControlArray(self.arm, ARM_JOINTS, pybullet.POSITION_CONTROL,
+                                              targetPositions=list(q[:7]), forces=[ARM_FORCE] * 7)
+
+    def _drive_fingers(self, opening: float) -> None:
+        self.client.setJointMotorControlArray(self.arm, FINGERS, pybullet.POSITION_CONTROL,
+                                              targetPositions=[opening, opening], forces=[FINGER_FORCE] * 2)
+
+    def _open(self) -> None:
+        self._drive_fingers(FINGER_OPEN)
+        self.physics.step(30)
+
+
+def _half_turn(angle: float) -> float:
+    """An angle folded into (-pi/2, pi/2]: a two-finger grip is the same turned half a turn."""
+    angle = math.fmod(angle, math.pi)
+    if angle > math.pi / 2:
+        angle -= math.pi
+    elif angle <= -math.pi / 2:
+        angle += math.pi
+    return angle

@@ -1,0 +1,176 @@
+"""The humanoid robot's body ("nao"): a small box-built humanoid (``assets/nao.urdf``) and its primitives.
+
+All motion is position control through physics. To keep a biped of boxes from falling over, the pelvis
+hangs from a fixed constraint to the world; crouching lowers that constraint while the legs fold (hip
+``-a``, knee ``2a``, ankle ``-a`` keep the feet flat under the hips), so the knees really bend and the
+body really goes down. Ground truth is read back from the simulation: ``raised`` from the shoulder
+angles, ``crouching`` and ``standing`` from the knee angles and the pelvis height.
+"""
+
+from __future__ import annotations
+
+import math
+from importlib import resources
+
+import pybullet
+
+from minidiarc.agent.terms import Compound, Const, pred
+from minidiarc.sim.kitchen import Kitchen
+from minidiarc.sim.outcome import Outcome
+from minidiarc.sim.physics import Physics
+
+STAND_HEIGHT = 0.246       # pelvis origin above the soles when the legs are straight
+THIGH = SHIN = 0.10
+CROUCH_FOLD = 0.75         # hip pitch when crouched (knee = 2x)
+ARM_UP = math.pi / 2       # shoulder angle of a raised arm: pointing forward
+RAISED_ABOVE = 1.2         # a shoulder beyond this angle counts as raised
+JOINT_FORCE = 30.0
+ARMS = {"left_arm": ("left_shoulder",), "right_arm": ("right_shoulder",),
+        "arms": ("left_shoulder", "right_shoulder")}
+LEGS = ("left", "right")
+SELF = Const("self")
+
+
+def urdf_path() -> str:
+    return str(resources.files("minidiarc.sim").joinpath("assets", "nao.urdf"))
+
+
+class HumanoidBody:
+    """The humanoid standing on the floor at ``base = (x, y, yaw)``; it cannot hold objects."""
+
+    KIND = "humanoid"
+    PRIMITIVES = {"raise": 2, "lower": 2, "crouch": 1, "standUp": 1}
+    BODYPARTS = ("arms", "left_arm", "right_arm")
+    reach = 0.25
+
+    def __init__(self, physics: Physics, kitchen: Kitchen, base: tuple[float, float, float]):
+        self.physics, self.kitchen = physics, kitchen
+        c = self.client = physics.client
+        x, y, self.yaw = base
+        self._orn = c.getQuaternionFromEuler([0, 0, self.yaw])
+        self.body = c.loadURDF(urdf_path(), [x, y, STAND_HEIGHT + 0.001], self._orn,
+                               flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        self.joints = {c.getJointInfo(self.body, j)[1].decode(): j for j in range(c.getNumJoints(self.body))}
+        for j in self.joints.values():
+            c.changeDynamics(self.body, j, lateralFriction=1.0)
+        self._xy = (x, y)
+        self._anchor = c.createConstraint(self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
+                                          [x, y, STAND_HEIGHT + 0.001], childFrameOrientation=self._orn)
+        c.changeConstraint(self._anchor, maxForce=400)
+        self._targets: dict[str, float] = {name: 0.0 for name in self.joints if self._movable(name)}
+        self._apply()
+        self.handlers = {"raise": self.raise_part, "lower": self.lower_part, "crouch": self.crouch,
+                         "standUp": self.stand_up}
+        self.held = None
+
+    def _movable(self, name: str) -> bool:
+        return self.client.getJointInfo(self.body, self.joints[name])[2] == pybullet.JOINT_REVOLUTE
+
+    # --- facts --------------------------------------------------------------------------------------
+
+    def angle(self, joint: str) -> float:
+        return self.client.getJointState(self.body, self.joints[joint])[0]
+
+    def pelvis_height(self) -> float:
+        return self.client.getBasePositionAndOrientation(self.body)[0][2]
+
+    @property
+    def reach_point(self) -> tuple[float, float, float]:
+        x, y, z = self.client.getBasePositionAndOrientation(self.body)[0]
+        return (x, y, z + 0.15)
+
+    def holding(self, obj: str) -> bool:
+        return False
+
+    def raised(self, part: str) -> bool:
+        joints = ARMS.get(part)
+        return joints is not None and all(self.angle(j) > RAISED_ABOVE for j in joints)
+
+    def knees(self) -> tuple[float, float]:
+        return tuple(self.angle(f"{side}_knee") for side in LEGS)
+
+    def crouching(self) -> bool:
+        return min(self.knees()) > 0.8 and self.pelvis_height() < STAND_HEIGHT - 0.03
+
+    def standing(self) -> bool:
+        return max(self.knees()) < 0.25 and self.pelvis_height() > STAND_HEIGHT - 0.015
+
+    def link_poses(self) -> dict[str, tuple]:
+        c = self.client
+        out = {"nao/pelvis": c.getBasePositionAndOrientation(self.body)}
+        for name, j in sorted(self.joints.items(), key=lambda kv: kv[1]):
+            s = c.getLinkState(self.body, j, computeForwardKinematics=True)
+            out[f"nao/{name}"] = (s[4], s[5])
+        return out
+
+    # --- primitives ---------------------------------------------------------------------------------
+
+    def perform(self, functor: str, args: tuple) -> Outcome:
+        return self.handlers[functor](*args[1:])
+
+    def raise_part(self, part) -> Outcome:
+        return self._arms(part, "raise", ARM_UP)
+
+    def lower_part(self, part) -> Outcome:
+        return self._arms(part, "lower", 0.0)
+
+    def crouch(self) -> Outcome:
+        if self.crouching():
+            return Outcome.success("already crouching")
+        self._fold(CROUCH_FOLD)
+        if not self.crouching():
+            return Outcome.failure(pred("not", pred("crouching", "self")), "my knees did not bend far enough")
+        return Outcome.success(f"crouched: knees at {min(self.knees()):.2f} rad, pelvis at {self.pelvis_height():.3f} m")
+
+    def stand_up(self) -> Outcome:
+        if self.standing():
+            return Outcome.success("already standing")
+        self._fold(0.0)
+        if not self.standing():
+            return Outcome.failure(pred("not", pred("standing", "self")), "I could not straighten my legs")
+        return Outcome.success("stood up")
+
+    # --- motion -------------------------------------------------------------------------------------
+
+    def _arms(self, part, verb: str, angle: float) -> Outcome:
+        name = part.name if type(part) is Const else str(part)
+        joints = ARMS.get(name)
+        if joints is None:
+            step = Compound(verb, (SELF, part))
+            return Outcome.failure(pred("not", Compound("capable", (SELF, step))),
+                                   f"I cannot {verb} my {name}: I can {verb} {', '.join(ARMS)}")
+        start = {j: self._targets[j] for j in joints}
+        for k in range(1, 21):
+            for j in joints:
+                self._targets[j] = start[j] + (angle - start[j]) * k / 20
+            self._apply()
+            self.physics.step(6)
+        self.physics.step(60)
+        reached = all(abs(self.angle(j) - angle) < 0.1 for j in joints)
+        if not reached:
+            fact = pred("raised", "self", name)
+            return Outcome.failure(fact if verb == "lower" else pred("not", fact), f"my {name} did not move as told")
+        return Outcome.success(f"{'raised' if verb == 'raise' else 'lowered'} my {name.replace('_', ' ')}")
+
+    def _fold(self, fold: float) -> None:
+        """Bend (or straighten) both legs to hip pitch ``-fold`` while the pelvis goes down (or up)."""
+        c = self.client
+        start = -self._targets["left_hip"]
+        for k in range(1, 41):
+            a = start + (fold - start) * k / 40
+            for side in LEGS:
+                self._targets[f"{side}_hip"] = -a
+                self._targets[f"{side}_knee"] = 2 * a
+                self._targets[f"{side}_ankle"] = -a
+            self._apply()
+            height = STAND_HEIGHT - (THIGH + SHIN) * (1 - math.cos(a))
+            c.changeConstraint(self._anchor, [self._xy[0], self._xy[1], height + 0.001],
+                               jointChildFrameOrientation=self._orn, maxForce=400)
+            self.physics.step(6)
+        self.physics.step(90)
+
+    def _apply(self) -> None:
+        names = list(self._targets)
+        self.client.setJointMotorControlArray(self.body, [self.joints[n] for n in names], pybullet.POSITION_CONTROL,
+                                              targetPositions=[self._targets[n] for n in names],
+                                              forces=[JOINT_FORCE] * len(names))

@@ -1,0 +1,69 @@
+"""One pybullet simulation and its clock.
+
+:class:`Physics` owns one ``BulletClient`` — never pybullet's global client — configured for bitwise
+determinism: a fixed time step, ``deterministicOverlappingPairs=1``, and no real-time simulation. Headless it
+steps as fast as it can; with a GUI it still steps itself, sleeping so that simulated time keeps pace with
+the wall clock. Everything that moves the world steps through :meth:`Physics.step`, so the step count and
+the simulated time are exact.
+"""
+
+from __future__ import annotations
+
+import time
+
+import pybullet
+import pybullet_data
+from pybullet_utils.bullet_client import BulletClient
+
+from minidiarc.agent.errors import SimulationError
+
+TIME_STEP = 1.0 / 240.0
+GRAVITY = -9.81
+
+
+class Physics:
+    """A pybullet client plus the count of steps simulated since the scene was last built."""
+
+    def __init__(self, gui: bool = False):
+        self.gui = bool(gui)
+        try:
+            self.client = BulletClient(connection_mode=pybullet.GUI if self.gui else pybullet.DIRECT)
+        except pybullet.error as e:  # no display for the GUI, most often
+            raise SimulationError(f"cannot open a pybullet {'GUI' if gui else 'DIRECT'} client: {e}") from None
+        self.steps = 0
+        self._wall_start = time.perf_counter()
+        self._closed = False
+
+    def configure(self) -> None:
+        """Start a fresh, empty simulation with the deterministic settings."""
+        c = self.client
+        c.resetSimulation()
+        c.setAdditionalSearchPath(pybullet_data.getDataPath())
+        c.setPhysicsEngineParameter(fixedTimeStep=TIME_STEP, deterministicOverlappingPairs=1,
+                                    numSolverIterations=50)
+        c.setRealTimeSimulation(0)
+        c.setGravity(0, 0, GRAVITY)
+        if self.gui:
+            c.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0)
+        self.steps = 0
+        self._wall_start = time.perf_counter()
+
+    def step(self, n: int = 1) -> None:
+        c = self.client
+        for _ in range(n):
+            c.stepSimulation()
+        self.steps += n
+        if self.gui:
+            lag = self.steps * TIME_STEP - (time.perf_counter() - self._wall_start)
+            if lag > 0:
+                time.sleep(lag)
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the scene was built."""
+        return self.steps * TIME_STEP
+
+    def close(self) -> None:
+        if not self._closed:
+            self._closed = True
+            self.client.disconnect()

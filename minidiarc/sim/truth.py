@@ -1,0 +1,126 @@
+"""Ground truth: which world predicates hold in the simulation, read from the physics.
+
+Each predicate is an entry of one explicit registry (name → arity, test); :meth:`GroundTruth.holds`
+accepts ground formulas and ``not(...)``, and refuses unknown predicates with the list of known ones.
+``on`` is decided by contacts whose normal points up from the lower body, ``within_reach`` by distance
+from the agent's hand (a person's hand point, the robot's shoulder) to where the object *is*, so every
+answer follows from where things came to rest, not from a flag set by a primitive.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Callable
+
+from minidiarc.agent.errors import SimulationError
+from minidiarc.agent.terms import Compound, Const, is_ground, is_negation, pred
+
+if TYPE_CHECKING:  # only for annotations: truth reads a world, it does not build one
+    from minidiarc.sim.world import World
+
+SELF = "self"
+
+
+def resting_on(client, upper: int, lower: int) -> bool:
+    """``upper`` touches ``lower`` from above: a contact whose normal on ``lower`` points up."""
+    for cp in client.getContactPoints(bodyA=upper, bodyB=lower):
+        if cp[7][2] > 0.7 and cp[8] < 0.005:
+            return True
+    return False
+
+
+class GroundTruth:
+    """The world predicates of one :class:`~minidiarc.sim.world.World`."""
+
+    def __init__(self, world: "World"):
+        self.world = world
+        self.tests: dict[str, tuple[int, Callable[..., bool]]] = {
+            "holding": (2, self.holding),
+            "on": (2, self.on),
+            "within_reach": (2, self.within_reach),
+            "raised": (2, self.raised),
+            "crouching": (1, self.crouching),
+            "standing": (1, self.standing),
+            "see": (2, self.see),
+        }
+
+    @property
+    def known(self) -> tuple[str, ...]:
+        return tuple(self.tests)
+
+    def holds(self, formula: Compound) -> bool:
+        if type(formula) is not Compound:
+            raise SimulationError(f"a world query must be a formula such as holding(self,knife), got {formula!r}")
+        if is_negation(formula):
+            return not self.holds(formula.args[0])
+        if not is_ground(formula):
+            raise SimulationError(f"a world query must be ground, {formula} has variables")
+        entry = self.tests.get(formula.functor)
+        if entry is None:
+            raise SimulationError(f"unknown world predicate {formula.functor!r} in {formula}; "
+                                  f"known predicates: {', '.join(self.known)}, and not(...)")
+        arity, test = entry
+        if len(formula.args) != arity:
+            raise SimulationError(f"world predicate {formula.functor} takes {arity} argument(s), "
+                                  f"{formula} has {len(formula.args)}")
+        if not all(type(a) is Const for a in formula.args):
+            return False  # a compound where a name belongs names nothing in the world
+        return test(*(a.name for a in formula.args))
+
+    def facts(self) -> list[Compound]:
+        w = self.world
+        agents = (SELF,) + tuple(w.kitchen.people)
+        objects = tuple(w.kitchen.objects)
+        candidates = []
+        candidates += [pred("holding", a, o) for a in agents for o in objects]
+        candidates += [pred("on", o, t) for o in objects for t in objects + ("table",) if t != o]
+        candidates += [pred("within_reach", o, a) for o in objects for a in agents]
+        candidates += [pred("raised", SELF, p) for p in w.body.BODYPARTS]
+        candidates += [pred(p, a) for p in ("crouching", "standing") for a in agents]
+        candidates += [pred("see", a, x) for a in agents for x in objects + tuple(w.kitchen.people) if x != a]
+        return sorted((f for f in candidates if self.holds(f)), key=str)
+
+    # --- the predicates -------------------------------------------------------------------------------
+
+    def holding(self, agent: str, obj: str) -> bool:
+        w = self.world
+        if obj not in w.kitchen.objects:
+            return False
+        if agent == SELF:
+            return w.body.holding(obj)
+        return w.kitchen.person_holding(obj) == agent
+
+    def on(self, upper: str, lower: str) -> bool:
+        k = self.world.kitchen
+        a, b = k.objects.get(upper), k.body_of(lower)
+        if a is None or b is None or upper == lower:
+            return False
+        return resting_on(k.client, a, b)
+
+    def within_reach(self, obj: str, agent: str) -> bool:
+        w = self.world
+        if obj not in w.kitchen.objects:
+            return False
+        where = w.kitchen.position(obj)
+        if agent == SELF:
+            return math.dist(w.body.reach_point, where) <= w.body.reach
+        person = w.kitchen.people.get(agent)
+        return person is not None and math.dist(person.hand, where) <= person.reach
+
+    def raised(self, agent: str, part: str) -> bool:
+        return agent == SELF and self.world.body.raised(part)
+
+    def crouching(self, agent: str) -> bool:
+        return agent == SELF and self.world.body.crouching()
+
+    def standing(self, agent: str) -> bool:
+        if agent == SELF:
+            return self.world.body.standing()
+        return agent in self.world.kitchen.people   # people in the scene stand
+
+    def see(self, agent: str, thing: str) -> bool:
+        k = self.world.kitchen
+        present = thing in k.objects or thing in k.people
+        if agent == SELF:
+            return present and thing not in k.undetectable
+        return agent in k.people and present and thing != agent
