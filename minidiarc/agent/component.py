@@ -234,11 +234,15 @@ class ComponentProcess:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if not self.running():
-                raise BusError(f"component process {self.name} exited with code {self.popen.returncode} "
-                               f"before it was ready")
-            if bus.wait_alive(self.name, timeout=min(0.1, max(deadline - time.monotonic(), 0))):
+                raise BusError(f"component process {self.name or self.pid} exited with code "
+                               f"{self.popen.returncode} before it was ready")
+            step = min(0.1, max(deadline - time.monotonic(), 0))
+            if not self.name:
+                time.sleep(step)
+            elif bus.wait_alive(self.name, timeout=step):
                 return
-        raise BusError(f"component process {self.name} was not alive within {timeout:g} s")
+        raise BusError(f"component process {self.name or self.pid} was not alive within {timeout:g} s"
+                       + ("" if self.name else " (its name is unknown: pass name=)"))
 
     def stop(self, timeout: float = 5.0) -> int:
         """SIGTERM, then SIGKILL after ``timeout`` s; returns the exit code."""
@@ -269,8 +273,9 @@ def run_component_process(factory_path: str, agent: str, router_endpoint: str | 
     opens a zenoh client of the hub at ``router_endpoint`` (``tcp/127.0.0.1:PORT``, or the port),
     builds the component with the factory ``"package.module:name"``, starts it under ``agent`` and
     runs until SIGTERM/SIGINT. Returns at once; call :meth:`ComponentProcess.wait_ready`.
-    ``name`` is the component's name, when the factory accepts one; ``wait`` is how long the child
-    waits for the hub to come up."""
+    ``name`` is the component's name, passed to the factory; without it the parent imports the factory
+    to read its ``name`` attribute (a Component class has one). ``wait`` is how long the child waits
+    for the hub to come up."""
     endpoint = router_endpoint if isinstance(router_endpoint, str) else f"tcp/127.0.0.1:{router_endpoint}"
     check_loopback_endpoint(endpoint)
     argv = [sys.executable, "-m", "minidiarc.agent.component", factory_path,
@@ -286,11 +291,13 @@ def run_component_process(factory_path: str, agent: str, router_endpoint: str | 
 
 
 def _factory_name(path: str) -> str:
+    """The ``name`` attribute of the factory (a Component class has one), or "" when unknown."""
     try:
         factory = load_factory(path)
     except BusError:
-        return path
-    return getattr(factory, "name", "") or path
+        return ""
+    name = getattr(factory, "name", "")
+    return name if isinstance(name, str) else ""
 
 
 def main(argv: list[str] | None = None) -> int:
