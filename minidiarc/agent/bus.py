@@ -3,13 +3,13 @@
 This is the only module of the project that imports :mod:`zenoh`. It gives the components four things,
 all scoped by agent name so that several robots can share one zenoh network:
 
-=============  ==================================================  ===============================
-what           key expression                                      API
-=============  ==================================================  ===============================
-request/reply  ``minidiarc/<agent>/<key>`` (a queryable)             :meth:`Bus.serve`, :meth:`Bus.request`
-events         ``minidiarc/<agent>/<key>`` (put / subscribe)        :meth:`Bus.publish`, :meth:`Bus.subscribe`
-liveliness     ``minidiarc/<agent>/alive/<name>`` (a token)         :meth:`Bus.declare_alive`, :meth:`Bus.watch_alive`, :meth:`Bus.alive`
-=============  ==================================================  ===============================
+
+- request/reply: a queryable on ``minidiarc/<agent>/<key>`` -- :meth:`Bus.serve`, :meth:`Bus.request`;
+- events: put/subscribe on ``minidiarc/<agent>/<key>`` -- :meth:`Bus.publish`, :meth:`Bus.publisher`,
+  :meth:`Bus.subscribe`;
+- liveliness: a token ``minidiarc/<agent>/alive/<name>`` -- :meth:`Bus.declare_alive`,
+  :meth:`Bus.watch_alive`, :meth:`Bus.alive`, :meth:`Bus.wait_alive`;
+- the hub: :func:`open_router` on ``tcp/127.0.0.1:PORT``, and :func:`client_config` for the others.
 
 Keys given to :class:`Bus` methods are *relative* to ``minidiarc/<agent>/``; chunks are names (letters,
 digits, ``_``, ``-``, ``.``) and subscriptions/watches may use ``*`` and ``**`` chunks. Every payload is
