@@ -3,7 +3,6 @@
 This is the only module of the project that imports :mod:`zenoh`. It gives the components four things,
 all scoped by agent name so that several robots can share one zenoh network:
 
-
 - request/reply: a queryable on ``minidiarc/<agent>/<key>`` -- :meth:`Bus.serve`, :meth:`Bus.request`;
 - events: put/subscribe on ``minidiarc/<agent>/<key>`` -- :meth:`Bus.publish`, :meth:`Bus.publisher`,
   :meth:`Bus.subscribe`;
