@@ -19,7 +19,7 @@ from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
 
-STAND_HEIGHT = 0.246       # pelvis origin above the soles when the legs are straight
+STAND_HEIGHT = 0.245       # pelvis origin above the soles when the legs are straight
 THIGH = SHIN = 0.10
 CROUCH_FOLD = 0.75         # hip pitch when crouched (knee = 2x)
 ARM_UP = math.pi / 2       # shoulder angle of a raised arm: pointing forward
@@ -48,14 +48,14 @@ class HumanoidBody:
         c = self.client = physics.client
         x, y, self.yaw = base
         self._orn = c.getQuaternionFromEuler([0, 0, self.yaw])
-        self.body = c.loadURDF(urdf_path(), [x, y, STAND_HEIGHT + 0.001], self._orn,
+        self.body = c.loadURDF(urdf_path(), [x, y, STAND_HEIGHT + 0.002], self._orn,
                                flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
         self.joints = {c.getJointInfo(self.body, j)[1].decode(): j for j in range(c.getNumJoints(self.body))}
         for j in self.joints.values():
             c.changeDynamics(self.body, j, lateralFriction=1.0)
         self._xy = (x, y)
         self._anchor = c.createConstraint(self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0],
-                                          [x, y, STAND_HEIGHT + 0.001], childFrameOrientation=self._orn)
+                                          [x, y, STAND_HEIGHT - 0.001], childFrameOrientation=self._orn)
         c.changeConstraint(self._anchor, maxForce=400)
         self._targets: dict[str, float] = {name: 0.0 for name in self.joints if self._movable(name)}
         self._apply()
@@ -164,7 +164,7 @@ class HumanoidBody:
                 self._targets[f"{side}_ankle"] = -a
             self._apply()
             height = STAND_HEIGHT - (THIGH + SHIN) * (1 - math.cos(a))
-            c.changeConstraint(self._anchor, [self._xy[0], self._xy[1], height + 0.001],
+            c.changeConstraint(self._anchor, [self._xy[0], self._xy[1], height - 0.001],
                                jointChildFrameOrientation=self._orn, maxForce=400)
             self.physics.step(6)
         self.physics.step(90)

@@ -19,6 +19,7 @@ from minidiarc.agent.errors import SimulationError
 
 TIME_STEP = 1.0 / 240.0
 GRAVITY = -9.81
+SOLVER_ITERATIONS = 10   # measured: 50 (the default) costs 3.4x the time for no visible gain here
 
 
 class Physics:
@@ -40,7 +41,7 @@ class Physics:
         c.resetSimulation()
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
         c.setPhysicsEngineParameter(fixedTimeStep=TIME_STEP, deterministicOverlappingPairs=1,
-                                    numSolverIterations=50)
+                                    numSolverIterations=SOLVER_ITERATIONS)
         c.setRealTimeSimulation(0)
         c.setGravity(0, 0, GRAVITY)
         if self.gui:

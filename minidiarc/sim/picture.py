@@ -13,10 +13,9 @@ import zlib
 import numpy as np
 import pybullet
 
-CAMERA_TARGET = (-0.25, -0.15, 0.55)
-CAMERA_DISTANCE = 2.3
-CAMERA_YAW = 60.0
-CAMERA_PITCH = -32.0
+CAMERA_EYE = (-0.4, 2.0, 1.5)        # across the table from the people, above it
+CAMERA_TARGET = (-0.55, -0.2, 0.55)  # between the robot's end of the table and brad
+CAMERA_FOV = 55.0
 
 
 def encode_png(width: int, height: int, rgb: bytes) -> bytes:
@@ -36,9 +35,8 @@ def encode_png(width: int, height: int, rgb: bytes) -> bytes:
 
 def render_rgb(client, width: int, height: int) -> bytes:
     """The camera's view as packed RGB bytes, row by row from the top."""
-    view = client.computeViewMatrixFromYawPitchRoll(CAMERA_TARGET, CAMERA_DISTANCE, CAMERA_YAW, CAMERA_PITCH,
-                                                    0.0, 2)
-    proj = client.computeProjectionMatrixFOV(fov=55.0, aspect=width / height, nearVal=0.05, farVal=10.0)
+    view = client.computeViewMatrix(CAMERA_EYE, CAMERA_TARGET, (0, 0, 1))
+    proj = client.computeProjectionMatrixFOV(fov=CAMERA_FOV, aspect=width / height, nearVal=0.05, farVal=10.0)
     _, _, rgba, _, _ = client.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
     pixels = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
     return np.ascontiguousarray(pixels).tobytes()

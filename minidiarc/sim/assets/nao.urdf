@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A small humanoid in the spirit of the Nao, made of boxes: minidiarc/sim/humanoid.py drives it.
-     Standing, the soles are 0.246 m below the pelvis origin. Joint axes are chosen so that a positive
+     Standing, the soles are 0.245 m below the pelvis origin. Joint axes are chosen so that a positive
      shoulder angle raises an arm forward and a positive knee angle bends the knee. -->
 <robot name="nao_like">
   <link name="pelvis">

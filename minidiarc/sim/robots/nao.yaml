@@ -3,7 +3,7 @@ description: >-
   A small humanoid standing on the floor by the table: it raises and lowers its arms, crouches and
   stands up; it cannot grasp or carry objects.
 body: humanoid
-base: [-1.05, 0.0, 0.0]          # x, y, yaw: on the floor in front of the table's near edge
+base: [-1.0, 0.1, 0.0]           # x, y, yaw: on the floor off the near end of the table
 scene:
   objects: [knife, mug, ball, cup, plate, fork, fork2, spoon, trash_bin]
   people: {brad: [-0.4, -0.8]}
