@@ -26,13 +26,15 @@ FINGERS = (9, 10)
 HAND_LINK = 8            # panda_hand: the link objects are fixed to
 EE_LINK = 11             # panda_grasptarget: the IK target
 FINGER_OPEN = 0.04
+FINGERTIP_BELOW = 0.011  # the fingertips reach this far below the grasp target (measured)
+PALM_ABOVE = 0.030       # the palm is this far above it, less a margin
 LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671, 0.0, 0.0]
 UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671, 0.04, 0.04]
 RANGES = [u - l for l, u in zip(LOWER, UPPER)]
 REST = [0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785, FINGER_OPEN, FINGER_OPEN]
 SHOULDER_HEIGHT = 0.333  # joint 2 above the base
-REACH = 0.80             # the robot can grasp what is this close to its shoulder
-MAX_EE_RADIUS = 0.78     # Cartesian targets are kept this close to the shoulder ...
+REACH = 0.82             # the robot can grasp what is this close to its shoulder
+MAX_EE_RADIUS = 0.80     # Cartesian targets are kept this close to the shoulder ...
 MIN_EE_RADIUS = 0.25     # ... and this far from the base axis (horizontally)
 MAX_EE_HEIGHT = 0.70     # ... and this high above the base
 STEP_LENGTH = 0.01       # metres per waypoint
@@ -146,7 +148,10 @@ class ArmBody:
         pos, orn = c.getBasePositionAndOrientation(body)
         lo, hi = c.getAABB(body)
         yaw = _half_turn(c.getEulerFromQuaternion(orn)[2] - self.yaw)
-        grasp_z = max(pos[2] - 0.004, lo[2] + 0.012, TABLE_TOP + 0.028 if over_table(pos[0], pos[1]) else 0.0)
+        ground = TABLE_TOP if over_table(pos[0], pos[1]) else 0.0
+        # fingertips a little below the object's centre, clear of the table, and the palm above its top
+        grasp_z = max(pos[2] - 0.008, ground + 0.004) + FINGERTIP_BELOW
+        grasp_z = max(grasp_z, hi[2] - PALM_ABOVE)
         self._open()
         self.grip_yaw = yaw
         above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
@@ -155,7 +160,8 @@ class ArmBody:
         self._drive_fingers(0.0)
         self.physics.step(60)
         touching = [bool(c.getContactPoints(self.arm, body, f, -1)) for f in FINGERS]
-        if not all(touching):
+        gap = sum(c.getJointState(self.arm, f)[0] for f in FINGERS)
+        if not all(touching) or gap < 0.004:  # shut fingers touching it only from above hold nothing
             self._open()
             self._move_ee(above)
             return Outcome.failure(pred("not", pred("holding", "self", name)),

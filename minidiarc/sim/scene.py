@@ -27,15 +27,17 @@ SCENE_KEYS = ("objects", "positions", "people", "undetectable")
 
 #: every object the kitchen can build, with its default place (x, y, yaw) on the table
 OBJECT_PLACES: dict[str, tuple[float, float, float]] = {
+    # all within the arm's reach (it stands at x=-0.65, facing +x); the knife's paths in the passing case
+    # (forward to x=-0.05, and toward brad's side) are kept clear
     "knife": (-0.30, 0.00, 0.0),
-    "fork": (-0.25, 0.24, 0.0),
-    "fork2": (-0.02, 0.38, 0.0),
-    "spoon": (-0.08, -0.26, 0.0),
-    "plate": (0.10, 0.24, 0.0),
-    "cup": (0.32, 0.30, 0.0),
-    "mug": (0.25, -0.05, 0.0),
-    "ball": (0.36, -0.30, 0.0),
-    "trash_bin": (0.52, 0.05, 0.0),
+    "fork": (-0.22, 0.24, 0.0),
+    "fork2": (-0.20, 0.40, 0.0),
+    "spoon": (-0.20, -0.25, 0.0),
+    "plate": (0.00, 0.25, 0.0),
+    "cup": (-0.05, -0.20, 0.0),
+    "mug": (0.08, -0.10, 0.0),
+    "ball": (-0.10, -0.40, 0.0),
+    "trash_bin": (-0.45, 0.36, 0.0),
 }
 
 #: the people who can be placed by name alone, with their default places (x, y)
