@@ -312,6 +312,9 @@ def _checked_condition(f: Compound, script: ActionScript, catalog: Catalog, kind
 
 def calls(caller: str, callee: str, catalog: Catalog) -> bool:
     """Does ``caller`` (or anything it calls, through current versions) call ``callee``?"""
+    first = catalog.lookup(caller)
+    if caller != callee and (first is None or first.primitive):
+        return False
     seen, stack = set(), [caller]
     while stack:
         name = stack.pop()

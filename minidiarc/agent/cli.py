@@ -1,0 +1,153 @@
+"""The ``minidiarc`` command line (DESIGN.md's contract).
+
+Each subcommand is a function registered in :data:`COMMANDS` (an explicit table) that returns an exit
+code; every :class:`MinidiarcError` becomes one line ``error: ...`` and a non-zero exit, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+from .errors import MinidiarcError
+
+console = Console(highlight=False)
+err_console = Console(stderr=True, highlight=False)
+
+
+def fail(message: str) -> int:
+    err_console.print(f"error: {message}", markup=False, soft_wrap=True)
+    return 1
+
+
+# --- modify -----------------------------------------------------------------------------------------
+
+def cmd_modify(args) -> int:
+    from .describe import change_line
+    from .modification import parse_modification
+    from .store import ScriptStore
+    predicates = list(args.predicates)
+    if args.from_file:
+        predicates += _lines(args.from_file)
+    if not predicates:
+        return fail("no modification predicate given (as arguments or with --from FILE)")
+    failed = 0
+    with ScriptStore.open(args.db) as store:
+        for text in predicates:
+            try:
+                outcome = store.modify(parse_modification(text), {"source": "minidiarc modify"})
+            except MinidiarcError as e:
+                failed += 1
+                err_console.print(f"error: {text}: {e}", markup=False, soft_wrap=True)
+                continue
+            console.print(change_line(outcome), markup=False, soft_wrap=True)
+    return 1 if failed else 0
+
+
+def _lines(path: str) -> list[str]:
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as e:
+        raise MinidiarcError(f"cannot read {path}: {e.strerror}") from None
+    return [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+
+
+# --- scripts ----------------------------------------------------------------------------------------
+
+def cmd_scripts(args) -> int:
+    from . import codec
+    from .describe import script_table
+    from .store import ScriptStore, shipped_db_path
+    db = args.db or shipped_db_path()
+    with ScriptStore.open(db, writable=False) as store:
+        if args.action == "list":
+            if args.name:
+                return fail("'scripts list' takes no NAME")
+            for name in store.names():
+                s = store.lookup(name)
+                kind = "primitive" if s.primitive else f"{len(s.steps)} step(s)"
+                n = len(store.live_versions(name))
+                versions = f", {n} versions" if n > 1 else ""
+                console.print(f"{s.head}  [{kind}{versions}]", markup=False)
+            return 0
+        if not args.name:
+            return fail("'scripts show' needs the NAME of a script")
+        if args.name not in store:
+            import difflib
+            close = difflib.get_close_matches(args.name, store.names(), n=3)
+            hint = f" (did you mean {', '.join(close)}?)" if close else ""
+            return fail(f"no script named {args.name!r} in {db}{hint}")
+        versions = store.live_versions(args.name) if args.all_versions else (store.current(args.name),)
+        if args.format == "yaml":
+            sys.stdout.write(codec.dumps_all(v.script for v in versions))
+        else:
+            for v in versions:
+                console.print(script_table(v.script, title=f"{v.name} (version {v.number}, {v.event})"))
+        return 0
+
+
+# --- eval -------------------------------------------------------------------------------------------
+
+def cmd_eval(args) -> int:
+    from rich.progress import Progress
+    from .evaluation.run import evaluate
+    if args.scripts < 1 or args.mods < 1:
+        return fail("--scripts and --mods must be at least 1")
+    total = args.scripts * args.mods
+    with Progress(console=err_console, transient=True, disable=not err_console.is_terminal) as bar:
+        task = bar.add_task("modifying and comparing", total=total)
+        report = evaluate(args.scripts, args.mods, args.seed, progress=lambda n: bar.advance(task, n))
+    for m in report.mismatches[:5]:
+        err_console.print(f"mismatch in {m.script}, modification {m.index + 1}: {m.modification}\n"
+                          f"  expected {m.expected}\n  got      {m.actual}", markup=False, soft_wrap=True)
+    console.print(f"{report.matched}/{report.total}", markup=False)
+    return 0 if report.ok else 1
+
+
+# --- the table ----------------------------------------------------------------------------------------
+
+COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="minidiarc", description="A robot whose skills you change by telling it.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    m = sub.add_parser("modify", help="apply modification predicates to a script store")
+    m.add_argument("--db", required=True, help="the store directory")
+    m.add_argument("--from", dest="from_file", metavar="FILE", help="a file of predicates, one per line")
+    m.add_argument("predicates", nargs="*", metavar="PREDICATE")
+
+    s = sub.add_parser("scripts", help="list the scripts of a store, or show one")
+    s.add_argument("action", choices=("list", "show"))
+    s.add_argument("name", nargs="?", metavar="NAME")
+    s.add_argument("--all-versions", action="store_true", help="every live version, oldest first")
+    s.add_argument("--format", choices=("yaml", "text"), default="text")
+    s.add_argument("--db", help="the store directory (default: the shipped scripts)")
+
+    e = sub.add_parser("eval", help="the paper's random evaluation against an independent reference")
+    e.add_argument("--scripts", type=int, default=50)
+    e.add_argument("--mods", type=int, default=9)
+    e.add_argument("--seed", type=int, default=0)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    try:
+        return COMMANDS[args.command](args)
+    except MinidiarcError as e:
+        return fail(str(e).splitlines()[0] if "\n" in str(e) and len(str(e)) > 300 else str(e).replace("\n", " "))
+    except KeyboardInterrupt:
+        return fail("interrupted")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,66 @@
+"""The command line, run as a user would: the console script in a subprocess."""
+
+import subprocess
+import sys
+
+import yaml
+
+from zoo import PAPER_MODS
+
+
+def run(*args, check=True):
+    p = subprocess.run([sys.executable, "-m", "minidiarc.agent.cli", *args], capture_output=True, text=True,
+                       timeout=120)
+    if check:
+        assert p.returncode == 0, p.stderr
+    return p
+
+
+def show(db, name):
+    return yaml.safe_load(run("scripts", "show", name, "--format", "yaml", "--db", str(db)).stdout)
+
+
+def test_modify_gives_the_papers_new_scripts(db_dir):
+    p = run("modify", "--db", str(db_dir), *PAPER_MODS.values())
+    assert "pass: replaced step moveObj(?act1,?obj,forward) with moveObj(?act1,?obj,toward(?act2))" in p.stdout
+    assert show(db_dir, "pass")["steps"] == ["findObj(?act1,?obj)", "graspObj(?act1,?obj)", "moveObj(?act1,?obj,up)",
+                                             "moveObj(?act1,?obj,toward(?act2))", "releaseObj(?act1,?obj)"]
+    assert show(db_dir, "squat")["steps"] == ["raise(?act,arms)", "crouch(?act)", "standUp(?act)", "lower(?act,arms)"]
+    # show is made from pass as it is at that point: already toward the receiver (the paper's third table)
+    assert show(db_dir, "show")["steps"] == ["findObj(?act1,?obj)", "graspObj(?act1,?obj)", "moveObj(?act1,?obj,up)",
+                                             "moveObj(?act1,?obj,toward(?act2))"]
+    assert show(db_dir, "pass")["steps"][-1] == "releaseObj(?act1,?obj)"     # pass unchanged by "like"
+    assert show(db_dir, "pickUp")["post"] == ["holding(?act1,?obj)"]
+    docs = list(yaml.safe_load_all(run("scripts", "show", "pickUp", "--all-versions", "--format", "yaml",
+                                       "--db", str(db_dir)).stdout))
+    assert [d["post"] for d in docs] == [[], ["holding(?act1,?obj)"]]
+
+
+def test_modify_failure_is_one_line_and_non_zero(db_dir):
+    p = run("modify", "--db", str(db_dir), "modifyAction(pass(self,brad,knife),remove(locate(self,brad)),step())",
+            check=False)
+    assert p.returncode == 1
+    assert p.stderr.startswith("error: ") and "no step of pass matches locate(self,brad)" in p.stderr
+    assert "Traceback" not in p.stderr
+    assert show(db_dir, "pass")["steps"][3] == "moveObj(?act1,?obj,forward)"
+
+
+def test_modify_from_file(db_dir, tmp_path):
+    f = tmp_path / "mods.txt"
+    f.write_text("# the second case\n" + PAPER_MODS["squat"] + "\n")
+    run("modify", "--db", str(db_dir), "--from", str(f))
+    assert show(db_dir, "squat")["steps"][-1] == "lower(?act,arms)"
+
+
+def test_eval_reproduces_the_papers_450():
+    p = run("eval", "--scripts", "50", "--mods", "9", "--seed", "3")
+    assert p.stdout.strip() == "450/450"
+
+
+def test_scripts_list_and_unknown_name():
+    p = run("scripts", "list")
+    assert "handOver(?a1,?a2,?o1)  [4 step(s)]" in p.stdout
+    p = run("scripts", "show", "pas", check=False)
+    assert p.returncode == 1 and "did you mean pass?" in p.stderr
+    p = run("scripts", "show", "handOver")
+    assert "Pre-Conditions" in p.stdout and "holding(?a1,?o1)" in p.stdout

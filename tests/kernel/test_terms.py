@@ -1,0 +1,86 @@
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from minidiarc.agent.errors import FormulaSyntaxError
+from minidiarc.agent.terms import (Compound, Const, Var, _PARSER, _fast_parse, negate, parse_formula, parse_term,
+                                   pred, resolve, substitute, unify)
+
+names = st.from_regex(r"[A-Za-z0-9_]{1,6}(-[A-Za-z0-9_]{1,4})?", fullmatch=True)
+terms = st.recursive(
+    st.one_of(names.map(Const), names.map(Var)),
+    lambda inner: st.builds(Compound, names, st.lists(inner, max_size=4).map(tuple)),
+    max_leaves=25)
+
+
+@given(terms)
+@settings(max_examples=400)
+def test_parse_print_round_trip(t):
+    assert parse_term(str(t)) == t
+    assert " " not in str(t)
+
+
+@given(terms)
+@settings(max_examples=200)
+def test_fast_scanner_agrees_with_the_lark_grammar(t):
+    text = str(t)
+    spaced = text.replace(",", " , ").replace("(", "( ")
+    for s in (text, spaced):
+        assert _fast_parse(s) == _PARSER.parse(s)
+
+
+@given(st.text(alphabet="ab?(), -", max_size=12))
+@settings(max_examples=400)
+def test_fast_scanner_never_accepts_what_lark_rejects(text):
+    fast = _fast_parse(text)
+    try:
+        slow = _PARSER.parse(text)
+    except Exception:
+        slow = None
+    assert fast is None or fast == slow
+
+
+@pytest.mark.parametrize("text, column, found", [
+    ("holding(", 9, "the end"),
+    ("holding(a,,b)", 11, "','"),
+    ("(x)", 1, "'('"),
+    ("foo)", 4, "')'"),
+    ("on(a b)", 6, "'b'"),
+])
+def test_syntax_errors_say_where_and_what(text, column, found):
+    with pytest.raises(FormulaSyntaxError) as e:
+        parse_term(text)
+    assert e.value.column == column
+    assert e.value.found == found
+    assert text in str(e.value) and "^" in str(e.value)
+
+
+def test_formula_must_be_a_predicate():
+    with pytest.raises(FormulaSyntaxError, match="a predicate"):
+        parse_formula("?x")
+    assert parse_formula("not(holding(?a,?o))").functor == "not"
+
+
+def test_terms_are_immutable_and_hash_by_value():
+    t = pred("holding", "?a", "knife")
+    with pytest.raises(AttributeError):
+        t.functor = "x"
+    assert {t: 1}[parse_term("holding(?a,knife)")] == 1
+    assert Const("a") != Var("a")
+
+
+def test_invalid_names_are_refused():
+    for bad in ("", "a b", "-a", "a-", "?x"):
+        with pytest.raises(ValueError):
+            Const(bad)
+
+
+def test_substitute_unify_and_negate():
+    t = parse_term("moveObj(?a,?o,toward(?b))")
+    g = substitute(t, {Var("a"): Const("self"), Var("o"): Const("knife"), Var("b"): Const("brad")})
+    assert str(g) == "moveObj(self,knife,toward(brad))"
+    theta = unify(parse_term("holding(?x,?y)"), parse_term("holding(self,knife)"))
+    assert theta == {Var("x"): Const("self"), Var("y"): Const("knife")}
+    assert unify(parse_term("holding(?x,?x)"), parse_term("holding(self,knife)")) is None
+    assert resolve(parse_term("f(?x)"), unify(parse_term("f(?x)"), parse_term("f(g(a))"))) == parse_term("f(g(a))")
+    f = parse_formula("holding(self,knife)")
+    assert negate(negate(f)) == f and str(negate(f)) == "not(holding(self,knife))"
