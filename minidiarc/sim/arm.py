@@ -189,6 +189,8 @@ class ArmBody:
                 goal = self.base[:2]
             elif who in self.kitchen.people:
                 goal = self.kitchen.people[who].hand[:2]
+            elif who != name and self._sees(who):
+                goal = self.kitchen.position(who)[:2]
             else:
                 return Outcome.failure(pred("not", pred("see", "self", who)), f"I cannot see {who}")
             obj_xy = self.kitchen.position(name)[:2]

@@ -122,8 +122,8 @@ class World:
         return self.body.perform(name, args)
 
     def _person_step(self, step: Compound) -> Outcome:
-        who, what = step.args[0].name, step.args[1]
-        if len(step.args) != 2 or type(what) is not Const:
+        who, what = step.args[0].name, step.args[1] if len(step.args) == 2 else None
+        if type(what) is not Const:
             return Outcome.failure(pred("not", Compound("capable", (step.args[0], Const(step.functor)))),
                                    f"{step.functor} takes a person and an object, got {step}")
         obj, person, c = what.name, self.kitchen.people[who], self.physics.client

@@ -115,3 +115,17 @@ def test_an_unknown_direction_fails(pr2):
     run(pr2, "graspObj(self,knife)")
     outcome = pr2.perform(P("moveObj(self,knife,sideways)"))
     assert not outcome.ok and outcome.reason == P("not(capable(self,moveObj(self,knife,sideways)))")
+
+
+def test_toward_an_object_brings_the_held_one_over_it(pr2):
+    run(pr2, "graspObj(self,fork)", "moveObj(self,fork,up)", "moveObj(self,fork,toward(plate))",
+        "releaseObj(self,fork)")
+    assert holds(pr2, "on(fork,plate)")
+
+
+def test_a_person_step_with_the_wrong_arguments_fails_without_raising(pr2):
+    for step in ("graspObj(brad)", "graspObj(brad,knife,fork)"):
+        outcome = pr2.perform(P(step))
+        assert not outcome.ok and outcome.reason == P("not(capable(brad,graspObj))"), step
+    outcome = pr2.perform(P("releaseObj(brad,knife)"))
+    assert not outcome.ok and outcome.reason == P("not(holding(brad,knife))")
