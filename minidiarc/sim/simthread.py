@@ -37,6 +37,9 @@ class SimThread:
         """The thread id every pybullet call runs on."""
         return self._thread.ident
 
+    def is_alive(self) -> bool:
+        return self._thread.is_alive()
+
     def submit(self, fn: Callable[..., Any], *args: Any) -> Future:
         """Run ``fn(world, *args)`` on the simulation thread; the future holds its result or exception."""
         future: Future = Future()

@@ -54,4 +54,4 @@ def test_closed_thread_refuses_work():
     st.close()
     with pytest.raises(SimulationError, match="closed"):
         st.submit(lambda world: None)
-    assert not st._thread.is_alive()
+    assert not st.is_alive()
