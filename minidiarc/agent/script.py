@@ -28,15 +28,15 @@ class CondSet:
     __slots__ = ("_items", "_set")
 
     def __init__(self, items: Iterable[Compound] = ()):
-        seen, ordered = set(), []
-        for f in items:
+        try:
+            ordered = tuple(dict.fromkeys(items))
+        except TypeError:
+            raise ScriptError(f"conditions must be formulas such as holding(?a,?o), not {items!r}") from None
+        for f in ordered:
             if type(f) is not Compound:
                 raise ScriptError(f"a condition must be a formula such as holding(?a,?o), not {f!r}")
-            if f not in seen:
-                seen.add(f)
-                ordered.append(f)
-        object.__setattr__(self, "_items", tuple(ordered))
-        object.__setattr__(self, "_set", frozenset(seen))
+        object.__setattr__(self, "_items", ordered)
+        object.__setattr__(self, "_set", frozenset(ordered))
 
     def __setattr__(self, key, value):
         raise AttributeError("condition sets are immutable")

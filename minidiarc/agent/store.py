@@ -23,7 +23,7 @@ import fcntl
 import json
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Iterator
 
@@ -41,15 +41,49 @@ JOURNAL = "journal.jsonl"
 META_DIR = ".minidiarc"
 
 
-@dataclass(frozen=True)
 class Version:
-    """One stored version of a script, with why it exists."""
-    name: str
-    number: int
-    seq: int                 # store-wide order of events; the version was made at this point
-    script: ActionScript
-    event: str               # import | create | retain | overwrite
-    meta: dict = field(default_factory=dict, compare=False)
+    """One stored version of a script, with why it exists.
+
+    A version read from the journal keeps its plain-dict form and is decoded on first use, so opening
+    a store of 100,000 scripts costs a JSON parse per record, not a formula parse per condition.
+    """
+
+    __slots__ = ("name", "number", "seq", "event", "meta", "_data", "_script")
+
+    def __init__(self, name: str, number: int, seq: int, event: str, meta: dict,
+                 script: ActionScript | None = None, data: dict | None = None):
+        self.name, self.number, self.seq, self.event, self.meta = name, number, seq, event, meta
+        self._script, self._data = script, data
+
+    @property
+    def script(self) -> ActionScript:
+        if self._script is None:
+            self._script = codec.from_dict(self._data, f"version {self.number} of {self.name} (journal seq {self.seq})")
+            self._data = None
+        return self._script
+
+    def post_functors(self) -> list[tuple[str, bool]]:
+        """The (predicate, negated) keys of the success post-conditions, without decoding the script."""
+        if self._script is not None:
+            return [_effect_key(f) for f in self._script.post]
+        return [_text_effect_key(t) for t in self._data.get("post") or ()]
+
+    def __repr__(self) -> str:
+        return f"Version({self.name!r}, {self.number}, seq={self.seq}, {self.event})"
+
+
+def _effect_key(f: Compound) -> tuple[str, bool]:
+    if is_negation(f) and type(f.args[0]) is Compound:
+        return (f.args[0].functor, True)
+    return (f.functor, False)
+
+
+def _text_effect_key(text: str) -> tuple[str, bool]:
+    head, _, rest = text.partition("(")
+    head = head.strip()
+    if head == "not":
+        return (rest.partition("(")[0].strip(), True)
+    return (head, False)
 
 
 @dataclass(frozen=True)
@@ -87,7 +121,7 @@ class ScriptStore:
         self._versions: dict[str, dict[int, Version]] = {}
         self._live: dict[str, list[tuple[int, int]]] = {}      # name -> [(version, since-seq)], current last
         self._history: list[dict] = []
-        self._effects: dict[tuple[str, bool], set[str]] = {}   # (predicate, negated) -> names whose current post has it
+        self._effects: dict[tuple[str, bool], dict[str, None]] = {}  # (predicate, negated) -> names, oldest change first
         self._seq = 0
         self._journal = None
         self._lock = None
@@ -205,17 +239,18 @@ class ScriptStore:
         """The seq a name's current version counts as written at (for resolving its own steps)."""
         return self._live[name][-1][1]
 
-    def by_effect(self, goal: Compound) -> list[tuple[ActionScript, dict]]:
-        """Current scripts whose success post-conditions unify with ``goal``, and the unifiers."""
-        key = (goal.args[0].functor, True) if is_negation(goal) and type(goal.args[0]) is Compound else (goal.functor, False)
+    def by_effect(self, goal: Compound, limit: int | None = None) -> list[tuple[ActionScript, dict]]:
+        """Current scripts whose success post-conditions unify with ``goal``, newest change first,
+        with the unifiers; at most ``limit`` of them."""
         out = []
-        for name in sorted(self._effects.get(key, ())):
-            script = self.lookup(name)
-            for f in script.post:
+        for name in reversed(self._effects.get(_effect_key(goal), {})):
+            for f in self.lookup(name).post:
                 theta = unify(f, goal)
                 if theta is not None:
-                    out.append((script, theta))
+                    out.append((self.lookup(name), theta))
                     break
+            if limit is not None and len(out) >= limit:
+                break
         return out
 
     def users_of(self, name: str) -> list[str]:
@@ -224,7 +259,7 @@ class ScriptStore:
 
     def history(self, name: str | None = None) -> list[dict]:
         """The journal records (of one name, or all), oldest first."""
-        return [r for r in self._history if name is None or r["name"] == name]
+        return [dict(r) for r in self._history if name is None or r["name"] == name]
 
     @property
     def seq(self) -> int:
@@ -275,7 +310,7 @@ class ScriptStore:
 
     def _commit(self, script: ActionScript, event: str, meta: dict) -> Version:
         meta.setdefault("time", time.time())
-        rec = {"event": event, "name": script.name, "script": codec.to_dict(script), "meta": meta}
+        rec = {"event": event, "name": script.name, "script": codec.to_dict(script), "meta": meta, "_script": script}
         self._persist([rec])
         return self.current(script.name)
 
@@ -300,60 +335,77 @@ class ScriptStore:
     def _apply_record(self, rec: dict) -> None:
         name, event, seq = rec["name"], rec["event"], rec["seq"]
         self._seq = seq
-        self._unindex(name)
+        if name in self._live:
+            self._unindex(name)
         if event == "restore":
             self._live[name] = [tuple(x) for x in rec["live"]]
         else:
-            script = rec.get("_script") or codec.from_dict(rec["script"], f"journal record {seq}")
             versions = self._versions.setdefault(name, {})
             number = max(versions, default=0) + 1
-            versions[number] = Version(name, number, seq, script, event, rec.get("meta", {}))
+            script = rec.pop("_script", None)
+            data = rec.get("script") if script is None else None
+            if script is None and not isinstance(data, dict):
+                raise StoreError(f"journal record {seq} for {name} has no script")
+            versions[number] = Version(name, number, seq, event, rec.get("meta", {}), script, data)
             live = self._live.setdefault(name, [])
             if event == "overwrite" and live:
                 _, since = live.pop()
                 live.append((number, since))
             else:
                 live.append((number, seq))
-        self._history.append({k: v for k, v in rec.items() if k != "_script"})
+        self._history.append(rec)
         self._index(name)
 
     def _record_version(self, name: str, script: ActionScript, event: str, meta: dict) -> None:
         rec = {"event": event, "name": name, "_script": script, "meta": meta, "seq": self._seq + 1}
         self._apply_record(rec)
 
+    def _current_version(self, name: str) -> Version | None:
+        live = self._live.get(name)
+        return self._versions[name][live[-1][0]] if live else None
+
     def _index(self, name: str) -> None:
-        script = self.lookup(name)
-        if script is None:
-            return
-        for f in script.post:
-            key = (f.args[0].functor, True) if is_negation(f) and type(f.args[0]) is Compound else (f.functor, False)
-            self._effects.setdefault(key, set()).add(name)
+        v = self._current_version(name)
+        if v is not None:
+            for key in v.post_functors():
+                self._effects.setdefault(key, {})[name] = None
 
     def _unindex(self, name: str) -> None:
-        script = self.lookup(name)
-        if script is None:
-            return
-        for f in script.post:
-            key = (f.args[0].functor, True) if is_negation(f) and type(f.args[0]) is Compound else (f.functor, False)
-            self._effects.get(key, set()).discard(name)
+        v = self._current_version(name)
+        if v is not None:
+            for key in v.post_functors():
+                self._effects.get(key, {}).pop(name, None)
 
     def _replay(self, journal: Path, repair: bool) -> None:
         with open(journal, "rb") as f:
             data = f.read()
-        good = 0
-        for lineno, raw in enumerate(data.splitlines(keepends=True), 1):
-            if not raw.endswith(b"\n"):
-                break  # torn final line: never acknowledged
+        cut = data.rfind(b"\n") + 1        # anything after the last newline is a torn, unacknowledged record
+        lines = data[:cut].splitlines()
+        try:  # one decode for the whole journal: a C-speed loop instead of 100,000 Python calls
+            records = json.loads(b"[" + b",".join(lines) + b"]") if lines else []
+        except ValueError:
+            records = None
+        if records is None or not all(isinstance(r, dict) for r in records):
+            records = [self._decode_line(journal, n, raw) for n, raw in enumerate(lines, 1)]
+        for n, rec in enumerate(records, 1):
             try:
-                rec = json.loads(raw)
                 self._apply_record(rec)
             except (ValueError, KeyError, TypeError, MinidiarcError) as e:
-                raise StoreError(f"{journal}:{lineno}: corrupt journal record ({e})") from None
-            good += len(raw)
-        if repair and good < len(data):
+                raise StoreError(f"{journal}:{n}: corrupt journal record ({e})") from None
+        if repair and cut < len(data):
             with open(journal, "r+b") as f:
-                f.truncate(good)
+                f.truncate(cut)
                 os.fsync(f.fileno())
+
+    @staticmethod
+    def _decode_line(journal: Path, n: int, raw: bytes) -> dict:
+        try:
+            rec = json.loads(raw)
+        except ValueError as e:
+            raise StoreError(f"{journal}:{n}: corrupt journal record ({e})") from None
+        if not isinstance(rec, dict):
+            raise StoreError(f"{journal}:{n}: corrupt journal record (not an object)")
+        return rec
 
     def _import_new_files(self, check: bool) -> list[dict]:
         """Scripts in files the journal does not know yet (a plain directory, or a file added by hand)."""
@@ -368,12 +420,11 @@ class ScriptStore:
             rec = {"event": "import", "name": script.name, "_script": script,
                    "meta": {"file": f"{script.name}.yaml"}, "seq": self._seq + 1}
             self._apply_record(rec)
+            rec["script"] = codec.to_dict(script)
             records.append(rec)
         if check:
             for script, smap in loaded:
                 self._check_file(script, smap)
-        for rec in records:
-            rec["script"] = codec.to_dict(rec.pop("_script"))
         return records
 
     def _check_file(self, script: ActionScript, smap: codec.SourceMap) -> None:
