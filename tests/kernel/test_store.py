@@ -28,7 +28,7 @@ def test_overwrite_and_retain_are_persisted_and_visible_at_once(db_dir):
         o = s.modify(parse_modification(PAPER_MODS["pickUp"]), {"speaker": "brad"})
         assert o.decision is Decision.RETAIN
         assert [v.number for v in s.live_versions("pickUp")] == [1, 2]
-        assert s.by_effect(parse_term("holding(self,knife)"))[-1][0].name == "pickUp"
+        assert [sc.name for sc, _ in s.by_effect(parse_term("holding(self,knife)"))] == ["pickUp", "handOver"]  # newest first
     assert "toward(?act2)" in (db_dir / "pass.yaml").read_text()
     with ScriptStore.open(db_dir) as s:                                    # and after a restart
         assert str(s.lookup("pass").steps[3]) == "moveObj(?act1,?obj,toward(?act2))"
