@@ -156,6 +156,8 @@ class ScriptStore:
                 if fresh:
                     store._append_many(fresh)
                 store._repair_last_file()
+                for stale in d.glob(".*.yaml.*.tmp"):   # a writer died between write and rename
+                    stale.unlink(missing_ok=True)
         except BaseException:
             store.close()
             raise
