@@ -18,6 +18,7 @@ constants:
   cup: object
   plate: object
   fork: object
+  fork2: object
   spoon: object
   trash_bin: object
   table: object
