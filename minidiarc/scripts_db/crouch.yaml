@@ -4,5 +4,7 @@ params:
   - act: agent
 pre: []
 operating: []
-post: []
+post:
+  - crouching(?act)
+  - not(standing(?act))
 failure: []

@@ -5,5 +5,6 @@ params:
   - part: bodypart
 pre: []
 operating: []
-post: []
+post:
+  - not(raised(?act,?part))
 failure: []

@@ -4,5 +4,7 @@ params:
   - act: agent
 pre: []
 operating: []
-post: []
+post:
+  - standing(?act)
+  - not(crouching(?act))
 failure: []

@@ -1,0 +1,236 @@
+"""The interactive dialogue: a person talks to the robot at a terminal.
+
+Lines are read with :mod:`readline` (editing, and a history file that persists between sessions);
+replies are styled apart from the person's words by one theme. A line starting with ``/`` is a command
+for looking at the robot (its scripts, one script as a table, the last change as a diff, beliefs, the
+world, a picture); anything else is said to the robot. Whatever is typed gets an answer and the session
+goes on; Ctrl-C cancels the goal that is running (or the line being typed), Ctrl-D quits.
+
+The REPL drives a dialogue object (:class:`minidiarc.agent.dialogue.Dialogue`) and never a component.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import os
+import shlex
+from pathlib import Path
+from typing import Callable
+
+from rich.console import Console
+from rich.markup import escape
+from rich.theme import Theme
+
+from .describe import diff, script_table
+from .errors import MinidiarcError
+
+THEME = Theme({"person": "bold cyan", "robot": "magenta", "robot.fail": "bold red", "hint": "dim",
+               "diff.add": "green", "diff.del": "red", "title": "bold"})
+
+HELP = """\
+Talk to the robot in plain English, for example:
+  Pass me the knife.
+  Describe how to do a squat.
+  When you pass me the knife replace move the knife forward with move the knife toward me.
+Commands:
+  /scripts            the scripts the robot knows
+  /show NAME          one script, laid out like the paper's tables
+  /history NAME       every version of a script, with who changed it
+  /diff               the last change, before and after
+  /beliefs            what the robot believes
+  /world              what is true in the simulator
+  /picture [FILE]     a picture of the scene (PNG)
+  /speaker NAME       who is talking (now: {speaker})
+  /help               this text
+  /quit               leave (or Ctrl-D)
+Ctrl-C stops the robot's current action."""
+
+
+def history_path() -> Path:
+    base = Path(os.environ.get("XDG_STATE_HOME", Path.home() / ".local" / "state"))
+    return base / "minidiarc" / "repl_history"
+
+
+class Repl:
+    def __init__(self, dialogue, speaker: str = "brad", console: Console | None = None,
+                 read: Callable[[str], str] | None = None, history: Path | None = None):
+        self.dialogue = dialogue
+        self.speaker = speaker
+        self.console = console or Console(theme=THEME, highlight=False)
+        self._read = read or input
+        self._history = history
+        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="repl-goal")
+        self.commands = {"scripts": self.cmd_scripts, "show": self.cmd_show, "history": self.cmd_history,
+                         "diff": self.cmd_diff, "beliefs": self.cmd_beliefs, "world": self.cmd_world,
+                         "picture": self.cmd_picture, "speaker": self.cmd_speaker, "help": self.cmd_help}
+
+    # --- the loop -----------------------------------------------------------------------------------
+
+    def run(self) -> int:
+        self._setup_readline()
+        self.console.print(f"[title]minidiarc[/title] [hint]— talking to the robot as {escape(self.speaker)}; "
+                           f"/help for help, Ctrl-D to quit[/hint]")
+        try:
+            while True:
+                try:
+                    line = self._read(f"{self.speaker}> ")
+                except KeyboardInterrupt:
+                    self.console.print("[hint](Ctrl-D quits)[/hint]")
+                    continue
+                except EOFError:
+                    self.console.print()
+                    return 0
+                line = line.strip()
+                if not line:
+                    continue
+                if line in ("/quit", "/exit"):
+                    return 0
+                self.handle(line)
+        finally:
+            self._save_history()
+            self._pool.shutdown(wait=False, cancel_futures=True)
+
+    def handle(self, line: str) -> None:
+        """Answer one line; never raises."""
+        try:
+            if line.startswith("/"):
+                self.command(line[1:])
+            else:
+                self.say(line)
+        except MinidiarcError as e:
+            self.console.print(f"[robot.fail]{escape(str(e))}[/robot.fail]")
+        except Exception as e:  # the session must go on whatever broke; say what it was
+            self.console.print(f"[robot.fail]Something went wrong inside me: {escape(type(e).__name__)}: "
+                               f"{escape(str(e))}[/robot.fail]")
+
+    def say(self, text: str) -> None:
+        future = self._pool.submit(self.dialogue.say, text, self.speaker)
+        while True:
+            try:
+                reply = future.result(timeout=0.2)
+                break
+            except concurrent.futures.TimeoutError:
+                continue
+            except KeyboardInterrupt:
+                self.dialogue.cancel()
+                self.console.print("[hint](stopping)[/hint]")
+                try:
+                    reply = future.result(timeout=10)
+                except (concurrent.futures.TimeoutError, KeyboardInterrupt):
+                    self.console.print("[robot.fail]The robot did not stop in time.[/robot.fail]")
+                    return
+                break
+        style = "robot" if getattr(reply, "ok", True) else "robot.fail"
+        self.console.print(f"[{style}]robot: {escape(reply.text)}[/{style}]")
+
+    def command(self, text: str) -> None:
+        try:
+            words = shlex.split(text)
+        except ValueError as e:
+            self.console.print(f"[robot.fail]{escape(str(e))}[/robot.fail]")
+            return
+        if not words:
+            return self.cmd_help([])
+        fn = self.commands.get(words[0])
+        if fn is None:
+            import difflib
+            close = difflib.get_close_matches(words[0], self.commands, n=1)
+            hint = f" Did you mean /{close[0]}?" if close else ""
+            self.console.print(f"[robot.fail]No command /{escape(words[0])}.{hint}[/robot.fail] [hint]/help lists them.[/hint]")
+            return
+        fn(words[1:])
+
+    # --- commands -----------------------------------------------------------------------------------
+
+    def cmd_help(self, args) -> None:
+        self.console.print(escape(HELP.format(speaker=self.speaker)), markup=True)
+
+    def cmd_scripts(self, args) -> None:
+        for s in self.dialogue.scripts():
+            kind = "primitive" if s.primitive else f"{len(s.steps)} steps"
+            self.console.print(f"  {escape(str(s.head))}  [hint]{kind}[/hint]")
+
+    def cmd_show(self, args) -> None:
+        if len(args) != 1:
+            self.console.print("[robot.fail]/show takes the name of one script, e.g. /show pass[/robot.fail]")
+            return
+        s = self.dialogue.script(args[0])
+        if s is None:
+            self.console.print(f"[robot.fail]I know no script called {escape(args[0])}.[/robot.fail]")
+            return
+        self.console.print(script_table(s))
+
+    def cmd_history(self, args) -> None:
+        if len(args) != 1:
+            self.console.print("[robot.fail]/history takes the name of one script[/robot.fail]")
+            return
+        rows = self.dialogue.versions(args[0])
+        if not rows:
+            self.console.print(f"[robot.fail]I know no script called {escape(args[0])}.[/robot.fail]")
+        for v in rows:
+            who = v.meta.get("speaker", "")
+            said = v.meta.get("utterance", "")
+            extra = f" by {who}" if who else ""
+            extra += f': "{said}"' if said else ""
+            self.console.print(f"  version {v.number} [hint]({v.event}{escape(extra)})[/hint]")
+
+    def cmd_diff(self, args) -> None:
+        change = self.dialogue.last_change()
+        if change is None:
+            self.console.print("[hint]Nothing has been changed yet.[/hint]")
+            return
+        before, after = change
+        for line in diff(before, after):
+            style = "diff.add" if line.startswith("+") else "diff.del" if line.startswith("-") else None
+            self.console.print(f"[{style}]{escape(line)}[/{style}]" if style else escape(line))
+
+    def cmd_beliefs(self, args) -> None:
+        facts = self.dialogue.beliefs()
+        if not facts:
+            self.console.print("[hint]I believe nothing in particular.[/hint]")
+        for f in facts:
+            self.console.print(f"  {escape(str(f))}")
+
+    def cmd_world(self, args) -> None:
+        for f in self.dialogue.facts():
+            self.console.print(f"  {escape(str(f))}")
+
+    def cmd_picture(self, args) -> None:
+        path = Path(args[0]) if args else Path("minidiarc-scene.png")
+        self.dialogue.snapshot(path)
+        self.console.print(f"[hint]wrote {escape(str(path))}[/hint]")
+
+    def cmd_speaker(self, args) -> None:
+        if len(args) != 1:
+            self.console.print(f"[hint]The speaker is {escape(self.speaker)}.[/hint]")
+            return
+        self.speaker = args[0].lower()
+        self.console.print(f"[hint]Now talking as {escape(self.speaker)}.[/hint]")
+
+    # --- readline -----------------------------------------------------------------------------------
+
+    def _setup_readline(self) -> None:
+        if self._read is not input:
+            return
+        try:
+            import readline
+        except ImportError:  # no line editing on this platform: plain input still works
+            return
+        path = self._history or history_path()
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if path.exists():
+                readline.read_history_file(str(path))
+        except OSError:
+            pass
+        readline.set_history_length(1000)
+        self._history = path
+
+    def _save_history(self) -> None:
+        if self._history is None or self._read is not input:
+            return
+        try:
+            import readline
+            readline.write_history_file(str(self._history))
+        except (ImportError, OSError):
+            pass
