@@ -1,0 +1,299 @@
+"""The agent: every component of the architecture, started together, and a handle to talk to it.
+
+``Agent.start()`` builds the five components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer`` and
+``body`` -- and connects them through zenoh, in one of two ways:
+
+- **one process** (the default): every component on one shared loopback session that listens nowhere;
+- **one process per component** (``processes=True``): the launcher opens a router session on
+  ``tcp/127.0.0.1:<free port>`` and spawns each component with
+  :func:`~minidiarc.agent.component.run_component_process` (``subprocess``, never fork) as a zenoh client
+  of it. A component's configuration (robot, store, scene, facts) reaches the child as JSON in the
+  environment variable :data:`CONFIG_ENV`, read by :func:`component_from_env`.
+
+Either way the launcher's own session talks to the components exactly as they talk to each other:
+:meth:`Agent.submit` is a ``submit`` request to the goal manager, :meth:`Agent.world` a ``holds`` request
+to the body. The transcript player, the REPL and the tests build on this and nothing else.
+
+Always stop an agent (``with Agent.start() as agent:`` or ``finally: agent.stop()``): an open zenoh
+session can keep a process from exiting.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.bus import Bus, free_port, loopback_config, open_router
+from minidiarc.agent.component import Component, ComponentProcess, rpc_key, run_component_process
+from minidiarc.agent.errors import BusError, MinidiarcError
+from minidiarc.agent.messages import Message
+from minidiarc.agent.terms import Compound, parse_term
+
+log = logging.getLogger(__name__)
+
+CONFIG_ENV = "MINIDIARC_COMPONENT_CONFIG"
+"""The environment variable carrying a child component's configuration (JSON)."""
+
+FACTORY = "minidiarc.agent.launcher:component_from_env"
+
+ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY)
+"""The order components start in (and stop in reverse)."""
+
+
+# --- building components ------------------------------------------------------------------------------
+
+def _actiondb(config):
+    from minidiarc.components.actiondb import ActionDB
+    return ActionDB(config["db"])
+
+
+def _modifier(config):
+    from minidiarc.components.modifier import Modifier
+    return Modifier()
+
+
+def _goals(config):
+    from minidiarc.components.goals import GoalManager
+    return GoalManager(facts=config.get("facts", ()))
+
+
+def _sequencer(config):
+    from minidiarc.components.sequencer import Sequencer
+    return Sequencer()
+
+
+def _body(config):
+    from minidiarc.sim.body import Body
+    return Body(robot=config.get("robot", "pr2"), scene=config.get("scene"), pace=config.get("pace"))
+
+
+BUILDERS = {V.ACTIONDB: _actiondb, V.MODIFIER: _modifier, V.GOALS: _goals, V.SEQUENCER: _sequencer,
+            V.BODY: _body}
+"""The registry of components the launcher can build, by name."""
+
+
+def build_component(name: str, config: Mapping[str, Any]) -> Component:
+    builder = BUILDERS.get(name)
+    if builder is None:
+        raise BusError(f"unknown component {name!r}; components: {', '.join(BUILDERS)}")
+    return builder(dict(config))
+
+
+def component_from_env(name: str | None = None) -> Component:
+    """The factory a child process runs (``python -m minidiarc.agent.component``)."""
+    raw = os.environ.get(CONFIG_ENV)
+    if raw is None:
+        raise BusError(f"{CONFIG_ENV} is not set: this factory runs in processes the launcher spawns")
+    try:
+        config = json.loads(raw)
+    except json.JSONDecodeError as e:
+        raise BusError(f"{CONFIG_ENV} is not JSON: {e}") from None
+    return build_component(name or config.get("component", ""), config)
+
+
+def initial_facts(robot: str, facts: Iterable[Compound | str] = ()) -> list[str]:
+    """The robot configuration's ``facts`` (if it has any) followed by ``facts``, as canonical text."""
+    from minidiarc.sim.config import load_robot
+    out = [str(parse_term(f)) for f in load_robot(robot).extra.get("facts", []) or []]
+    out += [str(parse_term(f) if isinstance(f, str) else f) for f in facts]
+    return out
+
+
+# --- results -------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class GoalResult:
+    """What the goal manager answered: ``status`` (succeeded|failed|cancelled|...), the justification
+    predicate, and the reply payload for the language component."""
+    id: str
+    goal: Compound
+    status: str
+    justification: Compound | None
+    reply: dict = field(default_factory=dict)
+    speaker: str = ""
+
+    @property
+    def ok(self) -> bool:
+        return self.status == V.Status.SUCCEEDED.value
+
+    @property
+    def reason(self):
+        return V.reason_of(self.justification) if self.justification is not None else None
+
+    @classmethod
+    def from_body(cls, body: Mapping[str, Any]) -> "GoalResult":
+        just = body.get("justification")
+        return cls(body["id"], parse_term(body["goal"]), body["status"],
+                   parse_term(just) if just else None, dict(body.get("reply") or {}), body.get("speaker", ""))
+
+
+# --- the agent -------------------------------------------------------------------------------------------
+
+class Agent:
+    """A running agent; build it with :meth:`start`."""
+
+    def __init__(self, bus: Bus, config: dict, processes: bool):
+        self.bus = bus
+        self.config = config
+        self.processes = processes
+        self.components: dict[str, Component] = {}
+        self.children: dict[str, ComponentProcess] = {}
+        self._lock = threading.Lock()
+        self._stopped = False
+
+    @classmethod
+    def start(cls, robot: str = "pr2", db: str | os.PathLike | None = None, scene: Mapping | None = None,
+              facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
+              agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0) -> "Agent":
+        """Start every component and wait until they serve and the body's primitives are known.
+
+        ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
+        shipped scripts); ``scene`` overrides the robot's default scene; ``facts`` are initial beliefs
+        (after the robot configuration's own); ``zenoh_config`` replaces the in-process session's
+        loopback config (one process only); ``pace`` slows the body to simulated seconds per wall second.
+        """
+        from minidiarc.components.actiondb import default_db_dir
+        db_dir = Path(db) if db is not None else default_db_dir(robot)
+        config = {"robot": robot, "db": str(db_dir), "scene": dict(scene or {}),
+                  "facts": initial_facts(robot, facts), "pace": pace}
+        if processes:
+            port = free_port()
+            bus = open_router(port, agent=agent)
+            config["router"] = port
+        else:
+            bus = Bus(agent, zenoh_config if zenoh_config is not None else loopback_config())
+        self = cls(bus, config, processes)
+        try:
+            if processes:
+                for name in ORDER:
+                    self.children[name] = self._spawn(name)
+                for name in ORDER:
+                    self.children[name].wait_ready(bus, timeout=ready_timeout)
+            else:
+                for name in ORDER:
+                    self._start_here(name)
+            self.wait_primitives(ready_timeout)
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    # --- components ------------------------------------------------------------------------------
+
+    def _start_here(self, name: str) -> None:
+        component = build_component(name, self.config)
+        component.start(self.bus)
+        self.components[name] = component
+
+    def _spawn(self, name: str) -> ComponentProcess:
+        env = dict(os.environ)
+        env[CONFIG_ENV] = json.dumps({**self.config, "component": name})
+        return run_component_process(FACTORY, self.bus.agent, self.config["router"], name=name, env=env)
+
+    def wait_primitives(self, timeout: float = 30.0) -> list[str]:
+        """Wait until the action database knows what the body can perform; return those names."""
+        deadline = time.monotonic() + timeout
+        last: Exception | None = None
+        while time.monotonic() < deadline:
+            try:
+                names = self.call(V.ACTIONDB, "primitives", timeout=2.0).body["performable"]
+                if names:
+                    return list(names)
+            except MinidiarcError as e:
+                last = e
+            time.sleep(0.02)
+        raise BusError(f"the body's primitives did not reach the action database within {timeout:g} s"
+                       + (f" ({last})" if last else ""))
+
+    def kill(self, name: str) -> int:
+        """SIGKILL a component's process (``processes=True`` only); returns its exit code."""
+        child = self.children.get(name)
+        if child is None:
+            raise BusError(f"{name} does not run in a process of its own")
+        return child.kill()
+
+    def restart(self, name: str, timeout: float = 60.0) -> None:
+        """Start ``name`` again (after it died or was killed), and wait until it serves."""
+        with self._lock:
+            if self.processes:
+                old = self.children.get(name)
+                if old is not None and old.running():
+                    old.stop()
+                self.children[name] = self._spawn(name)
+                self.children[name].wait_ready(self.bus, timeout=timeout)
+            else:
+                old = self.components.pop(name, None)
+                if old is not None:
+                    old.stop()
+                self._start_here(name)
+        if name == V.BODY:
+            self.wait_primitives(timeout)
+
+    # --- talking to it ---------------------------------------------------------------------------
+
+    def call(self, component: str, kind: str, body: Mapping[str, Any] | None = None,
+             timeout: float = 10.0) -> Message:
+        """A request to one component (fails fast when it is gone)."""
+        return self.bus.request(rpc_key(component), kind, body, timeout=timeout, require_alive=component)
+
+    def submit(self, goal: Compound | str, speaker: str = "", timeout: float = 600.0) -> GoalResult:
+        """Give the goal manager a goal and wait for its result."""
+        text = str(parse_term(goal) if isinstance(goal, str) else goal)
+        reply = self.call(V.GOALS, "submit", {"goal": text, "speaker": speaker, "wait": True,
+                                              "timeout": timeout}, timeout=timeout + 5.0)
+        return GoalResult.from_body(reply.body)
+
+    def world(self, formula: Compound | str) -> bool:
+        """Ground truth in the simulator."""
+        return bool(self.call(V.BODY, "holds", {"formula": str(formula)}).body["value"])
+
+    def world_facts(self) -> frozenset[Compound]:
+        return frozenset(parse_term(t) for t in self.call(V.BODY, "facts").body["facts"])
+
+    def beliefs(self) -> frozenset[Compound]:
+        return frozenset(parse_term(t) for t in self.call(V.GOALS, "beliefs").body["facts"])
+
+    def script(self, name: str) -> dict:
+        """The current version of a script, as a codec dict."""
+        found = self.call(V.ACTIONDB, "lookup", {"name": name}).body
+        if not found.get("found"):
+            raise BusError(f"no script named {name!r}")
+        return dict(found["script"])
+
+    # --- stopping ---------------------------------------------------------------------------------
+
+    def stop(self) -> None:
+        """Stop every component and close the session. Idempotent."""
+        with self._lock:
+            if self._stopped:
+                return
+            self._stopped = True
+        try:
+            for name in reversed(ORDER):
+                child = self.children.pop(name, None)
+                if child is not None:
+                    try:
+                        child.stop()
+                    except Exception:
+                        log.exception("stopping the %s process", name)
+                component = self.components.pop(name, None)
+                if component is not None:
+                    try:
+                        component.stop()
+                    except Exception:
+                        log.exception("stopping %s", name)
+        finally:
+            self.bus.close()
+
+    def __enter__(self) -> "Agent":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()

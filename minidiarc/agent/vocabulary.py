@@ -1,0 +1,147 @@
+"""The goal and justification vocabulary: the predicates the components and the language component share.
+
+Goals reach the goal manager as canonical predicates; what it answers carries a *justification*, one
+more predicate, which the language component turns into English. This module is the one place where
+these names are spelled, with a builder per justification so that no component writes them by hand:
+
+==========================================  =====================================================
+``succeeded(GOAL)``                          the goal was achieved
+``cancelled(GOAL)``                          the goal was cancelled before it finished
+``cannot(GOAL,because(REASON))``             it failed; REASON is one of the following
+``not(F)``                                   a pre-condition F is not believed (the paper's case 4)
+``not(knowHow(self,NAME))``                  no script or primitive NAME fits the goal
+``failed(STEP,R)``                           a step failed; R is the body's reason
+``violated(F)``                              an operating condition F stopped holding
+``notResponding(COMPONENT)``                 a component (``body``, ``actiondb`` ...) is gone
+``not(capable(self,NAME))``                  the body has no such primitive
+``rejected(ERROR)``                          a modification or teaching was refused; ERROR names
+                                             the kernel's error class (``NoMatchError``)
+``nothingToConfirm``                         ``answer(yes)`` with no question pending
+==========================================  =====================================================
+
+The design choice: justifications are plain terms (printable, parseable, comparable), not classes, so
+they travel over the bus as canonical text and the tests compare them with ``==``.
+"""
+
+from __future__ import annotations
+
+import enum
+import re
+
+from .terms import Compound, Const, Term, negate, parse_term
+
+SELF = Const("self")
+
+# --- component names (the bus keys ``minidiarc/<agent>/<name>/...``) ---------------------------------
+
+ACTIONDB = "actiondb"
+MODIFIER = "modifier"
+GOALS = "goals"
+SEQUENCER = "sequencer"
+BODY = "body"
+COMPONENTS = (ACTIONDB, MODIFIER, GOALS, SEQUENCER, BODY)
+
+# --- goal functors the goal manager handles itself -----------------------------------------------------
+
+DESCRIBE = "describeAction"
+MODIFY = "modifyAction"
+LEARN = "learnAction"
+LIST = "listActions"
+QUERY = "queryState"
+EXPLAIN = "explainFailure"
+WHAT_CHANGED = "whatChanged"
+UNDO = "undo"
+USE_OLD = "useOldVersion"
+ANSWER = "answer"
+CANCEL = "cancel"
+SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL)
+
+
+class Status(str, enum.Enum):
+    """Where a goal is; published on ``goals/events/status``."""
+
+    ACCEPTED = "accepted"
+    """Received and queued behind the goal that is running."""
+    RUNNING = "running"
+    """Being carried out."""
+    SUCCEEDED = "succeeded"
+    """Done; its success post-conditions are believed."""
+    FAILED = "failed"
+    """Not done; the justification says why."""
+    CANCELLED = "cancelled"
+    """Stopped on request."""
+
+    @property
+    def final(self) -> bool:
+        return self in (Status.SUCCEEDED, Status.FAILED, Status.CANCELLED)
+
+
+# --- justifications ----------------------------------------------------------------------------------
+
+def _c(name: str) -> Const:
+    return Const(name)
+
+
+def succeeded(goal: Compound) -> Compound:
+    return Compound("succeeded", (goal,))
+
+
+def cancelled(goal: Compound) -> Compound:
+    return Compound("cancelled", (goal,))
+
+
+def cannot(goal: Compound, reason: Term) -> Compound:
+    """``cannot(GOAL,because(REASON))``."""
+    return Compound("cannot", (goal, Compound("because", (reason,))))
+
+
+def not_believed(formula: Compound) -> Compound:
+    """The reason for a pre-condition that is not believed: ``not(F)`` (``F`` for ``not(F)``)."""
+    return negate(formula)
+
+
+def not_know_how(name: str) -> Compound:
+    return Compound("not", (Compound("knowHow", (SELF, _c(name))),))
+
+
+def not_capable(name: str) -> Compound:
+    return Compound("not", (Compound("capable", (SELF, _c(name))),))
+
+
+def failed(step: Compound, reason: Compound) -> Compound:
+    return Compound("failed", (step, reason))
+
+
+def violated(formula: Compound) -> Compound:
+    return Compound("violated", (formula,))
+
+
+def not_responding(component: str) -> Compound:
+    return Compound("notResponding", (_c(component),))
+
+
+_ERROR_NAME = re.compile(r"[A-Za-z0-9_]+\Z")
+
+
+def rejected(error_kind: str) -> Compound:
+    """``rejected(NoMatchError)``: a modification or teaching was refused by the kernel."""
+    return Compound("rejected", (_c(error_kind if _ERROR_NAME.match(error_kind or "") else "Error"),))
+
+
+NOTHING_TO_CONFIRM = Const("nothingToConfirm")
+CANCELLED_REASON = Const("cancelled")
+"""The reason a step carries when it was stopped by a cancel (the goal's justification is ``cancelled(G)``)."""
+
+
+def reason_of(justification: Term) -> Term | None:
+    """REASON of ``cannot(G,because(REASON))``, else None."""
+    if (type(justification) is Compound and justification.functor == "cannot" and len(justification.args) == 2
+            and type(justification.args[1]) is Compound and justification.args[1].functor == "because"
+            and len(justification.args[1].args) == 1):
+        return justification.args[1].args[0]
+    return None
+
+
+def parse(text: str) -> Term:
+    """A justification or goal from its canonical text."""
+    return parse_term(text)

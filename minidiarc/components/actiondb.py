@@ -1,0 +1,438 @@
+"""The action database: the robot's scripts and primitives, on the bus.
+
+The component owns the kernel's :class:`~minidiarc.agent.store.ScriptStore` (one writer: it holds the
+store's lock) and answers lookups over it: by name and argument types (the newest live version whose
+signature fits), by effect (success post-conditions unified with a formula), listings, versions and
+history. It also knows which primitives the body can actually perform: the body announces them when
+it comes up (the actiondb asks it whenever the body's liveliness token appears, and listens to its
+``primitives`` event), and they are marked ``performable``; a primitive the body announces without a
+declaration in the store is known from the announcement alone.
+
+Writing goes through :meth:`ActionDB.commit`, the last step of the modifier's fetch-copy-apply-compare-
+store flow: the modifier fetches a ``catalog`` snapshot, applies the operators to its copy, decides, and
+commits the new script together with the version it was made against; a commit against a version that
+is no longer current is refused as a *conflict* (the modifier then starts again from a fresh snapshot),
+so two concurrent changes are both applied and neither is lost. A commit is visible to the next lookup
+at once and is durable before it is acknowledged (the store's journal).
+
+Every script in a reply is a :func:`~minidiarc.agent.codec.to_dict` dict.
+
+Requests (body fields; replies):
+
+=============  =====================================================  ==========================================
+``lookup``     ``goal`` (a goal predicate) or ``name``; ``as_of``      ``found``, ``script``, ``version``, ``since``,
+               (a store seq: resolve as a script written then would)   ``primitive``, ``performable``, ``known``, ``why``
+``by_effect``  ``goal`` (a formula)                                    ``matches``: [{``script``, ``version``, ``binding``}]
+``list``       --                                                      ``scripts``: [{``name``, ``head``, ``primitive``,
+                                                                       ``performable``, ``steps``, ``versions``, ``script``}]
+``versions``   ``name``; ``all`` (every version, not just live ones)   ``current``, ``versions``: [{``number``, ``seq``,
+                                                                       ``event``, ``live``, ``since``, ``script``, ``meta``}]
+``history``    ``name`` (optional)                                     ``records`` (journal records, oldest first)
+``catalog``    --                                                      ``seq``, ``types``, ``scripts``, ``versions``
+``commit``     ``script``, ``base`` (the version number it was made     ``committed``, ``conflict``, ``decision``,
+               against, or null for a new name), ``meta``              ``version``, ``replaced``, ``current``, ``seq``
+``undo``       ``name`` (optional: else the last change of any name)   ``name``, ``undone`` (the record), ``version``
+``use_version````name``, ``number`` (optional: the one before)         ``name``, ``version``
+``primitives`` --                                                      ``declared``, ``announced``, ``performable``
+``announce``   ``primitives``: [{``name``, ``params``: [types]}]       ``performable``
+=============  =====================================================  ==========================================
+
+Events: ``actiondb/events/changed`` {``name``, ``version``, ``decision``, ``seq``, ``meta``} after each change.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from pathlib import Path
+from typing import Any, Mapping
+
+from minidiarc.agent import codec
+from minidiarc.agent.component import Component, event_key
+from minidiarc.agent.decision import Decision, decide
+from minidiarc.agent.errors import MessageError, MinidiarcError, NotFoundError, StoreError, TypeCheckError
+from minidiarc.agent.messages import Message
+from minidiarc.agent.script import ActionScript, Param
+from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path
+from minidiarc.agent.terms import Compound, Term, Var
+from minidiarc.agent.types import TypeSystem
+from minidiarc.agent.vocabulary import ACTIONDB, BODY
+
+log = logging.getLogger(__name__)
+
+CHANGED = "changed"
+"""The event topic of a change to the store."""
+
+
+def default_db_dir(robot: str) -> Path:
+    """``~/.local/share/minidiarc/<robot>/``, seeded from the shipped scripts on first use."""
+    d = Path.home() / ".local" / "share" / "minidiarc" / robot
+    if not d.is_dir() or not any(d.glob("*.yaml")):
+        copy_store(shipped_db_path(), d)
+    return d
+
+
+# --- argument types -----------------------------------------------------------------------------------
+
+def argument_type(types: TypeSystem, arg: Term) -> str | None:
+    """The type of a goal's argument, or None when it is a variable (fits anything)."""
+    if type(arg) is Var:
+        return None
+    return types.type_of(arg, {}, where="the goal")
+
+
+def fits(types: TypeSystem, script: ActionScript, goal: Compound) -> str | None:
+    """None when ``goal``'s arguments fit ``script``'s parameters; else why not."""
+    if len(goal.args) != len(script.params):
+        return (f"{script.name} takes {len(script.params)} argument(s) "
+                f"({', '.join(p.type for p in script.params)}), {goal} has {len(goal.args)}")
+    for i, (arg, p) in enumerate(zip(goal.args, script.params)):
+        try:
+            got = argument_type(types, arg)
+        except TypeCheckError as e:
+            return str(e)
+        if got is not None and not types.is_subtype(got, p.type):
+            return f"argument {i + 1} of {goal} ({arg}) is of type {got}, {script.name} wants {p.type}"
+    return None
+
+
+def partial_binding(types: TypeSystem, script: ActionScript, goal: Compound) -> dict | None:
+    """Bind the arguments of a goal that names only some of the parameters (``show(knife)``) to the
+    first unbound parameter whose type each fits, in order; None when one fits none."""
+    binding, free = {}, list(script.params)
+    for arg in goal.args:
+        try:
+            got = argument_type(types, arg)
+        except TypeCheckError:
+            return None
+        for p in free:
+            if got is None or types.is_subtype(got, p.type):
+                binding[p.var] = arg
+                free.remove(p)
+                break
+        else:
+            return None
+    return binding
+
+
+def live_entries(records: list[dict]) -> list[tuple[int, int]]:
+    """The live versions ``[(number, since)]`` after a name's journal records, replayed the way the store
+    applies them (versions are numbered 1, 2, ... in record order; an overwrite keeps the since-seq of
+    the version it replaces; a restore sets the list)."""
+    live: list[tuple[int, int]] = []
+    number = 0
+    for rec in records:
+        if rec["event"] == "restore":
+            live = [tuple(x) for x in rec["live"]]
+            continue
+        number += 1
+        if rec["event"] == "overwrite" and live:
+            _, since = live.pop()
+            live.append((number, since))
+        else:
+            live.append((number, rec["seq"]))
+    return live
+
+
+def _name(msg: Message, field: str = "name") -> str:
+    name = msg.text(field)
+    if not name or not all(ch.isalnum() or ch == "_" for ch in name):
+        raise MessageError(f"{msg.kind} message: field {field!r} must be an action name, found {name!r}")
+    return name
+
+
+class ActionDB(Component):
+    """The store of scripts and the register of performable primitives."""
+
+    name = ACTIONDB
+    workers = 4
+
+    def __init__(self, db: str | Path, name: str | None = None, body: str = BODY):
+        super().__init__(name)
+        self.db = Path(db)
+        self.body_name = body
+        self.store: ScriptStore | None = None
+        self._lock = threading.RLock()          # one writer at a time; readers see whole changes
+        self._announced: dict[str, ActionScript] = {}
+        self._performable: frozenset[str] = frozenset()
+        self._watch = None
+
+    # --- lifecycle ------------------------------------------------------------------------------
+
+    def setup(self) -> None:
+        self.store = ScriptStore.open(self.db)
+
+    def teardown(self) -> None:
+        if self.store is not None:
+            self.store.close()
+            self.store = None
+
+    def start(self, bus) -> None:
+        super().start(bus)
+        try:
+            self._watch = bus.watch_alive(self.body_name, self._on_body)
+        except Exception:
+            self.stop()
+            raise
+
+    def stop(self) -> None:
+        if self._watch is not None:
+            self._watch.close()
+            self._watch = None
+        super().stop()
+
+    def requests(self):
+        return {"lookup": self.lookup, "by_effect": self.by_effect, "list": self.list,
+                "versions": self.versions, "history": self.history, "catalog": self.catalog,
+                "commit": self.commit, "undo": self.undo, "use_version": self.use_version,
+                "primitives": self.primitives, "announce": self.announce}
+
+    def subscriptions(self):
+        return {event_key(self.body_name, "primitives"): self._on_primitives_event}
+
+    # --- the body's primitives ------------------------------------------------------------------
+
+    def _on_body(self, name: str, alive: bool) -> None:
+        if not alive:
+            with self._lock:
+                self._performable = frozenset()
+            return
+        try:
+            info = self.call(self.body_name, "info", timeout=5.0)
+        except MinidiarcError as e:
+            log.warning("actiondb: the body came up but did not say what it can do: %s", e)
+            return
+        self._record_announcement(info.body.get("primitives", []))
+
+    def _on_primitives_event(self, key: str, msg: Message) -> None:
+        try:
+            self._record_announcement(msg.body.get("primitives", []))
+        except MinidiarcError as e:
+            log.warning("actiondb: bad primitives announcement: %s", e)
+
+    def _record_announcement(self, items) -> frozenset[str]:
+        if not isinstance(items, list):
+            raise MessageError(f"primitives must be a list of {{name, params}}, found {items!r}")
+        names, announced = set(), {}
+        for item in items:
+            if not isinstance(item, Mapping) or not isinstance(item.get("name"), str):
+                raise MessageError(f"a primitive must be {{name, params: [types]}}, found {item!r}")
+            pname = item["name"]
+            ptypes = item.get("params") or []
+            if not isinstance(ptypes, list) or not all(isinstance(t, str) for t in ptypes):
+                raise MessageError(f"primitive {pname}: params must be a list of type names, found {ptypes!r}")
+            declared = self.store.lookup(pname) if self.store is not None else None
+            if declared is not None and not declared.primitive:
+                log.warning("actiondb: the body announces %s, which is a script here; ignored", pname)
+                continue
+            if declared is None:
+                try:
+                    announced[pname] = ActionScript(
+                        name=pname, params=tuple(Param(f"p{i + 1}", t) for i, t in enumerate(ptypes)),
+                        primitive=True, description="announced by the body")
+                except MinidiarcError as e:
+                    raise MessageError(f"primitive {pname}: {e}") from None
+            names.add(pname)
+        with self._lock:
+            self._announced = announced
+            self._performable = frozenset(names)
+        return self._performable
+
+    def announce(self, msg: Message):
+        return {"performable": sorted(self._record_announcement(msg.field("primitives", list)))}
+
+    def primitives(self, msg: Message):
+        with self._lock:
+            declared = sorted(n for n in self.store.names() if self.store.lookup(n).primitive)
+            return {"declared": declared, "announced": sorted(self._announced),
+                    "performable": sorted(self._performable)}
+
+    # --- reading ----------------------------------------------------------------------------------
+
+    def _script(self, name: str) -> ActionScript | None:
+        return self.store.lookup(name) or self._announced.get(name)
+
+    def _live(self, name: str) -> list[tuple[int, int]]:
+        return live_entries(self.store.history(name))
+
+    def lookup(self, msg: Message):
+        as_of = msg.field("as_of", (int, type(None)), None)
+        partial = msg.field("partial", bool, False)
+        if "goal" in msg.body:
+            goal = msg.formula("goal")
+            name = goal.functor
+        else:
+            goal, name = None, _name(msg)
+        with self._lock:
+            store = self.store
+            if name not in store:
+                announced = self._announced.get(name)
+                if announced is None:
+                    return {"found": False, "known": False, "name": name,
+                            "why": f"no script or primitive named {name!r}"}
+                why = fits(store.types, announced, goal) if goal is not None else None
+                if why:
+                    return {"found": False, "known": True, "name": name, "why": why}
+                return self._found(announced, None, 0, name, goal)
+            candidates = [(store.version(name, n), since) for n, since in reversed(self._live(name))]
+            if as_of is not None:  # a script written at as_of calls the versions no newer than it, first
+                candidates = ([c for c in candidates if c[1] <= as_of] + [c for c in candidates if c[1] > as_of])
+            whys = []
+            for version, since in candidates:
+                why = fits(store.types, version.script, goal) if goal is not None else None
+                if why is None:
+                    return self._found(version.script, version, since, name, goal)
+                if partial and len(goal.args) < len(version.script.params):
+                    binding = partial_binding(store.types, version.script, goal)
+                    if binding is not None:
+                        return self._found(version.script, version, since, name, binding=binding)
+                whys.append(why)
+            return {"found": False, "known": True, "name": name, "why": "; ".join(dict.fromkeys(whys))}
+
+    def _found(self, script: ActionScript, version: Version | None, since: int, name: str,
+               goal: Compound | None = None, binding: dict | None = None):
+        if binding is None and goal is not None:
+            binding = script.binding(goal)
+        return {"found": True, "binding": {str(k): str(v) for k, v in (binding or {}).items()}, "known": True, "name": name, "script": codec.to_dict(script),
+                "version": version.number if version else 0, "since": since,
+                "primitive": script.primitive, "performable": script.primitive and name in self._performable,
+                "versions": len(self.store.live_versions(name)) if name in self.store else 1}
+
+    def by_effect(self, msg: Message):
+        goal = msg.formula("goal")
+        with self._lock:
+            matches = []
+            for script, theta in self.store.by_effect(goal):
+                params = set(script.variables)
+                binding = {str(v): str(t) for v, t in theta.items() if v in params}
+                matches.append({"script": codec.to_dict(script), "version": self.store.current(script.name).number,
+                                "binding": binding})
+            return {"matches": matches}
+
+    def list(self, msg: Message):
+        with self._lock:
+            out = []
+            for name in sorted(set(self.store.names()) | set(self._announced)):
+                s = self._script(name)
+                out.append({"name": name, "head": str(s.head), "primitive": s.primitive,
+                            "performable": s.primitive and name in self._performable,
+                            "steps": len(s.steps),
+                            "versions": len(self.store.live_versions(name)) if name in self.store else 1,
+                            "script": codec.to_dict(s)})
+            return {"scripts": out}
+
+    def versions(self, msg: Message):
+        name = _name(msg)
+        every = msg.field("all", bool, False)
+        with self._lock:
+            try:
+                current = self.store.current(name)
+            except NotFoundError:
+                raise NotFoundError(f"no script named {name!r}") from None
+            live = dict(self._live(name))
+            chosen = self.store.all_versions(name) if every else self.store.live_versions(name)
+            return {"name": name, "current": current.number,
+                    "versions": [{"number": v.number, "seq": v.seq, "event": v.event, "live": v.number in live,
+                                  "since": live.get(v.number), "script": codec.to_dict(v.script),
+                                  "meta": _jsonable(v.meta)} for v in chosen]}
+
+    def history(self, msg: Message):
+        name = _name(msg) if "name" in msg.body else None
+        with self._lock:
+            return {"records": [_jsonable(r) for r in self.store.history(name)]}
+
+    def catalog(self, msg: Message):
+        """Everything the operators need: the types and the current scripts, at one seq."""
+        with self._lock:
+            store = self.store
+            scripts = [codec.to_dict(store.lookup(n)) for n in store.names()]
+            scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
+            return {"seq": store.seq, "types": store.types.to_dict(), "scripts": scripts,
+                    "versions": {n: store.current(n).number for n in store.names()}}
+
+    # --- writing ----------------------------------------------------------------------------------
+
+    def commit(self, msg: Message):
+        script = codec.from_dict(msg.field("script", dict), "the committed script")
+        base = msg.field("base", (int, type(None)))
+        meta = msg.field("meta", dict, {})
+        with self._lock:
+            store = self.store
+            current = store.current(script.name) if script.name in store else None
+            now = current.number if current else None
+            if now != base:
+                return {"committed": False, "conflict": True, "current": now, "seq": store.seq,
+                        "why": f"{script.name} is at version {now}, the change was made against {base}"}
+            decision = decide(current.script if current else None, script)
+            if decision is Decision.UNCHANGED:
+                return {"committed": False, "conflict": False, "decision": decision.value,
+                        "version": now, "replaced": now, "current": now, "seq": store.seq}
+            version = store.add(script, dict(meta))
+            out = {"committed": True, "conflict": False, "decision": decision.value, "version": version.number,
+                   "replaced": now, "current": version.number, "seq": store.seq}
+        self._changed(script.name, version.number, decision.value, meta)
+        return out
+
+    def undo(self, msg: Message):
+        name = _name(msg) if "name" in msg.body else None
+        with self._lock:
+            store = self.store
+            records = store.history(name)
+            if not records:
+                raise NotFoundError("there is no change to undo" if name is None
+                                    else f"{name} has no change to undo")
+            last = records[-1]
+            target = last["name"]
+            mine = store.history(target)
+            if last["event"] == "import" or len(mine) < 2:
+                raise StoreError(f"{target} is as it was first stored; there is nothing to undo")
+            before = live_entries(mine[:-1])
+            if not before:
+                raise StoreError(f"{target} was taught new; undoing that (forgetting it) is not supported yet")
+            version = store.restore(target, before, {"undo": last["seq"], **_caller_meta(msg)})
+        self._changed(target, version.number, "restore", {"undo": last["seq"]})
+        return {"name": target, "undone": _jsonable(last), "version": version.number,
+                "script": codec.to_dict(version.script)}
+
+    def use_version(self, msg: Message):
+        name = _name(msg)
+        number = msg.field("number", (int, type(None)), None)
+        with self._lock:
+            store = self.store
+            current = store.current(name)
+            if number is None:
+                live = [n for n, _ in self._live(name)]
+                older = [n for n in live if n != current.number]
+                if older:
+                    number = older[-1]
+                elif current.number > 1:
+                    number = current.number - 1
+                else:
+                    raise StoreError(f"{name} has only one version")
+            if number == current.number:
+                return {"name": name, "version": number, "script": codec.to_dict(current.script), "unchanged": True}
+            version = store.make_current(name, number, _caller_meta(msg))
+        self._changed(name, version.number, "restore", {"use_version": number})
+        return {"name": name, "version": version.number, "script": codec.to_dict(version.script)}
+
+    def _changed(self, name: str, version: int, decision: str, meta: Mapping) -> None:
+        try:
+            self.emit(CHANGED, CHANGED, {"name": name, "version": version, "decision": decision,
+                                         "seq": self.store.seq, "meta": _jsonable(dict(meta))})
+        except MinidiarcError as e:
+            log.warning("actiondb: could not publish the change of %s: %s", name, e)
+
+
+def _caller_meta(msg: Message) -> dict:
+    meta = msg.body.get("meta")
+    return dict(meta) if isinstance(meta, Mapping) else {}
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, Mapping):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, (str, int, float, bool)) or value is None:
+        return value
+    return str(value)

@@ -1,0 +1,448 @@
+"""The goal manager: receives goals, keeps the beliefs, decides what to do and says why it could not.
+
+Every goal gets an id (``g1``, ``g2`` ...) and a status published on ``goals/events/status``
+(accepted → running → succeeded | failed | cancelled). Two kinds of goal:
+
+- **Action goals** (``pass(self,brad,knife)``) and **state goals** (``holding(self,knife)``) change the
+  world. They are carried out one at a time, in order, by the manager's runner thread: the action is
+  selected by name and argument types (the newest live version that fits) or, for a state goal, by
+  effect (a script whose success post-conditions unify with it); its pre-conditions are checked
+  against the beliefs (grounded with the binding); the sequencer runs it; on success its success
+  post-conditions are asserted (``not(F)`` retracts F), on failure its failure post-conditions.
+- **Conversational goals** (the vocabulary of :mod:`minidiarc.agent.vocabulary`: describe, modify,
+  learn, list, query, explain, what changed, undo, use an old version, answer, cancel) are answered at
+  once on a request thread, also while an action goal runs.
+
+Every result is ``{id, goal, speaker, status, justification, reply}``: the justification is a
+predicate (``succeeded(G)``, ``cancelled(G)`` or ``cannot(G,because(REASON))``), the reply the payload
+the language component renders (the script to describe, the modification's outcome, the answer to a
+query ...).
+
+Requests:
+
+============  =====================================================  =====================================
+``submit``    ``goal``, ``speaker`` (optional), ``wait`` (default      the result (``wait``), or ``id`` and
+              true), ``timeout`` (seconds, default 600)              ``status`` ``accepted``
+``result``    ``id``, ``timeout`` (seconds to wait, default 0)        the result (``status`` may be running)
+``cancel``    ``id`` (optional: the running goal and the queue)       ``cancelled`` (ids)
+``beliefs``   --                                                     ``facts``
+``believes``  ``formulas``                                           ``values`` (one bool each)
+``believe``   ``formulas`` (``not(F)`` retracts F)                   ``added``, ``retracted``
+============  =====================================================  =====================================
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+import queue
+import threading
+import time
+from concurrent.futures import Future, TimeoutError as FutureTimeout
+from dataclasses import dataclass, field
+from typing import Any, Iterable
+
+from minidiarc.agent import codec, vocabulary as V
+from minidiarc.agent.component import Component
+from minidiarc.agent.errors import BusTimeoutError, MessageError, MinidiarcError, RemoteError
+from minidiarc.agent.messages import Message
+from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, substitute, unify
+from minidiarc.components.goals.beliefs import Beliefs
+from minidiarc.components.goals.justification import error_reply, from_error
+
+log = logging.getLogger(__name__)
+
+RUN_TIMEOUT = 3600.0
+"""Seconds the manager waits for the sequencer (its liveliness ends the wait at once if it dies)."""
+
+KEEP = 1000
+"""Finished goals remembered for ``result``."""
+
+
+@dataclass
+class Goal:
+    id: str
+    goal: Compound
+    speaker: str
+    status: V.Status = V.Status.ACCEPTED
+    justification: Compound | None = None
+    reply: dict = field(default_factory=dict)
+    done: Future = field(default_factory=Future)
+    cancel: threading.Event = field(default_factory=threading.Event)
+    created: float = field(default_factory=time.time)
+
+    def result(self) -> dict:
+        return {"id": self.id, "goal": str(self.goal), "speaker": self.speaker, "status": self.status.value,
+                "justification": str(self.justification) if self.justification is not None else None,
+                "reply": self.reply}
+
+
+class GoalManager(Component):
+    name = V.GOALS
+    workers = 8
+
+    def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None):
+        super().__init__(name)
+        self.initial = [parse_term(f) if isinstance(f, str) else f for f in facts]
+        self.beliefs = Beliefs(self.initial)
+        self._ids = itertools.count(1)
+        self._goals: dict[str, Goal] = {}
+        self._lock = threading.Lock()
+        self._queue: queue.SimpleQueue = queue.SimpleQueue()
+        self._runner: threading.Thread | None = None
+        self._running: Goal | None = None
+        self.last_failure: dict | None = None
+        self.last_change: dict | None = None
+
+    # --- lifecycle ------------------------------------------------------------------------------
+
+    def setup(self) -> None:
+        self._queue = queue.SimpleQueue()
+        self._runner = threading.Thread(target=self._run_goals, name=f"{self.name}-runner", daemon=True)
+        self._runner.start()
+
+    def teardown(self) -> None:
+        self._queue.put(None)
+        if self._runner is not None:
+            self._runner.join(5.0)
+            self._runner = None
+
+    def requests(self):
+        return {"submit": self.submit, "result": self.result, "cancel": self.cancel_request,
+                "beliefs": self.get_beliefs, "believes": self.believes, "believe": self.believe}
+
+    # --- requests -------------------------------------------------------------------------------
+
+    def submit(self, msg: Message):
+        goal = msg.formula("goal")
+        speaker = msg.field("speaker", str, "")
+        wait = msg.field("wait", bool, True)
+        timeout = msg.field("timeout", (int, float), 600.0)
+        rec = Goal(f"g{next(self._ids)}", goal, speaker)
+        with self._lock:
+            self._goals[rec.id] = rec
+            while len(self._goals) > KEEP:
+                self._goals.pop(next(iter(self._goals)))
+        self._status(rec)
+        if self._is_conversational(goal):
+            self._finish(rec, *self._converse(rec))
+        else:
+            self._queue.put(rec)
+        if not wait:
+            return {"id": rec.id, "goal": str(goal), "status": rec.status.value}
+        try:
+            rec.done.result(timeout)
+        except FutureTimeout:
+            pass
+        return rec.result()
+
+    def result(self, msg: Message):
+        gid = msg.text("id")
+        with self._lock:
+            rec = self._goals.get(gid)
+        if rec is None:
+            raise MessageError(f"no goal with id {gid!r}")
+        try:
+            rec.done.result(msg.field("timeout", (int, float), 0) or 0.0001)
+        except FutureTimeout:
+            pass
+        return rec.result()
+
+    def cancel_request(self, msg: Message):
+        return {"cancelled": self._cancel(msg.field("id", str, None))}
+
+    def get_beliefs(self, msg: Message):
+        return {"facts": [str(f) for f in self.beliefs.facts()]}
+
+    def believes(self, msg: Message):
+        return {"values": [self.beliefs.holds(f) for f in msg.formulas("formulas")]}
+
+    def believe(self, msg: Message):
+        added, removed = self.beliefs.assert_all(msg.formulas("formulas"))
+        return {"added": [str(f) for f in added], "retracted": [str(f) for f in removed]}
+
+    # --- statuses -------------------------------------------------------------------------------
+
+    def _status(self, rec: Goal) -> None:
+        try:
+            self.emit("status", "status", rec.result())
+        except MinidiarcError as e:
+            log.debug("goals: status event: %s", e)
+
+    def _finish(self, rec: Goal, status: V.Status, justification: Compound, reply: dict) -> None:
+        rec.status, rec.justification, rec.reply = status, justification, reply
+        if status is V.Status.FAILED and rec.goal.functor not in (V.EXPLAIN, V.ANSWER):
+            self.last_failure = rec.result()
+        self._status(rec)
+        if not rec.done.done():
+            rec.done.set_result(rec.result())
+
+    def _cancel(self, gid: str | None) -> list[str]:
+        with self._lock:
+            waiting = [g for g in self._goals.values()
+                       if g.status is V.Status.ACCEPTED and not V.Status(g.status).final
+                       and (gid is None or g.id == gid) and not self._is_conversational(g.goal)]
+            running = self._running
+        out = []
+        for g in waiting:
+            g.cancel.set()
+            out.append(g.id)
+        if running is not None and (gid is None or running.id == gid):
+            running.cancel.set()
+            try:
+                self.call(V.SEQUENCER, "cancel", {"id": running.id}, timeout=2.0)
+            except MinidiarcError as e:
+                log.info("goals: could not cancel on the sequencer: %s", e)
+            out.append(running.id)
+        return out
+
+    # --- action and state goals (the runner thread) ---------------------------------------------
+
+    def _run_goals(self) -> None:
+        while True:
+            rec = self._queue.get()
+            if rec is None:
+                return
+            if rec.cancel.is_set():
+                self._finish(rec, V.Status.CANCELLED, V.cancelled(rec.goal), {})
+                continue
+            self._running = rec
+            rec.status = V.Status.RUNNING
+            self._status(rec)
+            try:
+                self._finish(rec, *self._achieve(rec, rec.goal))
+            except Exception as e:  # the runner must survive anything; the goal fails and says why
+                log.exception("goals: %s failed unexpectedly", rec.goal)
+                self._finish(rec, V.Status.FAILED, V.cannot(rec.goal, V.rejected(type(e).__name__)),
+                             {"error": type(e).__name__, "message": str(e)})
+            finally:
+                self._running = None
+
+    def _achieve(self, rec: Goal, goal: Compound):
+        try:
+            found = self.call(V.ACTIONDB, "lookup", {"goal": str(goal)}).body
+        except MinidiarcError as e:
+            return V.Status.FAILED, from_error(goal, e, V.ACTIONDB), error_reply(e)
+        if not found.get("found"):
+            if not found.get("known"):
+                state = self._achieve_state(rec, goal)
+                if state is not None:
+                    return state
+            return (V.Status.FAILED, V.cannot(goal, V.not_know_how(goal.functor)),
+                    {"why": found.get("why", ""), "known": bool(found.get("known"))})
+        return self._achieve_action(rec, goal, found)
+
+    def _achieve_action(self, rec: Goal, goal: Compound, found: dict, top: Compound | None = None):
+        top = top if top is not None else goal
+        script = codec.from_dict(found["script"], f"the script {goal.functor}")
+        info = {"script": script.name, "version": found.get("version"), "goal": str(goal)}
+        if script.primitive and not found.get("performable"):
+            return V.Status.FAILED, V.cannot(top, V.not_capable(script.name)), info
+        binding = script.binding(goal)
+        pre = [substitute(f, binding) for f in script.pre]
+        missing = self.beliefs.missing(pre)
+        if missing:
+            return V.Status.FAILED, V.cannot(top, V.not_believed(missing[0])), {
+                **info, "missing": [str(f) for f in missing]}
+        if rec.cancel.is_set():
+            return V.Status.CANCELLED, V.cancelled(top), info
+        try:
+            ran = self.call(V.SEQUENCER, "run", {"id": rec.id, "goal": str(goal), "script": found["script"],
+                                                 "binding": {str(k): str(v) for k, v in binding.items()},
+                                                 "as_of": found.get("since")}, timeout=RUN_TIMEOUT).body
+        except MinidiarcError as e:
+            return V.Status.FAILED, from_error(top, e, V.SEQUENCER), {**info, **error_reply(e)}
+        info.update({k: ran.get(k) for k in ("failed_step", "path", "trace", "reactions", "reason")})
+        status = V.Status(ran["status"])
+        if status is V.Status.SUCCEEDED:
+            self._effects(script.post, binding, info, "asserted")
+            return status, V.succeeded(top), info
+        if status is V.Status.CANCELLED:
+            return status, V.cancelled(top), info
+        self._effects(script.failure, binding, info, "asserted")
+        reason = V.reason_of(parse_term(ran["justification"]))
+        return status, V.cannot(top, reason), info
+
+    def _effects(self, conds, binding: dict, info: dict, key: str) -> None:
+        fs = [substitute(f, binding) for f in conds]
+        added, removed = self.beliefs.assert_all(f for f in fs if is_ground(f))
+        info[key] = [str(f) for f in added]
+        info["retracted"] = [str(f) for f in removed]
+
+    def _achieve_state(self, rec: Goal, goal: Compound):
+        """A state goal: done if believed; else the first script whose effects give it, run."""
+        if not is_ground(goal):
+            return None
+        try:
+            if self.beliefs.holds(goal):
+                return V.Status.SUCCEEDED, V.succeeded(goal), {"already": True}
+        except MinidiarcError:
+            return None
+        try:
+            matches = self.call(V.ACTIONDB, "by_effect", {"goal": str(goal)}).body["matches"]
+        except MinidiarcError as e:
+            return V.Status.FAILED, from_error(goal, e, V.ACTIONDB), error_reply(e)
+        for m in matches:
+            script = codec.from_dict(m["script"], "a script found by effect")
+            binding = {Var(k[1:]): parse_term(v) for k, v in m["binding"].items()}
+            action = Compound(script.name, tuple(substitute(v, binding) for v in script.variables))
+            if not is_ground(action):
+                continue
+            try:
+                found = self.call(V.ACTIONDB, "lookup", {"goal": str(action)}).body
+            except MinidiarcError as e:
+                return V.Status.FAILED, from_error(goal, e, V.ACTIONDB), error_reply(e)
+            if found.get("found"):
+                status, just, info = self._achieve_action(rec, action, found, top=goal)
+                info["via"] = str(action)
+                return status, just, info
+        return None
+
+    # --- conversational goals (answered at once) -------------------------------------------------
+
+    @staticmethod
+    def _is_conversational(goal: Compound) -> bool:
+        return goal.functor in V.SPECIAL_GOALS
+
+    def _converse(self, rec: Goal):
+        goal = rec.goal
+        handler = {V.DESCRIBE: self._describe, V.MODIFY: self._modify, V.LEARN: self._learn,
+                   V.LIST: self._list, V.QUERY: self._query, V.EXPLAIN: self._explain,
+                   V.WHAT_CHANGED: self._what_changed, V.UNDO: self._undo, V.USE_OLD: self._use_old,
+                   V.ANSWER: self._answer, V.CANCEL: self._cancel_goal}[goal.functor]
+        try:
+            return handler(goal, rec)
+        except MinidiarcError as e:
+            return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), error_reply(e)
+
+    def _ok(self, goal: Compound, reply: dict):
+        return V.Status.SUCCEEDED, V.succeeded(goal), reply
+
+    def _fail(self, goal: Compound, e: MinidiarcError, component: str, name: str | None = None):
+        return V.Status.FAILED, from_error(goal, e, component, name), error_reply(e)
+
+    @staticmethod
+    def _args(goal: Compound, n: tuple[int, ...]) -> tuple:
+        if len(goal.args) not in n:
+            raise MessageError(f"{goal.functor} takes {' or '.join(map(str, n))} argument(s), {goal} has "
+                               f"{len(goal.args)}")
+        return goal.args
+
+    def _describe(self, goal: Compound, rec: Goal):
+        _, what = self._args(goal, (2,))
+        if type(what) is Var:
+            raise MessageError(f"describeAction needs the action to describe, found {what}")
+        name = what.name if type(what) is Const else what.functor
+        body: dict[str, Any] = {"name": name}
+        if type(what) is Compound and what.args:
+            body = {"goal": str(what), "partial": True}
+        try:
+            found = self.call(V.ACTIONDB, "lookup", body).body
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB, name)
+        if not found.get("found"):
+            return V.Status.FAILED, V.cannot(goal, V.not_know_how(name)), {"why": found.get("why", "")}
+        return self._ok(goal, {"script": found["script"], "goal": str(what), "binding": found.get("binding", {}),
+                               "version": found.get("version"), "primitive": found.get("primitive")})
+
+    def _modify(self, goal: Compound, rec: Goal):
+        return self._change(goal, rec, "modify", goal.args[0].functor
+                            if goal.args and type(goal.args[0]) is Compound else None)
+
+    def _learn(self, goal: Compound, rec: Goal):
+        return self._change(goal, rec, "learn", None)
+
+    def _change(self, goal: Compound, rec: Goal, kind: str, target: str | None):
+        name = target
+        if kind == "modify" and len(goal.args) == 4 and type(goal.args[1]) is Compound:
+            name = goal.args[1].functor  # "like": the base must be known
+        try:
+            out = dict(self.call(V.MODIFIER, kind, {"predicate": str(goal), "meta": {"speaker": rec.speaker,
+                                                                                  "goal": rec.id}},
+                                 timeout=30.0).body)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.MODIFIER, name)
+        self.last_change = {"goal": str(goal), "outcome": out}
+        return self._ok(goal, out)
+
+    def _list(self, goal: Compound, rec: Goal):
+        try:
+            return self._ok(goal, dict(self.call(V.ACTIONDB, "list").body))
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB)
+
+    def _query(self, goal: Compound, rec: Goal):
+        _, f = self._args(goal, (2,))
+        if type(f) is not Compound:
+            raise MessageError(f"queryState needs a formula such as holding(self,?x), found {f}")
+        inner = f.args[0] if is_negation(f) else f
+        reply: dict[str, Any] = {"formula": str(f)}
+        world_known = None
+        try:
+            world_known = inner.functor in self.call(V.BODY, "info", timeout=2.0).body.get("predicates", ())
+        except MinidiarcError as e:
+            reply["world_error"] = str(V.not_responding(V.BODY)) if isinstance(e, BusTimeoutError) else str(e)
+        reply["world_known"] = bool(world_known)
+        if is_ground(f):
+            reply["believed"] = self.beliefs.holds(f)
+            reply["world"] = None
+            if world_known:
+                try:
+                    reply["world"] = self.call(V.BODY, "holds", {"formula": str(f)}, timeout=5.0).body["value"]
+                except MinidiarcError as e:
+                    reply["world_error"] = str(e)
+            return self._ok(goal, reply)
+        if is_negation(f):
+            raise MessageError(f"a query with variables must be positive, found {f}")
+        reply["believed"] = [str(b) for b in self.beliefs.query(f)]
+        reply["world"] = None
+        if world_known:
+            try:
+                facts = self.call(V.BODY, "facts", timeout=5.0).body["facts"]
+                reply["world"] = [t for t in facts if unify(f, parse_term(t)) is not None]
+            except MinidiarcError as e:
+                reply["world_error"] = str(e)
+        return self._ok(goal, reply)
+
+    def _explain(self, goal: Compound, rec: Goal):
+        last = self.last_failure
+        if last is None:
+            return self._ok(goal, {"failure": None})
+        return V.Status.SUCCEEDED, parse_term(last["justification"]), {"failure": last}
+
+    def _what_changed(self, goal: Compound, rec: Goal):
+        return self._ok(goal, {"change": self.last_change})
+
+    def _undo(self, goal: Compound, rec: Goal):
+        args = self._args(goal, (1, 2))
+        body = {"meta": {"speaker": rec.speaker, "goal": rec.id}}
+        name = None
+        if len(args) == 2:
+            name = args[1].name if type(args[1]) is Const else getattr(args[1], "functor", None)
+            if name is None:
+                raise MessageError(f"undo needs the name of an action, found {args[1]}")
+            body["name"] = name
+        try:
+            out = dict(self.call(V.ACTIONDB, "undo", body).body)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB, name)
+        self.last_change = {"goal": str(goal), "outcome": out}
+        return self._ok(goal, out)
+
+    def _use_old(self, goal: Compound, rec: Goal):
+        _, what = self._args(goal, (2,))
+        name = what.name if type(what) is Const else getattr(what, "functor", None)
+        if name is None:
+            raise MessageError(f"useOldVersion needs the name of an action, found {what}")
+        try:
+            out = dict(self.call(V.ACTIONDB, "use_version", {"name": name, "meta": {"speaker": rec.speaker}}).body)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB, name)
+        self.last_change = {"goal": str(goal), "outcome": out}
+        return self._ok(goal, out)
+
+    def _answer(self, goal: Compound, rec: Goal):
+        return (V.Status.FAILED, V.cannot(goal, V.NOTHING_TO_CONFIRM), {"message": "nothing to confirm"})
+
+    def _cancel_goal(self, goal: Compound, rec: Goal):
+        return self._ok(goal, {"cancelled": self._cancel(None)})

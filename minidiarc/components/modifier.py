@@ -1,0 +1,194 @@
+"""The modifier: changes a script the way a person asked, by the paper's flow.
+
+1. **fetch** -- a ``catalog`` snapshot from the action database (its types and current scripts, and the
+   version number of each, at one store seq);
+2. **copy** -- the scripts become immutable kernel values in a scratch catalog; nothing the modifier does
+   can touch the database;
+3. **apply** -- the kernel's operators (:func:`~minidiarc.agent.operators.apply_modification`: grounding
+   by the target's binding, first match, recursion into sub-scripts, lifting of what is stored);
+4. **compare** -- :func:`~minidiarc.agent.decision.decide`: retain the original beside the new version
+   when the signature, pre-conditions or effects changed, else overwrite it;
+5. **store** -- ``commit`` to the action database, naming the version the change was made against.
+   If that version is no longer current (someone else changed the script meanwhile), the commit is
+   refused and the modifier starts again from a fresh snapshot, so concurrent changes are all applied.
+
+``learnAction(self,GOAL,steps(S1,...,Sn))`` is taught the same way: parameters from GOAL's arguments
+(their types from the type system), the ground steps lifted onto them, then compare and store.
+
+Requests:
+
+==========  =====================================================  =============================================
+``modify``  ``predicate`` (``modifyAction(...)``), ``meta``          the outcome: ``decision``, ``name``,
+            (optional), ``dry_run`` (optional)                     ``version``, ``replaced``, ``changes``,
+                                                                   ``path``, ``binding``, ``based_on``,
+                                                                   ``users``, ``before``, ``after``, ``seq``
+``learn``   ``predicate`` (``learnAction(...)``), ``meta``           the same shape (``decision`` create/retain/...)
+==========  =====================================================  =============================================
+
+A modification that cannot be made is an error reply naming the kernel's error class
+(``NoMatchError``, ``UnknownActionError``, ``ArgumentTypeError`` ...) and its message; the database is
+unchanged.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+from minidiarc.agent import codec
+from minidiarc.agent.component import Component
+from minidiarc.agent.decision import Decision, decide
+from minidiarc.agent.errors import (MalformedModificationError, MessageError, ModificationError, StoreError)
+from minidiarc.agent.messages import Message
+from minidiarc.agent.modification import Modification, parse_modification
+from minidiarc.agent.operators import Change, ModResult, apply_modification
+from minidiarc.agent.script import ActionScript, Param, check_script
+from minidiarc.agent.store import MemoryCatalog
+from minidiarc.agent.terms import Compound, Const, Var, substitute
+from minidiarc.agent.types import types_from_dict
+from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
+
+log = logging.getLogger(__name__)
+
+MAX_ATTEMPTS = 8
+"""Fresh snapshots tried before a change that keeps meeting concurrent changes gives up."""
+
+
+class Snapshot(MemoryCatalog):
+    """A copy of the action database's current scripts: the catalog the operators work on."""
+
+    def __init__(self, reply: Message):
+        body = reply.body
+        super().__init__(types_from_dict(body["types"], "the action database's types"),
+                         [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
+        self.seq = body["seq"]
+        self.versions: dict[str, int] = dict(body["versions"])
+
+
+def change_dict(c: Change) -> dict:
+    return {"op": c.op, "part": c.part, "script": c.script, "index": c.index,
+            "old": str(c.old) if c.old is not None else None, "new": str(c.new) if c.new is not None else None,
+            "anchor": str(c.anchor) if c.anchor is not None else None, "side": c.side}
+
+
+class Modifier(Component):
+    """Turns ``modifyAction``/``learnAction`` goals into new script versions in the action database."""
+
+    name = MODIFIER
+    workers = 2
+
+    def __init__(self, name: str | None = None, actiondb: str = ACTIONDB):
+        super().__init__(name)
+        self.actiondb = actiondb
+
+    def requests(self):
+        return {"modify": self.modify, "learn": self.learn}
+
+    # --- the flow -------------------------------------------------------------------------------
+
+    def fetch(self) -> Snapshot:
+        return Snapshot(self.call(self.actiondb, "catalog", timeout=10.0))
+
+    def store(self, script: ActionScript, base: int | None, meta: dict) -> Message:
+        return self.call(self.actiondb, "commit", {"script": codec.to_dict(script), "base": base, "meta": meta},
+                         timeout=10.0)
+
+    def modify(self, msg: Message):
+        mod = parse_modification(msg.formula("predicate"))
+        meta = _meta(msg, str(mod))
+        dry_run = msg.field("dry_run", bool, False)
+        for _ in range(MAX_ATTEMPTS):
+            catalog = self.fetch()                                   # fetch (and copy)
+            result = apply_modification(mod, catalog)                # apply
+            decision = decide(result.original, result.script)        # compare
+            base = catalog.versions.get(result.script.name) if result.original is not None else None
+            if decision is Decision.UNCHANGED or dry_run:
+                return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run)
+            reply = self.store(result.script, base, meta)            # store
+            if reply.body.get("conflict"):
+                log.info("modifier: %s changed meanwhile (%s); trying again", result.script.name,
+                         reply.body.get("why"))
+                continue
+            return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
+                            catalog, reply.body.get("seq"))
+        raise StoreError(f"{mod.target.functor} kept changing while the modification was made; "
+                         f"gave up after {MAX_ATTEMPTS} attempts")
+
+    def learn(self, msg: Message):
+        goal = msg.formula("predicate")
+        meta = _meta(msg, str(goal))
+        for _ in range(MAX_ATTEMPTS):
+            catalog = self.fetch()
+            script = learned_script(goal, catalog)
+            original = catalog.lookup(script.name)
+            if original is not None and original.primitive:
+                raise ModificationError(f"{script.name} is a primitive of the body; a script cannot replace it")
+            check_script(script, catalog.types, catalog.lookup, catalog.names())
+            decision = decide(original, script)
+            base = catalog.versions.get(script.name) if original is not None else None
+            result = ModResult(None, original, script, _step_changes(script), (script.name,),
+                               dict(zip(script.variables, goal.args[1].args)))
+            if decision is Decision.UNCHANGED:
+                return _outcome(result, decision, base, base, catalog, catalog.seq)
+            reply = self.store(script, base, meta)
+            if reply.body.get("conflict"):
+                continue
+            return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
+                            catalog, reply.body.get("seq"))
+        raise StoreError(f"{goal.args[1].functor} kept changing while it was taught; gave up")
+
+
+def _meta(msg: Message, predicate: str) -> dict:
+    meta = msg.field("meta", dict, {})
+    return {**meta, "predicate": predicate}
+
+
+def learned_script(goal: Compound, catalog: MemoryCatalog) -> ActionScript:
+    """The script ``learnAction(self,GOAL,steps(S1,...,Sn))`` teaches: one parameter per argument of GOAL
+    (named after its type: ``obj``, ``obj2`` ...; typed by the type system), the steps lifted onto them."""
+    if goal.functor != LEARN or len(goal.args) != 3:
+        raise MalformedModificationError(f"expected learnAction(self,GOAL,steps(S1,...,Sn)), found {goal}")
+    _, head, steps = goal.args
+    if type(head) is not Compound:
+        raise MalformedModificationError(f"the action to learn must be a goal such as wave(self,brad), found {head}")
+    if type(steps) is not Compound or steps.functor != "steps" or not steps.args:
+        raise MalformedModificationError(f"the steps must be steps(S1,...,Sn) with at least one step, found {steps}")
+    types = catalog.types
+    params, lift, seen = [], {}, {}
+    for i, arg in enumerate(head.args):
+        if type(arg) is Var:
+            raise MalformedModificationError(f"argument {i + 1} of {head} must be a name, not a variable")
+        if arg in lift:
+            raise MalformedModificationError(f"{head} names {arg} twice; each argument becomes one parameter")
+        ptype = types.type_of(arg, {}, where=f"argument {i + 1} of {head}")
+        stem = {"agent": "act", "object": "obj"}.get(ptype, ptype)
+        seen[stem] = seen.get(stem, 0) + 1
+        pname = stem if seen[stem] == 1 else f"{stem}{seen[stem]}"
+        params.append(Param(pname, ptype))
+        lift[arg] = Var(pname)
+    body = []
+    for s in steps.args:
+        if type(s) is not Compound:
+            raise MalformedModificationError(f"a step must be an action such as graspObj(self,knife), found {s}")
+        body.append(substitute(s, lift))
+    return ActionScript(name=head.functor, params=tuple(params), steps=tuple(body))
+
+
+def _step_changes(script: ActionScript) -> tuple[Change, ...]:
+    return tuple(Change("insert", "steps", script.name, i, None, s) for i, s in enumerate(script.steps))
+
+
+def _outcome(result: ModResult, decision: Decision, version: int | None, replaced: int | None,
+             catalog: Snapshot, seq: int | None, dry_run: bool = False) -> dict[str, Any]:
+    name = result.script.name
+    users = sorted(n for n in catalog.names()
+                   if n != name and any(s.functor == name for s in catalog.lookup(n).steps))
+    return {"decision": decision.value, "name": name, "version": version, "replaced": replaced,
+            "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run,
+            "predicate": str(result.modification) if result.modification is not None else None,
+            "changes": [change_dict(c) for c in result.changes], "path": list(result.path),
+            "binding": {str(k): str(v) for k, v in result.binding.items()},
+            "based_on": result.based_on.name if result.based_on is not None else None,
+            "users": users, "seq": seq,
+            "before": codec.to_dict(result.original) if result.original is not None else None,
+            "after": codec.to_dict(result.script)}
