@@ -107,9 +107,67 @@ def cmd_eval(args) -> int:
     return 0 if report.ok else 1
 
 
+# --- up / component -----------------------------------------------------------------------------------
+
+def _wait_for_interrupt() -> None:
+    import signal
+    import threading
+    stop = threading.Event()
+    previous = signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    try:
+        while not stop.wait(0.2):
+            pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def cmd_up(args) -> int:
+    from .bus import config_from_file
+    from .launcher import Agent
+    zconf = config_from_file(args.zenoh_config) if args.zenoh_config else None
+    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf,
+                        agent=args.agent)
+    try:
+        where = f"router tcp/127.0.0.1:{agent.config['router']}" if args.processes else "one process"
+        console.print(f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) "
+                      f"is up; Ctrl-C stops it", markup=False)
+        _wait_for_interrupt()
+    finally:
+        agent.stop()
+    return 0
+
+
+def cmd_component(args) -> int:
+    import threading
+    from .bus import Bus, client_config, config_from_file
+    from .component import serve_component
+    from .launcher import BUILDERS, build_component, initial_facts
+    if args.name not in BUILDERS:
+        return fail(f"unknown component {args.name!r}; components: {', '.join(BUILDERS)}")
+    if bool(args.connect) == bool(args.zenoh_config):
+        return fail("give exactly one of --connect tcp/127.0.0.1:PORT (the agent's router) or --zenoh-config FILE")
+    config = {"robot": args.robot, "facts": initial_facts(args.robot)}
+    if args.name == "actiondb":
+        from minidiarc.components.actiondb import default_db_dir
+        config["db"] = args.db or str(default_db_dir(args.robot))
+    zconf = config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect)
+    component = build_component(args.name, config)
+    import signal
+    stop = threading.Event()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
+    with Bus(args.agent, zconf) as bus:
+        console.print(f"component {args.name} of agent {args.agent!r} is up; Ctrl-C stops it", markup=False)
+        serve_component(component, bus, stop)
+    return 0
+
+
 # --- the table ----------------------------------------------------------------------------------------
 
-COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval}
+COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up": cmd_up,
+            "component": cmd_component}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -132,6 +190,21 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--scripts", type=int, default=50)
     e.add_argument("--mods", type=int, default=9)
     e.add_argument("--seed", type=int, default=0)
+
+    u = sub.add_parser("up", help="run the whole agent until Ctrl-C")
+    u.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    u.add_argument("--processes", action="store_true", help="each component in its own OS process")
+    u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
+    u.add_argument("--agent", default="robot", help="the agent's name on the bus")
+    u.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file of your own (one process)")
+
+    c = sub.add_parser("component", help="run one component, joining an agent elsewhere")
+    c.add_argument("name", metavar="NAME", help="actiondb, modifier, goals, sequencer or body")
+    c.add_argument("--agent", default="robot", help="the agent's name on the bus")
+    c.add_argument("--connect", metavar="EP", help="the agent's router, tcp/127.0.0.1:PORT")
+    c.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file of your own")
+    c.add_argument("--robot", default="pr2", help="the robot configuration (body, initial facts)")
+    c.add_argument("--db", help="the store directory (actiondb)")
     return p
 
 

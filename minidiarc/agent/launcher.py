@@ -260,6 +260,14 @@ class Agent:
     def beliefs(self) -> frozenset[Compound]:
         return frozenset(parse_term(t) for t in self.call(V.GOALS, "beliefs").body["facts"])
 
+    def believes(self, formula: Compound | str) -> bool:
+        """Whether the goal manager believes ``formula`` (closed world: ``not(F)`` when F is not believed)."""
+        return bool(self.call(V.GOALS, "believes", {"formulas": [str(formula)]}).body["values"][0])
+
+    def snapshot(self, path: str | os.PathLike) -> Path:
+        """Write a PNG picture of the scene to ``path``."""
+        return Path(self.call(V.BODY, "snapshot", {"path": str(Path(path).resolve())}).body["path"])
+
     def script(self, name: str) -> dict:
         """The current version of a script, as a codec dict."""
         found = self.call(V.ACTIONDB, "lookup", {"name": name}).body

@@ -1,10 +1,11 @@
 """The sequencer: runs a bound action script step by step.
 
 A step is grounded with the script's binding and looked up in the action database (as of the seq its
-script was written at, so a script keeps calling the versions it was written against). A primitive goes
-to the body (``perform``); a step naming a script recurses into it, with that script's own pre-condition
-check against the goal manager's beliefs first, and its own success post-conditions (or, when it
-fails, its failure post-conditions) asserted into those beliefs afterwards. The top-level script's
+script was written at, so a script keeps calling the versions it was written against). Every step's
+callee -- primitive or script -- has its pre-conditions checked against the goal manager's beliefs
+first, and its success post-conditions (or, when it fails, its failure post-conditions) asserted into
+those beliefs afterwards (the pr2's primitives declare no effects, the nao's do). A primitive goes to
+the body (``perform``); a step naming a script recurses into it. The top-level script's
 pre-conditions and effects are the goal manager's business; ``run`` carries out its steps.
 
 **Operating conditions** are the conditions of every script on the way down from the top. Those whose
@@ -186,25 +187,28 @@ class Sequencer(Component):
                 if not ok:
                     raise _Failure(step, V.violated(f), path)
         callee = codec.from_dict(found["script"], f"the script {step.functor}")
-        if callee.primitive:
-            watch = [f for f in active if predicate_of(f) in run.body_predicates]
-            self._primitive(run, step, watch, path)
-            return
         binding = callee.binding(step)
         pre = [substitute(f, binding) for f in callee.pre]
         if pre:
             for f, ok in zip(pre, self._believes(pre, step, path)):
                 if not ok:
                     raise _Failure(step, V.not_believed(f), path)
-        self._event(run, step, "started", path)
         try:
-            self._script(run, callee, binding, found.get("since"), active, path, depth + 1)
+            if callee.primitive:
+                own = [substitute(f, binding) for f in callee.operating]
+                watch = [f for f in active + own if predicate_of(f) in run.body_predicates]
+                self._primitive(run, step, watch, path)
+            else:
+                self._event(run, step, "started", path)
+                self._script(run, callee, binding, found.get("since"), active, path, depth + 1)
         except _Failure:
             self._assert(callee.failure, binding, step, path)
-            self._event(run, step, "failed", path)
+            if not callee.primitive:
+                self._event(run, step, "failed", path)
             raise
         self._assert(callee.post, binding, step, path)
-        self._event(run, step, "succeeded", path)
+        if not callee.primitive:
+            self._event(run, step, "succeeded", path)
 
     def _primitive(self, run: _Run, step: Compound, watch: list, path: tuple) -> None:
         self._event(run, step, "started", path)

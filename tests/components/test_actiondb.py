@@ -1,0 +1,130 @@
+"""The action database on the bus: lookup by name, types and effect; versions; commits; primitives."""
+
+from __future__ import annotations
+
+import threading
+
+import pytest
+
+from minidiarc.agent import codec
+from minidiarc.agent.errors import RemoteError
+from minidiarc.agent.store import ScriptStore
+from minidiarc.components.actiondb import ActionDB
+
+from conftest import FakeBody, ask, started
+
+
+@pytest.fixture
+def actiondb(bus, db_dir):
+    with started(bus, ActionDB(db_dir)) as (c,):
+        yield c
+
+
+def commit(bus, script, base, meta=None):
+    return ask(bus, "actiondb", "commit", {"script": codec.to_dict(script), "base": base, "meta": meta or {}}).body
+
+
+def test_lookup_by_name_gives_the_script_as_a_codec_dict(bus, actiondb):
+    r = ask(bus, "actiondb", "lookup", {"name": "pass"}).body
+    assert r["found"] and not r["primitive"] and r["version"] == 1
+    s = codec.from_dict(r["script"])
+    assert s.name == "pass" and [str(x) for x in s.steps][3] == "moveObj(?act1,?obj,forward)"
+
+
+def test_lookup_by_goal_checks_the_argument_types_and_binds(bus, actiondb):
+    r = ask(bus, "actiondb", "lookup", {"goal": "pass(self,brad,knife)"}).body
+    assert r["found"] and r["binding"] == {"?act1": "self", "?act2": "brad", "?obj": "knife"}
+    wrong = ask(bus, "actiondb", "lookup", {"goal": "pass(self,knife,brad)"}).body
+    assert not wrong["found"] and wrong["known"] and "agent" in wrong["why"]
+    arity = ask(bus, "actiondb", "lookup", {"goal": "pass(self,brad)"}).body
+    assert not arity["found"] and "3 argument" in arity["why"]
+    unknown = ask(bus, "actiondb", "lookup", {"goal": "show(self,brad,knife)"}).body
+    assert not unknown["found"] and not unknown["known"]
+
+
+def test_partial_goal_binds_by_type(bus, actiondb):
+    r = ask(bus, "actiondb", "lookup", {"goal": "pass(knife)", "partial": True}).body
+    assert r["found"] and r["binding"] == {"?obj": "knife"}
+
+
+def test_by_effect_unifies_with_success_post_conditions(bus, actiondb):
+    r = ask(bus, "actiondb", "by_effect", {"goal": "holding(brad,knife)"}).body
+    assert [m["script"]["name"] for m in r["matches"]] == ["handOver"]
+    assert r["matches"][0]["binding"] == {"?a2": "brad", "?o1": "knife"}
+    assert ask(bus, "actiondb", "by_effect", {"goal": "on(knife,table)"}).body["matches"] == []
+
+
+def test_a_retained_change_keeps_both_versions_and_the_newest_is_found(bus, actiondb, db_dir):
+    before = ask(bus, "actiondb", "lookup", {"name": "pickUp"}).body
+    new = codec.from_dict(before["script"]).with_conditions(
+        "post", codec.from_dict(before["script"]).post.add(codec.parse_formula("holding(?act1,?obj)")))
+    out = commit(bus, new, before["version"], {"predicate": "test"})
+    assert out["committed"] and out["decision"] == "retain" and out["version"] == 2
+    now = ask(bus, "actiondb", "lookup", {"name": "pickUp"}).body
+    assert now["version"] == 2 and now["script"]["post"] == ["holding(?act1,?obj)"] and now["versions"] == 2
+    old = ask(bus, "actiondb", "lookup", {"name": "pickUp", "as_of": before["since"]}).body
+    assert old["version"] == 1  # a script written before the change keeps calling the original
+    vs = ask(bus, "actiondb", "versions", {"name": "pickUp"}).body
+    assert vs["current"] == 2 and [v["number"] for v in vs["versions"]] == [1, 2]
+    assert ask(bus, "actiondb", "history", {"name": "pickUp"}).body["records"][-1]["event"] == "retain"
+    actiondb.stop()
+    with ScriptStore.open(db_dir, writable=False) as store:  # persisted
+        assert str(next(iter(store.lookup("pickUp").post))) == "holding(?act1,?obj)"
+
+
+def test_a_commit_against_a_stale_version_is_a_conflict(bus, actiondb):
+    cur = ask(bus, "actiondb", "lookup", {"name": "pass"}).body
+    s = codec.from_dict(cur["script"])
+    a = s.with_steps(s.steps[:-1])
+    b = s.with_steps(s.steps[1:])
+    assert commit(bus, a, 1)["committed"]
+    stale = commit(bus, b, 1)
+    assert not stale["committed"] and stale["conflict"] and stale["current"] == 2
+    assert ask(bus, "actiondb", "lookup", {"name": "pass"}).body["script"]["steps"] == [str(x) for x in a.steps]
+
+
+def test_undo_and_use_version(bus, actiondb):
+    cur = ask(bus, "actiondb", "lookup", {"name": "pass"}).body
+    s = codec.from_dict(cur["script"])
+    commit(bus, s.with_steps(s.steps[:-1]), 1)
+    assert len(ask(bus, "actiondb", "lookup", {"name": "pass"}).body["script"]["steps"]) == 4
+    undone = ask(bus, "actiondb", "undo", {}).body
+    assert undone["name"] == "pass" and undone["version"] == 1
+    assert len(ask(bus, "actiondb", "lookup", {"name": "pass"}).body["script"]["steps"]) == 5
+    back = ask(bus, "actiondb", "use_version", {"name": "pass", "number": 2}).body
+    assert back["version"] == 2 and len(back["script"]["steps"]) == 4
+    with pytest.raises(RemoteError, match="NotFoundError"):
+        ask(bus, "actiondb", "use_version", {"name": "pass", "number": 9})
+
+
+def test_the_body_announces_what_it_can_perform(bus, actiondb):
+    assert ask(bus, "actiondb", "primitives").body["performable"] == []
+    with started(bus, FakeBody()):
+        for _ in range(200):
+            if ask(bus, "actiondb", "primitives").body["performable"]:
+                break
+            threading.Event().wait(0.01)
+        prims = ask(bus, "actiondb", "primitives").body
+        assert "findObj" in prims["performable"] and "crouch" not in prims["performable"]
+        assert ask(bus, "actiondb", "lookup", {"goal": "findObj(self,knife)"}).body["performable"] is True
+        assert ask(bus, "actiondb", "lookup", {"goal": "crouch(self)"}).body["performable"] is False
+    for _ in range(200):  # gone: nothing is performable any more
+        if not ask(bus, "actiondb", "primitives").body["performable"]:
+            break
+        threading.Event().wait(0.01)
+    assert ask(bus, "actiondb", "primitives").body["performable"] == []
+
+
+def test_an_announced_primitive_without_a_declaration_is_known(bus, actiondb):
+    ask(bus, "actiondb", "announce", {"primitives": [{"name": "wave", "params": ["agent"]}]})
+    r = ask(bus, "actiondb", "lookup", {"goal": "wave(self)"}).body
+    assert r["found"] and r["primitive"] and r["performable"]
+    assert "wave" in [s["name"] for s in ask(bus, "actiondb", "list").body["scripts"]]
+
+
+def test_list_and_catalog(bus, actiondb):
+    names = [s["name"] for s in ask(bus, "actiondb", "list").body["scripts"]]
+    assert {"pass", "squat", "pickUp", "handOver", "findObj"} <= set(names)
+    cat = ask(bus, "actiondb", "catalog").body
+    assert cat["versions"]["pass"] == 1 and "agent" in cat["types"]["types"]
+    assert len(cat["scripts"]) == len(names)
