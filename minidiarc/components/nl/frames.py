@@ -1,0 +1,262 @@
+"""Reading a verb phrase or a state by the lexicon's frames and templates.
+
+The utterance grammar only says where a verb phrase or a state begins and ends; which action or predicate
+it is, and with which arguments, is decided here, against the lexicon (and the phrases learned in the
+dialogue). A verb phrase matches a frame when its words are the frame's words and its noun phrases fill the
+frame's slots with the right kind of thing; a state matches a predicate template after its auxiliaries
+("must", "no longer need to", "is") are read off as the state's *mode*. When nothing matches, the error
+names the word where matching went furthest, or what is missing.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+from typing import Iterable
+
+from minidiarc.agent.errors import NotUnderstoodError
+from minidiarc.agent.terms import Compound, Const, Term, Var
+
+from .lexicon import Action, Frame, Learned, Lexicon, Slot, Template
+from .tokens import NP_TYPES, Tok, np_term
+
+SELF = Const("self")
+
+_SLOT_TOKENS = {"agent": ("AGENT",), "object": ("OBJ",), "direction": ("DIR",), "bodypart": ("BODY",),
+                "thing": ("AGENT", "OBJ")}
+_SLOT_WORDS = {"agent": "someone", "object": "something", "direction": "a direction", "bodypart": "a body part",
+               "thing": "something"}
+_AUX = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall", "may",
+                  "might", "still", "necessarily", "definitely", "really", "do", "does", "did", "not", "was",
+                  "were", "keep", "stay", "remain", "need", "needs", "always"))
+_NEGATORS = frozenset(("DONT", "NOLONGER", "CANNOT"))
+
+
+def said(toks: Iterable[Tok]) -> str:
+    return " ".join(t.text for t in toks)
+
+
+def _fits(tok: Tok, slot_type: str) -> bool:
+    if tok.type == "TOWARDX":
+        return slot_type == "direction"
+    return tok.type in _SLOT_TOKENS.get(slot_type, ())
+
+
+def _items_with_towards(items: list[Tok]) -> list[Tok]:
+    """'toward' + agent is one direction: toward(brad)."""
+    out, i = [], 0
+    while i < len(items):
+        t = items[i]
+        if t.type == "TOWARD" and i + 1 < len(items) and items[i + 1].type == "AGENT":
+            out.append(Tok("TOWARDX", t.value, f"{t.text} {items[i + 1].text}", t.pos, "", (items[i + 1],)))
+            i += 2
+            continue
+        out.append(t)
+        i += 1
+    return out
+
+
+def _match_frame(frame: Frame, items: list[Tok], missing_ok: bool):
+    """(binding role -> term, None) on success, or (None, depth reached) on failure."""
+    binding: dict[str, Term] = {}
+    k = 0
+    for fi in frame.items[1:]:
+        if k >= len(items):
+            if missing_ok and isinstance(fi, Slot):
+                binding[fi.role] = Var(fi.role)
+                continue
+            if missing_ok:
+                continue
+            return None, k
+        t = items[k]
+        if isinstance(fi, Slot):
+            if not _fits(t, fi.type):
+                return None, k
+            binding[fi.role] = np_term(t)
+        elif t.text != fi:
+            return None, k
+        k += 1
+    if k < len(items):
+        return None, k
+    return binding, None
+
+
+@dataclass
+class Matcher:
+    lexicon: Lexicon
+
+    def actions(self, learned: Learned | None) -> Iterable[Action]:
+        yield from self.lexicon.actions.values()
+        if learned:
+            yield from learned.actions.values()
+
+    def vp(self, toks: list[Tok], actor: Term, text: str, learned: Learned | None = None,
+           missing_ok: bool = False) -> Compound:
+        """The goal a verb phrase names, with ``actor`` as the actor."""
+        head = toks[0]
+        if head.type in ("GENERIC", "GENERICING"):
+            return self.generic(head, actor, text, learned)
+        items = _items_with_towards(toks[1:])
+        best = (-1, None)
+        for action in self.actions(learned):
+            for frame in action.frames:
+                if frame.verb != head.value:
+                    continue
+                binding, depth = _match_frame(frame, items, missing_ok)
+                if binding is not None:
+                    args = []
+                    for role in action.roles:
+                        if role == "actor":
+                            args.append(actor)
+                        else:
+                            args.append(binding.get(role, Var(role)))
+                    return Compound(action.name, tuple(args))
+                if depth > best[0]:
+                    best = (depth, frame)
+        depth, frame = best
+        phrase = said(toks)
+        if frame is None:
+            raise NotUnderstoodError(text, f"Sorry, I don't understand '{phrase}': I know no action said that way.",
+                                     head.text, head.pos)
+        if depth >= len(items):
+            wanted = frame.items[1 + depth] if 1 + depth < len(frame.items) else None
+            words = " ".join(_SLOT_WORDS.get(i.type, "something") if isinstance(i, Slot) else i
+                             for i in frame.items)
+            what = (f"{_SLOT_WORDS.get(wanted.type, 'something')}" if isinstance(wanted, Slot) else f"'{wanted}'")
+            raise NotUnderstoodError(
+                text, f"Sorry, I don't understand '{phrase}': {what} is missing (I know '{words}').",
+                head.text, head.pos)
+        bad = items[depth]
+        suggestion = self.suggest(bad.text) if bad.type == "NEW" else None
+        raise NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}' in '{phrase}'.", bad.text, bad.pos,
+                                 suggestion)
+
+    def generic(self, tok: Tok, actor: Term, text: str, learned: Learned | None) -> Compound:
+        """'do action 0 with the ball and andy': every argument is said, none is implied."""
+        if learned and tok.value in learned.actions and not tok.args:
+            action = learned.actions[tok.value]
+            return Compound(action.name, tuple(actor if r == "actor" else Var(r) for r in action.roles))
+        return Compound(tok.value, tuple(np_term(a) for a in tok.args))
+
+    def name(self, toks: list[Tok], text: str, learned: Learned | None = None) -> str:
+        """The action a verb phrase names, arguments or not: 'passing', 'picking up', 'doing a squat'."""
+        head = toks[0]
+        if head.type in ("GENERIC", "GENERICING"):
+            return head.value
+        words = tuple(t.text for t in toks[1:] if t.type not in NP_TYPES and t.type != "TOWARD")
+        for action in self.actions(learned):
+            for frame in action.frames:
+                if frame.verb == head.value and frame.literals[1:] == words:
+                    return action.name
+        try:
+            return self.vp(toks, SELF, text, learned, missing_ok=True).functor
+        except NotUnderstoodError:
+            raise NotUnderstoodError(text, f"Sorry, I don't understand which action '{said(toks)}' is.",
+                                     head.text, head.pos) from None
+
+    # --- states -----------------------------------------------------------------------------------
+
+    def state(self, subject: Term | None, toks: list[Tok], text: str, query: bool = False) -> tuple[Compound, str]:
+        """A state said after its subject: (formula, mode) with mode "positive", "negative" or "unneeded".
+
+        In a question the unknown (``what``, ``who``) is a variable: ``subject`` None means the question word
+        is the subject, else the first argument left unsaid is.
+        """
+        i, n = 0, len(toks)
+        negated = modal = False
+        while i < n:
+            t = toks[i]
+            if t.type in _NEGATORS or (t.type == "WORD" and t.value == "not"):
+                negated = True
+            elif t.type == "MODAL" or (t.type == "WORD" and t.value in ("need", "needs")):
+                modal = True
+            elif not (t.type == "WORD" and t.value in _AUX):
+                break
+            i += 1
+        if query and subject is None and i < n and (toks[i].type in ("YOU", "AGENT", "OBJ")):
+            subject = SELF if toks[i].type == "YOU" else np_term(toks[i])
+            i += 1
+            while i < n and toks[i].type == "WORD" and toks[i].value in _AUX:
+                i += 1
+        rest = _items_with_towards(toks[i:])
+        if subject is None:
+            subject = Var("x")
+        best = (-1, None)
+        for pred in self.lexicon.predicates.values():
+            for tpl in pred.templates:
+                args, depth = self._match_template(pred.types, tpl, subject, rest, query)
+                if args is not None:
+                    f = Compound(pred.name, tuple(args))
+                    if negated and modal:
+                        return f, "unneeded"
+                    if negated:
+                        return Compound("not", (f,)), "negative"
+                    return f, "positive"
+                if depth > best[0]:
+                    best = (depth, tpl)
+        phrase = said(toks)
+        depth, tpl = best
+        if not rest:
+            raise NotUnderstoodError(text, f"Sorry, I don't understand '{phrase}': what is the state?", None, None)
+        bad = rest[min(max(depth, 0), len(rest) - 1)]
+        for t in rest:
+            if t.type == "NEW":
+                bad = t
+                break
+        suggestion = self.suggest(bad.text) if bad.type == "NEW" else None
+        raise NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}' in '{phrase}'.", bad.text, bad.pos,
+                                 suggestion)
+
+    def _match_template(self, types, tpl: Template, subject: Term, rest: list[Tok], query: bool):
+        args: list[Term | None] = [None] * len(types)
+        args[0] = subject
+        k = 0
+        for j, it in enumerate(tpl.items):
+            if isinstance(it, int):
+                if k >= len(rest):
+                    if query and args[it] is None and not any(type(a) is Var for a in args):
+                        args[it] = Var("x")
+                        continue
+                    return None, k
+                t = rest[k]
+                if t.type == "YOU":
+                    term = SELF
+                    ok = types[it] in ("agent", "thing")
+                else:
+                    ok = _fits(t, types[it])
+                    term = np_term(t) if ok else None
+                if not ok:
+                    return None, k
+                args[it] = term
+                k += 1
+            else:
+                if k >= len(rest):
+                    return None, k
+                t = rest[k]
+                if tpl.kind == "verb" and j == 0:
+                    forms = (it, self.lexicon.s_form(it), self.lexicon.ing_form(it))
+                    if t.text not in forms:
+                        return None, k
+                elif t.text != it:
+                    return None, k
+                k += 1
+        if k < len(rest) or any(a is None for a in args):
+            return None, k
+        return args, None
+
+    # --- suggestions ------------------------------------------------------------------------------
+
+    def suggest(self, word: str) -> str | None:
+        vocab = self._vocabulary()
+        close = difflib.get_close_matches(word, vocab, n=1, cutoff=0.7)
+        return close[0] if close else None
+
+    def _vocabulary(self) -> list[str]:
+        cached = getattr(self, "_vocab", None)
+        if cached is None:
+            lex = self.lexicon
+            words = set(lex.words) | set(lex.verb_forms)
+            words |= {" ".join(w) for w in lex.constant_phrases}
+            cached = sorted(w for w in words if len(w) > 2)
+            object.__setattr__(self, "_vocab", cached)
+        return cached

@@ -1,0 +1,254 @@
+"""The lexicon: the words of actions, constants and predicates, read once from ``grammars/lexicon.yaml``.
+
+One lexicon serves understanding and generation. An action has parameters by *role* (the first, the
+actor, is the clause's subject) and verb-phrase *frames* such as ``pass {recipient} {object}``; the first
+frame is the one the robot says, all are understood. A predicate says how a state is put in words after
+its subject (``holding {1}`` after a form of "to be", ``see {1}`` as a verb). Verb forms are made by rule
+with the lexicon's exceptions. The lexicon is immutable; phrases learned in a dialogue live in an
+overlay (:class:`Learned`) kept by the dialogue context, never in this object.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
+from typing import Iterable
+
+import yaml
+
+from minidiarc.agent.terms import Compound, Const, Term, parse_term
+
+ROLE_TYPES_DEFAULT = {"actor": "agent"}
+CATEGORY_OF_TYPE = {"agent": "AGENT", "object": "OBJ", "direction": "DIR", "bodypart": "BODY"}
+
+
+@dataclass(frozen=True)
+class Slot:
+    role: str
+    type: str
+
+    def __str__(self):
+        return "{" + self.role + "}"
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One way of saying an action: words and slots, the first word being the verb."""
+    action: str
+    items: tuple            # str (a literal word) or Slot
+    index: int              # 0 = the frame the robot says
+
+    @property
+    def verb(self) -> str:
+        return self.items[0]
+
+    @property
+    def literals(self) -> tuple[str, ...]:
+        return tuple(i for i in self.items if isinstance(i, str))
+
+    def text(self) -> str:
+        return " ".join(str(i) for i in self.items)
+
+
+@dataclass(frozen=True)
+class Action:
+    name: str
+    roles: tuple[str, ...]          # parameter roles in order; roles[0] is the actor
+    types: tuple[str, ...]
+    frames: tuple[Frame, ...]
+    bare: str                       # the action named without arguments
+
+    @property
+    def implied_actor(self) -> bool:
+        return bool(self.roles) and self.roles[0] == "actor"
+
+
+@dataclass(frozen=True)
+class Template:
+    """How a state is said after its subject: ``be`` forms follow a form of "to be", ``verb`` forms inflect."""
+    predicate: str
+    kind: str                       # "be" or "verb"
+    items: tuple                    # words and int argument indices; for "verb", items[0] is the verb
+    index: int
+
+
+@dataclass(frozen=True)
+class Predicate:
+    name: str
+    types: tuple[str, ...]
+    templates: tuple[Template, ...]
+
+
+class _Loader(yaml.SafeLoader):
+    """The safe loader without YAML 1.1's word booleans: ``on``, ``yes`` and ``no`` stay words."""
+
+
+_Loader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
+    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+
+
+class Lexicon:
+    """The lexicon's contents with the indexes understanding and generation need."""
+
+    def __init__(self, data: dict):
+        roles = dict(ROLE_TYPES_DEFAULT)
+        roles.update(data.get("roles") or {})
+        self.role_types = roles
+        self.verb_forms_extra = {k: dict(v) for k, v in (data.get("verbs") or {}).items()}
+
+        self.actions: dict[str, Action] = {}
+        for name, spec in (data.get("actions") or {}).items():
+            params = tuple(spec["params"])
+            frames = []
+            for i, text in enumerate(spec["frames"]):
+                items = []
+                for w in text.split():
+                    m = re.fullmatch(r"\{(\w+)\}", w)
+                    if m:
+                        role = m.group(1)
+                        if role not in params:
+                            raise ValueError(f"lexicon: frame {text!r} of {name} names role {role}, not a parameter")
+                        items.append(Slot(role, roles[role]))
+                    elif w not in ("a", "an", "the"):
+                        items.append(w)
+                frames.append(Frame(name, tuple(items), i))
+            first = frames[0]
+            bare = spec.get("bare") or " ".join(i for i in first.items if isinstance(i, str))
+            self.actions[name] = Action(name, params, tuple(roles[r] for r in params), tuple(frames), bare)
+
+        self.constants: dict[str, tuple[str, tuple[str, ...]]] = {}     # name -> (type, word phrases)
+        for name, spec in (data.get("constants") or {}).items():
+            self.constants[name] = (spec["type"], tuple(spec.get("words") or (name,)))
+        self.functions = {name: tuple(spec.get("words") or (name,)) for name, spec in (data.get("functions") or {}).items()}
+
+        self.predicates: dict[str, Predicate] = {}
+        for name, spec in (data.get("predicates") or {}).items():
+            templates = []
+            for kind in ("be", "verb"):
+                for text in spec.get(kind) or ():
+                    items = []
+                    for w in text.split():
+                        m = re.fullmatch(r"\{(\d+)\}", w)
+                        items.append(int(m.group(1)) if m else w)
+                    templates.append(Template(name, kind, tuple(items), len(templates)))
+            self.predicates[name] = Predicate(name, tuple(spec["args"]), tuple(templates))
+
+        self.phrases: dict[str, Compound] = {}
+        for text, canonical in (data.get("phrases") or {}).items():
+            self.phrases[normalise_phrase(str(text))] = parse_term(str(canonical))
+
+        # verb forms of action verbs: form -> (lemma, "base" | "s" | "ing")
+        self.verbs: set[str] = {f.verb for a in self.actions.values() for f in a.frames}
+        self.verb_forms: dict[str, tuple[str, str]] = {}
+        for v in sorted(self.verbs):
+            for form, kind in ((v, "base"), (self.s_form(v), "s"), (self.ing_form(v), "ing")):
+                self.verb_forms.setdefault(form, (v, kind))
+        # every literal word of frames and templates (so it is known, not "new")
+        words = set()
+        for a in self.actions.values():
+            for f in a.frames:
+                words.update(f.literals)
+        for p in self.predicates.values():
+            for t in p.templates:
+                for i in t.items:
+                    if isinstance(i, str):
+                        words.add(i)
+                        if t.kind == "verb" and i == t.items[0]:
+                            words.update((self.s_form(i), self.ing_form(i)))
+        self.words = frozenset(words)
+        # constant phrases (word tuples) -> constant
+        self.constant_phrases: dict[tuple[str, ...], str] = {}
+        for name, (_, phrases) in self.constants.items():
+            for ph in phrases:
+                self.constant_phrases[tuple(ph.split())] = name
+
+    # --- morphology ---------------------------------------------------------------------------------
+
+    def s_form(self, verb: str) -> str:
+        extra = self.verb_forms_extra.get(verb, {})
+        if "s" in extra:
+            return extra["s"]
+        if re.search(r"(s|sh|ch|x|z|o)$", verb):
+            return verb + "es"
+        if re.search(r"[^aeiou]y$", verb):
+            return verb[:-1] + "ies"
+        return verb + "s"
+
+    def ing_form(self, verb: str) -> str:
+        extra = self.verb_forms_extra.get(verb, {})
+        if "ing" in extra:
+            return extra["ing"]
+        if verb.endswith("ie"):
+            return verb[:-2] + "ying"
+        if verb.endswith("e") and not verb.endswith("ee") and len(verb) > 2:
+            return verb[:-1] + "ing"
+        return verb + "ing"
+
+    # --- questions ----------------------------------------------------------------------------------
+
+    def type_of(self, constant: str) -> str | None:
+        hit = self.constants.get(constant)
+        return hit[0] if hit else None
+
+    def constant_words(self, constant: str) -> str:
+        hit = self.constants.get(constant)
+        return hit[1][0] if hit else constant.replace("_", " ")
+
+
+def normalise_phrase(text: str) -> str:
+    return " ".join(re.findall(r"[a-z0-9_]+", text.lower()))
+
+
+@lru_cache(maxsize=1)
+def shipped_lexicon() -> Lexicon:
+    """The lexicon shipped in ``minidiarc/grammars/lexicon.yaml`` (read once)."""
+    text = resources.files("minidiarc.grammars").joinpath("lexicon.yaml").read_text(encoding="utf-8")
+    return Lexicon(yaml.load(text, Loader=_Loader))
+
+
+# --- phrases learned in a dialogue ----------------------------------------------------------------
+
+def name_words(name: str) -> list[str]:
+    """``jumpingJack`` -> [jumping, jack]; ``action_0`` -> [action, 0]: how an unknown name is said."""
+    out = []
+    for part in name.split("_"):
+        out.extend(w.lower() for w in re.findall(r"[A-Z]?[a-z]+|[A-Z]+(?![a-z])|\d+", part) or [part])
+    return [w for w in out if w]
+
+
+def words_name(words: Iterable[str]) -> str:
+    """The inverse of :func:`name_words`: [jumping, jack] -> jumpingJack, [action, 0] -> action_0."""
+    out = ""
+    for w in words:
+        if not out:
+            out = w
+        elif w.isdigit():
+            out += "_" + w
+        else:
+            out += w[:1].upper() + w[1:]
+    return out
+
+
+@dataclass
+class Learned:
+    """Frames learned in a dialogue ("to do a jumping jack, ..."): an overlay on the lexicon."""
+    actions: dict[str, Action] = field(default_factory=dict)
+
+    def add(self, action: Action) -> None:
+        self.actions[action.name] = action
+
+    def copy(self) -> "Learned":
+        return Learned(dict(self.actions))
+
+    def verbs(self) -> set[str]:
+        return {f.verb for a in self.actions.values() for f in a.frames}
+
+    def words(self) -> set[str]:
+        return {w for a in self.actions.values() for f in a.frames for w in f.literals}
+
+
+def constant_term(name: str) -> Term:
+    return Const(name)

@@ -1,0 +1,378 @@
+"""From an utterance to the tokens the utterance grammar reads.
+
+The grammar (``grammars/utterance.lark``) is written over word *categories*, not characters: ``VERB``
+(an action verb, any form but the -ing form), ``VING``, ``AGENT``, ``OBJ``, ``DIR``, ``BODY``, ``WORD`` (a
+known non-structural word), ``NEW`` (an unknown word), and the structural words (``WHEN``, ``REPLACE``,
+``INSTEAD_OF``, ...). This module makes them: contractions are opened, case and punctuation dropped,
+fillers ("please", "can you") and determiners removed, multi-word names and keywords joined (longest match
+first), pronouns resolved ("me" is the speaker, "it" the object last mentioned), and "do" followed by
+unknown words becomes one ``GENERIC`` token naming an action the lexicon has no frame for ("do action 0
+with the ball and andy"). Every token remembers where it came from, for error messages.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Callable
+
+from minidiarc.agent.errors import NotUnderstoodError
+from minidiarc.agent.terms import Compound, Const, Term
+
+from .lexicon import CATEGORY_OF_TYPE, Learned, Lexicon, words_name
+
+NP_TYPES = frozenset(("AGENT", "OBJ", "DIR", "BODY"))
+
+
+@dataclass
+class Tok:
+    type: str
+    value: object            # a term for noun phrases, a lemma for verbs, the word(s) otherwise
+    text: str                # the words as said
+    pos: int                 # character offset in the utterance
+    form: str = ""           # verbs: base / s / ing; pronouns: "pronoun"
+    args: tuple = ()         # GENERIC: the argument tokens
+
+    def __repr__(self):
+        return f"{self.type}({self.text!r})"
+
+
+# --- structural words ------------------------------------------------------------------------------
+# phrase (words after determiners are dropped) -> tokens it becomes; [] drops it
+
+_KEYWORDS: dict[str, list[tuple[str, str]]] = {}
+
+
+def _kw(token: str | None, *phrases: str, value: str | None = None) -> None:
+    for p in phrases:
+        _KEYWORDS[p] = [] if token is None else [(token, value or p)]
+
+
+_kw("WHEN", "when", "whenever", "every time", "each time")
+_kw("WHILE", "while", "as long as you are", "during")
+_kw("BEFORE", "before", "prior to")
+_kw("AFTER", "after", "once", "as soon as")
+_kw("IF", "if")
+_kw("FAIL", "fail", "fails", "failed", "do not manage to", "does not manage to", "fail in")
+_kw("CANNOT", "can not", "could not", "are unable to", "is unable to", "am unable to", "are not able to")
+_kw("SUCCESSFULLY", "successfully", "with success")
+_kw("COMMA", ",")
+_kw("AND", "and", "and then")
+_kw("WITH", "with", "by")
+_kw("INSTEAD_OF", "instead of", "rather than", "in place of")
+_kw("ISLIKE", "is like", "is just like", "is same as", "is exactly like", "is similar to", "is almost like",
+    "works like", "is done like", "is like when you", "is just like when you")
+_kw("WITHOUT", "without", "but without", "except without")
+_kw("BUT", "but", "except", "except that", "except you", "only")
+_kw("MAKE_SURE", "make sure", "make sure to", "be sure to", "ensure", "remember to", "do not forget to",
+    "make certain", "see to it")
+_kw("MODAL", "must", "should", "need to", "needs to", "have to", "has to", "got to", "ought to", "will have to",
+    "are supposed to", "is supposed to", "are required to", "is required to")
+_kw("DONT", "do not", "does not", "did not", "never", "must not", "should not", "must never", "may not",
+    "will not", "are not supposed to")
+_kw("ASSUME", "assume", "expect", "believe", "think")
+_kw("INSERT", "insert", "add", "add step", "include", "put in")
+_kw("REMOVE", "remove", "skip", "omit", "leave out", "delete", "get rid of", "forget about", "stop")
+_kw("REPLACE", "replace", "exchange")
+_kw("START_LOC", "first", "at start", "at beginning", "at first", "in beginning", "to begin with",
+    "first of all", "before anything else", "before everything else", "to start with")
+_kw("END_LOC", "at end", "finally", "last", "lastly", "in end", "at last", "after everything else",
+    "afterwards", "at very end", "in end")
+_kw("DESCRIBE", "describe how to", "describe how you", "explain how to", "explain how you", "tell me how to",
+    "tell me how you", "show me how to", "show me how you", "how do you", "how would you", "how to",
+    "how can you", "how will you", "describe", "explain", "what do you do to", "what steps do you take to",
+    "what are steps to", "what are steps of")
+_kw("CONDKIND", "pre condition", "precondition", "pre conditions", "preconditions", "requirement",
+    "condition before", value="pre")
+_kw("CONDKIND", "operating condition", "operating conditions", "condition while", value="operating")
+_kw("CONDKIND", "effect", "post condition", "postcondition", "success condition", "success post condition",
+    "success effect", "effects", "post conditions", value="post")
+_kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
+    "effect of failure", "failure effects", value="failure")
+_kw("WH", "what", "which", "who", "whom")
+_kw("UNDO_TO", "undo last change to", "undo change to", "undo changes to", "undo last change of",
+    "undo your last change to", "revert last change to", "revert change to", "take back last change to")
+_kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go back to old way of",
+    "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
+    "use original version of", "use original way of", "go back to old way to", "use old way for",
+    "go back to old", "use old", "use original")
+_kw("TO", "to", "so that you can", "in order to")
+_kw("YOU", "you")
+_kw("HAVE", "have", "has")
+_kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
+# fillers
+_kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
+    "next time", "in future", "each time you do it")
+_START_FILLERS = ("can you", "could you", "would you", "will you", "would you please", "could you please",
+                  "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
+                  "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then")
+_DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
+                          "those", "some", "our", "same"))
+_AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
+                        "may", "might", "still", "necessarily", "definitely", "really", "do", "does", "did",
+                        "not", "was", "were", "keep", "stay", "remain", "end", "up", "there", "true", "it",
+                        "longer", "anymore", "need", "needs", "no", "mean", "means", "sure"))
+_OBJ_PRONOUNS = frozenset(("it", "them", "object", "thing", "one", "objects", "things"))
+_SPEAKER = frozenset(("me", "i", "myself"))
+_THIRD = frozenset(("him", "her"))
+
+_CONTRACTIONS = {"can't": ["can", "not"], "cannot": ["can", "not"], "won't": ["will", "not"],
+                 "shan't": ["shall", "not"], "let's": ["let", "us"]}
+_IS_S = frozenset(("it's", "what's", "that's", "there's", "he's", "she's", "who's", "where's", "here's"))
+
+
+def _split_word(w: str) -> list[str]:
+    w = w.lower().strip("'")
+    if w in _CONTRACTIONS:
+        return list(_CONTRACTIONS[w])
+    if w.endswith("n't"):
+        return [w[:-3], "not"]
+    for suffix, word in (("'re", "are"), ("'m", "am"), ("'ll", "will"), ("'ve", "have"), ("'d", "would")):
+        if w.endswith(suffix):
+            return [w[: -len(suffix)], word]
+    if w.endswith("'s"):
+        return [w[:-2], "is"] if w in _IS_S else [w[:-2]]
+    w = w.replace("'", "")
+    return [w] if w else []
+
+
+def words_of(text: str) -> list[tuple[str, int]]:
+    """The words of ``text`` (lower case, contractions opened, punctuation but commas dropped) and offsets."""
+    out = []
+    for m in re.finditer(r"[A-Za-z0-9_']+|,", text):
+        for w in _split_word(m.group(0)) if m.group(0) != "," else [","]:
+            if w:
+                out.append((w, m.start()))
+    return out
+
+
+@dataclass
+class Vocabulary:
+    """The tables the tokenizer matches against, built once per lexicon."""
+    lexicon: Lexicon
+    phrases: dict = field(default_factory=dict)        # first word -> [(tuple of words, [(type, value)])]
+    known: frozenset = frozenset()
+
+    @classmethod
+    def build(cls, lexicon: Lexicon) -> "Vocabulary":
+        v = cls(lexicon)
+        table: dict[tuple, list] = {}
+        for p, toks in _KEYWORDS.items():
+            table[tuple(p.split()) if p != "," else (",",)] = toks
+        for words, name in lexicon.constant_phrases.items():
+            typ = lexicon.type_of(name)
+            table[words] = [(CATEGORY_OF_TYPE.get(typ, "OBJ"), name)]
+        for fname, fwords in lexicon.functions.items():
+            for w in fwords:
+                table[tuple(w.split())] = [("TOWARD", fname)]
+        for words, toks in table.items():
+            v.phrases.setdefault(words[0], []).append((words, toks))
+        for lst in v.phrases.values():
+            lst.sort(key=lambda e: -len(e[0]))
+        known = set(lexicon.words) | set(lexicon.verb_forms) | set(_AUX_WORDS) | set(_DETERMINERS)
+        known |= {w for p in _KEYWORDS for w in p.split()} | _OBJ_PRONOUNS | _SPEAKER | _THIRD
+        known |= {w for words in lexicon.constant_phrases for w in words}
+        v.known = frozenset(known)
+        return v
+
+
+class Tokenizer:
+    def __init__(self, lexicon: Lexicon):
+        self.lexicon = lexicon
+        self.vocab = Vocabulary.build(lexicon)
+        self._start_fillers = sorted((tuple(f.split()) for f in _START_FILLERS), key=lambda t: -len(t))
+
+    # --- the steps --------------------------------------------------------------------------------
+
+    def strip_fillers(self, words: list[tuple[str, int]]) -> list[tuple[str, int]]:
+        changed = True
+        while changed and words:
+            changed = False
+            if words[0][0] == ",":
+                words = words[1:]
+                changed = True
+                continue
+            for f in self._start_fillers:
+                n = len(f)
+                if len(words) > n and tuple(w for w, _ in words[:n]) == f and \
+                        not (f[-1] == "you" and words[n][0] in ("see", "hold")):
+                    words = words[n:]
+                    changed = True
+                    break
+        return words
+
+    def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
+                 last_agent: Term | None = None, learned: Learned | None = None,
+                 arity: Callable[[str], int | None] | None = None) -> list[Tok]:
+        words = [(w, p) for w, p in self.strip_fillers(words_of(text))
+                 if w not in _DETERMINERS or w == "that"]
+        if len(words) > 1:
+            words = [(w, p) for w, p in words if w != "that"]
+        lex = self.lexicon
+        learned_verbs = learned.verbs() if learned else set()
+        learned_words = learned.words() if learned else set()
+        toks: list[Tok] = []
+        i, n = 0, len(words)
+        while i < n:
+            w, pos = words[i]
+            hit = None
+            for phrase, emit in self.vocab.phrases.get(w, ()):
+                k = len(phrase)
+                if tuple(x for x, _ in words[i:i + k]) == phrase:
+                    hit = (k, emit)
+                    break
+            if hit is not None:
+                k, emit = hit
+                said = " ".join(x for x, _ in words[i:i + k])
+                for typ, value in emit:
+                    toks.append(Tok(typ, Const(value) if typ in NP_TYPES else value, said, pos))
+                i += k
+                continue
+            i += 1
+            if w in _OBJ_PRONOUNS:
+                toks.append(Tok("OBJ", None, w, pos, "pronoun"))
+            elif w in _SPEAKER:
+                toks.append(Tok("AGENT", Const(speaker), w, pos, "speaker"))
+            elif w in _THIRD:
+                if w == "her" and i < n and (words[i][0] in self.vocab.known and words[i][0] not in _AUX_WORDS):
+                    nxt = words[i][0]
+                    if any(nxt == ph[0] for ph in lex.constant_phrases) or nxt in _OBJ_PRONOUNS:
+                        continue      # "her arms": a determiner
+                toks.append(Tok("AGENT", None, w, pos, "pronoun"))
+            elif w in lex.verb_forms:
+                lemma, form = lex.verb_forms[w]
+                toks.append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form))
+            elif w in learned_verbs:
+                toks.append(Tok("VERB", w, w, pos, "base"))
+            elif w in self.vocab.known or w in learned_words:
+                toks.append(Tok("WORD", w, w, pos))
+            else:
+                toks.append(Tok("NEW", w, w, pos))
+        toks = self._context_rules(toks, arity)
+        self._resolve(toks, text, last_object, last_agent)
+        return toks
+
+    def _context_rules(self, toks: list[Tok], arity) -> list[Tok]:
+        out: list[Tok] = []
+        i, n = 0, len(toks)
+        while i < n:
+            t = toks[i]
+            nxt = toks[i + 1] if i + 1 < n else None
+            # "do you", "does andy": an auxiliary, not the action verb
+            if t.type == "VERB" and t.value == "do" and nxt is not None and (
+                    nxt.type == "YOU" or (nxt.type == "AGENT" and nxt.form != "pronoun") or nxt.form == "speaker"):
+                t = Tok("WORD", "do", t.text, t.pos)
+            # a question: "are you holding the knife", "is the mug on the table"
+            if not out and t.type == "WORD" and t.value in ("are", "is", "am", "do", "does") and nxt is not None \
+                    and (nxt.type in ("YOU", "OBJ", "AGENT")):
+                t = Tok("QAUX", t.value, t.text, t.pos)
+            # "toward you": the robot
+            if t.type == "YOU" and out and out[-1].type == "TOWARD":
+                t = Tok("AGENT", Const("self"), t.text, t.pos)
+            # "have andy pick up the ball": a causative
+            if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
+                t = Tok("CAUSE", "have", t.text, t.pos)
+            out.append(t)
+            i += 1
+            # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")
+            if t.type in ("VERB", "VING") and t.value == "do":
+                while i < n and toks[i].type == "VERB":
+                    v = toks[i]
+                    out.append(Tok("WORD", v.text, v.text, v.pos))
+                    i += 1
+                j = i
+                while j < n and toks[j].type == "NEW":
+                    j += 1
+                if j > i:
+                    name_toks = toks[i:j]
+                    name = words_name(x.text for x in name_toks)
+                    i = j
+                    args: list = []
+                    want = arity(name) if arity else None
+                    if i + 1 < n and toks[i].type == "WITH" and _starts_np(toks, i + 1) and want != 0:
+                        i += 1
+                        while True:
+                            i, arg = _np(toks, i)
+                            args.append(arg)
+                            if want is not None and len(args) >= want:
+                                break
+                            if i + 1 < n and toks[i].type in ("COMMA", "AND") and _starts_np(toks, i + 1):
+                                i += 1
+                                continue
+                            if i + 2 < n and toks[i].type == "COMMA" and toks[i + 1].type == "AND" \
+                                    and _starts_np(toks, i + 2):
+                                i += 2
+                                continue
+                            break
+                    out.pop()
+                    said = " ".join(x.text for x in name_toks)
+                    out.append(Tok("GENERICING" if t.type == "VING" else "GENERIC", name,
+                                   f"{t.text} {said}", t.pos, t.form, tuple(args)))
+        # commas: none at the ends, no doubles
+        cleaned: list[Tok] = []
+        for t in out:
+            if t.type == "COMMA" and (not cleaned or cleaned[-1].type == "COMMA"):
+                continue
+            cleaned.append(t)
+        while cleaned and cleaned[-1].type == "COMMA":
+            cleaned.pop()
+        # "... the knife for me": a filler
+        if len(cleaned) >= 3 and cleaned[-1].form == "speaker" and cleaned[-2].type == "WORD" \
+                and cleaned[-2].value == "for" and cleaned[-3].type in NP_TYPES:
+            cleaned = cleaned[:-2]
+        return cleaned
+
+    def _resolve(self, toks: list[Tok], text: str, last_object, last_agent) -> None:
+        """Pronouns, left to right: "it" is the object mentioned last (in this utterance or before)."""
+        obj, agent = last_object, last_agent
+
+        def visit(t: Tok):
+            nonlocal obj, agent
+            if t.type == "OBJ":
+                if t.form == "pronoun":
+                    if obj is None:
+                        raise NotUnderstoodError(
+                            text, f"Sorry, I don't understand: I don't know what '{t.text}' refers to.",
+                            t.text, t.pos)
+                    t.value = obj
+                else:
+                    obj = t.value
+            elif t.type == "AGENT":
+                if t.form == "pronoun":
+                    if agent is None:
+                        raise NotUnderstoodError(
+                            text, f"Sorry, I don't understand: I don't know who '{t.text}' is.", t.text, t.pos)
+                    t.value = agent
+                elif t.value not in (Const("self"),) and t.form != "speaker":
+                    agent = t.value
+            elif t.type == "TOWARDX":
+                for a in t.args:
+                    visit(a)
+            for a in t.args:
+                visit(a)
+
+        for t in toks:
+            visit(t)
+
+
+def _starts_np(toks: list[Tok], i: int) -> bool:
+    return i < len(toks) and (toks[i].type in NP_TYPES or toks[i].type == "TOWARD" or toks[i].type == "YOU")
+
+
+def _np(toks: list[Tok], i: int) -> tuple[int, Tok]:
+    t = toks[i]
+    if t.type == "TOWARD" and i + 1 < len(toks) and toks[i + 1].type in ("AGENT", "YOU"):
+        who = toks[i + 1]
+        if who.type == "YOU":
+            who = Tok("AGENT", Const("self"), who.text, who.pos)
+        return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,))
+    if t.type == "YOU":
+        return i + 1, Tok("AGENT", Const("self"), t.text, t.pos)
+    return i + 1, t
+
+
+def np_term(t: Tok) -> Term:
+    """The term a noun-phrase token stands for (after pronouns are resolved)."""
+    if t.type == "TOWARDX":
+        return Compound(t.value, tuple(np_term(a) for a in t.args))
+    return t.value

@@ -1,0 +1,175 @@
+# The one lexicon of minidiarc's language: understanding (components/nl/understanding.py) and generation
+# (components/nl/generation.py) both read it, so whatever the robot says about a step or a condition it can
+# also understand.
+#
+# actions:    action name -> its parameters by role (the first, `actor`, is the clause's subject and is
+#             never spoken as an argument) and its verb-phrase frames. The FIRST frame is the one the robot
+#             says; all are understood. A frame is words and {role} slots; a role's type is given by
+#             `roles` below. `bare` is how the action is named without arguments ("I am not able to crouch").
+# verbs:      irregular verb forms (s-form, -ing form); regular ones are made by rule.
+# constants:  constant name -> its type and the words that name it (several words make one name).
+# predicates: predicate name -> argument types, and how a state is said: `be` forms are said after a form
+#             of "to be" ("I am holding the knife"), `verb` forms after the subject with the verb inflected
+#             ("Andy sees the cup"); {0}, {1} are the arguments; `subject` is the argument said first.
+# phrases:    whole utterances with a fixed meaning (after normalisation: lower case, no punctuation).
+
+roles:
+  actor: agent
+  recipient: agent
+  other: agent
+  object: object
+  destination: object
+  direction: direction
+  bodypart: bodypart
+
+actions:
+  pass:
+    params: [actor, recipient, object]
+    frames: ["pass {recipient} {object}", "pass {object} to {recipient}"]
+  handOver:
+    params: [actor, recipient, object]
+    frames: ["hand {recipient} {object}", "hand {object} to {recipient}", "hand over {object} to {recipient}",
+             "hand {object} over to {recipient}", "give {recipient} {object}", "give {object} to {recipient}"]
+    bare: hand things over
+  show:
+    params: [actor, recipient, object]
+    frames: ["show {recipient} {object}", "show {object} to {recipient}"]
+  pickUp:
+    params: [actor, object]
+    frames: ["pick up {object}", "pick {object} up", "lift {object}"]
+  placeOn:
+    params: [actor, object, destination]
+    frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}"]
+  moveObj:
+    params: [actor, object, direction]
+    frames: ["move {object} {direction}"]
+  releaseObj:
+    params: [actor, object]
+    frames: ["release {object}", "let go of {object}", "drop {object}"]
+  findObj:
+    params: [actor, object]
+    frames: ["find {object}", "look for {object}"]
+  graspObj:
+    params: [actor, object]
+    frames: ["grab {object}", "grasp {object}", "take {object}"]
+  locate:
+    params: [actor, other]
+    frames: ["locate {other}", "find {other}", "look for {other}"]
+  raise:
+    params: [actor, bodypart]
+    frames: ["raise {bodypart}", "lift {bodypart}", "put {bodypart} up"]
+  lower:
+    params: [actor, bodypart]
+    frames: ["lower {bodypart}", "put {bodypart} down"]
+  crouch:
+    params: [actor]
+    frames: ["crouch down", "crouch"]
+    bare: crouch
+  standUp:
+    params: [actor]
+    frames: ["stand up"]
+  squat:
+    params: [actor]
+    frames: ["do a squat", "squat"]
+    bare: squat
+
+verbs:
+  do: {s: does, ing: doing}
+  grab: {ing: grabbing}
+  put: {ing: putting}
+  let: {ing: letting}
+  drop: {ing: dropping}
+  squat: {ing: squatting}
+  have: {s: has, ing: having}
+  be: {s: is, ing: being}
+
+constants:
+  self: {type: agent, words: [yourself]}
+  brad: {type: agent, words: [brad]}
+  andy: {type: agent, words: [andy]}
+  tyler: {type: agent, words: [tyler]}
+  dempster: {type: agent, words: [dempster]}
+  laura: {type: agent, words: [laura]}
+  knife: {type: object, words: [knife]}
+  mug: {type: object, words: [mug]}
+  ball: {type: object, words: [ball]}
+  cup: {type: object, words: [cup]}
+  plate: {type: object, words: [plate]}
+  fork: {type: object, words: [fork]}
+  spoon: {type: object, words: [spoon]}
+  trash_bin: {type: object, words: [trash bin, trash can, bin]}
+  table: {type: object, words: [table]}
+  up: {type: direction, words: [up, upward, upwards]}
+  down: {type: direction, words: [down, downward, downwards]}
+  left: {type: direction, words: [left]}
+  right: {type: direction, words: [right]}
+  forward: {type: direction, words: [forward, forwards, ahead]}
+  arms: {type: bodypart, words: [arms, hands]}
+  left_arm: {type: bodypart, words: [left arm]}
+  right_arm: {type: bodypart, words: [right arm]}
+  legs: {type: bodypart, words: [legs]}
+  head: {type: bodypart, words: [head]}
+
+functions:
+  toward: {args: [agent], words: [toward, towards]}
+
+predicates:
+  holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
+  on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
+  touching: {args: [thing, thing], be: ["touching {1}"], verb: ["touch {1}"]}
+  see: {args: [agent, object], verb: ["see {1}"], be: ["seeing {1}"]}
+  within_reach: {args: [object, agent], be: ["within reach of {1}", "within {1}'s reach", "in reach of {1}"]}
+  raised: {args: [agent, bodypart], verb: ["have {1} raised", "have {1} up"]}
+  crouching: {args: [agent], be: ["crouching", "crouching down", "crouched"]}
+  standing: {args: [agent], be: ["standing", "standing up"]}
+  capable: {args: [agent, thing], be: ["able to {1}"]}
+
+phrases:
+  what can you do: listActions(self)
+  what do you know how to do: listActions(self)
+  what actions do you know: listActions(self)
+  which actions do you know: listActions(self)
+  list your actions: listActions(self)
+  what are your actions: listActions(self)
+  why: explainFailure(self)
+  why not: explainFailure(self)
+  why did you fail: explainFailure(self)
+  why did that fail: explainFailure(self)
+  why can not you: explainFailure(self)
+  why can not you do that: explainFailure(self)
+  why did not that work: explainFailure(self)
+  why did not you do it: explainFailure(self)
+  what went wrong: explainFailure(self)
+  what did you change: whatChanged(self)
+  what changed: whatChanged(self)
+  what have you changed: whatChanged(self)
+  what was changed: whatChanged(self)
+  undo: undo(self)
+  undo that: undo(self)
+  undo it: undo(self)
+  undo the last change: undo(self)
+  undo your last change: undo(self)
+  take that back: undo(self)
+  yes: answer(yes)
+  yeah: answer(yes)
+  yep: answer(yes)
+  yes please: answer(yes)
+  sure: answer(yes)
+  ok: answer(yes)
+  okay: answer(yes)
+  go ahead: answer(yes)
+  do it: answer(yes)
+  no: answer(no)
+  nope: answer(no)
+  no thanks: answer(no)
+  no thank you: answer(no)
+  cancel that: answer(no)
+  never mind: answer(no)
+  do not: answer(no)
+  do not do that: answer(no)
+  stop: cancel(self)
+  cancel: cancel(self)
+  halt: cancel(self)
+  stop it: cancel(self)
+  stop that: cancel(self)
+  stop now: cancel(self)
