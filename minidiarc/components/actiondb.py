@@ -400,15 +400,14 @@ class ActionDB(Component):
         with self._lock:
             store = self.store
             current = store.current(name)
-            if number is None:
-                live = [n for n, _ in self._live(name)]
-                older = [n for n in live if n != current.number]
-                if older:
-                    number = older[-1]
-                elif current.number > 1:
-                    number = current.number - 1
-                else:
+            if number is None:  # the other live version; else the newest older one; else the newest other
+                live = [n for n, _ in self._live(name) if n != current.number]
+                others = [v.number for v in store.all_versions(name) if v.number != current.number]
+                older = [n for n in others if n < current.number]
+                pick = live or older or others
+                if not pick:
                     raise StoreError(f"{name} has only one version")
+                number = pick[-1]
             if number == current.number:
                 return {"name": name, "version": number, "script": codec.to_dict(current.script), "unchanged": True}
             version = store.make_current(name, number, _caller_meta(msg))

@@ -1,0 +1,146 @@
+"""The sequencer's logic on the bus, with a physics-free body (a real Component): steps in order,
+sub-scripts with their own conditions and effects, operating conditions, failures and cancel."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from minidiarc.agent.terms import parse_term
+from minidiarc.components.actiondb import ActionDB
+from minidiarc.components.goals import GoalManager
+from minidiarc.components.modifier import Modifier
+from minidiarc.components.sequencer import Sequencer
+
+from conftest import FakeBody, ask, started
+from zoo import PAPER_MODS
+
+CAREFUL = """name: careful
+params:
+  - act: agent
+  - obj: object
+operating:
+  - touching(?act,?obj)
+steps:
+  - findObj(?act,?obj)
+"""
+
+
+def script(bus, name):
+    return ask(bus, "actiondb", "lookup", {"name": name}).body
+
+
+def run(bus, goal, timeout=10.0):
+    g = parse_term(goal)
+    found = ask(bus, "actiondb", "lookup", {"goal": goal}).body
+    assert found["found"], found
+    return ask(bus, "sequencer", "run", {"id": "t1", "goal": goal, "script": found["script"],
+                                         "binding": found["binding"], "as_of": found["since"]},
+               timeout=timeout).body
+
+
+@pytest.fixture
+def body():
+    return FakeBody(fail={"findObj(self,fork)": "not(see(self,fork))", "findObj(self,spoon)": "not(capable(self,findObj))"})
+
+
+@pytest.fixture
+def parts(bus, db_dir, body):
+    (db_dir / "careful.yaml").write_text(CAREFUL)
+    with started(bus, ActionDB(db_dir), Modifier(), GoalManager(), Sequencer(), body) as cs:
+        for _ in range(300):
+            if ask(bus, "actiondb", "primitives").body["performable"]:
+                break
+            time.sleep(0.01)
+        yield cs
+
+
+def beliefs(bus):
+    return set(ask(bus, "goals", "beliefs").body["facts"])
+
+
+def test_a_script_runs_its_primitives_in_order_on_the_body(bus, parts, body):
+    events = []
+    sub = bus.subscribe("sequencer/events/step", lambda k, m: events.append((m.body["step"], m.body["status"])))
+    out = run(bus, "pass(self,brad,knife)")
+    assert out["status"] == "succeeded" and out["justification"] == "succeeded(pass(self,brad,knife))"
+    assert body.performed == ["findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)",
+                              "moveObj(self,knife,forward)", "releaseObj(self,knife)"]
+    assert [t["step"] for t in out["trace"]] == body.performed
+    deadline = time.monotonic() + 2
+    while len(events) < 10 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    sub.close()
+    assert events[:2] == [("findObj(self,knife)", "started"), ("findObj(self,knife)", "succeeded")]
+
+
+def test_a_failing_step_is_reported_with_the_bodys_reason(bus, parts, body):
+    out = run(bus, "pass(self,brad,fork)")
+    assert out["status"] == "failed" and out["failed_step"] == "findObj(self,fork)"
+    assert out["justification"] == "cannot(pass(self,brad,fork),because(failed(findObj(self,fork),not(see(self,fork)))))"
+    assert body.performed == ["findObj(self,fork)"]
+    nope = run(bus, "pass(self,brad,spoon)")
+    assert nope["reason"] == "not(capable(self,findObj))"
+
+
+def test_a_sub_script_without_the_effect_leaves_the_next_pre_condition_unmet(bus, parts, body):
+    ask(bus, "modifier", "learn", {"predicate": "learnAction(self,serve0(self,brad,knife),steps(pickUp(self,knife)))"})
+    out = run(bus, "serve0(self,brad,knife)")   # pickUp without effects
+    assert out["status"] == "succeeded" and "holding(self,knife)" not in beliefs(bus)
+    ask(bus, "modifier", "learn", {"predicate":
+        "learnAction(self,serve(self,brad,knife),steps(pickUp(self,knife),handOver(self,brad,knife)))"})
+    out = run(bus, "serve(self,brad,knife)")
+    assert out["status"] == "failed" and out["failed_step"] == "handOver(self,brad,knife)"
+    assert out["reason"] == "not(holding(self,knife))" and out["path"] == ["serve"]
+    assert "locate(self,brad)" not in body.performed
+    ask(bus, "modifier", "modify", {"predicate": PAPER_MODS["pickUp"]})
+    # serve was written against the original pickUp and keeps calling it (retained, not overwritten) ...
+    assert run(bus, "serve(self,brad,knife)")["reason"] == "not(holding(self,knife))"
+    # ... a script taught after the change calls the new one, which asserts its effect
+    ask(bus, "modifier", "learn", {"predicate":
+        "learnAction(self,serve2(self,brad,knife),steps(pickUp(self,knife),handOver(self,brad,knife)))"})
+    body.performed.clear()
+    out = run(bus, "serve2(self,brad,knife)")
+    assert out["status"] == "succeeded", out
+    assert body.performed[-4:] == ["locate(self,brad)", "moveObj(self,knife,toward(brad))",
+                                   "graspObj(brad,knife)", "releaseObj(self,knife)"]
+    assert {"holding(brad,knife)"} <= beliefs(bus) and "holding(self,knife)" not in beliefs(bus)
+
+
+def test_an_operating_condition_ended_by_the_script_is_watched_through_all_but_the_last_step(bus, parts, body):
+    ask(bus, "goals", "believe", {"formulas": ["holding(self,knife)"]})
+    ask(bus, "modifier", "learn", {"predicate":
+        "learnAction(self,give(self,brad,knife),steps(handOver(self,brad,knife)))"})
+    assert run(bus, "give(self,brad,knife)")["status"] == "succeeded"
+    assert body.watched == [["holding(self,knife)"]] * 3 + [[]]
+
+
+def test_a_condition_the_body_does_not_know_is_checked_against_beliefs(bus, parts, body):
+    out = run(bus, "careful(self,knife)")
+    assert out["status"] == "failed" and out["reason"] == "violated(touching(self,knife))"
+    assert body.performed == []
+    ask(bus, "goals", "believe", {"formulas": ["touching(self,knife)"]})
+    assert run(bus, "careful(self,knife)")["status"] == "succeeded" and body.performed == ["findObj(self,knife)"]
+
+
+def test_cancel_stops_the_run(bus, parts, body):
+    body.gate.clear()
+    box = {}
+    t = threading.Thread(target=lambda: box.setdefault("out", run(bus, "pass(self,brad,knife)")))
+    t.start()
+    assert body.entered.wait(5)
+    assert ask(bus, "sequencer", "cancel", {"id": "t1"}).body["cancelled"] == ["t1"]
+    body.gate.set()
+    t.join(5)
+    assert box["out"]["status"] == "cancelled" and box["out"]["justification"] == "cancelled(pass(self,brad,knife))"
+    assert len(body.performed) == 1
+
+
+def test_a_body_that_is_gone_is_not_responding(bus, parts, body):
+    body.stop()
+    t0 = time.monotonic()
+    out = run(bus, "pass(self,brad,knife)")
+    assert time.monotonic() - t0 < 1.0
+    assert out["status"] == "failed" and out["reason"] == "notResponding(body)"
