@@ -1,0 +1,2 @@
+from .runner import Family
+FAMILY = Family("bus_rtt", "bus_rtt", (), lambda ctx: {})

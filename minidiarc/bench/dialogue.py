@@ -1,0 +1,2 @@
+from .runner import Family
+FAMILY = Family("dialogue", "dialogue", (), lambda ctx: {})

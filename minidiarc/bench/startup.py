@@ -1,0 +1,2 @@
+from .runner import Family
+FAMILY = Family("startup", "startup", (), lambda ctx: {})
