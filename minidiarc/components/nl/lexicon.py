@@ -37,8 +37,9 @@ class Slot:
 class Frame:
     """One way of saying an action: words and slots, the first word being the verb."""
     action: str
-    items: tuple            # str (a literal word) or Slot
+    items: tuple            # str (a literal word) or Slot; articles left out (they are not matched)
     index: int              # 0 = the frame the robot says
+    spoken: tuple = ()      # the items with their articles, as said ("do a squat")
 
     @property
     def verb(self) -> str:
@@ -104,17 +105,18 @@ class Lexicon:
             params = tuple(spec["params"])
             frames = []
             for i, text in enumerate(spec["frames"]):
-                items = []
+                spoken = []
                 for w in text.split():
                     m = re.fullmatch(r"\{(\w+)\}", w)
                     if m:
                         role = m.group(1)
                         if role not in params:
                             raise ValueError(f"lexicon: frame {text!r} of {name} names role {role}, not a parameter")
-                        items.append(Slot(role, roles[role]))
-                    elif w not in ("a", "an", "the"):
-                        items.append(w)
-                frames.append(Frame(name, tuple(items), i))
+                        spoken.append(Slot(role, roles[role]))
+                    else:
+                        spoken.append(w)
+                items = tuple(w for w in spoken if w not in ("a", "an", "the"))
+                frames.append(Frame(name, items, i, tuple(spoken)))
             first = frames[0]
             bare = spec.get("bare") or " ".join(i for i in first.items if isinstance(i, str))
             self.actions[name] = Action(name, params, tuple(roles[r] for r in params), tuple(frames), bare)

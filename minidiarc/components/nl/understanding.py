@@ -477,3 +477,31 @@ class _Reading:
         if new.functor == base.functor:
             raise self.fail(f"Sorry, I don't understand: an action cannot be like itself.")
         return self.instr(new, op_tree, None, base=base)
+
+
+# --- the command line's helper ----------------------------------------------------------------------
+
+_DEFAULT: Understander | None = None
+
+
+def default_understander() -> Understander:
+    """One understander over the shipped lexicon, built on first use."""
+    global _DEFAULT
+    if _DEFAULT is None:
+        _DEFAULT = Understander()
+    return _DEFAULT
+
+
+def parse_lines(lines: Iterable[str], speaker: str = "brad", context: DialogueContext | None = None) -> list[str]:
+    """``minidiarc parse``: one canonical goal predicate, or ``error: <reason>``, per line; the lines are one
+    continuing dialogue (so "it" refers across lines). A blank line gives an error line too, so outputs and
+    inputs stay aligned."""
+    u = default_understander()
+    ctx = context if context is not None else DialogueContext()
+    out = []
+    for line in lines:
+        try:
+            out.append(str(u.understand(line.rstrip("\n"), speaker, ctx)))
+        except NotUnderstoodError as e:
+            out.append(f"error: {e}")
+    return out
