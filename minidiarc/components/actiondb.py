@@ -170,6 +170,7 @@ class ActionDB(Component):
     def start(self, bus) -> None:
         super().start(bus)
         try:
+            bus.wait_alive(self.name, timeout=2.0)  # warms the liveliness tracker (see the modifier)
             self._watch = bus.watch_alive(self.body_name, self._on_body)
         except Exception:
             self.stop()

@@ -81,6 +81,12 @@ class Modifier(Component):
         super().__init__(name)
         self.actiondb = actiondb
 
+    def start(self, bus) -> None:
+        super().start(bus)
+        # warm the bus's liveliness tracker: a client's first fail-fast request can otherwise find a live
+        # component "not alive" (reported to the bus); seeing our own token means the history is in
+        bus.wait_alive(self.name, timeout=2.0)
+
     def requests(self):
         return {"modify": self.modify, "learn": self.learn}
 

@@ -100,6 +100,12 @@ class Sequencer(Component):
         self._runs: dict[str, _Run] = {}
         self._lock = threading.Lock()
 
+    def start(self, bus) -> None:
+        super().start(bus)
+        # warm the bus's liveliness tracker: a client's first fail-fast request can otherwise find a live
+        # component "not alive" (reported to the bus); seeing our own token means the history is in
+        bus.wait_alive(self.name, timeout=2.0)
+
     def requests(self):
         return {"run": self.run, "cancel": self.cancel}
 

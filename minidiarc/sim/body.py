@@ -217,6 +217,7 @@ class Body(Component):
 
     def start(self, bus) -> None:
         super().start(bus)
+        bus.wait_alive(self.name, timeout=2.0)  # warms the liveliness tracker for fail-fast requests
         try:
             self.emit("primitives", "primitives", self._info)
         except MinidiarcError as e:

@@ -107,6 +107,12 @@ class GoalManager(Component):
             self._runner.join(5.0)
             self._runner = None
 
+    def start(self, bus) -> None:
+        super().start(bus)
+        # warm the bus's liveliness tracker: a client's first fail-fast request can otherwise find a live
+        # component "not alive" (reported to the bus); seeing our own token means the history is in
+        bus.wait_alive(self.name, timeout=2.0)
+
     def requests(self):
         return {"submit": self.submit, "result": self.result, "cancel": self.cancel_request,
                 "beliefs": self.get_beliefs, "believes": self.believes, "believe": self.believe}
