@@ -1,2 +1,160 @@
-from .runner import Family
-FAMILY = Family("bus_rtt", "bus_rtt", (), lambda ctx: {})
+"""The bus's request/reply round trip: the baseline of every path that crosses the bus.
+
+Two topologies, the two an agent runs in: one process (a loopback peer listening nowhere, requester
+and service on the same session) and two processes (this process is the hub, a router on
+``tcp/127.0.0.1:PORT``; the service is a zenoh client in a child process started with ``subprocess``).
+On each, two levels: *raw* zenoh — a ``get`` answered by a bare callback queryable that echoes the
+payload — and the :class:`~minidiarc.agent.bus.Bus` API a component uses (``request``/``serve``: the
+JSON envelope, the worker thread, liveliness-checked requests are not used here). The raw figure is
+the Bus figure's baseline; a path's figure is later compared with the Bus round trip × its hops.
+
+Sessions are opened only through the kernel's builders (loopback, multicast scouting off); the raw
+level reaches the session a :class:`Bus` opened, so zenoh is still imported by the bus module only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import time
+
+from minidiarc.agent.bus import Bus, client_config, free_port, open_router
+
+from .figures import Measurement, Spec
+from .runner import PYTHON, Context, Family, child_env
+from .stats import Summary
+
+SPECS = (
+    Spec("bus.local.raw.us", "µs", "raw zenoh get → callback queryable → reply, one process",
+         None),
+    Spec("bus.local.us", "µs", "Bus.request → Bus.serve → reply (the envelope, a worker thread), one process",
+         "raw zenoh, one process"),
+    Spec("bus.remote.raw.us", "µs", "raw zenoh get/reply across two processes (hub = router here, "
+         "service = client child)", None),
+    Spec("bus.remote.us", "µs", "Bus.request/serve across two processes, same topology",
+         "raw zenoh, two processes"),
+)
+
+AGENT = "bench"
+ECHO, RAW, READY = "bench/echo", "bench/raw", "bench-echo"
+
+
+def _session(bus: Bus):
+    """The zenoh session of ``bus`` (the raw level; configured by the kernel's builders)."""
+    return bus._session
+
+
+def serve_echo(bus: Bus):
+    """An echo service at both levels on ``bus``; returns what to undeclare."""
+    service = bus.serve(ECHO, lambda message: {})
+
+    def on_query(query):
+        with query:
+            payload = query.payload
+            query.reply(query.key_expr, payload.to_bytes() if payload is not None else b"")
+
+    raw = _session(bus).declare_queryable(bus.key(RAW), on_query)
+    return service, raw
+
+
+def raw_request(bus: Bus, payload: bytes = b'{"kind":"ping"}') -> bytes:
+    key = bus.key(RAW)
+    replies = _session(bus).get(key, payload=payload, timeout=5.0)
+    reply = replies.recv()
+    if reply.ok is None:
+        raise RuntimeError(f"raw request on {key} failed: {reply.err.payload.to_bytes()!r}")
+    return reply.ok.payload.to_bytes()
+
+
+def _rtts(bus: Bus, n: int) -> tuple[list[float], list[float]]:
+    clock = time.perf_counter
+    for _ in range(max(n // 10, 20)):          # warm-up: connections, routes, caches
+        raw_request(bus)
+        bus.request(ECHO, "ping", {})
+    raw, api = [], []
+    for _ in range(n):                          # interleaved, so drift falls on both
+        t0 = clock()
+        raw_request(bus)
+        t1 = clock()
+        bus.request(ECHO, "ping", {})
+        t2 = clock()
+        raw.append(t1 - t0)
+        api.append(t2 - t1)
+    return raw, api
+
+
+def local_rtts(n: int) -> tuple[list[float], list[float]]:
+    bus = Bus(AGENT)
+    try:
+        service, raw = serve_echo(bus)
+        try:
+            return _rtts(bus, n)
+        finally:
+            raw.undeclare()
+    finally:
+        bus.close()
+
+
+def remote_rtts(n: int, progress=lambda line: None) -> tuple[list[float], list[float]]:
+    port = free_port()
+    router = open_router(port, agent=AGENT)
+    child = None
+    try:
+        child = subprocess.Popen([PYTHON, "-m", "minidiarc.bench.bus_rtt", "--serve", str(port)],
+                                 stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                 env=child_env())
+        if not router.wait_alive(READY, timeout=20.0):
+            raise RuntimeError("the echo child was not alive within 20 s: "
+                               + (child.stderr.read().decode(errors="replace")[-2000:] if child.poll() is not None else ""))
+        return _rtts(router, n)
+    finally:
+        try:
+            if child is not None:
+                child.stdin.close()            # the child's signal to close its session and exit
+                try:
+                    child.wait(10)
+                except subprocess.TimeoutExpired:
+                    child.kill()
+                    child.wait()
+        finally:
+            router.close()
+
+
+def measure(ctx: Context) -> dict:
+    n = ctx.reps(3000, 400)
+    us = 1e6
+    raw, api = local_rtts(n)
+    out = {"bus.local.raw.us": Measurement.of(Summary.of(raw), scale=us),
+           "bus.local.us": Measurement.of(Summary.of(api), Summary.of(raw), scale=us)}
+    raw, api = remote_rtts(n, ctx.progress)
+    out["bus.remote.raw.us"] = Measurement.of(Summary.of(raw), scale=us)
+    out["bus.remote.us"] = Measurement.of(Summary.of(api), Summary.of(raw), scale=us)
+    return out
+
+
+FAMILY = Family("bus", "Bus baseline", SPECS, measure)
+
+
+def child_main(port: int) -> int:
+    """The echo service of the two-process figures: serve until stdin closes, then close the session."""
+    bus = Bus(AGENT, client_config(port, wait=20.0))
+    try:
+        service, raw = serve_echo(bus)
+        bus.declare_alive(READY)
+        sys.stdin.read()
+        raw.undeclare()
+    finally:
+        bus.close()
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m minidiarc.bench.bus_rtt",
+                                description="The bus benchmark's echo child (two-process figures).")
+    p.add_argument("--serve", type=int, required=True, metavar="PORT", help="the hub's port on 127.0.0.1")
+    return child_main(p.parse_args(argv).serve)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
