@@ -22,6 +22,7 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, substitute
 
 from .lexicon import Action, Lexicon, Slot, Template, name_words, shipped_lexicon
+from .tokens import NOT_SALIENT_AFTER
 
 SELF = Const("self")
 
@@ -37,7 +38,7 @@ class Voice:
 
     # --- noun phrases -----------------------------------------------------------------------------
 
-    def np(self, t: Term, case: str = "object", actor: Term | None = None) -> str:
+    def np(self, t: Term, case: str = "object", actor: Term | None = None, salient: bool = True) -> str:
         """A term as a noun phrase; case is "subject", "object" or "reflexive" (an argument of a generic)."""
         if t == self.me:
             return {"subject": "I", "object": "me", "reflexive": "me" if not self.robot else "myself"}[case]
@@ -59,7 +60,8 @@ class Voice:
         if typ == "object":
             if self.last_object == t:
                 return "it"
-            self.last_object = t
+            if salient:
+                self.last_object = t
             return "the " + words
         if typ == "bodypart":
             owner = actor if actor is not None else SELF
@@ -88,7 +90,8 @@ class Voice:
         words = []
         for k, item in enumerate(frame.spoken or frame.items):
             if isinstance(item, Slot):
-                words.append(self.np(filler[item.role], "object", actor))
+                salient = not (words and words[-1] in NOT_SALIENT_AFTER)
+                words.append(self.np(filler[item.role], "object", actor, salient))
             elif k == 0:
                 words.append(self.inflect(item, form))
             else:
@@ -173,7 +176,8 @@ class Voice:
         rest = []
         for k, item in enumerate(tpl.items):
             if isinstance(item, int):
-                rest.append(self.np(f.args[item], "object", actor=subject))
+                salient = not (rest and rest[-1] in NOT_SALIENT_AFTER)
+                rest.append(self.np(f.args[item], "object", actor=subject, salient=salient))
             elif not (tpl.kind == "verb" and k == 0):
                 rest.append(item)
         rest_text = " ".join(rest)

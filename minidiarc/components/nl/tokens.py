@@ -22,6 +22,8 @@ from minidiarc.agent.terms import Compound, Const, Term
 from .lexicon import CATEGORY_OF_TYPE, Learned, Lexicon, words_name
 
 NP_TYPES = frozenset(("AGENT", "OBJ", "DIR", "BODY"))
+NOT_SALIENT_AFTER = frozenset(("on",))
+"""An object said right after these words (a destination: "put it on the table") does not become "it"."""
 
 
 @dataclass
@@ -107,7 +109,7 @@ _START_FILLERS = ("can you", "could you", "would you", "will you", "would you pl
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
-                          "those", "some", "our", "same"))
+                          "those", "some", "our"))
 _AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
                         "may", "might", "still", "necessarily", "definitely", "really", "do", "does", "did",
                         "not", "was", "were", "keep", "stay", "remain", "end", "up", "there", "true", "it",
@@ -203,7 +205,8 @@ class Tokenizer:
 
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
                  last_agent: Term | None = None, learned: Learned | None = None,
-                 arity: Callable[[str], int | None] | None = None) -> list[Tok]:
+                 arity: Callable[[str], int | None] | None = None) -> tuple[list[Tok], Term | None, Term | None]:
+        """The tokens, and the object and the person last mentioned once they are said (for the context)."""
         words = [(w, p) for w, p in self.strip_fillers(words_of(text))
                  if w not in _DETERMINERS or w == "that"]
         if len(words) > 1:
@@ -231,6 +234,8 @@ class Tokenizer:
             i += 1
             if w in _OBJ_PRONOUNS:
                 toks.append(Tok("OBJ", None, w, pos, "pronoun"))
+            elif w == "i":
+                toks.append(Tok("I", Const(speaker), w, pos, "speaker"))
             elif w in _SPEAKER:
                 toks.append(Tok("AGENT", Const(speaker), w, pos, "speaker"))
             elif w in _THIRD:
@@ -249,8 +254,8 @@ class Tokenizer:
             else:
                 toks.append(Tok("NEW", w, w, pos))
         toks = self._context_rules(toks, arity)
-        self._resolve(toks, text, last_object, last_agent)
-        return toks
+        last_object, last_agent = self._resolve(toks, text, last_object, last_agent)
+        return toks, last_object, last_agent
 
     def _context_rules(self, toks: list[Tok], arity) -> list[Tok]:
         out: list[Tok] = []
@@ -322,7 +327,7 @@ class Tokenizer:
             cleaned = cleaned[:-2]
         return cleaned
 
-    def _resolve(self, toks: list[Tok], text: str, last_object, last_agent) -> None:
+    def _resolve(self, toks: list[Tok], text: str, last_object, last_agent):
         """Pronouns, left to right: "it" is the object mentioned last (in this utterance or before)."""
         obj, agent = last_object, last_agent
 
@@ -335,7 +340,7 @@ class Tokenizer:
                             text, f"Sorry, I don't understand: I don't know what '{t.text}' refers to.",
                             t.text, t.pos)
                     t.value = obj
-                else:
+                elif not prev_on:
                     obj = t.value
             elif t.type == "AGENT":
                 if t.form == "pronoun":
@@ -351,8 +356,11 @@ class Tokenizer:
             for a in t.args:
                 visit(a)
 
+        prev_on = False
         for t in toks:
             visit(t)
+            prev_on = t.type == "WORD" and t.value in NOT_SALIENT_AFTER
+        return obj, agent
 
 
 def _starts_np(toks: list[Tok], i: int) -> bool:

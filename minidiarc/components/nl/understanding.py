@@ -89,20 +89,16 @@ class Understander:
         fixed = self._phrase(text)
         if fixed is not None:
             return fixed
-        toks = self.tokenizer.tokenize(text, speaker, last_object=ctx.last_object, last_agent=ctx.last_agent,
-                                       learned=ctx.learned, arity=ctx.arity)
+        toks, last_object, last_agent = self.tokenizer.tokenize(
+            text, speaker, last_object=ctx.last_object, last_agent=ctx.last_agent, learned=ctx.learned,
+            arity=ctx.arity)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
         tree = self._parse(text, toks)
         reading = _Reading(self, text, toks, ctx, speaker)
         goal = reading.start(tree)
         # only now, when everything was understood, does the context change
-        for t in toks:
-            for x in (t, *t.args):
-                if x.type == "OBJ" and x.value is not None:
-                    ctx.last_object = x.value
-                elif x.type == "AGENT" and x.value is not None and x.value != SELF and x.form != "speaker":
-                    ctx.last_agent = x.value
+        ctx.last_object, ctx.last_agent = last_object, last_agent
         for action in reading.learned:
             ctx.learned.add(action)
         return goal
@@ -221,7 +217,7 @@ class _Reading:
         return self.goal(self.trees(tree)[0], SELF, missing_ok)
 
     def clause(self, tree: Tree) -> Compound:
-        if tree.data == "clause_agent":
+        if tree.data in ("clause_agent", "clause_i"):
             agent = self.tok(self.tokens(tree)[0])
             return self.goal(self.trees(tree)[0], np_term(agent))
         return self.goal(self.trees(tree)[0], SELF)
@@ -274,23 +270,37 @@ class _Reading:
         subj_tree = self.sub(tree, "subject")
         if subj_tree is not None:
             subject = np_term(self.tok(subj_tree.children[0]))
+        elif tree.data == "state_i":
+            subject = Const(self.speaker)
         else:
             subject = SELF
-        items = [self.tok(s.children[0]) for s in self.trees(tree) if s.data == "sitem"]
+        items = [self.tok(s.children[0]) for s in self.trees(tree) if s.data in ("sitem", "bitem")]
         return self.u.matcher.state(subject, items, self.text)
 
     def cstate(self, tree: Tree):
         """The operation a condition instruction asks for."""
-        states = [t for t in self.trees(tree) if t.data in ("state", "state_you")]
+        states = [t for t in self.trees(tree) if t.data in ("state", "state_you", "state_i")]
         if tree.data == "say_state":
             f, mode = self.state(states[0])
             return Remove(f) if mode == "unneeded" else Insert(f)
         if tree.data == "unassume":
             f, _ = self.state(states[0])
             return Remove(f)
-        new, mode_new = self.state(states[0])
-        old, _ = self.state(states[1])
+        new, _ = self.state(states[0])
+        old_tree = next(t for t in self.trees(tree) if t is not states[0])
+        if old_tree.data == "bare_state":
+            subject = self.state_subject(states[0])
+            items = [self.tok(s.children[0]) for s in self.trees(old_tree)]
+            old, _ = self.u.matcher.state(subject, items, self.text)
+        else:
+            old, _ = self.state(old_tree)
         return Replace(new, old)
+
+    def state_subject(self, tree: Tree) -> Term:
+        subj_tree = self.sub(tree, "subject")
+        if subj_tree is not None:
+            return np_term(self.tok(subj_tree.children[0]))
+        return Const(self.speaker) if tree.data == "state_i" else SELF
 
     # teaching -------------------------------------------------------------------------------------
 
@@ -460,7 +470,7 @@ class _Reading:
         target = self.clause(trees[0])
         ex = trees[1]
         kinds = [self.tok(t).value for t in self.tokens(ex) if t.type == "CONDKIND"]
-        states = [t for t in self.trees(ex) if t.data in ("state", "state_you")]
+        states = [t for t in self.trees(ex) if t.data in ("state", "state_you", "state_i")]
         if ex.data == "cond_insert":
             op = Insert(self.state(states[0])[0])
         elif ex.data == "cond_remove":
