@@ -132,7 +132,7 @@ def cmd_up(args) -> int:
     try:
         where = f"router tcp/127.0.0.1:{agent.config['router']}" if args.processes else "one process"
         console.print(f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) "
-                      f"is up; Ctrl-C stops it", markup=False)
+                      f"is up; Ctrl-C stops it", markup=False, soft_wrap=True)
         _wait_for_interrupt()
     finally:
         agent.stop()
@@ -159,7 +159,7 @@ def cmd_component(args) -> int:
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
     with Bus(args.agent, zconf) as bus:
-        console.print(f"component {args.name} of agent {args.agent!r} is up; Ctrl-C stops it", markup=False)
+        console.print(f"component {args.name} of agent {args.agent!r} is up; Ctrl-C stops it", markup=False, soft_wrap=True)
         serve_component(component, bus, stop)
     return 0
 
