@@ -87,31 +87,53 @@ def run(quick: bool, only: list[str] | None = None, progress: Progress = lambda 
     t0 = time.perf_counter()
     workdir = Path(tempfile.mkdtemp(prefix="minidiarc-bench-"))
     try:
-        for fam in fams:
-            ctx = Context(quick=quick, workdir=workdir / fam.name, progress=progress, seed=seed)
-            ctx.workdir.mkdir()
-            progress(f"{fam.title} ...")
-            t = time.perf_counter()
-            try:
-                measured = dict(fam.measure(ctx))
-            except Exception as e:  # one family's failure must not cost the others their figures
-                result.errors[fam.name] = "".join(traceback.format_exception_only(type(e), e)).strip()
-                progress(traceback.format_exc())
-                measured = {s.name: f"failed: {result.errors[fam.name]}" for s in fam.specs}
-            unknown = sorted(set(measured) - {s.name for s in fam.specs})
-            if unknown:
-                raise ValueError(f"family {fam.name} measured undeclared figures: {', '.join(unknown)}")
-            for spec in fam.specs:
-                m = measured.get(spec.name)
-                if isinstance(m, Measurement):
-                    result.figures.append(figure(spec, m, fam.name))
-                else:
-                    result.figures.append(figure(spec, None, fam.name, m or "not measured"))
-            progress(f"{fam.title}: {time.perf_counter() - t:.1f} s")
+        with stdout_to_stderr():
+            _run_families(fams, result, workdir, progress, quick, seed)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     result.seconds = time.perf_counter() - t0
     return result
+
+
+def _run_families(fams, result: Run, workdir: Path, progress: Progress, quick: bool, seed: int) -> None:
+    for fam in fams:
+        ctx = Context(quick=quick, workdir=workdir / fam.name, progress=progress, seed=seed)
+        ctx.workdir.mkdir()
+        progress(f"{fam.title} ...")
+        t = time.perf_counter()
+        try:
+            measured = dict(fam.measure(ctx))
+        except Exception as e:  # one family's failure must not cost the others their figures
+            result.errors[fam.name] = "".join(traceback.format_exception_only(type(e), e)).strip()
+            progress(traceback.format_exc())
+            measured = {s.name: f"failed: {result.errors[fam.name]}" for s in fam.specs}
+        unknown = sorted(set(measured) - {s.name for s in fam.specs})
+        if unknown:
+            raise ValueError(f"family {fam.name} measured undeclared figures: {', '.join(unknown)}")
+        for spec in fam.specs:
+            m = measured.get(spec.name)
+            if isinstance(m, Measurement):
+                result.figures.append(figure(spec, m, fam.name))
+            else:
+                result.figures.append(figure(spec, None, fam.name, m or "not measured"))
+        progress(f"{fam.title}: {time.perf_counter() - t:.1f} s")
+
+
+class stdout_to_stderr:
+    """File descriptor 1 goes to 2 while measuring: pybullet prints to stdout from C (``argv[0]=``),
+    which would corrupt ``--json``. Python's own ``sys.stdout`` is flushed first and keeps working."""
+
+    def __enter__(self):
+        sys.stdout.flush()
+        self._saved = os.dup(1)
+        os.dup2(2, 1)
+        return self
+
+    def __exit__(self, *exc):
+        sys.stdout.flush()
+        _flush_c_stdio()                       # C's buffered stdout goes to fd 2 now, not at exit
+        os.dup2(self._saved, 1)
+        os.close(self._saved)
 
 
 def machine() -> dict:
@@ -143,3 +165,11 @@ def child_env() -> dict:
 
 
 PYTHON = sys.executable
+
+
+def _flush_c_stdio() -> None:
+    import ctypes
+    try:
+        ctypes.CDLL(None).fflush(None)
+    except (OSError, AttributeError):
+        pass
