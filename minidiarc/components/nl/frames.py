@@ -32,7 +32,11 @@ _AUX = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "ca
 _NEGATORS = frozenset(("DONT", "NOLONGER", "CANNOT"))
 
 
-def said(toks: Iterable[Tok]) -> str:
+def said(toks: Iterable[Tok], text: str | None = None) -> str:
+    """The words of ``toks`` as the person said them (from ``text``), or as tokens."""
+    toks = list(toks)
+    if text is not None and toks and 0 <= toks[0].pos <= toks[-1].end <= len(text):
+        return text[toks[0].pos:toks[-1].end]
     return " ".join(t.text for t in toks)
 
 
@@ -48,7 +52,8 @@ def _items_with_towards(items: list[Tok]) -> list[Tok]:
     while i < len(items):
         t = items[i]
         if t.type == "TOWARD" and i + 1 < len(items) and items[i + 1].type == "AGENT":
-            out.append(Tok("TOWARDX", t.value, f"{t.text} {items[i + 1].text}", t.pos, "", (items[i + 1],)))
+            out.append(Tok("TOWARDX", t.value, f"{t.text} {items[i + 1].text}", t.pos, "", (items[i + 1],),
+                           items[i + 1].end))
             i += 2
             continue
         out.append(t)
@@ -114,7 +119,7 @@ class Matcher:
                 if depth > best[0]:
                     best = (depth, frame)
         depth, frame = best
-        phrase = said(toks)
+        phrase = said(toks, text)
         if frame is None:
             raise NotUnderstoodError(text, f"Sorry, I don't understand '{phrase}': I know no action said that way.",
                                      head.text, head.pos)
@@ -194,7 +199,7 @@ class Matcher:
                     return f, "positive"
                 if depth > best[0]:
                     best = (depth, tpl)
-        phrase = said(toks)
+        phrase = said(toks, text)
         depth, tpl = best
         if not rest:
             raise NotUnderstoodError(text, f"Sorry, I don't understand '{phrase}': what is the state?", None, None)
@@ -248,7 +253,7 @@ class Matcher:
 
     def suggest(self, word: str) -> str | None:
         vocab = self._vocabulary()
-        close = difflib.get_close_matches(word, vocab, n=1, cutoff=0.7)
+        close = difflib.get_close_matches(word, vocab, n=1, cutoff=0.8)
         return close[0] if close else None
 
     def _vocabulary(self) -> list[str]:

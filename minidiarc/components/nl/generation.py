@@ -320,8 +320,8 @@ def say_modification(modification: Modification | Compound | str, speaker: str,
         if finite:
             body = f"do not assume that {v.state(op.item, 'finite')}"
         elif is_negation(op.item):
-            target = v.clause(mod.target)
             v.last_object = None
+            target = v.clause(mod.target)
             return (f"When {target}, remove the {'pre-condition' if kind == 'pre' else 'operating condition'} "
                     f"that {v.state(op.item, 'finite')}.")
         else:

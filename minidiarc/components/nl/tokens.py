@@ -34,6 +34,11 @@ class Tok:
     pos: int                 # character offset in the utterance
     form: str = ""           # verbs: base / s / ing; pronouns: "pronoun"
     args: tuple = ()         # GENERIC: the argument tokens
+    end: int = -1            # character offset just after the words
+
+    def __post_init__(self):
+        if self.end < 0:
+            self.end = self.pos + len(self.text)
 
     def __repr__(self):
         return f"{self.type}({self.text!r})"
@@ -227,32 +232,33 @@ class Tokenizer:
             if hit is not None:
                 k, emit = hit
                 said = " ".join(x for x, _ in words[i:i + k])
+                end = _end(text, words[i + k - 1][1])
                 for typ, value in emit:
-                    toks.append(Tok(typ, Const(value) if typ in NP_TYPES else value, said, pos))
+                    toks.append(Tok(typ, Const(value) if typ in NP_TYPES else value, said, pos, end=end))
                 i += k
                 continue
             i += 1
             if w in _OBJ_PRONOUNS:
-                toks.append(Tok("OBJ", None, w, pos, "pronoun"))
+                toks.append(Tok("OBJ", None, w, pos, "pronoun", end=_end(text, pos)))
             elif w == "i":
-                toks.append(Tok("I", Const(speaker), w, pos, "speaker"))
+                toks.append(Tok("I", Const(speaker), w, pos, "speaker", end=_end(text, pos)))
             elif w in _SPEAKER:
-                toks.append(Tok("AGENT", Const(speaker), w, pos, "speaker"))
+                toks.append(Tok("AGENT", Const(speaker), w, pos, "speaker", end=_end(text, pos)))
             elif w in _THIRD:
                 if w == "her" and i < n and (words[i][0] in self.vocab.known and words[i][0] not in _AUX_WORDS):
                     nxt = words[i][0]
                     if any(nxt == ph[0] for ph in lex.constant_phrases) or nxt in _OBJ_PRONOUNS:
                         continue      # "her arms": a determiner
-                toks.append(Tok("AGENT", None, w, pos, "pronoun"))
+                toks.append(Tok("AGENT", None, w, pos, "pronoun", end=_end(text, pos)))
             elif w in lex.verb_forms:
                 lemma, form = lex.verb_forms[w]
-                toks.append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form))
+                toks.append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form, end=_end(text, pos)))
             elif w in learned_verbs:
-                toks.append(Tok("VERB", w, w, pos, "base"))
+                toks.append(Tok("VERB", w, w, pos, "base", end=_end(text, pos)))
             elif w in self.vocab.known or w in learned_words:
-                toks.append(Tok("WORD", w, w, pos))
+                toks.append(Tok("WORD", w, w, pos, end=_end(text, pos)))
             else:
-                toks.append(Tok("NEW", w, w, pos))
+                toks.append(Tok("NEW", w, w, pos, end=_end(text, pos)))
         toks = self._context_rules(toks, arity)
         last_object, last_agent = self._resolve(toks, text, last_object, last_agent)
         return toks, last_object, last_agent
@@ -266,24 +272,24 @@ class Tokenizer:
             # "do you", "does andy": an auxiliary, not the action verb
             if t.type == "VERB" and t.value == "do" and nxt is not None and (
                     nxt.type == "YOU" or (nxt.type == "AGENT" and nxt.form != "pronoun") or nxt.form == "speaker"):
-                t = Tok("WORD", "do", t.text, t.pos)
+                t = Tok("WORD", "do", t.text, t.pos, end=t.end)
             # a question: "are you holding the knife", "is the mug on the table"
             if not out and t.type == "WORD" and t.value in ("are", "is", "am", "do", "does") and nxt is not None \
                     and (nxt.type in ("YOU", "OBJ", "AGENT")):
-                t = Tok("QAUX", t.value, t.text, t.pos)
+                t = Tok("QAUX", t.value, t.text, t.pos, end=t.end)
             # "toward you": the robot
             if t.type == "YOU" and out and out[-1].type == "TOWARD":
-                t = Tok("AGENT", Const("self"), t.text, t.pos)
+                t = Tok("AGENT", Const("self"), t.text, t.pos, end=t.end)
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
-                t = Tok("CAUSE", "have", t.text, t.pos)
+                t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
             out.append(t)
             i += 1
             # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")
             if t.type in ("VERB", "VING") and t.value == "do":
                 while i < n and toks[i].type == "VERB":
                     v = toks[i]
-                    out.append(Tok("WORD", v.text, v.text, v.pos))
+                    out.append(Tok("WORD", v.text, v.text, v.pos, end=v.end))
                     i += 1
                 j = i
                 while j < n and toks[j].type == "NEW":
@@ -311,8 +317,9 @@ class Tokenizer:
                             break
                     out.pop()
                     said = " ".join(x.text for x in name_toks)
+                    last = args[-1] if args else name_toks[-1]
                     out.append(Tok("GENERICING" if t.type == "VING" else "GENERIC", name,
-                                   f"{t.text} {said}", t.pos, t.form, tuple(args)))
+                                   f"{t.text} {said}", t.pos, t.form, tuple(args), last.end))
         # commas: none at the ends, no doubles
         cleaned: list[Tok] = []
         for t in out:
@@ -363,6 +370,14 @@ class Tokenizer:
         return obj, agent
 
 
+_WORD_RE = re.compile(r"[A-Za-z0-9_']+|,")
+
+
+def _end(text: str, pos: int) -> int:
+    m = _WORD_RE.match(text, pos)
+    return m.end() if m else pos
+
+
 def _starts_np(toks: list[Tok], i: int) -> bool:
     return i < len(toks) and (toks[i].type in NP_TYPES or toks[i].type == "TOWARD" or toks[i].type == "YOU")
 
@@ -372,10 +387,10 @@ def _np(toks: list[Tok], i: int) -> tuple[int, Tok]:
     if t.type == "TOWARD" and i + 1 < len(toks) and toks[i + 1].type in ("AGENT", "YOU"):
         who = toks[i + 1]
         if who.type == "YOU":
-            who = Tok("AGENT", Const("self"), who.text, who.pos)
-        return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,))
+            who = Tok("AGENT", Const("self"), who.text, who.pos, end=who.end)
+        return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,), who.end)
     if t.type == "YOU":
-        return i + 1, Tok("AGENT", Const("self"), t.text, t.pos)
+        return i + 1, Tok("AGENT", Const("self"), t.text, t.pos, end=t.end)
     return i + 1, t
 
 

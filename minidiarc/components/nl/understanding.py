@@ -124,15 +124,19 @@ class Understander:
         if new is not None and toks.index(new) <= index:
             return NotUnderstoodError(text, f"Sorry, I don't understand the word '{new.text}'.", new.text, new.pos,
                                       self.matcher.suggest(new.text))
-        before = said(toks[max(0, index - 4):index])
+        before = said(toks[max(0, index - 4):index], text)
         expected = set(expected or ())
         if at_end:
             hint = _hint(expected)
-            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks)}' stops too early{hint}.",
+            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks, text)}' stops too early{hint}.",
                                       None, len(text))
         bad = toks[index]
         where = f" after '{before}'" if before else " at the start"
         hint = _hint(expected) if bad.type in ("COMMA",) else ""
+        if toks[0].type == "WHEN" and bad.type == "WORD" and bad.value in ("is", "are", "am", "be"):
+            hint = "; to add a condition, say 'before you ...', 'while you ...' or 'after you ...'"
+        elif toks[0].type in ("AFTER", "BEFORE", "WHILE") and bad.type in ("VERB", "CAUSE", "GENERIC"):
+            hint = "; to add a step, say which action it belongs to: 'when you ..., ...'"
         return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{hint}.", bad.text, bad.pos)
 
 
@@ -407,14 +411,14 @@ class _Reading:
         from .frames import _items_with_towards
         nps = _items_with_towards(items)
         if len(nps) != 1 or not (nps[0].type in NP_TYPES or nps[0].type == "TOWARDX"):
-            raise self.fail(f"Sorry, I don't understand 'instead of {said(items)}': instead of which step?",
+            raise self.fail(f"Sorry, I don't understand 'instead of {said(items, self.text)}': instead of which step?",
                             items[0])
         term = np_term(nps[0])
         want = self.type_of(term)
         for i in range(len(new.args) - 1, -1, -1):
             if self.type_of(new.args[i]) == want and new.args[i] != term:
                 return Compound(new.functor, new.args[:i] + (term,) + new.args[i + 1:])
-        raise self.fail(f"Sorry, I don't understand 'instead of {said(items)}': nothing in the step is like it.",
+        raise self.fail(f"Sorry, I don't understand 'instead of {said(items, self.text)}': nothing in the step is like it.",
                         items[0])
 
     def type_of(self, term: Term) -> str | None:
