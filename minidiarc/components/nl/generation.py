@@ -161,7 +161,7 @@ class Voice:
 
     # --- states -----------------------------------------------------------------------------------
 
-    def state(self, formula: Compound, mode: str = "finite") -> str:
+    def state(self, formula: Compound, mode: str = "finite", same_subject: Compound | None = None) -> str:
         """A condition in words. mode: finite ("I am holding it"), must ("I must be holding it"), neednot
         ("I no longer need to be holding it"), gerund ("me holding it", after "instead of")."""
         negative = is_negation(formula) and type(formula.args[0]) is Compound
@@ -172,7 +172,8 @@ class Voice:
             return text
         tpl = _said_template(pred)
         subject = f.args[0]
-        subj = self.np(subject, "subject")
+        omit = mode == "gerund" and same_subject is not None and _subject(same_subject) == subject
+        subj = "" if omit else self.np(subject, "subject")
         rest = []
         for k, item in enumerate(tpl.items):
             if isinstance(item, int):
@@ -216,6 +217,11 @@ class Voice:
                     v = self.lexicon.s_form(verb) if person == "3" else verb
             words = [subj, v, rest_text]
         return " ".join(w for w in words if w)
+
+
+def _subject(f: Compound) -> Term | None:
+    inner = f.args[0] if is_negation(f) and type(f.args[0]) is Compound else f
+    return inner.args[0] if type(inner) is Compound and inner.args else None
 
 
 def _said_template(pred) -> Template:
@@ -328,7 +334,7 @@ def say_modification(modification: Modification | Compound | str, speaker: str,
             body = v.state(op.item, "neednot")
     else:
         new = v.state(op.new, "finite" if finite else "must")
-        body = f"{new} instead of {v.state(op.old, 'gerund')}"
+        body = f"{new} instead of {v.state(op.old, 'gerund', same_subject=op.new)}"
     return f"{clause}, {body}."
 
 
@@ -366,11 +372,10 @@ def changed(result: ModResult, decision: Decision | None, speaker: str, lexicon:
         head = mod.target
     g = lambda t: substitute(t, binding) if (t is not None and binding) else t  # noqa: E731
     if mod.is_like:
+        new = v.vp(head)
         base = v.gerund(mod.base)
         change = result.changes[0] if result.changes else None
-        what = _like_change(v, change, g)
-        text = f"Now I know how to {v.vp(head)}: like {base}{what}."
-        return text
+        return f"Now I know how to {new}: like {base}{_like_change(v, change, g)}."
     sentences = []
     for change in result.changes:
         v.last_object = None
@@ -394,9 +399,9 @@ def _like_change(v: Voice, change: Change | None, g) -> str:
 
 
 def _change_sentence(v: Voice, change: Change, head: Compound, g) -> str:
-    when = f"When {v.clause(head)}"
     new, old, anchor = g(change.new), g(change.old), g(change.anchor)
     if change.part == "steps":
+        when = f"When {v.clause(head)}"
         if change.op == "replace":
             ell = _ellipsis(old, new)
             if ell is not None:
@@ -418,8 +423,8 @@ def _change_sentence(v: Voice, change: Change, head: Compound, g) -> str:
         if finite:
             return f"{_cap(clause)}, I no longer assume that {v.state(old)}."
         return f"{_cap(clause)}, {v.state(old, 'neednot')}."
-    return f"Now I know that {clause}, {v.state(new, 'finite' if finite else 'must')} instead of " \
-           f"{v.state(old, 'gerund')}."
+    said_new = v.state(new, 'finite' if finite else 'must')
+    return f"Now I know that {clause}, {said_new} instead of {v.state(old, 'gerund', same_subject=new)}."
 
 
 def _ellipsis(old: Compound | None, new: Compound | None) -> Term | None:
