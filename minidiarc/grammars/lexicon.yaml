@@ -96,6 +96,7 @@ constants:
   cup: {type: object, words: [cup]}
   plate: {type: object, words: [plate]}
   fork: {type: object, words: [fork]}
+  fork2: {type: object, words: [second fork, other fork, fork 2]}
   spoon: {type: object, words: [spoon]}
   trash_bin: {type: object, words: [trash bin, trash can, bin]}
   table: {type: object, words: [table]}

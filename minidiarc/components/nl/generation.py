@@ -11,11 +11,11 @@ unknown predicate or reason: it is said as well as it can be.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable
 
 from minidiarc.agent.decision import Decision
-from minidiarc.agent.modification import (ConditionLocation, Insert, Modification, Remove, Replace,
+from minidiarc.agent.modification import (Insert, Modification, Remove,
                                           StepLocation, parse_modification)
 from minidiarc.agent.operators import Change, ModResult
 from minidiarc.agent.script import ActionScript

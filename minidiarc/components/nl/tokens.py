@@ -56,7 +56,7 @@ def _kw(token: str | None, *phrases: str, value: str | None = None) -> None:
 
 
 _kw("WHEN", "when", "whenever", "every time", "each time")
-_kw("WHILE", "while", "as long as you are", "during")
+_kw("WHILE", "while", "during")
 _kw("BEFORE", "before", "prior to")
 _kw("AFTER", "after", "once", "as soon as")
 _kw("IF", "if")
@@ -68,9 +68,9 @@ _kw("AND", "and", "and then")
 _kw("WITH", "with", "by")
 _kw("INSTEAD_OF", "instead of", "rather than", "in place of")
 _kw("ISLIKE", "is like", "is just like", "is same as", "is exactly like", "is similar to", "is almost like",
-    "works like", "is done like", "is like when you", "is just like when you")
+    "works like", "is done like")
 _kw("WITHOUT", "without", "but without", "except without")
-_kw("BUT", "but", "except", "except that", "except you", "only")
+_kw("BUT", "but", "except", "except that", "except you")
 _kw("MAKE_SURE", "make sure", "make sure to", "be sure to", "ensure", "remember to", "do not forget to",
     "make certain", "see to it")
 _kw("MODAL", "must", "should", "need to", "needs to", "have to", "has to", "got to", "ought to", "will have to",
@@ -255,7 +255,7 @@ class Tokenizer:
                 toks.append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form, end=_end(text, pos)))
             elif w in learned_verbs:
                 toks.append(Tok("VERB", w, w, pos, "base", end=_end(text, pos)))
-            elif w in self.vocab.known or w in learned_words:
+            elif (w in self.vocab.known or w in learned_words) and not w.isdigit():
                 toks.append(Tok("WORD", w, w, pos, end=_end(text, pos)))
             else:
                 toks.append(Tok("NEW", w, w, pos, end=_end(text, pos)))
