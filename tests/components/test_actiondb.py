@@ -11,7 +11,7 @@ from minidiarc.agent.errors import RemoteError
 from minidiarc.agent.store import ScriptStore
 from minidiarc.components.actiondb import ActionDB
 
-from conftest import FakeBody, ask, started
+from component_helpers import FakeBody, ask, started
 
 
 @pytest.fixture

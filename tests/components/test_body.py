@@ -13,7 +13,7 @@ from minidiarc.agent.bus import Bus
 from minidiarc.agent.errors import RemoteError
 from minidiarc.sim.body import Body
 
-from conftest import ask
+from component_helpers import ask
 
 PICK = ("findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)")
 

@@ -15,7 +15,7 @@ from minidiarc.components.goals import Beliefs, GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from conftest import FakeBody, ask, started
+from component_helpers import FakeBody, ask, started
 from zoo import PAPER_MODS
 
 P = parse_term

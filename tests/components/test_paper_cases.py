@@ -8,7 +8,7 @@ import pytest
 from minidiarc.agent.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
-import cases
+import paper_dialogues as cases
 
 
 def fresh_db(tmp_path, tag):

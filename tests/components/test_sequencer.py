@@ -14,7 +14,7 @@ from minidiarc.components.goals import GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from conftest import FakeBody, ask, started
+from component_helpers import FakeBody, ask, started
 from zoo import PAPER_MODS
 
 CAREFUL = """name: careful
