@@ -79,7 +79,9 @@ class Goal:
 
 class GoalManager(Component):
     name = V.GOALS
-    workers = 8
+    workers = 32
+    """Request threads: a waiting ``submit`` holds one for the goal's duration, and the sequencer's belief
+    requests for the running goal must still find a free one."""
 
     def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None):
         super().__init__(name)
