@@ -43,7 +43,7 @@ CONFIG_ENV = "MINIDIARC_COMPONENT_CONFIG"
 
 FACTORY = "minidiarc.agent.launcher:component_from_env"
 
-ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY)
+ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL)
 """The order components start in (and stop in reverse)."""
 
 
@@ -74,8 +74,13 @@ def _body(config):
     return Body(robot=config.get("robot", "pr2"), scene=config.get("scene"), pace=config.get("pace"))
 
 
+def _nl(config):
+    from minidiarc.components.nl.component import Language
+    return Language()
+
+
 BUILDERS = {V.ACTIONDB: _actiondb, V.MODIFIER: _modifier, V.GOALS: _goals, V.SEQUENCER: _sequencer,
-            V.BODY: _body}
+            V.BODY: _body, V.NL: _nl}
 """The registry of components the launcher can build, by name."""
 
 
@@ -249,6 +254,12 @@ class Agent:
         reply = self.call(V.GOALS, "submit", {"goal": text, "speaker": speaker, "wait": True,
                                               "timeout": timeout}, timeout=timeout + 5.0)
         return GoalResult.from_body(reply.body)
+
+    def hear(self, text: str, speaker: str = "brad", timeout: float = 600.0) -> dict:
+        """Say ``text`` to the robot as ``speaker``: the language component understands it, the goal
+        manager acts on it, and the reply comes back in English (``text``) with the goal and status."""
+        return dict(self.call(V.NL, "hear", {"text": text, "speaker": speaker, "timeout": timeout},
+                              timeout=timeout + 10.0).body)
 
     def world(self, formula: Compound | str) -> bool:
         """Ground truth in the simulator."""

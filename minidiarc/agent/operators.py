@@ -91,6 +91,20 @@ class Change:
     side: Literal["before", "after"] | None = None
 
 
+def change_to_dict(c: Change) -> dict:
+    """A change in the plain form bus messages carry (terms as canonical text)."""
+    t = lambda x: str(x) if x is not None else None  # noqa: E731
+    return {"op": c.op, "part": c.part, "script": c.script, "index": c.index, "old": t(c.old), "new": t(c.new),
+            "anchor": t(c.anchor), "side": c.side}
+
+
+def change_from_dict(d: dict) -> Change:
+    from .terms import parse_formula
+    f = lambda x: parse_formula(x) if x is not None else None  # noqa: E731
+    return Change(d["op"], d["part"], d["script"], d.get("index"), f(d.get("old")), f(d.get("new")),
+                  f(d.get("anchor")), d.get("side"))
+
+
 @dataclass(frozen=True)
 class ModResult:
     """The outcome of one modification.

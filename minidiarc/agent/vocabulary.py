@@ -39,7 +39,8 @@ MODIFIER = "modifier"
 GOALS = "goals"
 SEQUENCER = "sequencer"
 BODY = "body"
-COMPONENTS = (ACTIONDB, MODIFIER, GOALS, SEQUENCER, BODY)
+NL = "nl"
+COMPONENTS = (ACTIONDB, MODIFIER, GOALS, SEQUENCER, BODY, NL)
 
 # --- goal functors the goal manager handles itself -----------------------------------------------------
 

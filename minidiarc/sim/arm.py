@@ -37,6 +37,7 @@ REACH = 0.82             # the robot can grasp what is this close to its shoulde
 MAX_EE_RADIUS = 0.80     # Cartesian targets are kept this close to the shoulder ...
 MIN_EE_RADIUS = 0.25     # ... and this far from the base axis (horizontally)
 MAX_EE_HEIGHT = 0.70     # ... and this high above the base
+HANDOVER_ABOVE_SHOULDER = 0.15  # moving toward someone, the gripper is at most this far above the shoulder
 STEP_LENGTH = 0.01       # metres per waypoint
 STEPS_PER_WAYPOINT = 4
 ARM_FORCE = 240.0
@@ -195,7 +196,10 @@ class ArmBody:
                 return Outcome.failure(pred("not", pred("see", "self", who)), f"I cannot see {who}")
             obj_xy = self.kitchen.position(name)[:2]
             goal = clamp_to_table(goal[0], goal[1], 0.08)  # stay over the table: let go, and it lands there
-            target = (ee[0] + goal[0] - obj_xy[0], ee[1] + goal[1] - obj_xy[1], ee[2])
+            # a hand-over happens at a comfortable height: coming down from high up keeps the
+            # target inside the arm's (spherical) workspace, so a second "up" does not strand it
+            z = min(ee[2], self.shoulder[2] + HANDOVER_ABOVE_SHOULDER)
+            target = (ee[0] + goal[0] - obj_xy[0], ee[1] + goal[1] - obj_xy[1], z)
             what = f"toward {who}"
         else:
             return Outcome.failure(pred("not", Compound("capable", (SELF, Compound("moveObj", (SELF, obj, direction))))),
