@@ -72,6 +72,8 @@ ALIVE = "alive"
 
 _JOIN_TIMEOUT = 2.0
 _ALIVE_CHECK_TIMEOUT = 0.5
+_ALIVE_GRACE = 0.25
+"""Seconds a request waits for a token its tracker has not seen before it asks the network."""
 
 
 # --- configuration --------------------------------------------------------------------------------
@@ -643,7 +645,10 @@ class Bus:
             _check_key(require_alive, "liveliness name")
             tracker.add_waiter(require_alive, box)  # before the check: a death after it is not missed
         try:
+            # a tracker just made (a client that has only now connected) may not have heard of the
+            # live tokens yet: give their history a moment before asking the network
             if tracker is not None and not tracker.is_alive(require_alive) \
+                    and not tracker.wait(require_alive, min(timeout, _ALIVE_GRACE)) \
                     and not self.alive(require_alive, timeout=min(timeout, _ALIVE_CHECK_TIMEOUT)):
                 raise _no_reply(full, timeout, f"{require_alive} is not alive")
             self._session.get(full, Callback(box.put, lambda: box.put(_DONE), indirect=False),

@@ -7,6 +7,7 @@ code; every :class:`MinidiarcError` becomes one line ``error: ...`` and a non-ze
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -164,10 +165,82 @@ def cmd_component(args) -> int:
     return 0
 
 
+# --- parse, play, repl, bench ------------------------------------------------------------------------
+
+def cmd_parse(args) -> int:
+    from minidiarc.components.nl import parse_lines
+    lines = list(args.utterances)
+    if args.from_file:
+        try:
+            lines += Path(args.from_file).read_text(encoding="utf-8").splitlines()
+        except OSError as e:
+            return fail(f"cannot read {args.from_file}: {e.strerror}")
+    if not lines:
+        return fail("no utterance given (as arguments or with --from FILE)")
+    lines = [ln for ln in lines if ln.strip()]
+    out = parse_lines(lines, speaker=args.speaker.lower())
+    for line in out:
+        console.print(line, markup=False, soft_wrap=True)
+    return 1 if any(line.startswith("error:") for line in out) else 0
+
+
+def cmd_play(args) -> int:
+    if not args.json:
+        return _play(args, None)
+    from .stdio import stdout_to_stderr
+    with stdout_to_stderr() as out:
+        return _play(args, out)
+
+
+def _play(args, json_out) -> int:
+    import json
+    from .dialogue import Dialogue
+    from .player import play, render
+    from .transcript import load_transcript, transcript_paths
+    transcripts = [load_transcript(p) for p in transcript_paths(args.paths)]
+    if not transcripts:
+        return fail("no transcripts found in " + ", ".join(args.paths))
+    results = []
+    for t in transcripts:
+        def open_session(t=t):
+            return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
+                                 processes=args.processes, fresh=True)
+        snapshots = Path(args.snapshots) if args.snapshots else None
+        result = play(t, open_session, snapshots)
+        results.append(result)
+        if not args.json:
+            render(console, result, verbose=not args.quiet)
+    passed = sum(r.ok for r in results)
+    if json_out is not None:
+        json_out.write(json.dumps({"ok": passed == len(results), "transcripts": [r.to_json() for r in results]},
+                                  indent=2) + "\n")
+    else:
+        checks_ok = sum(r.counts[0] for r in results)
+        checks_bad = sum(r.counts[1] for r in results)
+        console.print(f"transcripts: {passed} passed, {len(results) - passed} failed "
+                      f"({checks_ok} checks passed, {checks_bad} failed)", markup=False)
+    return 0 if passed == len(results) else 1
+
+
+def cmd_repl(args) -> int:
+    from .dialogue import Dialogue
+    from .repl import THEME, Repl
+    from rich.console import Console
+    with Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui) as dialogue:
+        repl = Repl(dialogue, speaker=args.speaker.lower(), console=Console(theme=THEME, highlight=False),
+                    snapshots=Path(args.snapshots) if args.snapshots else None)
+        return repl.run()
+
+
+def cmd_bench(args) -> int:
+    from minidiarc.bench.command import run
+    return run(args)
+
+
 # --- the table ----------------------------------------------------------------------------------------
 
 COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up": cmd_up,
-            "component": cmd_component}
+            "component": cmd_component, "parse": cmd_parse, "play": cmd_play, "repl": cmd_repl, "bench": cmd_bench}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -197,6 +270,30 @@ def build_parser() -> argparse.ArgumentParser:
     u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     u.add_argument("--agent", default="robot", help="the agent's name on the bus")
     u.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file of your own (one process)")
+
+    r = sub.add_parser("repl", help="talk to the robot on the simulated body")
+    r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    r.add_argument("--speaker", default="brad", help="who is talking")
+    r.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
+    r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")
+    r.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
+    r.add_argument("--processes", action="store_true", help="each component in its own OS process")
+
+    pl = sub.add_parser("play", help="run transcripts; non-zero if any check fails")
+    pl.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
+    pl.add_argument("--processes", action="store_true", help="each component in its own OS process")
+    pl.add_argument("--json", action="store_true", help="one JSON object with every turn and check")
+    pl.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
+    pl.add_argument("--quiet", action="store_true", help="show only failed checks")
+
+    pa = sub.add_parser("parse", help="print the goal predicate of each utterance")
+    pa.add_argument("utterances", nargs="*", metavar="UTTERANCE")
+    pa.add_argument("--speaker", default="brad")
+    pa.add_argument("--from", dest="from_file", metavar="FILE", help="one utterance a line, one dialogue")
+
+    b = sub.add_parser("bench", help="the benchmarks")
+    from minidiarc.bench.command import add_arguments
+    add_arguments(b)
 
     c = sub.add_parser("component", help="run one component, joining an agent elsewhere")
     c.add_argument("name", metavar="NAME", help="actiondb, modifier, goals, sequencer or body")

@@ -71,7 +71,8 @@ def _sequencer(config):
 
 def _body(config):
     from minidiarc.sim.body import Body
-    return Body(robot=config.get("robot", "pr2"), scene=config.get("scene"), pace=config.get("pace"))
+    return Body(robot=config.get("robot", "pr2"), scene=config.get("scene"), pace=config.get("pace"),
+                gui=bool(config.get("gui", False)))
 
 
 def _nl(config):
@@ -156,18 +157,21 @@ class Agent:
     @classmethod
     def start(cls, robot: str = "pr2", db: str | os.PathLike | None = None, scene: Mapping | None = None,
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
-              agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0) -> "Agent":
+              agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
+              gui: bool = False) -> "Agent":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
         shipped scripts); ``scene`` overrides the robot's default scene; ``facts`` are initial beliefs
         (after the robot configuration's own); ``zenoh_config`` replaces the in-process session's
-        loopback config (one process only); ``pace`` slows the body to simulated seconds per wall second.
+        loopback config (one process only); ``pace`` slows the body to simulated seconds per wall second;
+        ``gui`` opens the pybullet window and runs the body at real time.
         """
         from minidiarc.components.actiondb import default_db_dir
         db_dir = Path(db) if db is not None else default_db_dir(robot)
         config = {"robot": robot, "db": str(db_dir), "scene": dict(scene or {}),
-                  "facts": initial_facts(robot, facts), "pace": pace}
+                  "facts": initial_facts(robot, facts), "pace": pace if pace is not None or not gui else 1.0,
+                  "gui": gui}
         if processes:
             port = free_port()
             bus = open_router(port, agent=agent)

@@ -147,15 +147,15 @@ def play(transcript: Transcript, open_session: Callable[[Transcript], Session],
 
 def render(console, result: TranscriptResult, verbose: bool = True) -> None:
     from rich.markup import escape
-    console.print(f"[bold]{escape(result.path)}[/bold]")
+    console.print(f"[bold]{escape(result.path)}[/bold]", soft_wrap=True)
     for t in result.turns:
         mark = "[green]pass[/green]" if t.ok else "[red]FAIL[/red]"
-        console.print(f"  {mark} line {t.line}  [cyan]{escape(t.speaker)}:[/cyan] {escape(t.said)}")
-        console.print(f"         [magenta]robot:[/magenta] {escape(t.reply)}")
+        console.print(f"  {mark} line {t.line}  [cyan]{escape(t.speaker)}:[/cyan] {escape(t.said)}", soft_wrap=True)
+        console.print(f"         [magenta]robot:[/magenta] {escape(t.reply)}", soft_wrap=True)
         for c in t.checks:
             if verbose or not c.ok:
                 sign = "[green]✓[/green]" if c.ok else "[red]✗[/red]"
                 detail = f" — {escape(c.detail)}" if c.detail else ""
-                console.print(f"         {sign} {escape(c.what)}{detail}")
+                console.print(f"         {sign} {escape(c.what)}{detail}", soft_wrap=True)
     if result.error:
-        console.print(f"  [red]error:[/red] {escape(result.error)}")
+        console.print(f"  [red]error:[/red] {escape(result.error)}", soft_wrap=True)

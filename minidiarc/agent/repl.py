@@ -53,12 +53,15 @@ def history_path() -> Path:
 
 class Repl:
     def __init__(self, dialogue, speaker: str = "brad", console: Console | None = None,
-                 read: Callable[[str], str] | None = None, history: Path | None = None):
+                 read: Callable[[str], str] | None = None, history: Path | None = None,
+                 snapshots: Path | None = None):
         self.dialogue = dialogue
         self.speaker = speaker
         self.console = console or Console(theme=THEME, highlight=False)
         self._read = read or input
         self._history = history
+        self._snapshots = snapshots
+        self._turn = 0
         self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="repl-goal")
         self.commands = {"scripts": self.cmd_scripts, "show": self.cmd_show, "history": self.cmd_history,
                          "diff": self.cmd_diff, "beliefs": self.cmd_beliefs, "world": self.cmd_world,
@@ -122,6 +125,10 @@ class Repl:
                 break
         style = "robot" if getattr(reply, "ok", True) else "robot.fail"
         self.console.print(f"[{style}]robot: {escape(reply.text)}[/{style}]")
+        if self._snapshots is not None:
+            self._turn += 1
+            self._snapshots.mkdir(parents=True, exist_ok=True)
+            self.dialogue.snapshot(self._snapshots / f"turn-{self._turn:03d}.png")
 
     def command(self, text: str) -> None:
         try:

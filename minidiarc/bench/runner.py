@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping
 
+from minidiarc.agent.stdio import stdout_to_stderr
+
 from .figures import Figure, Measurement, Spec, figure
 
 Progress = Callable[[str], None]
@@ -119,23 +121,6 @@ def _run_families(fams, result: Run, workdir: Path, progress: Progress, quick: b
         progress(f"{fam.title}: {time.perf_counter() - t:.1f} s")
 
 
-class stdout_to_stderr:
-    """File descriptor 1 goes to 2 while measuring: pybullet prints to stdout from C (``argv[0]=``),
-    which would corrupt ``--json``. Python's own ``sys.stdout`` is flushed first and keeps working."""
-
-    def __enter__(self):
-        sys.stdout.flush()
-        self._saved = os.dup(1)
-        os.dup2(2, 1)
-        return self
-
-    def __exit__(self, *exc):
-        sys.stdout.flush()
-        _flush_c_stdio()                       # C's buffered stdout goes to fd 2 now, not at exit
-        os.dup2(self._saved, 1)
-        os.close(self._saved)
-
-
 def machine() -> dict:
     """Where the run happened: CPU model and count, Python, platform, the git commit if any."""
     cpu = platform.processor() or ""
@@ -167,9 +152,3 @@ def child_env() -> dict:
 PYTHON = sys.executable
 
 
-def _flush_c_stdio() -> None:
-    import ctypes
-    try:
-        ctypes.CDLL(None).fflush(None)
-    except (OSError, AttributeError):
-        pass

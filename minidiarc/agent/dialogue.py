@@ -1,0 +1,138 @@
+"""A conversation with a running robot: what the REPL and the transcript player talk to.
+
+:class:`Dialogue` owns an :class:`~minidiarc.agent.launcher.Agent` (all components, in one process or
+many) and a store directory, and offers the person's side of it: :meth:`say` (text in, English out,
+through the language component on the bus) and read-only views (scripts, versions, the last change,
+beliefs, the world, a picture). It adds nothing to the architecture: every answer comes from a component.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable
+
+from . import codec, vocabulary as V
+from .errors import MinidiarcError
+from .launcher import Agent
+from .script import ActionScript
+from .store import ScriptStore, copy_store, shipped_db_path
+from .terms import Compound, parse_term
+
+
+@dataclass(frozen=True)
+class Reply:
+    text: str
+    goal: Compound | None
+    ok: bool
+    status: str
+    justification: Compound | None = None
+
+
+@dataclass(frozen=True)
+class VersionInfo:
+    number: int
+    event: str
+    meta: dict
+    script: ActionScript
+
+
+class Dialogue:
+    def __init__(self, agent: Agent, db: Path, scratch: Path | None = None):
+        self.agent = agent
+        self.db = db
+        self._scratch = scratch
+        self._last_change: tuple[ActionScript | None, ActionScript] | None = None
+
+    @classmethod
+    def open(cls, robot: str = "pr2", db: str | Path | None = None, scene: dict | None = None,
+             scripts: Iterable[ActionScript] = (), facts: Iterable[Compound] = (), processes: bool = False,
+             fresh: bool = False, **agent_options) -> "Dialogue":
+        """Start the robot. ``fresh``: a scratch copy of the shipped scripts (transcripts, tests), removed
+        on :meth:`close`; ``scripts`` are taught to the store before the robot starts."""
+        scratch = None
+        if fresh or db is None and scripts:
+            scratch = Path(tempfile.mkdtemp(prefix="minidiarc-"))
+            db = copy_store(db or shipped_db_path(), scratch / "db")
+        if db is not None and scripts:
+            with ScriptStore.open(db) as store:
+                for s in scripts:
+                    store.add(s, {"source": "transcript"})
+        try:
+            agent = Agent.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, **agent_options)
+        except BaseException:
+            if scratch is not None:
+                shutil.rmtree(scratch, ignore_errors=True)
+            raise
+        return cls(agent, Path(agent.config["db"]), scratch)
+
+    # --- talking ------------------------------------------------------------------------------------
+
+    def say(self, text: str, speaker: str = "brad") -> Reply:
+        try:
+            out = self.agent.hear(text, speaker)
+        except MinidiarcError as e:
+            return Reply(f"Sorry, I cannot answer right now: {e}", None, False, "error")
+        goal = parse_term(out["goal"]) if out.get("goal") else None
+        just = parse_term(out["justification"]) if out.get("justification") else None
+        reply = out.get("reply") or {}
+        if out.get("ok") and goal is not None and goal.functor in (V.MODIFY, V.LEARN) and reply.get("after"):
+            before = codec.from_dict(reply["before"]) if reply.get("before") else None
+            self._last_change = (before, codec.from_dict(reply["after"]))
+        return Reply(out["text"], goal, bool(out.get("ok")), out.get("status", ""), just)
+
+    def cancel(self) -> None:
+        try:
+            self.agent.call(V.GOALS, "cancel", {})
+        except MinidiarcError:
+            pass
+
+    # --- looking ----------------------------------------------------------------------------------------
+
+    def holds(self, formula: Compound) -> bool:
+        return self.agent.world(formula)
+
+    def believes(self, formula: Compound) -> bool:
+        return self.agent.believes(formula)
+
+    def script(self, name: str) -> ActionScript | None:
+        found = self.agent.call(V.ACTIONDB, "lookup", {"name": name}).body
+        return codec.from_dict(found["script"]) if found.get("found") else None
+
+    def scripts(self) -> list[ActionScript]:
+        return [codec.from_dict(d["script"]) for d in self.agent.call(V.ACTIONDB, "list").body["scripts"]]
+
+    def versions(self, name: str) -> list[VersionInfo]:
+        try:
+            body = self.agent.call(V.ACTIONDB, "versions", {"name": name, "all": True}).body
+        except MinidiarcError:
+            return []
+        return [VersionInfo(v["number"], v.get("event", ""), v.get("meta") or {}, codec.from_dict(v["script"]))
+                for v in body.get("versions", [])]
+
+    def last_change(self) -> tuple[ActionScript | None, ActionScript] | None:
+        return self._last_change
+
+    def beliefs(self) -> list[Compound]:
+        return sorted(self.agent.beliefs(), key=str)
+
+    def facts(self) -> list[Compound]:
+        return sorted(self.agent.world_facts(), key=str)
+
+    def snapshot(self, path: Path) -> None:
+        self.agent.snapshot(path)
+
+    def close(self) -> None:
+        try:
+            self.agent.stop()
+        finally:
+            if self._scratch is not None:
+                shutil.rmtree(self._scratch, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

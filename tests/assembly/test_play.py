@@ -1,0 +1,44 @@
+"""The paper's four cases, played as a user plays them: `minidiarc play` in a subprocess."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def play(*args):
+    return subprocess.run([sys.executable, "-m", "minidiarc.agent.cli", "play", *args], capture_output=True,
+                          text=True, timeout=600)
+
+
+@pytest.mark.parametrize("mode", [[], ["--processes"]], ids=["one-process", "processes"])
+def test_the_four_cases_pass(mode, tmp_path):
+    p = play("transcripts/", "--json", "--snapshots", str(tmp_path), *mode)
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    out = json.loads(p.stdout)
+    assert out["ok"] and len(out["transcripts"]) >= 4
+    replies = {t["path"].split("/")[-1]: [turn["reply"] for turn in t["turns"]] for t in out["transcripts"]}
+    assert replies["04-pickup-handover.yaml"][1] == "Sorry, I cannot hand you the knife because I am not holding the knife."
+    assert replies["03-show.yaml"][0] == "Sorry, I do not know how to show you the knife."
+    assert replies["02-squat.yaml"][1] == "To do a squat I raise my arms, I crouch down, and I stand up."
+    pngs = sorted(tmp_path.glob("*.png"))
+    assert len(pngs) == sum(len(t["turns"]) for t in out["transcripts"])
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
+
+
+def test_a_failing_check_makes_play_fail(tmp_path):
+    t = tmp_path / "wrong.yaml"
+    t.write_text("robot: pr2\nspeaker: brad\nturns:\n  - say: Pass me the knife.\n"
+                 "    world: [\"within_reach(knife,brad)\"]\n")      # forward: it lands out of his reach
+    p = play(str(t))
+    assert p.returncode == 1
+    assert "FAIL" in p.stdout and "world within_reach(knife,brad)" in p.stdout
+    assert "1 failed" in p.stdout
+
+
+def test_a_broken_transcript_is_one_error_line(tmp_path):
+    t = tmp_path / "broken.yaml"
+    t.write_text("turns:\n  - sayy: hi\n")
+    p = play(str(t))
+    assert p.returncode == 1 and p.stderr.startswith(f"error: {t}:2: turn: unknown key 'sayy'")
