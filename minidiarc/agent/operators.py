@@ -329,15 +329,16 @@ def calls(caller: str, callee: str, catalog: Catalog) -> bool:
     first = catalog.lookup(caller)
     if caller != callee and (first is None or first.primitive):
         return False
-    seen, stack = set(), [caller]
+    seen, stack = {caller}, [caller]
     while stack:
         name = stack.pop()
         if name == callee:
             return True
-        if name in seen:
-            continue
-        seen.add(name)
         s = catalog.lookup(name)
-        if s is not None:
-            stack.extend(step.functor for step in s.steps)
+        if s is None or s.primitive:
+            continue
+        for step in s.steps:
+            if step.functor not in seen:
+                seen.add(step.functor)
+                stack.append(step.functor)
     return False

@@ -131,6 +131,30 @@ class Compound:
         return len(self.args)
 
 
+def _const(name: str) -> Const:
+    """A constant whose name the scanner has already matched: no second regex check."""
+    c = object.__new__(Const)
+    object.__setattr__(c, "name", name)
+    object.__setattr__(c, "_hash", hash(("c", name)))
+    return c
+
+
+def _var(name: str) -> Var:
+    v = object.__new__(Var)
+    object.__setattr__(v, "name", name)
+    object.__setattr__(v, "_hash", hash(("v", name)))
+    return v
+
+
+def _compound(functor: str, args: tuple) -> Compound:
+    c = object.__new__(Compound)
+    object.__setattr__(c, "functor", functor)
+    object.__setattr__(c, "args", args)
+    object.__setattr__(c, "_hash", hash((functor, args)))
+    object.__setattr__(c, "_text", None)
+    return c
+
+
 Term = Union[Const, Var, Compound]
 _TERM_TYPES = (Const, Var, Compound)
 
@@ -304,7 +328,7 @@ def _fast_parse(text: str) -> Term | None:
                     return None
                 stack.append([name, []])
                 continue              # expect a term or ')'
-            term = Var(name) if q else Const(name)
+            term = _var(name) if q else _const(name)
             if stack:
                 stack[-1][1].append(term)
                 expect_term = False
@@ -318,7 +342,7 @@ def _fast_parse(text: str) -> Term | None:
             if expect_term and args:        # "f(a,)"
                 return None
             stack.pop()
-            term = Compound(functor, tuple(args))
+            term = _compound(functor, tuple(args))
             if stack:
                 stack[-1][1].append(term)
             else:
