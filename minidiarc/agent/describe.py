@@ -62,4 +62,4 @@ def diff(before: ActionScript | None, after: ActionScript) -> list[str]:
     """Unified-diff lines of two versions in the file format."""
     a = codec.dumps(before).splitlines() if before is not None else []
     b = codec.dumps(after).splitlines()
-    return list(difflib.unified_diff(a, b, "before", "after", lineterm="", n=20))[2:]
+    return list(difflib.unified_diff(a, b, "before", "after", lineterm="", n=3))[2:]
