@@ -223,10 +223,18 @@ def _play(args, json_out) -> int:
 
 
 def cmd_repl(args) -> int:
+    import signal
     from .dialogue import Dialogue
     from .repl import THEME, Repl
     from rich.console import Console
-    with Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui) as dialogue:
+    # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
+    # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        dialogue = Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    with dialogue:
         repl = Repl(dialogue, speaker=args.speaker.lower(), console=Console(theme=THEME, highlight=False),
                     snapshots=Path(args.snapshots) if args.snapshots else None)
         return repl.run()

@@ -46,6 +46,12 @@ Commands:
 Ctrl-C stops the robot's current action."""
 
 
+def _block_sigint() -> None:
+    """Ctrl-C is the reading thread's business; the thread that waits on the robot must not take it."""
+    import signal
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+
 def history_path() -> Path:
     base = Path(os.environ.get("XDG_STATE_HOME", Path.home() / ".local" / "state"))
     return base / "minidiarc" / "repl_history"
@@ -62,7 +68,8 @@ class Repl:
         self._history = history
         self._snapshots = snapshots
         self._turn = 0
-        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="repl-goal")
+        self._pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="repl-goal",
+                                                           initializer=_block_sigint)
         self.commands = {"scripts": self.cmd_scripts, "show": self.cmd_show, "history": self.cmd_history,
                          "diff": self.cmd_diff, "beliefs": self.cmd_beliefs, "world": self.cmd_world,
                          "picture": self.cmd_picture, "speaker": self.cmd_speaker, "help": self.cmd_help}
@@ -124,7 +131,7 @@ class Repl:
                     return
                 break
         style = "robot" if getattr(reply, "ok", True) else "robot.fail"
-        self.console.print(f"[{style}]robot: {escape(reply.text)}[/{style}]")
+        self.console.print(f"[{style}]robot: {escape(reply.text)}[/{style}]", soft_wrap=True)
         if self._snapshots is not None:
             self._turn += 1
             self._snapshots.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,111 @@
+"""The REPL driven as a person drives it: a real terminal (a pty), typed lines, Ctrl-C, Ctrl-D."""
+
+import fcntl
+import os
+import re
+import select
+import signal
+import struct
+import subprocess
+import sys
+import termios
+import time
+
+import pytest
+
+from minidiarc.agent.store import copy_store, shipped_db_path
+
+ANSI = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]")
+
+
+class Terminal:
+    def __init__(self, args, env):
+        self.master, slave = os.openpty()
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 50, 160, 0, 0))
+        self.proc = subprocess.Popen(args, stdin=slave, stdout=slave, stderr=slave, env=env, close_fds=True)
+        os.close(slave)
+        self.seen = ""
+
+    def read_until(self, pattern, timeout=60.0):
+        deadline = time.monotonic() + timeout
+        rx = re.compile(pattern)
+        while True:
+            m = rx.search(self.seen)
+            if m:
+                out, self.seen = self.seen[:m.end()], self.seen[m.end():]
+                return out
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise AssertionError(f"no {pattern!r} within {timeout} s; screen so far:\n{self.seen}")
+            r, _, _ = select.select([self.master], [], [], min(left, 0.5))
+            if r:
+                try:
+                    chunk = os.read(self.master, 65536).decode("utf-8", "replace")
+                except OSError:  # the other end closed
+                    raise AssertionError(f"the REPL ended; screen:\n{self.seen}") from None
+                self.seen += ANSI.sub("", chunk).replace("\r", "")
+
+    def type(self, text):
+        os.write(self.master, text.encode())
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait(timeout=10)
+        os.close(self.master)
+
+
+@pytest.fixture
+def repl(tmp_path):
+    db = copy_store(shipped_db_path(), tmp_path / "db")
+    env = dict(os.environ, XDG_STATE_HOME=str(tmp_path / "state"), COLUMNS="200", TERM="dumb")
+    t = Terminal([sys.executable, "-m", "minidiarc.agent.cli", "repl", "--db", str(db)], env)
+    try:
+        t.read_until(r"brad> ")
+        yield t
+    finally:
+        t.close()
+
+
+def test_a_session_with_nonsense_commands_ctrl_c_and_ctrl_d(repl, tmp_path):
+    repl.type("Pass me the knife.\n")
+    assert "robot: Ok." in repl.read_until(r"brad> ")
+    repl.type("blorp the knife\n")
+    assert "Sorry, I don't understand the word 'blorp'" in repl.read_until(r"brad> ")
+    repl.type("%%%% ))) \u2603\u2603\n")
+    assert "Sorry, I" in repl.read_until(r"brad> ")
+    repl.type("When you pass me the knife replace move the knife forward with move the knife toward me.\n")
+    assert "toward you instead of forward" in repl.read_until(r"brad> ")
+    repl.type("/diff\n")
+    screen = repl.read_until(r"brad> ")
+    assert "-  - moveObj(?act1,?obj,forward)" in screen and "+  - moveObj(?act1,?obj,toward(?act2))" in screen
+    repl.type("/show pass\n")
+    assert "moveObj(?act1,?obj,toward(?act2))" in repl.read_until(r"brad> ")
+    repl.type("/shwo pass\n")
+    assert "Did you mean /show?" in repl.read_until(r"brad> ")
+    repl.type("/show\n")
+    assert "/show takes the name of one script" in repl.read_until(r"brad> ")
+    repl.type("/beliefs\n")
+    repl.read_until(r"brad> ")
+    repl.type("/world\n")
+    assert "on(knife,table)" in repl.read_until(r"brad> ")
+    picture = tmp_path / "scene.png"
+    repl.type(f"/picture {picture}\n")
+    repl.read_until(r"brad> ")
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # Ctrl-C at the prompt: the session goes on
+    repl.proc.send_signal(signal.SIGINT)
+    assert "Ctrl-D quits" in repl.read_until(r"Ctrl-D quits\)")
+    # Ctrl-C while the robot acts: it stops (or had finished) and the session goes on
+    repl.type("Pass me the knife.\n")
+    time.sleep(0.05)
+    repl.proc.send_signal(signal.SIGINT)
+    screen = repl.read_until(r"robot: [^\n]*\n")
+    repl.type("Describe how to pass me the knife.\n")
+    assert "To pass you the knife" in repl.read_until(r"brad> .*To pass you the knife[^\n]*\n|To pass you the knife[^\n]*\n")
+    repl.read_until(r"brad> ")
+    # Ctrl-D quits cleanly
+    repl.type("\x04")
+    assert repl.proc.wait(timeout=30) == 0
+    history = tmp_path / "state" / "minidiarc" / "repl_history"
+    assert "Pass me the knife." in history.read_text()
