@@ -64,3 +64,26 @@ def test_scripts_list_and_unknown_name():
     assert p.returncode == 1 and "did you mean pass?" in p.stderr
     p = run("scripts", "show", "handOver")
     assert "Pre-Conditions" in p.stdout and "holding(?a1,?o1)" in p.stdout
+
+
+def test_eval_reports_a_mismatch_and_exits_non_zero(monkeypatch, capsys):
+    """A broken operator (insert appends even with an anchor) must be caught by the comparison."""
+    from dataclasses import replace as dc_replace
+
+    from minidiarc.agent import cli
+    from minidiarc.agent.evaluation import run as eval_run
+    from minidiarc.agent.modification import Insert, StepLocation
+
+    real = eval_run.apply_modification
+
+    def broken(mod, catalog, **kw):
+        if isinstance(mod.op, Insert) and isinstance(mod.location, StepLocation) and mod.location.anchor is not None:
+            mod = dc_replace(mod, location=StepLocation())
+        return real(mod, catalog, **kw)
+
+    monkeypatch.setattr(eval_run, "apply_modification", broken)
+    assert cli.main(["eval", "--scripts", "20", "--mods", "9", "--seed", "1"]) == 1
+    out = capsys.readouterr()
+    matched, total = map(int, out.out.strip().split("/"))
+    assert total == 180 and matched < total
+    assert "mismatch in action_" in out.err
