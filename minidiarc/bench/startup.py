@@ -1,18 +1,16 @@
-"""Start-up: from the command to the robot being ready to talk, with the pr2 scene loaded.
+"""Start-up: from the command to the REPL's first prompt, with the pr2 scene loaded.
 
-The issue's figure is the command to the REPL's first prompt. Until the REPL can be started with a
-dialogue behind it, this measures the nearest honest part of it and says so: a fresh Python process
-(``python -m minidiarc.bench.startup --child``) that imports the launcher, starts the one-process agent
-on the pr2 scene (every component, the physics world built and settled, the body's primitives known to
-the action database) and reports ready on stderr; timed from ``Popen`` to that line. The baseline is a
-bare interpreter start (``python -c pass``), the floor of any command.
+``minidiarc repl --db DIR`` is started on a pseudo-terminal (as a person starts it) and timed from
+``Popen`` until its prompt ``brad> `` appears: process start, imports, every component started, the
+physics world built and the body's primitives known to the action database. Ctrl-D then ends it. The
+baseline is a bare interpreter start (``python -c pass``), the floor of any command.
 """
 
 from __future__ import annotations
 
-import argparse
+import os
+import select
 import subprocess
-import sys
 import time
 
 from minidiarc.agent.store import copy_store, shipped_db_path
@@ -21,35 +19,38 @@ from .figures import Measurement, Spec, at_most
 from .runner import PYTHON, Context, Family, child_env
 from .stats import Summary
 
-READY = "minidiarc-bench-ready"
+PROMPT = b"brad> "
 
 SPECS = (
-    Spec("startup.s", "s", "command → ready with the pr2 scene (partial until the REPL has a dialogue: "
-         "process start + imports + Agent.start, not the prompt)", "python -c pass", (at_most(1.5),)),
+    Spec("startup.s", "s", "command → the REPL's first prompt with the pr2 scene", "python -c pass",
+         (at_most(1.5),)),
 )
 
 
-def _repl_ready() -> str | None:
-    """Why the REPL figure cannot be measured yet, or None when it can."""
-    try:
-        from minidiarc.agent import dialogue  # noqa: F401
-    except ImportError:
-        return "the REPL's dialogue (minidiarc.agent.dialogue) does not exist yet"
-    return "the REPL exists but this benchmark does not drive it yet"
-
-
 def _once(db) -> float:
+    master, slave = os.openpty()
     t0 = time.perf_counter()
-    p = subprocess.Popen([PYTHON, "-m", "minidiarc.bench.startup", "--child", str(db)],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=child_env())
+    p = subprocess.Popen([PYTHON, "-m", "minidiarc.agent.cli", "repl", "--db", str(db)], stdin=slave,
+                         stdout=slave, stderr=slave, env=child_env(), close_fds=True)
+    os.close(slave)
+    seen = b""
     try:
-        for line in p.stderr:
-            if line.strip() == READY:
-                return time.perf_counter() - t0
-        raise RuntimeError(f"the start-up child exited ({p.wait()}) without saying ready")
-    finally:
+        deadline = t0 + 60
+        while PROMPT not in seen:
+            if time.perf_counter() > deadline or p.poll() is not None:
+                raise RuntimeError(f"the REPL showed no prompt (exit {p.poll()}): {seen[-300:]!r}")
+            r, _, _ = select.select([master], [], [], 0.5)
+            if r:
+                seen += os.read(master, 65536)
+        elapsed = time.perf_counter() - t0
+        os.write(master, b"\x04")                       # Ctrl-D: quit cleanly
         p.wait(60)
-        p.stderr.close()
+        return elapsed
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait(10)
+        os.close(master)
 
 
 def measure(ctx: Context) -> dict:
@@ -62,28 +63,7 @@ def measure(ctx: Context) -> dict:
         t0 = time.perf_counter()
         subprocess.run([PYTHON, "-c", "pass"], check=True, env=child_env())
         bare.append(time.perf_counter() - t0)
-    return {"startup.s": Measurement.of(Summary.of(times), Summary.of(bare),
-                                        note=f"partial figure: {_repl_ready()}")}
+    return {"startup.s": Measurement.of(Summary.of(times), Summary.of(bare))}
 
 
 FAMILY = Family("startup", "Start-up", SPECS, measure)
-
-
-def child(db: str) -> int:
-    from minidiarc.agent.launcher import Agent
-    agent = Agent.start("pr2", db=db)
-    try:
-        print(READY, file=sys.stderr, flush=True)
-    finally:
-        agent.stop()
-    return 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m minidiarc.bench.startup")
-    p.add_argument("--child", metavar="DB", required=True, help="start the agent on this store, say ready, stop")
-    return child(p.parse_args(argv).child)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
