@@ -192,21 +192,24 @@ class Tokenizer:
     # --- the steps --------------------------------------------------------------------------------
 
     def strip_fillers(self, words: list[tuple[str, int]]) -> list[tuple[str, int]]:
+        """``words`` without the fillers and commas at the start ("ok so, can you ..."). One pass with an
+        index (never re-slicing the list), so a long run of fillers costs linear time."""
+        start, total = 0, len(words)
         changed = True
-        while changed and words:
+        while changed and start < total:
             changed = False
-            if words[0][0] == ",":
-                words = words[1:]
+            if words[start][0] == ",":
+                start += 1
                 changed = True
                 continue
             for f in self._start_fillers:
                 n = len(f)
-                if len(words) > n and tuple(w for w, _ in words[:n]) == f and \
-                        not (f[-1] == "you" and words[n][0] in ("see", "hold")):
-                    words = words[n:]
+                if total - start > n and tuple(w for w, _ in words[start:start + n]) == f and \
+                        not (f[-1] == "you" and words[start + n][0] in ("see", "hold")):
+                    start += n
                     changed = True
                     break
-        return words
+        return words[start:]
 
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
                  last_agent: Term | None = None, learned: Learned | None = None,

@@ -14,6 +14,7 @@ when an utterance is understood.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
@@ -83,6 +84,12 @@ class Understander:
         self.matcher = Matcher(self.lexicon)
 
     def understand(self, text: str, speaker: str = "brad", context: DialogueContext | None = None) -> Compound:
+        try:
+            return self._understand(text, speaker, context)
+        except NotUnderstoodError as e:
+            raise _bounded(e) from None
+
+    def _understand(self, text: str, speaker: str, context: DialogueContext | None) -> Compound:
         if not isinstance(text, str):
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
@@ -138,6 +145,22 @@ class Understander:
         elif toks[0].type in ("AFTER", "BEFORE", "WHILE") and bad.type in ("VERB", "CAUSE", "GENERIC"):
             hint = "; to add a step, say which action it belongs to: 'when you ..., ...'"
         return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{hint}.", bad.text, bad.pos)
+
+
+MAX_REASON = 400
+"""The longest reply to an utterance not understood: the words quoted from a very long utterance are
+shortened (its start and end kept), so the reply never echoes the whole of what was said."""
+_QUOTE_KEEP = 28
+
+
+def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
+    if len(e.reason) <= MAX_REASON:
+        return e
+    reason = re.sub(r"'([^']{%d,})'" % (2 * _QUOTE_KEEP + 6),
+                    lambda m: f"'{m.group(1)[:_QUOTE_KEEP]} ... {m.group(1)[-_QUOTE_KEEP:]}'", e.reason)
+    if len(reason) > MAX_REASON:
+        reason = reason[:MAX_REASON - 4] + " ..."
+    return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
 
 
 def _words(text: str):
@@ -264,7 +287,11 @@ class _Reading:
         return Compound("queryState", (SELF, f))
 
     def query_yn(self, node: Tree) -> Compound:
-        f, _ = self.state(self.trees(node)[0])
+        state = self.trees(node)[0]
+        if not any(t.data == "sitem" for t in self.trees(state)):     # "are you?", "is the knife?"
+            raise self.fail(f"Sorry, I don't understand '{said(self.toks, self.text)}': what is the state? "
+                            f"Ask, for example, 'are you holding the knife?'")
+        f, _ = self.state(state)
         return Compound("queryState", (SELF, f))
 
     # states ---------------------------------------------------------------------------------------
