@@ -12,7 +12,7 @@ import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable
+from typing import Iterable, Mapping
 
 from . import codec, vocabulary as V
 from .errors import MinidiarcError
@@ -33,10 +33,31 @@ class Reply:
 
 @dataclass(frozen=True)
 class VersionInfo:
+    """One version of a script: how it came to be (``event``: import, create, overwrite, retain), who asked
+    and what they said (``meta``: speaker, utterance, predicate, time), and whether it is live now."""
     number: int
     event: str
     meta: dict
     script: ActionScript
+    live: bool = False
+    current: bool = False
+    seq: int = 0
+
+    @property
+    def speaker(self) -> str:
+        return self.meta.get("speaker", "")
+
+    @property
+    def utterance(self) -> str:
+        return self.meta.get("utterance", "")
+
+    @property
+    def predicate(self) -> str:
+        return self.meta.get("predicate", "")
+
+    @property
+    def time(self) -> float | None:
+        return self.meta.get("time")
 
 
 class Dialogue:
@@ -49,9 +70,10 @@ class Dialogue:
     @classmethod
     def open(cls, robot: str = "pr2", db: str | Path | None = None, scene: dict | None = None,
              scripts: Iterable[ActionScript] = (), facts: Iterable[Compound] = (), processes: bool = False,
-             fresh: bool = False, **agent_options) -> "Dialogue":
+             fresh: bool = False, roles: Mapping[str, str] | None = None, **agent_options) -> "Dialogue":
         """Start the robot. ``fresh``: a scratch copy of the shipped scripts (transcripts, tests), removed
-        on :meth:`close`; ``scripts`` are taught to the store before the robot starts."""
+        on :meth:`close`; ``scripts`` are taught to the store before the robot starts; ``roles``
+        (speaker: role, a transcript's ``roles:``) override the robot configuration's."""
         scratch = None
         if fresh or db is None and scripts:
             scratch = Path(tempfile.mkdtemp(prefix="minidiarc-"))
@@ -61,7 +83,8 @@ class Dialogue:
                 for s in scripts:
                     store.add(s, {"source": "transcript"})
         try:
-            agent = Agent.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, **agent_options)
+            agent = Agent.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, roles=roles,
+                                **agent_options)
         except BaseException:
             if scratch is not None:
                 shutil.rmtree(scratch, ignore_errors=True)
@@ -78,9 +101,17 @@ class Dialogue:
         goal = parse_term(out["goal"]) if out.get("goal") else None
         just = parse_term(out["justification"]) if out.get("justification") else None
         reply = out.get("reply") or {}
-        if out.get("ok") and goal is not None and goal.functor in (V.MODIFY, V.LEARN) and reply.get("after"):
-            before = codec.from_dict(reply["before"]) if reply.get("before") else None
-            self._last_change = (before, codec.from_dict(reply["after"]))
+        if out.get("ok") and goal is not None:
+            stored = None
+            if goal.functor in (V.MODIFY, V.LEARN) and not reply.get("pending"):
+                stored = reply
+            elif goal.functor == V.ANSWER and reply.get("answered") == "keep" and not reply.get("dropped"):
+                stored = reply.get("outcome")
+            elif goal.functor in (V.UNDO, V.USE_OLD) and reply.get("before"):
+                stored = {"before": reply["before"], "after": reply.get("script")}
+            if stored and stored.get("after") and stored.get("changed", True):
+                before = codec.from_dict(stored["before"]) if stored.get("before") else None
+                self._last_change = (before, codec.from_dict(stored["after"]))
         return Reply(out["text"], goal, bool(out.get("ok")), out.get("status", ""), just)
 
     def cancel(self) -> None:
@@ -109,8 +140,18 @@ class Dialogue:
             body = self.agent.call(V.ACTIONDB, "versions", {"name": name, "all": True}).body
         except MinidiarcError:
             return []
-        return [VersionInfo(v["number"], v.get("event", ""), v.get("meta") or {}, codec.from_dict(v["script"]))
+        return [VersionInfo(v["number"], v.get("event", ""), v.get("meta") or {}, codec.from_dict(v["script"]),
+                            bool(v.get("live")), v["number"] == body.get("current"), v.get("seq", 0))
                 for v in body.get("versions", [])]
+
+    def history(self, name: str | None = None) -> list[dict]:
+        """The store's journal records (of one name, or all), oldest first: every change and every undo,
+        with who asked, what they said, the predicate and when (``meta``)."""
+        try:
+            body = self.agent.call(V.ACTIONDB, "history", {"name": name} if name else {}).body
+        except MinidiarcError:
+            return []
+        return list(body.get("records", []))
 
     def last_change(self) -> tuple[ActionScript | None, ActionScript] | None:
         return self._last_change

@@ -61,7 +61,11 @@ def _modifier(config):
 
 def _goals(config):
     from minidiarc.components.goals import GoalManager
-    return GoalManager(facts=config.get("facts", ()))
+    from minidiarc.components.goals.roles import Roles
+    roles = config.get("roles")
+    if roles is None:
+        roles = initial_roles(config.get("robot", "pr2"))
+    return GoalManager(facts=config.get("facts", ()), roles=Roles.from_config(roles))
 
 
 def _sequencer(config):
@@ -112,6 +116,19 @@ def initial_facts(robot: str, facts: Iterable[Compound | str] = ()) -> list[str]
     return out
 
 
+def initial_roles(robot: str, overrides: Mapping[str, str] | None = None) -> dict | None:
+    """The speakers' roles: the robot configuration's ``roles`` and ``default_role``, then ``overrides``
+    (a transcript's ``roles:``), in the goal manager's JSON form; None (no access control) when the
+    configuration names no roles and there are no overrides."""
+    from minidiarc.components.goals.roles import Roles
+    from minidiarc.sim.config import load_robot
+    extra = load_robot(robot).extra
+    if "roles" not in extra and "default_role" not in extra and not overrides:
+        return None
+    roles = Roles(dict(extra.get("roles") or {}), extra.get("default_role") or "user")
+    return roles.with_overrides(overrides).to_config()
+
+
 # --- results -------------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -158,20 +175,21 @@ class Agent:
     def start(cls, robot: str = "pr2", db: str | os.PathLike | None = None, scene: Mapping | None = None,
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
               agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
-              gui: bool = False) -> "Agent":
+              gui: bool = False, roles: Mapping[str, str] | None = None) -> "Agent":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
         shipped scripts); ``scene`` overrides the robot's default scene; ``facts`` are initial beliefs
         (after the robot configuration's own); ``zenoh_config`` replaces the in-process session's
         loopback config (one process only); ``pace`` slows the body to simulated seconds per wall second;
-        ``gui`` opens the pybullet window and runs the body at real time.
+        ``gui`` opens the pybullet window and runs the body at real time; ``roles`` (speaker: role)
+        override the robot configuration's roles (only a ``supervisor`` may change skills).
         """
         from minidiarc.components.actiondb import default_db_dir
         db_dir = Path(db) if db is not None else default_db_dir(robot)
         config = {"robot": robot, "db": str(db_dir), "scene": dict(scene or {}),
                   "facts": initial_facts(robot, facts), "pace": pace if pace is not None or not gui else 1.0,
-                  "gui": gui}
+                  "gui": gui, "roles": initial_roles(robot, roles)}
         if processes:
             port = free_port()
             bus = open_router(port, agent=agent)

@@ -210,14 +210,24 @@ class ScriptStore:
             raise NotFoundError(f"no script named {name!r}")
         return self._versions[name][live[-1][0]]
 
+    def live_entries(self, name: str) -> list[tuple[int, int]]:
+        """The live versions as ``[(number, since-seq)]``, oldest first (empty for an unknown or forgotten
+        name): what :meth:`restore` takes back."""
+        return list(self._live.get(name, ()))
+
+    def known(self, name: str) -> bool:
+        """Whether ``name`` has ever had a version (it may be forgotten now)."""
+        return name in self._versions
+
     def live_versions(self, name: str) -> tuple[Version, ...]:
         """The versions in the database now, oldest first; the last is current."""
         self.current(name)
         return tuple(self._versions[name][n] for n, _ in self._live[name])
 
     def all_versions(self, name: str) -> tuple[Version, ...]:
-        """Every version ever stored under ``name``, oldest first (overwritten ones too)."""
-        self.current(name)
+        """Every version ever stored under ``name``, oldest first (overwritten and forgotten ones too)."""
+        if name not in self._versions:
+            raise NotFoundError(f"no script named {name!r}")
         return tuple(v for _, v in sorted(self._versions[name].items()))
 
     def version(self, name: str, number: int) -> Version:
@@ -293,19 +303,26 @@ class ScriptStore:
             return self.current(script.name)
         return self._commit(script, decision.value, dict(meta or {}))
 
-    def restore(self, name: str, live: list[tuple[int, int]], meta: dict | None = None) -> Version:
-        """Make ``live`` the name's live versions again (undo; "use the old way")."""
+    def restore(self, name: str, live: list[tuple[int, int]], meta: dict | None = None) -> Version | None:
+        """Make ``live`` the name's live versions again (undo; "use the old way"). An empty ``live``
+        forgets the name (undoing the teaching of a new script): lookups find nothing and its file goes,
+        while its versions stay in the history."""
+        if name not in self._versions:
+            raise NotFoundError(f"no script named {name!r}")
         for number, _ in live:
             self.version(name, number)
-        rec = {"event": "restore", "name": name, "live": [list(x) for x in live], "meta": dict(meta or {})}
+        meta = dict(meta or {})
+        meta.setdefault("time", time.time())
+        rec = {"event": "restore", "name": name, "live": [list(x) for x in live], "meta": meta}
         self._persist([rec])
-        return self.current(name)
+        return self._current_version(name)
 
     def make_current(self, name: str, number: int, meta: dict | None = None) -> Version:
         """Use an older version again: it becomes current (stays where it was if it is live)."""
         self.version(name, number)
-        live = [x for x in self._live[name] if x[0] != number]
-        since = next((s for n, s in self._live[name] if n == number), self._seq + 1)
+        now = self._live.get(name, [])
+        live = [x for x in now if x[0] != number]
+        since = next((s for n, s in now if n == number), self._seq + 1)
         return self.restore(name, live + [(number, since)], meta)
 
     # --- internals --------------------------------------------------------------------------------
@@ -340,7 +357,10 @@ class ScriptStore:
         if name in self._live:
             self._unindex(name)
         if event == "restore":
-            self._live[name] = [tuple(x) for x in rec["live"]]
+            if rec["live"]:
+                self._live[name] = [tuple(x) for x in rec["live"]]
+            else:
+                self._live.pop(name, None)
         else:
             versions = self._versions.setdefault(name, {})
             number = max(versions, default=0) + 1
@@ -453,6 +473,9 @@ class ScriptStore:
         if self._history:
             name = self._history[-1]["name"]
             path = self.directory / f"{name}.yaml"
+            if self.lookup(name) is None:
+                path.unlink(missing_ok=True)
+                return
             text = codec.dumps(self.lookup(name))
             try:
                 if path.read_text(encoding="utf-8") == text:
@@ -462,7 +485,11 @@ class ScriptStore:
             self._materialize(name)
 
     def _materialize(self, name: str) -> None:
-        atomic_write(self.directory / f"{name}.yaml", codec.dumps(self.lookup(name)))
+        script = self.lookup(name)
+        if script is None:          # forgotten: its file goes (the journal keeps its versions)
+            (self.directory / f"{name}.yaml").unlink(missing_ok=True)
+            return
+        atomic_write(self.directory / f"{name}.yaml", codec.dumps(script))
 
 
 def atomic_write(path: Path, text: str) -> None:

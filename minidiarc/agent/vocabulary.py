@@ -17,7 +17,13 @@ these names are spelled, with a builder per justification so that no component w
 ``rejected(ERROR)``                          a modification or teaching was refused; ERROR names
                                              the kernel's error class (``NoMatchError``)
 ``nothingToConfirm``                         ``answer(yes)`` with no question pending
+``not(hasRole(SPEAKER,supervisor))``         an admin goal (modify, teach, undo, use an old
+                                             version) from a speaker without the role
 ==========================================  =====================================================
+
+A goal answered with a question carries ``asked(QUESTION)`` instead of ``succeeded(GOAL)``:
+``asked(keepChange(NAME))`` when a modification would break something and waits for ``answer(yes)`` /
+``answer(no)``.
 
 The design choice: justifications are plain terms (printable, parseable, comparable), not classes, so
 they travel over the bus as canonical text and the tests compare them with ``==``.
@@ -56,6 +62,10 @@ USE_OLD = "useOldVersion"
 ANSWER = "answer"
 CANCEL = "cancel"
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL)
+ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD)
+"""Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
+YES = Const("yes")
+NO = Const("no")
 
 
 class Status(str, enum.Enum):
@@ -128,6 +138,23 @@ def rejected(error_kind: str) -> Compound:
     """``rejected(NoMatchError)``: a modification or teaching was refused by the kernel."""
     return Compound("rejected", (_c(error_kind if _ERROR_NAME.match(error_kind or "") else "Error"),))
 
+
+def not_permitted(speaker: str, role: str = "supervisor") -> Compound:
+    """``not(hasRole(andy,supervisor))``: the reason an admin goal from ``speaker`` is refused."""
+    who = speaker.lower() if speaker and _NAME.match(speaker.lower()) else "someone"
+    return Compound("not", (Compound("hasRole", (_c(who), _c(role))),))
+
+
+def asked(question: Compound) -> Compound:
+    """``asked(Q)``: the goal was answered with a question the person has to answer (yes / no)."""
+    return Compound("asked", (question,))
+
+
+def keep_change(name: str) -> Compound:
+    return Compound("keepChange", (_c(name),))
+
+
+_NAME = re.compile(r"[a-z][A-Za-z0-9_]*\Z")
 
 NOTHING_TO_CONFIRM = Const("nothingToConfirm")
 CANCELLED_REASON = Const("cancelled")

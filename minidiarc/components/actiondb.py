@@ -254,7 +254,7 @@ class ActionDB(Component):
         return self.store.lookup(name) or self._announced.get(name)
 
     def _live(self, name: str) -> list[tuple[int, int]]:
-        return live_entries(self.store.history(name))
+        return self.store.live_entries(name)
 
     def lookup(self, msg: Message):
         as_of = msg.field("as_of", (int, type(None)), None)
@@ -326,13 +326,12 @@ class ActionDB(Component):
         name = _name(msg)
         every = msg.field("all", bool, False)
         with self._lock:
-            try:
-                current = self.store.current(name)
-            except NotFoundError:
-                raise NotFoundError(f"no script named {name!r}") from None
+            if not self.store.known(name):
+                raise NotFoundError(f"no script named {name!r}")
+            current = self.store.current(name) if name in self.store else None
             live = dict(self._live(name))
-            chosen = self.store.all_versions(name) if every else self.store.live_versions(name)
-            return {"name": name, "current": current.number,
+            chosen = self.store.all_versions(name) if every or current is None else self.store.live_versions(name)
+            return {"name": name, "current": current.number if current is not None else None,
                     "versions": [{"number": v.number, "seq": v.seq, "event": v.event, "live": v.number in live,
                                   "since": live.get(v.number), "script": codec.to_dict(v.script),
                                   "meta": _jsonable(v.meta)} for v in chosen]}
@@ -375,25 +374,27 @@ class ActionDB(Component):
         return out
 
     def undo(self, msg: Message):
+        """Undo the last change people asked for (of one name, or of any): the name's live versions go
+        back to exactly what they were before it. Undoing again goes further back (an undo is not itself
+        undone); undoing the teaching of a new script forgets it."""
         name = _name(msg) if "name" in msg.body else None
         with self._lock:
             store = self.store
-            records = store.history(name)
-            if not records:
-                raise NotFoundError("there is no change to undo" if name is None
-                                    else f"{name} has no change to undo")
-            last = records[-1]
+            last = last_undoable(store.history(name))
+            if last is None:
+                if name is not None and not store.known(name):
+                    raise NotFoundError(f"no script named {name!r}")
+                raise StoreError("there is no change to undo" if name is None
+                                 else f"{name} is as it was first stored; there is nothing to undo")
             target = last["name"]
-            mine = store.history(target)
-            if last["event"] == "import" or len(mine) < 2:
-                raise StoreError(f"{target} is as it was first stored; there is nothing to undo")
-            before = live_entries(mine[:-1])
-            if not before:
-                raise StoreError(f"{target} was taught new; undoing that (forgetting it) is not supported yet")
+            before = live_entries([r for r in store.history(target) if r["seq"] < last["seq"]])
+            previous = store.current(target) if target in store else None
             version = store.restore(target, before, {"undo": last["seq"], **_caller_meta(msg)})
-        self._changed(target, version.number, "restore", {"undo": last["seq"]})
-        return {"name": target, "undone": _jsonable(last), "version": version.number,
-                "script": codec.to_dict(version.script)}
+        number = version.number if version is not None else None
+        self._changed(target, number or 0, "restore", {"undo": last["seq"]})
+        return {"kind": "undo", "name": target, "undone": _jsonable(last), "version": number,
+                "forgotten": version is None, "script": codec.to_dict(version.script) if version else None,
+                "before": codec.to_dict(previous.script) if previous is not None else None}
 
     def use_version(self, msg: Message):
         name = _name(msg)
@@ -410,10 +411,12 @@ class ActionDB(Component):
                     raise StoreError(f"{name} has only one version")
                 number = pick[-1]
             if number == current.number:
-                return {"name": name, "version": number, "script": codec.to_dict(current.script), "unchanged": True}
+                return {"kind": "use_version", "name": name, "version": number,
+                        "script": codec.to_dict(current.script), "unchanged": True}
             version = store.make_current(name, number, _caller_meta(msg))
         self._changed(name, version.number, "restore", {"use_version": number})
-        return {"name": name, "version": version.number, "script": codec.to_dict(version.script)}
+        return {"kind": "use_version", "name": name, "version": version.number, "replaced": current.number,
+                "script": codec.to_dict(version.script), "before": codec.to_dict(current.script)}
 
     def _changed(self, name: str, version: int, decision: str, meta: Mapping) -> None:
         try:
@@ -421,6 +424,25 @@ class ActionDB(Component):
                                          "seq": self.store.seq, "meta": _jsonable(dict(meta))})
         except MinidiarcError as e:
             log.warning("actiondb: could not publish the change of %s: %s", name, e)
+
+
+def is_undo(rec: Mapping) -> bool:
+    return rec.get("event") == "restore" and "undo" in (rec.get("meta") or {})
+
+
+def asked_for(rec: Mapping) -> bool:
+    """A change a person (or a program acting for one) asked for, as opposed to the scripts a store was
+    set up with: an import, or a script a transcript or test brings along (``meta.source``)."""
+    return rec.get("event") != "import" and "source" not in (rec.get("meta") or {})
+
+
+def last_undoable(records: list[dict]) -> dict | None:
+    """The newest record that an undo would take back: asked for, not an undo itself, not undone yet."""
+    undone = {r["meta"]["undo"] for r in records if is_undo(r)}
+    for rec in reversed(records):
+        if not is_undo(rec) and rec["seq"] not in undone and asked_for(rec):
+            return rec
+    return None
 
 
 def _caller_meta(msg: Message) -> dict:

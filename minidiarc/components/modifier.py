@@ -8,7 +8,13 @@
    by the target's binding, first match, recursion into sub-scripts, lifting of what is stored);
 4. **compare** -- :func:`~minidiarc.agent.decision.decide`: retain the original beside the new version
    when the signature, pre-conditions or effects changed, else overwrite it;
-5. **store** -- ``commit`` to the action database, naming the version the change was made against.
+5. **check** -- the kernel's consistency check (:func:`~minidiarc.agent.consistency.check_change`): a
+   symbolic dry run of the new script, and of every script that uses it (directly or through others),
+   as they would resolve after the change (after an overwrite the users see the new version; after a
+   retain they keep the original). A change that breaks something is *not* stored unless the request
+   says ``confirmed``: the reply is the outcome with ``pending`` true and the ``problems``, grounded in
+   the person's terms, for the goal manager to ask about;
+6. **store** -- ``commit`` to the action database, naming the version the change was made against.
    If that version is no longer current (someone else changed the script meanwhile), the commit is
    refused and the modifier starts again from a fresh snapshot, so concurrent changes are all applied.
 
@@ -19,9 +25,12 @@ Requests:
 
 ==========  =====================================================  =============================================
 ``modify``  ``predicate`` (``modifyAction(...)``), ``meta``          the outcome: ``decision``, ``name``,
-            (optional), ``dry_run`` (optional)                     ``version``, ``replaced``, ``changes``,
-                                                                   ``path``, ``binding``, ``based_on``,
-                                                                   ``users``, ``before``, ``after``, ``seq``
+            (optional), ``dry_run`` (optional), ``confirmed``      ``version``, ``replaced``, ``changes``,
+            (optional: store even if the check finds problems)     ``path``, ``binding``, ``based_on``,
+                                                                   ``users`` (direct), ``affected`` (all,
+                                                                   through other scripts too), ``problems``,
+                                                                   ``checked``, ``pending``, ``before``,
+                                                                   ``after``, ``seq``
 ``learn``   ``predicate`` (``learnAction(...)``), ``meta``           the same shape (``decision`` create/retain/...)
 ==========  =====================================================  =============================================
 
@@ -37,6 +46,7 @@ from typing import Any
 
 from minidiarc.agent import codec
 from minidiarc.agent.component import Component
+from minidiarc.agent.consistency import Problem, check_change, ground_problem
 from minidiarc.agent.decision import Decision, decide
 from minidiarc.agent.errors import (MalformedModificationError, MessageError, ModificationError, StoreError)
 from minidiarc.agent.messages import Message
@@ -44,7 +54,7 @@ from minidiarc.agent.modification import Modification, parse_modification
 from minidiarc.agent.operators import Change, ModResult, apply_modification
 from minidiarc.agent.script import ActionScript, Param, check_script
 from minidiarc.agent.store import MemoryCatalog
-from minidiarc.agent.terms import Compound, Const, Var, substitute
+from minidiarc.agent.terms import Compound, Const, Var, substitute, unify
 from minidiarc.agent.types import types_from_dict
 from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
 
@@ -103,20 +113,27 @@ class Modifier(Component):
         mod = parse_modification(msg.formula("predicate"))
         meta = _meta(msg, str(mod))
         dry_run = msg.field("dry_run", bool, False)
+        confirmed = msg.field("confirmed", bool, False)
         for _ in range(MAX_ATTEMPTS):
             catalog = self.fetch()                                   # fetch (and copy)
             result = apply_modification(mod, catalog)                # apply
             decision = decide(result.original, result.script)        # compare
             base = catalog.versions.get(result.script.name) if result.original is not None else None
-            if decision is Decision.UNCHANGED or dry_run:
+            if decision is Decision.UNCHANGED:
                 return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run)
+            problems, checked = consistency(result, decision, catalog)   # check
+            if dry_run or (problems and not confirmed):
+                return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run,
+                                problems=problems, checked=checked, pending=bool(problems) and not dry_run)
+            if problems:
+                meta = {**meta, "confirmed": [problem_dict(p) for p in problems]}
             reply = self.store(result.script, base, meta)            # store
             if reply.body.get("conflict"):
                 log.info("modifier: %s changed meanwhile (%s); trying again", result.script.name,
                          reply.body.get("why"))
                 continue
             return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
-                            catalog, reply.body.get("seq"))
+                            catalog, reply.body.get("seq"), problems=problems, checked=checked)
         raise StoreError(f"{mod.target.functor} kept changing while the modification was made; "
                          f"gave up after {MAX_ATTEMPTS} attempts")
 
@@ -184,17 +201,85 @@ def _step_changes(script: ActionScript) -> tuple[Change, ...]:
     return tuple(Change("insert", "steps", script.name, i, None, s) for i, s in enumerate(script.steps))
 
 
-def _outcome(result: ModResult, decision: Decision, version: int | None, replaced: int | None,
-             catalog: Snapshot, seq: int | None, dry_run: bool = False) -> dict[str, Any]:
+def users_of(name: str, catalog: MemoryCatalog) -> list[str]:
+    """The scripts with a step calling ``name``, sorted."""
+    return sorted(n for n in catalog.names()
+                  if n != name and any(s.functor == name for s in catalog.lookup(n).steps))
+
+
+def affected_by(name: str, catalog: MemoryCatalog) -> list[str]:
+    """Every script that reaches ``name`` through its steps (users, their users, ...), nearest first."""
+    out, frontier = [], [name]
+    while frontier:
+        nxt = []
+        for n in frontier:
+            for u in users_of(n, catalog):
+                if u != name and u not in out:
+                    out.append(u)
+                    nxt.append(u)
+        frontier = nxt
+    return out
+
+
+def user_bindings(result: ModResult, affected: list[str], catalog: MemoryCatalog) -> dict[str, dict]:
+    """How each script is spoken of: the changed one by the person's target; a user by unifying its call of
+    an already grounded script with that script's grounded head (``exercise`` calls ``squat(?act)``, the
+    person said ``squat(self)``: ``?act`` is ``self``). Parameters nothing grounds stay variables."""
     name = result.script.name
-    users = sorted(n for n in catalog.names()
-                   if n != name and any(s.functor == name for s in catalog.lookup(n).steps))
+    heads = {name: substitute(result.script.head, result.binding)}
+    out = {name: dict(result.binding)}
+    for user in affected:
+        script = catalog.lookup(user)
+        binding: dict = {}
+        for step in script.steps:
+            head = heads.get(step.functor)
+            if head is None:
+                continue
+            theta = unify(step, head)
+            if theta:
+                binding.update({k: v for k, v in theta.items() if k in set(script.variables) and k not in binding})
+        out[user] = binding
+        heads[user] = substitute(script.head, binding)
+    return out
+
+
+def consistency(result: ModResult, decision: Decision, catalog: MemoryCatalog) -> tuple[list[Problem], list[str]]:
+    """The problems the change introduces, in the changed script and every script that reaches it,
+    grounded the way the person spoke; and the names checked."""
+    name = result.script.name
+    affected = affected_by(name, catalog) if result.original is not None else []
+    before = catalog.lookup
+    new_for_users = decision is not Decision.RETAIN     # after a retain, users keep resolving to the original
+
+    def after(n: str):
+        if n == name:
+            return result.script if new_for_users or result.original is None else result.original
+        return catalog.lookup(n)
+
+    report = check_change(result.original, result.script, before, after, affected)
+    bindings = user_bindings(result, affected, catalog)
+    problems = [ground_problem(p, bindings.get(p.script, {})) for p in report.problems]
+    return problems, list(report.checked)
+
+
+def problem_dict(p: Problem) -> dict:
+    t = lambda x: str(x) if x is not None else None  # noqa: E731
+    return {"kind": p.kind, "script": p.script, "step_index": p.step_index, "step": t(p.step),
+            "condition": t(p.condition), "broken_by": p.broken_by, "breaker": t(p.breaker)}
+
+
+def _outcome(result: ModResult, decision: Decision, version: int | None, replaced: int | None,
+             catalog: Snapshot, seq: int | None, dry_run: bool = False, problems: list[Problem] = (),
+             checked: list[str] = (), pending: bool = False) -> dict[str, Any]:
+    name = result.script.name
+    users = users_of(name, catalog) if result.original is not None else []
     return {"decision": decision.value, "name": name, "version": version, "replaced": replaced,
-            "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run,
+            "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run, "pending": pending,
             "predicate": str(result.modification) if result.modification is not None else None,
             "changes": [change_dict(c) for c in result.changes], "path": list(result.path),
             "binding": {str(k): str(v) for k, v in result.binding.items()},
             "based_on": result.based_on.name if result.based_on is not None else None,
-            "users": users, "seq": seq,
+            "users": users, "affected": affected_by(name, catalog) if result.original is not None else [],
+            "problems": [problem_dict(p) for p in problems], "checked": list(checked), "seq": seq,
             "before": codec.to_dict(result.original) if result.original is not None else None,
             "after": codec.to_dict(result.script)}

@@ -13,6 +13,19 @@ Every goal gets an id (``g1``, ``g2`` ...) and a status published on ``goals/eve
   learn, list, query, explain, what changed, undo, use an old version, answer, cancel) are answered at
   once on a request thread, also while an action goal runs.
 
+Trust (who may change skills, and asking before a change breaks something):
+
+- **Roles**: the admin goals (modify, teach, undo, use an old version) are refused unless the speaker is
+  a supervisor (:class:`~.roles.Roles`); the justification is ``cannot(G,because(not(hasRole(S,supervisor))))``
+  and nothing changes anywhere.
+- **Questions**: a modification the modifier's consistency check flags is not stored; the goal is
+  answered ``asked(keepChange(NAME))`` with the problems, and the question is kept for that speaker:
+  ``answer(yes)`` stores the change (``confirmed``), ``answer(no)`` drops it. A goal that fails on a
+  pre-condition some action's effect would establish is answered with an *offer* (``reply.offer``, the
+  plan: one action per missing condition, planned backwards over the actions' effects and
+  pre-conditions, on a copy of the beliefs); ``answer(yes)`` carries out the plan and then the goal,
+  ``answer(no)`` drops it. A new question replaces an unanswered one.
+
 Every result is ``{id, goal, speaker, status, justification, reply}``: the justification is a
 predicate (``succeeded(G)``, ``cancelled(G)`` or ``cannot(G,because(REASON))``), the reply the payload
 the language component renders (the script to describe, the modification's outcome, the answer to a
@@ -22,7 +35,8 @@ Requests:
 
 ============  =====================================================  =====================================
 ``submit``    ``goal``, ``speaker`` (optional), ``wait`` (default      the result (``wait``), or ``id`` and
-              true), ``timeout`` (seconds, default 600)              ``status`` ``accepted``
+              true), ``timeout`` (seconds, default 600),             ``status`` ``accepted``
+              ``utterance`` (optional: the words, for the history)
 ``result``    ``id``, ``timeout`` (seconds to wait, default 0)        the result (``status`` may be running)
 ``cancel``    ``id`` (optional: the running goal and the queue)       ``cancelled`` (ids)
 ``beliefs``   --                                                     ``facts``
@@ -49,6 +63,13 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, substitute, unify
 from minidiarc.components.goals.beliefs import Beliefs
 from minidiarc.components.goals.justification import error_reply, from_error
+from minidiarc.components.goals.roles import Roles
+
+KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST)
+"""Goals that leave a question asked of the speaker open (asking about things before answering)."""
+
+PLAN_DEPTH = 3
+"""How many actions deep a repair plan may chain (an action to make another's pre-condition true ...)."""
 
 log = logging.getLogger(__name__)
 
@@ -70,11 +91,30 @@ class Goal:
     done: Future = field(default_factory=Future)
     cancel: threading.Event = field(default_factory=threading.Event)
     created: float = field(default_factory=time.time)
+    utterance: str = ""
+    plan: tuple[Compound, ...] | None = None     # actions to carry out first (an accepted repair offer)
+
+    def meta(self) -> dict:
+        """What the history records about who asked, and how."""
+        out = {"speaker": self.speaker, "goal": self.id}
+        if self.utterance:
+            out["utterance"] = self.utterance
+        return out
 
     def result(self) -> dict:
         return {"id": self.id, "goal": str(self.goal), "speaker": self.speaker, "status": self.status.value,
                 "justification": str(self.justification) if self.justification is not None else None,
                 "reply": self.reply}
+
+
+@dataclass(frozen=True)
+class Question:
+    """A question the robot asked a speaker and waits to have answered (yes / no)."""
+    kind: str                          # "keep": store a flagged change; "repair": do the plan, then the goal
+    goal: Compound                     # the goal that asked it
+    meta: dict
+    outcome: dict | None = None        # keep: the modifier's pending outcome
+    plan: tuple[Compound, ...] = ()    # repair: the actions to carry out first
 
 
 class GoalManager(Component):
@@ -83,8 +123,10 @@ class GoalManager(Component):
     """Request threads: a waiting ``submit`` holds one for the goal's duration, and the sequencer's belief
     requests for the running goal must still find a free one."""
 
-    def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None):
+    def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None, roles: Roles | None = None):
         super().__init__(name)
+        self.roles = roles if roles is not None else Roles.open()
+        self._questions: dict[str, Question] = {}
         self.initial = [parse_term(f) if isinstance(f, str) else f for f in facts]
         self.beliefs = Beliefs(self.initial)
         self._ids = itertools.count(1)
@@ -126,7 +168,10 @@ class GoalManager(Component):
         speaker = msg.field("speaker", str, "")
         wait = msg.field("wait", bool, True)
         timeout = msg.field("timeout", (int, float), 600.0)
-        rec = Goal(f"g{next(self._ids)}", goal, speaker)
+        utterance = msg.field("utterance", str, "")
+        rec = Goal(f"g{next(self._ids)}", goal, speaker, utterance=utterance)
+        if goal.functor not in KEEPS_QUESTION:   # moving on: an unanswered question lapses
+            self._take_question(speaker)
         with self._lock:
             self._goals[rec.id] = rec
             while len(self._goals) > KEEP:
@@ -218,13 +263,26 @@ class GoalManager(Component):
             rec.status = V.Status.RUNNING
             self._status(rec)
             try:
-                self._finish(rec, *self._achieve(rec, rec.goal))
+                self._finish(rec, *self._carry_out(rec))
             except Exception as e:  # the runner must survive anything; the goal fails and says why
                 log.exception("goals: %s failed unexpectedly", rec.goal)
                 self._finish(rec, V.Status.FAILED, V.cannot(rec.goal, V.rejected(type(e).__name__)),
                              {"error": type(e).__name__, "message": str(e)})
             finally:
                 self._running = None
+
+    def _carry_out(self, rec: Goal):
+        """The goal, after the actions of an accepted repair offer (the first that fails ends it)."""
+        done = []
+        for action in rec.plan or ():
+            status, just, info = self._achieve(rec, action)
+            if status is not V.Status.SUCCEEDED:
+                return status, just, {**info, "plan": [str(a) for a in rec.plan], "done": done}
+            done.append(str(action))
+        status, just, info = self._achieve(rec, rec.goal)
+        if rec.plan:
+            info = {**info, "plan": [str(a) for a in rec.plan], "done": done}
+        return status, just, info
 
     def _achieve(self, rec: Goal, goal: Compound):
         try:
@@ -250,8 +308,13 @@ class GoalManager(Component):
         pre = [substitute(f, binding) for f in script.pre]
         missing = self.beliefs.missing(pre)
         if missing:
-            return V.Status.FAILED, V.cannot(top, V.not_believed(missing[0])), {
-                **info, "missing": [str(f) for f in missing]}
+            info = {**info, "missing": [str(f) for f in missing]}
+            if goal is rec.goal and rec.plan is None and top is goal:   # the person's own goal: offer a repair
+                plan = self._repair_plan(missing, exclude=goal)
+                if plan:
+                    info["offer"] = [str(a) for a in plan]
+                    self._ask(rec.speaker, Question("repair", goal, rec.meta(), plan=tuple(plan)))
+            return V.Status.FAILED, V.cannot(top, V.not_believed(missing[0])), info
         if rec.cancel.is_set():
             return V.Status.CANCELLED, V.cancelled(top), info
         try:
@@ -306,6 +369,73 @@ class GoalManager(Component):
                 return status, just, info
         return None
 
+    # --- repair plans: backwards over the actions' effects ----------------------------------------
+
+    def _repair_plan(self, missing: list[Compound], exclude: Compound) -> list[Compound] | None:
+        """Ground actions that, done in order, make every formula of ``missing`` believed (each action's own
+        pre-conditions planned for first, at most :data:`PLAN_DEPTH` deep); None when there is no such plan."""
+        try:
+            found = self._plan(missing, frozenset(self.beliefs.facts()), PLAN_DEPTH, frozenset({exclude}))
+        except MinidiarcError as e:
+            log.info("goals: no repair plan (%s)", e)
+            return None
+        return found[0] if found is not None else None
+
+    def _plan(self, needed, facts: frozenset, depth: int, avoid: frozenset):
+        """``(actions, facts after them)`` making every formula of ``needed`` hold from ``facts``, or None."""
+        plan: list[Compound] = []
+        for f in needed:
+            if Beliefs(facts).holds(f):
+                continue
+            found = self._establish(f, facts, depth, avoid)
+            if found is None:
+                return None
+            steps, facts = found
+            plan += steps
+        return plan, facts
+
+    def _establish(self, f: Compound, facts: frozenset, depth: int, avoid: frozenset):
+        """One action whose success post-conditions give ``f`` (newest change first), after a plan for its
+        own pre-conditions: ``(actions, facts after them)``, or None."""
+        if depth <= 0 or not is_ground(f):
+            return None
+        for m in self.call(V.ACTIONDB, "by_effect", {"goal": str(f)}).body["matches"]:
+            script = codec.from_dict(m["script"], "a script found by effect")
+            binding = {Var(k[1:]): parse_term(v) for k, v in m["binding"].items()}
+            action = Compound(script.name, tuple(substitute(v, binding) for v in script.variables))
+            if not is_ground(action) or action in avoid:
+                continue
+            found = self.call(V.ACTIONDB, "lookup", {"goal": str(action)}).body
+            if not found.get("found"):
+                continue
+            chosen = codec.from_dict(found["script"], f"the script {action.functor}")
+            if chosen.primitive and not found.get("performable"):
+                continue
+            theta = chosen.binding(action)
+            first = self._plan([substitute(p, theta) for p in chosen.pre], facts, depth - 1, avoid | {action})
+            if first is None:
+                continue
+            steps, after = first
+            state = Beliefs(after)
+            state.assert_all(e for e in (substitute(p, theta) for p in chosen.post) if is_ground(e))
+            if state.holds(f):
+                return steps + [action], frozenset(state.facts())
+        return None
+
+    # --- questions ------------------------------------------------------------------------------
+
+    def _ask(self, speaker: str, question: Question) -> None:
+        with self._lock:
+            self._questions[speaker] = question
+
+    def _take_question(self, speaker: str) -> Question | None:
+        with self._lock:
+            return self._questions.pop(speaker, None)
+
+    def pending_question(self, speaker: str) -> Question | None:
+        with self._lock:
+            return self._questions.get(speaker)
+
     # --- conversational goals (answered at once) -------------------------------------------------
 
     @staticmethod
@@ -318,6 +448,11 @@ class GoalManager(Component):
                    V.LIST: self._list, V.QUERY: self._query, V.EXPLAIN: self._explain,
                    V.WHAT_CHANGED: self._what_changed, V.UNDO: self._undo, V.USE_OLD: self._use_old,
                    V.ANSWER: self._answer, V.CANCEL: self._cancel_goal}[goal.functor]
+        if goal.functor in V.ADMIN_GOALS and not self.roles.may_change(rec.speaker):
+            return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
+                    {"error": "NotPermitted", "speaker": rec.speaker, "role": self.roles.role(rec.speaker),
+                     "message": f"only a supervisor may change skills; {rec.speaker or 'this speaker'} is "
+                                f"a {self.roles.role(rec.speaker)}"})
         try:
             return handler(goal, rec)
         except MinidiarcError as e:
@@ -365,12 +500,15 @@ class GoalManager(Component):
         if kind == "modify" and len(goal.args) == 4 and type(goal.args[1]) is Compound:
             name = goal.args[1].functor  # "like": the base must be known
         try:
-            out = dict(self.call(V.MODIFIER, kind, {"predicate": str(goal), "meta": {"speaker": rec.speaker,
-                                                                                  "goal": rec.id}},
+            out = dict(self.call(V.MODIFIER, kind, {"predicate": str(goal), "meta": rec.meta()},
                                  timeout=30.0).body)
         except MinidiarcError as e:
             return self._fail(goal, e, V.MODIFIER, name)
-        self.last_change = {"goal": str(goal), "outcome": out}
+        if out.get("pending"):        # the check found problems: nothing stored, ask first
+            self._ask(rec.speaker, Question("keep", goal, rec.meta(), outcome=out))
+            return V.Status.SUCCEEDED, V.asked(V.keep_change(out["name"])), out
+        if out.get("changed"):
+            self.last_change = {"goal": str(goal), "outcome": out}
         return self._ok(goal, out)
 
     def _list(self, goal: Compound, rec: Goal):
@@ -423,7 +561,7 @@ class GoalManager(Component):
 
     def _undo(self, goal: Compound, rec: Goal):
         args = self._args(goal, (1, 2))
-        body = {"meta": {"speaker": rec.speaker, "goal": rec.id}}
+        body = {"meta": rec.meta()}
         name = None
         if len(args) == 2:
             name = args[1].name if type(args[1]) is Const else getattr(args[1], "functor", None)
@@ -443,14 +581,46 @@ class GoalManager(Component):
         if name is None:
             raise MessageError(f"useOldVersion needs the name of an action, found {what}")
         try:
-            out = dict(self.call(V.ACTIONDB, "use_version", {"name": name, "meta": {"speaker": rec.speaker}}).body)
+            out = dict(self.call(V.ACTIONDB, "use_version", {"name": name, "meta": rec.meta()}).body)
         except MinidiarcError as e:
             return self._fail(goal, e, V.ACTIONDB, name)
-        self.last_change = {"goal": str(goal), "outcome": out}
+        if not out.get("unchanged"):
+            self.last_change = {"goal": str(goal), "outcome": out}
         return self._ok(goal, out)
 
     def _answer(self, goal: Compound, rec: Goal):
-        return (V.Status.FAILED, V.cannot(goal, V.NOTHING_TO_CONFIRM), {"message": "nothing to confirm"})
+        (what,) = self._args(goal, (1,))
+        question = self._take_question(rec.speaker)
+        if question is None:
+            return (V.Status.FAILED, V.cannot(goal, V.NOTHING_TO_CONFIRM), {"message": "nothing to confirm"})
+        if what != V.YES:
+            dropped = {"answered": question.kind, "dropped": True, "goal": str(question.goal)}
+            if question.outcome is not None:
+                dropped["name"] = question.outcome.get("name")
+            return self._ok(goal, dropped)
+        if question.kind == "keep":
+            meta = {**question.meta, "confirmed_by": rec.speaker, "answer": rec.id}
+            try:
+                out = dict(self.call(V.MODIFIER, "modify", {"predicate": str(question.goal), "meta": meta,
+                                                             "confirmed": True}, timeout=30.0).body)
+            except MinidiarcError as e:
+                return self._fail(goal, e, V.MODIFIER, question.outcome.get("name") if question.outcome else None)
+            if out.get("changed"):
+                self.last_change = {"goal": str(question.goal), "outcome": out}
+            return self._ok(goal, {"answered": "keep", "goal": str(question.goal), "outcome": out})
+        # a repair: the plan, then the goal, on the runner like any action goal
+        run = Goal(f"g{next(self._ids)}", question.goal, rec.speaker, utterance=rec.utterance, plan=question.plan)
+        with self._lock:
+            self._goals[run.id] = run
+        self._status(run)
+        self._queue.put(run)
+        try:
+            run.done.result(RUN_TIMEOUT)
+        except FutureTimeout:
+            pass
+        reply = {"answered": "repair", "goal": str(question.goal), "plan": [str(a) for a in question.plan],
+                 "run": run.id, **(run.reply or {})}
+        return run.status, run.justification, reply
 
     def _cancel_goal(self, goal: Compound, rec: Goal):
         return self._ok(goal, {"cancelled": self._cancel(None)})

@@ -31,7 +31,8 @@ from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Var, parse_term
 
-from .generation import acknowledge, answer_query, changed, confirm, describe, explain, list_actions
+from .generation import (acknowledge, answer_query, changed, confirm, describe, explain, keep_question,
+                         kept_as_it_was, list_actions, offer)
 from .understanding import DialogueContext, Understander
 
 log = logging.getLogger(__name__)
@@ -99,8 +100,8 @@ class Language(Component):
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
                     "ok": False, "reply": {}}
         try:
-            result = self.call(V.GOALS, "submit", {"goal": str(goal), "speaker": speaker, "timeout": timeout},
-                               timeout=timeout + 5.0).body
+            result = self.call(V.GOALS, "submit", {"goal": str(goal), "speaker": speaker, "timeout": timeout,
+                                                   "utterance": text}, timeout=timeout + 5.0).body
         except MinidiarcError as e:
             just = V.cannot(goal, V.not_responding(V.GOALS))
             ctx.note_failure(just)
@@ -115,7 +116,12 @@ class Language(Component):
         else:
             if justification is not None:
                 ctx.note_failure(justification)
-            words = explain(justification, speaker) if justification is not None else f"I could not do that ({status})."
+            if justification is None:
+                words = f"I could not do that ({status})."
+            elif reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
+                words = offer(justification, [parse_term(a) for a in reply["offer"]], speaker)
+            else:
+                words = explain(justification, speaker)
         return {"text": words, "goal": str(goal), "status": status,
                 "justification": str(justification) if justification is not None else None, "ok": ok,
                 "reply": reply}
@@ -132,20 +138,14 @@ class Language(Component):
                 target = None
             return describe(script, target if type(target) is Compound else None, speaker)
         if kind in (V.MODIFY, V.LEARN):
-            result = outcome_result(reply)
-            decision = Decision(reply["decision"]) if reply.get("decision") else None
-            if result.modification is None:   # taught: "Ok. Now I know how to ..."
-                return "Ok. " + changed_taught(result, speaker)
-            return confirm(result, decision, speaker)
+            if reply.get("pending"):          # the consistency check found problems: ask first
+                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker)
+            return say_outcome(reply, speaker)
         if kind == V.WHAT_CHANGED:
             last = reply.get("change")
             if not last:
                 return "I have not changed anything yet."
-            outcome = last["outcome"]
-            result = outcome_result(outcome)
-            if result.modification is None:
-                return changed_taught(result, speaker)
-            return changed(result, Decision(outcome["decision"]) if outcome.get("decision") else None, speaker)
+            return say_outcome(last["outcome"], speaker, confirming=False)
         if kind == V.LIST:
             names = [s["name"] if isinstance(s, dict) else s for s in reply.get("scripts", reply.get("names", []))]
             return list_actions(names)
@@ -161,13 +161,50 @@ class Language(Component):
                 return "Nothing has gone wrong."
             return explain(parse_term(failure["justification"]), speaker)
         if kind in (V.UNDO, V.USE_OLD):
-            name = reply.get("name")
-            return f"Ok. I went back to the earlier version of {name}." if name else "Ok."
+            return "Ok. " + said_restore(reply)
         if kind == V.CANCEL:
             return "Ok, I stopped."
         if kind == V.ANSWER:
+            if reply.get("dropped"):
+                return kept_as_it_was(reply.get("name")) if reply.get("answered") == "keep" else "Ok, I will not."
+            if reply.get("answered") == "keep":
+                return say_outcome(reply["outcome"], speaker)
             return "Ok."
         return acknowledge(goal)
+
+
+def say_outcome(outcome: dict, speaker: str, confirming: bool = True) -> str:
+    """A stored change in one sentence ("Ok. When I ..."), with the scripts it reaches; an undo or a return
+    to an old version as what it restored. ``confirming``: the reply to the change itself (else the
+    answer to "what did you change?", without "Ok.")."""
+    if outcome.get("kind") in ("undo", "use_version"):
+        text = said_restore(outcome)
+        return "Ok. " + text if confirming else text
+    result = outcome_result(outcome)
+    decision = Decision(outcome["decision"]) if outcome.get("decision") else None
+    users = outcome.get("affected") or outcome.get("users") or ()
+    if result.modification is None:   # taught: "Ok. Now I know how to ..."
+        text = changed_taught(result, speaker)
+        return "Ok. " + text if confirming else text
+    if confirming:
+        return confirm(result, decision, speaker, users=users)
+    return changed(result, decision, speaker, users=users)
+
+
+def said_restore(reply: dict) -> str:
+    """An undo or a return to an old version: "I undid the last change to pass; it is as it was before."."""
+    name = reply.get("name") or "it"
+    if reply.get("kind") == "undo":
+        if reply.get("forgotten"):
+            return f"I undid teaching me {name}; I no longer know it."
+        said = ((reply.get("undone") or {}).get("meta") or {}).get("utterance")
+        text = f"I undid the last change to {name}"
+        if said:
+            text += f' ("{said.strip()}")'
+        return text + "; it is as it was before."
+    if reply.get("unchanged"):
+        return f"I was already using that version of {name}."
+    return f"I went back to the earlier version of {name}."
 
 
 def changed_taught(result: ModResult, speaker: str) -> str:

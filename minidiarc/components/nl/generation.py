@@ -352,15 +352,39 @@ def _like_op(v: Voice, op, loc) -> str:
 
 # --- confirming a modification --------------------------------------------------------------------
 
-def confirm(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None) -> str:
+def confirm(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None,
+            users: Iterable[str] = ()) -> str:
     """One sentence saying what a modification changed: "Ok. When I pass you the knife I will now move it
-    toward you instead of forward."; a modification that changed nothing: "I already do that."."""
-    return f"Ok. {changed(result, decision, speaker, lexicon)}" if result.changes or result.created else \
-        ("I already do that." if result.modification.on_steps else "I already know that.")
+    toward you instead of forward."; a modification that changed nothing: "I already do that.". With
+    ``users`` (the scripts that reach the changed one), a second sentence says what they now run."""
+    if not (result.changes or result.created):
+        return "I already do that." if result.modification.on_steps else "I already know that."
+    return f"Ok. {changed(result, decision, speaker, lexicon, users)}"
 
 
-def changed(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None) -> str:
-    """What a modification changed, in one sentence (no "Ok."), for "what did you change?"."""
+def impact(decision: Decision | None, users: Iterable[str]) -> str:
+    """Which other scripts the change reaches, and whether they now run the new version (an overwrite) or
+    keep the original (a retain): "The script exercise now uses the new version."; "" for none."""
+    names = [n for n in dict.fromkeys(users)]
+    if not names or decision not in (Decision.OVERWRITE, Decision.RETAIN):
+        return ""
+    many = len(names) > 1
+    lead = f"The script{'s' if many else ''} {join(names)}"
+    if decision is Decision.OVERWRITE:
+        return f"{lead} now {'use' if many else 'uses'} the new version."
+    return f"{lead} still {'use' if many else 'uses'} the old one."
+
+
+def changed(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None,
+            users: Iterable[str] = ()) -> str:
+    """What a modification changed, in one sentence (no "Ok."), for "what did you change?"; and, with
+    ``users``, what the scripts that use it now run (:func:`impact`)."""
+    text = _changed(result, decision, speaker, lexicon)
+    extra = impact(decision, users) if result.changes else ""
+    return f"{text} {extra}" if extra else text
+
+
+def _changed(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None) -> str:
     v = robot_voice(speaker, lexicon)
     mod = result.modification
     if not result.changes and not result.created:
@@ -437,6 +461,158 @@ def _ellipsis(old: Compound | None, new: Compound | None) -> Term | None:
     return None
 
 
+# --- asking before a change that breaks something --------------------------------------------------
+
+def keep_question(result: ModResult, problems: Iterable, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """What a flagged change would break, one sentence per problem, and the question: "If I lower my arms
+    at the end of squat, I will no longer have my arms raised while I do exercise. Keep the change?".
+    ``problems`` are the consistency check's, grounded (objects with kind, script, step, condition,
+    breaker), or their dict form."""
+    sentences = []
+    for p in problems:
+        sentence = problem_sentence(result, p, speaker, lexicon)
+        if sentence not in sentences:
+            sentences.append(sentence)
+    if not sentences:
+        sentences.append(f"That change to {_name(result.script.name)} may break something.")
+    return " ".join(sentences) + " Keep the change?"
+
+
+def problem_sentence(result: ModResult, problem, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """One problem of the consistency check in English: the change as a condition, then what breaks."""
+    v = robot_voice(speaker, lexicon)
+    p = _problem_fields(problem)
+    change = result.changes[0] if result.changes else None
+    cond = p["condition"]
+    if change is not None:
+        v.last_object = None
+        lead = f"If {_change_clause(v, result, change)}, "
+    else:
+        lead = f"If I change {_name(result.script.name)} that way, "
+    where = _name(p["script"])
+    if p["kind"] == "post" and p["breaker"] is None:
+        return f"{lead}I can no longer be sure that {v.state(cond)} at the end of {where}."
+    consequence = _will_break(v, cond)
+    if p["kind"] == "post":
+        return f"{lead}{consequence} at the end of {where}."
+    if p["kind"] == "pre" or p["step"] is not None:
+        return f"{lead}{consequence} when I {_step_vp(v, p['step'])} in {where}."
+    return f"{lead}{consequence} while I do {where}."
+
+
+def _problem_fields(problem) -> dict:
+    from minidiarc.agent.terms import parse_term
+    if isinstance(problem, dict):
+        t = lambda k: parse_term(problem[k]) if problem.get(k) else None  # noqa: E731
+        return {"kind": problem["kind"], "script": problem["script"], "step": t("step"),
+                "condition": t("condition"), "breaker": t("breaker")}
+    return {"kind": problem.kind, "script": problem.script, "step": problem.step, "condition": problem.condition,
+            "breaker": problem.breaker}
+
+
+def _name(name: str) -> str:
+    return " ".join(name_words(name)) if name else "it"
+
+
+def _step_vp(v: Voice, step: Compound | None) -> str:
+    if step is None:
+        return "do it"
+    if v.action(step.functor) is None:
+        return f"do {_name(step.functor)}"
+    return v.vp(step)
+
+
+def _will_break(v: Voice, needed: Compound) -> str:
+    """What will hold instead of ``needed``: "I will no longer have my arms raised" (needed positive);
+    "I will still be holding it" (needed negative: not(holding(self,knife)))."""
+    negative = is_negation(needed) and type(needed.args[0]) is Compound
+    if negative:
+        said = v.state(needed.args[0], "must")
+        return said.replace(" must ", " will still ", 1) if " must " in said else f"still, {v.state(needed.args[0])}"
+    said = v.state(needed, "must")
+    return said.replace(" must ", " will no longer ", 1) if " must " in said else f"no longer {said}"
+
+
+def _change_clause(v: Voice, result: ModResult, change: Change) -> str:
+    """The change as something the robot would do: "I lower my arms at the end of squat"."""
+    binding = result.binding or {}
+    g = lambda t: substitute(t, binding) if (t is not None and binding) else t  # noqa: E731
+    where = _name(change.script)
+    new, old, anchor = g(change.new), g(change.old), g(change.anchor)
+    if change.part == "steps":
+        if change.op == "insert":
+            steps = result.script.steps if change.script == result.script.name else ()
+            if steps and change.index == len(steps) - 1:
+                return f"I {_step_vp(v, new)} at the end of {where}"
+            if change.index == 0:
+                return f"I {_step_vp(v, new)} at the start of {where}"
+            if anchor is not None:
+                return f"I {_step_vp(v, new)} {change.side} {v.clause(anchor)} in {where}"
+            return f"I also {_step_vp(v, new)} in {where}"
+        if change.op == "remove":
+            return f"I no longer {_step_vp(v, old)} in {where}"
+        return f"I {_step_vp(v, new)} instead of {v.gerund(old)} in {where}"
+    if change.part in ("pre", "operating"):
+        if change.op == "remove":
+            return f"{where} no longer needs that {v.state(old)}"
+        return f"{where} needs that {v.state(new)}"
+    if change.part == "post":
+        if change.op == "remove":
+            return f"I no longer assume that {v.state(old)} after {where}"
+        return f"{v.state(new)} after {where}"
+    return f"I change what happens when {where} fails"
+
+
+def kept_as_it_was(name: str | None) -> str:
+    """``answer(no)`` to "Keep the change?"."""
+    return f"Ok, I left {_name(name)} as it was." if name else "Ok, I left it as it was."
+
+
+# --- offering a repair ------------------------------------------------------------------------------
+
+def offer(justification: Compound, plan: Iterable[Compound], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """A failure and what would repair it: "Sorry, I cannot hand you the knife because I am not holding
+    the knife. Shall I pick it up first?"."""
+    text = explain(justification, speaker, lexicon)
+    plan = list(plan)
+    if not plan:
+        return text
+    v = robot_voice(speaker, lexicon)
+    reason = _reason_formula(justification)
+    if reason is not None:          # the object the explanation ended on is "it" in the offer
+        for a in reason.args if type(reason) is Compound else ():
+            inner = a if type(a) is not Compound else None
+            if inner is not None and type(inner) is Const and v.lexicon.type_of(inner.name) == "object":
+                v.last_object = inner
+    phrases = [_step_vp(v, a) for a in plan]
+    said = phrases[0] if len(phrases) == 1 else ", then ".join(phrases)
+    return f"{text} Shall I {said} first?"
+
+
+def _reason_formula(justification: Compound) -> Compound | None:
+    """The condition a ``cannot(G,because(not(F)))`` failure names (F), else None."""
+    from minidiarc.agent.vocabulary import reason_of
+    r = reason_of(justification)
+    if type(r) is Compound and is_negation(r) and type(r.args[0]) is Compound:
+        return r.args[0]
+    return r if type(r) is Compound else None
+
+
+def refusal(speaker: Term, lexicon: Lexicon | None = None) -> str:
+    """An admin goal from a speaker who is not a supervisor."""
+    lex = lexicon or shipped_lexicon()
+    who = ""
+    if type(speaker) is Const and speaker.name != "someone":
+        who = _cap(lex.constant_words(speaker.name) if lex.type_of(speaker.name) else speaker.name)
+    return f"Sorry, {who}, only a supervisor can change how I do things." if who else \
+        "Sorry, only a supervisor can change how I do things."
+
+
+def _is_refusal(r) -> bool:
+    return (type(r) is Compound and is_negation(r) and type(r.args[0]) is Compound
+            and r.args[0].functor == "hasRole" and len(r.args[0].args) == 2)
+
+
 # --- explaining a failure -------------------------------------------------------------------------
 
 def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = None) -> str:
@@ -451,6 +627,10 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
             reasons = list(reasons[0].args)
         if type(goal) is Compound:
             for r in reasons:
+                if r == Const("nothingToConfirm"):
+                    return "I have not asked you anything to say yes or no to."
+                if _is_refusal(r):
+                    return refusal(r.args[0].args[0], lexicon)
                 if _is_know_how(r):
                     return f"Sorry, I do not know how to {v.vp(goal)}."
             what = v.vp(goal)

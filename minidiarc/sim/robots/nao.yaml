@@ -9,3 +9,5 @@ scene:
   people: {brad: [-0.4, -0.8]}
   undetectable: []
 primitives: [raise, lower, crouch, standUp]
+roles: {brad: supervisor}        # who may change skills (modify, teach, undo); a transcript may override
+default_role: user               # anyone else may ask and command, not change
