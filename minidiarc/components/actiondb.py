@@ -28,7 +28,8 @@ Requests (body fields; replies):
 ``versions``   ``name``; ``all`` (every version, not just live ones)   ``current``, ``versions``: [{``number``, ``seq``,
                                                                        ``event``, ``live``, ``since``, ``script``, ``meta``}]
 ``history``    ``name`` (optional)                                     ``records`` (journal records, oldest first)
-``catalog``    --                                                      ``seq``, ``types``, ``scripts``, ``versions``
+``catalog``    --                                                      ``seq``, ``types``, ``scripts``, ``versions``,
+                                                                       ``live`` ({name: [[number, since]]})
 ``commit``     ``script``, ``base`` (the version number it was made     ``committed``, ``conflict``, ``decision``,
                against, or null for a new name), ``meta``              ``version``, ``replaced``, ``current``, ``seq``
 ``undo``       ``name`` (optional: else the last change of any name)   ``name``, ``undone`` (the record), ``version``
@@ -348,7 +349,8 @@ class ActionDB(Component):
             scripts = [codec.to_dict(store.lookup(n)) for n in store.names()]
             scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
             return {"seq": store.seq, "types": store.types.to_dict(), "scripts": scripts,
-                    "versions": {n: store.current(n).number for n in store.names()}}
+                    "versions": {n: store.current(n).number for n in store.names()},
+                    "live": {n: [list(x) for x in store.live_entries(n)] for n in store.names()}}
 
     # --- writing ----------------------------------------------------------------------------------
 

@@ -27,8 +27,10 @@ Requests:
 ``modify``  ``predicate`` (``modifyAction(...)``), ``meta``          the outcome: ``decision``, ``name``,
             (optional), ``dry_run`` (optional), ``confirmed``      ``version``, ``replaced``, ``changes``,
             (optional: store even if the check finds problems)     ``path``, ``binding``, ``based_on``,
-                                                                   ``users`` (direct), ``affected`` (all,
-                                                                   through other scripts too), ``problems``,
+                                                                   ``users`` (direct), ``affected`` (the
+                                                                   scripts that will run the new version,
+                                                                   through others too), ``kept`` (users that
+                                                                   keep an older one), ``problems``,
                                                                    ``checked``, ``pending``, ``before``,
                                                                    ``after``, ``seq``
 ``learn``   ``predicate`` (``learnAction(...)``), ``meta``           the same shape (``decision`` create/retain/...)
@@ -73,6 +75,25 @@ class Snapshot(MemoryCatalog):
                          [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
         self.seq = body["seq"]
         self.versions: dict[str, int] = dict(body["versions"])
+        self.live: dict[str, list[tuple[int, int]]] = {n: [tuple(x) for x in v]
+                                                       for n, v in (body.get("live") or {}).items()}
+
+    def since(self, name: str) -> int | None:
+        """The seq the current version of ``name`` counts as written at (None: not known)."""
+        live = self.live.get(name)
+        return live[-1][1] if live else None
+
+
+def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
+    """The version number a script written at ``as_of`` calls, by the store's rule (the newest live version
+    no newer than it, else the newest); the argument types are not looked at."""
+    if not live:
+        return None
+    if as_of is not None:
+        for number, since in reversed(live):
+            if since <= as_of:
+                return number
+    return live[-1][0]
 
 
 def change_dict(c: Change) -> dict:
@@ -221,6 +242,44 @@ def affected_by(name: str, catalog: MemoryCatalog) -> list[str]:
     return out
 
 
+NEW = -1
+"""The number the not yet stored version stands under while its reach is worked out."""
+
+
+def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[list[str], list[str]]:
+    """Which scripts will run the new version, and which direct users keep an older one.
+
+    A direct user runs the version its own since-seq resolves to (DESIGN.md): after an overwrite the new
+    version stands where the current one stood, so the users that called the current version call the new
+    one; after a retain it is newer than every user, so they keep theirs. A script further up is reached
+    when it calls the current version of a reached script. Returns ``(reached, kept)``, nearest first."""
+    name = result.script.name
+    if result.original is None:
+        return [], []
+    live = list(catalog.live.get(name) or [(catalog.versions.get(name, 0), 0)])
+    after = live[:-1] + [(NEW, live[-1][1])] if decision is Decision.OVERWRITE else live + [(NEW, (catalog.seq or 0) + 1)]
+    reached, kept = [], []
+    for user in users_of(name, catalog):
+        as_of = catalog.since(user)
+        if resolve(after, as_of) == NEW:
+            reached.append(user)
+        elif resolve(live, as_of) == resolve(after, as_of):
+            kept.append(user)
+    frontier = list(reached)
+    while frontier:
+        nxt = []
+        for n in frontier:
+            n_live = catalog.live.get(n) or [(catalog.versions.get(n, 0), 0)]
+            for user in users_of(n, catalog):
+                if user == name or user in reached:
+                    continue
+                if resolve(n_live, catalog.since(user)) == n_live[-1][0]:
+                    reached.append(user)
+                    nxt.append(user)
+        frontier = nxt
+    return reached, kept
+
+
 def user_bindings(result: ModResult, affected: list[str], catalog: MemoryCatalog) -> dict[str, dict]:
     """How each script is spoken of: the changed one by the person's target; a user by unifying its call of
     an already grounded script with that script's grounded head (``exercise`` calls ``squat(?act)``, the
@@ -243,21 +302,14 @@ def user_bindings(result: ModResult, affected: list[str], catalog: MemoryCatalog
     return out
 
 
-def consistency(result: ModResult, decision: Decision, catalog: MemoryCatalog) -> tuple[list[Problem], list[str]]:
-    """The problems the change introduces, in the changed script and every script that reaches it,
-    grounded the way the person spoke; and the names checked."""
+def consistency(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[list[Problem], list[str]]:
+    """The problems the change introduces, in the changed script and in every script that will run the new
+    version (:func:`reach`), grounded the way the person spoke; and the names checked."""
     name = result.script.name
-    affected = affected_by(name, catalog) if result.original is not None else []
-    before = catalog.lookup
-    new_for_users = decision is not Decision.RETAIN     # after a retain, users keep resolving to the original
-
-    def after(n: str):
-        if n == name:
-            return result.script if new_for_users or result.original is None else result.original
-        return catalog.lookup(n)
-
-    report = check_change(result.original, result.script, before, after, affected)
-    bindings = user_bindings(result, affected, catalog)
+    reached, _ = reach(result, decision, catalog)
+    after = lambda n: result.script if n == name else catalog.lookup(n)  # noqa: E731
+    report = check_change(result.original, result.script, catalog.lookup, after, reached)
+    bindings = user_bindings(result, reached, catalog)
     problems = [ground_problem(p, bindings.get(p.script, {})) for p in report.problems]
     return problems, list(report.checked)
 
@@ -273,13 +325,14 @@ def _outcome(result: ModResult, decision: Decision, version: int | None, replace
              checked: list[str] = (), pending: bool = False) -> dict[str, Any]:
     name = result.script.name
     users = users_of(name, catalog) if result.original is not None else []
+    reached, kept = reach(result, decision, catalog) if decision is not Decision.UNCHANGED else ([], [])
     return {"decision": decision.value, "name": name, "version": version, "replaced": replaced,
             "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run, "pending": pending,
             "predicate": str(result.modification) if result.modification is not None else None,
             "changes": [change_dict(c) for c in result.changes], "path": list(result.path),
             "binding": {str(k): str(v) for k, v in result.binding.items()},
             "based_on": result.based_on.name if result.based_on is not None else None,
-            "users": users, "affected": affected_by(name, catalog) if result.original is not None else [],
+            "users": users, "affected": reached, "kept": kept,
             "problems": [problem_dict(p) for p in problems], "checked": list(checked), "seq": seq,
             "before": codec.to_dict(result.original) if result.original is not None else None,
             "after": codec.to_dict(result.script)}

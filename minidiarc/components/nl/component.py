@@ -118,6 +118,9 @@ class Language(Component):
                 ctx.note_failure(justification)
             if justification is None:
                 words = f"I could not do that ({status})."
+            elif goal.functor in (V.UNDO, V.USE_OLD) and reply.get("message") and reply.get("error") in (
+                    "StoreError", "NotFoundError"):   # "Sorry, there is no change to undo."
+                words = f"Sorry, {reply['message'].rstrip('.')}."
             elif reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
                 words = offer(justification, [parse_term(a) for a in reply["offer"]], speaker)
             else:
@@ -182,13 +185,13 @@ def say_outcome(outcome: dict, speaker: str, confirming: bool = True) -> str:
         return "Ok. " + text if confirming else text
     result = outcome_result(outcome)
     decision = Decision(outcome["decision"]) if outcome.get("decision") else None
-    users = outcome.get("affected") or outcome.get("users") or ()
+    users, kept = outcome.get("affected") or (), outcome.get("kept") or ()
     if result.modification is None:   # taught: "Ok. Now I know how to ..."
         text = changed_taught(result, speaker)
         return "Ok. " + text if confirming else text
     if confirming:
-        return confirm(result, decision, speaker, users=users)
-    return changed(result, decision, speaker, users=users)
+        return confirm(result, decision, speaker, users=users, kept=kept)
+    return changed(result, decision, speaker, users=users, kept=kept)
 
 
 def said_restore(reply: dict) -> str:

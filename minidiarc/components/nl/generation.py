@@ -353,34 +353,41 @@ def _like_op(v: Voice, op, loc) -> str:
 # --- confirming a modification --------------------------------------------------------------------
 
 def confirm(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None,
-            users: Iterable[str] = ()) -> str:
+            users: Iterable[str] = (), kept: Iterable[str] = ()) -> str:
     """One sentence saying what a modification changed: "Ok. When I pass you the knife I will now move it
     toward you instead of forward."; a modification that changed nothing: "I already do that.". With
-    ``users`` (the scripts that reach the changed one), a second sentence says what they now run."""
+    ``users`` (the scripts that will run the new version) and ``kept`` (those that keep the original), a
+    second sentence says which scripts the change reaches (:func:`impact`)."""
     if not (result.changes or result.created):
         return "I already do that." if result.modification.on_steps else "I already know that."
-    return f"Ok. {changed(result, decision, speaker, lexicon, users)}"
+    return f"Ok. {changed(result, decision, speaker, lexicon, users, kept)}"
 
 
-def impact(decision: Decision | None, users: Iterable[str]) -> str:
-    """Which other scripts the change reaches, and whether they now run the new version (an overwrite) or
-    keep the original (a retain): "The script exercise now uses the new version."; "" for none."""
-    names = [n for n in dict.fromkeys(users)]
-    if not names or decision not in (Decision.OVERWRITE, Decision.RETAIN):
-        return ""
-    many = len(names) > 1
-    lead = f"The script{'s' if many else ''} {join(names)}"
-    if decision is Decision.OVERWRITE:
-        return f"{lead} now {'use' if many else 'uses'} the new version."
-    return f"{lead} still {'use' if many else 'uses'} the old one."
+def impact(users: Iterable[str] = (), kept: Iterable[str] = ()) -> str:
+    """Which other scripts a change reaches: "The script exercise now uses the new version." (it will run
+    the new version: an overwrite), "The script serve still uses the old one." (it keeps the original: a
+    retain); both when some do and some do not; "" when no other script uses the changed one."""
+    def names(xs):
+        return list(dict.fromkeys(xs))
+
+    def lead(ns):
+        return f"The script{'s' if len(ns) > 1 else ''} {join(ns)}"
+
+    new, old = names(users), [n for n in names(kept) if n not in set(users)]
+    out = []
+    if new:
+        out.append(f"{lead(new)} now {'use' if len(new) > 1 else 'uses'} the new version.")
+    if old:
+        out.append(f"{lead(old)} still {'use' if len(old) > 1 else 'uses'} the old one.")
+    return " ".join(out)
 
 
 def changed(result: ModResult, decision: Decision | None, speaker: str, lexicon: Lexicon | None = None,
-            users: Iterable[str] = ()) -> str:
+            users: Iterable[str] = (), kept: Iterable[str] = ()) -> str:
     """What a modification changed, in one sentence (no "Ok."), for "what did you change?"; and, with
-    ``users``, what the scripts that use it now run (:func:`impact`)."""
+    ``users``/``kept``, which other scripts it reaches (:func:`impact`)."""
     text = _changed(result, decision, speaker, lexicon)
-    extra = impact(decision, users) if result.changes else ""
+    extra = impact(users, kept) if result.changes else ""
     return f"{text} {extra}" if extra else text
 
 
