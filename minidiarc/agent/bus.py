@@ -64,6 +64,9 @@ ROOT = "minidiarc"
 DEFAULT_TIMEOUT = 5.0
 """Seconds a request waits for its reply unless told otherwise."""
 
+MAX_TIMEOUT = 7 * 24 * 3600.0
+"""The longest a request waits (a week); a longer timeout, however large, waits this long."""
+
 LINK_PROTOCOLS = ("tcp", "unixsock-stream")
 """The only link kinds a built config enables."""
 
@@ -638,6 +641,7 @@ class Bus:
         self._check_open()
         if not timeout > 0:
             raise BusError(f"timeout must be > 0 seconds, found {timeout!r}")
+        timeout = min(timeout, MAX_TIMEOUT)   # zenoh and the queues refuse huge timeouts (1e308 s)
         full = self.key(key)
         box: queue.SimpleQueue = queue.SimpleQueue()
         tracker = self._alive_tracker() if require_alive else None

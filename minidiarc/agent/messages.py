@@ -147,8 +147,10 @@ class Message:
         try:
             term = parse_term(text)
         except FormulaSyntaxError as e:
+            why = e if len(text) <= 200 else (f"cannot parse {_short(text)} ({len(text)} characters) at column "
+                                              f"{e.column}: expected {e.expected}, found {e.found}")
             raise MessageError(f"{self.kind} message: field {where!r} is not a canonical "
-                               f"{'formula' if formula else 'term'}: {e}") from e
+                               f"{'formula' if formula else 'term'}: {why}") from e
         if formula and type(term) is not Compound:
             raise MessageError(f"{self.kind} message: field {where!r} must be a predicate such as "
                                f"holding(?a,?o), found {text!r}")
@@ -195,7 +197,7 @@ def decode(data: bytes | bytearray | memoryview) -> Message:
     except UnicodeDecodeError as e:
         raise MessageError(f"message is not UTF-8 text: {e}") from None
     try:
-        obj = json.loads(text)
+        obj = json.loads(text, parse_constant=_no_constant)
     except json.JSONDecodeError as e:
         raise MessageError(f"message is not JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
     if not isinstance(obj, dict):
@@ -212,6 +214,12 @@ def decode(data: bytes | bytearray | memoryview) -> Message:
             raise MessageError(f"message field {name!r} must be {_type_words(typ)}, "
                                f"found {_json_type(obj[name])} {_short(obj[name])}")
     return Message(obj["kind"], obj["body"], obj["id"], obj["sender"])
+
+
+def _no_constant(name: str):
+    """NaN, Infinity and -Infinity are not JSON (RFC 8259), though Python's reader takes them; a handler
+    given one would compute with it (a NaN pace, an infinite timeout), so the message is refused."""
+    raise MessageError(f"message is not JSON: {name} is not a JSON number")
 
 
 def _to_json(value):

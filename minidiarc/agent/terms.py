@@ -302,6 +302,26 @@ _PARSER = lark.Lark(load_grammar("terms.lark"), parser="lalr", transformer=_ToTe
 _TOKEN = re.compile(r"\s*(?:(\?)?([A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*)(\()?|(\))|(,))")
 
 
+MAX_DEPTH = 100
+"""The deepest nesting of compounds a text may have. Goals and justifications nest a dozen deep; a text
+nested thousands deep (from a malformed or hostile message) would overflow the recursion of printing,
+comparing and substituting, so it is refused where it is parsed."""
+
+
+def _too_deep(text: str, column: int) -> FormulaSyntaxError:
+    return FormulaSyntaxError(text, column, f"a term nested at most {MAX_DEPTH} deep", "deeper nesting")
+
+
+def _depth(term: Term) -> int:
+    deepest, stack = 0, [(term, 1)]
+    while stack:
+        t, d = stack.pop()
+        if type(t) is Compound:
+            deepest = max(deepest, d)
+            stack.extend((a, d + 1) for a in t.args)
+    return deepest
+
+
 def _fast_parse(text: str) -> Term | None:
     """A scanner for well-formed input, ~20x faster than the LALR parser; None on anything doubtful.
 
@@ -327,6 +347,8 @@ def _fast_parse(text: str) -> Term | None:
                 if q:
                     return None
                 stack.append([name, []])
+                if len(stack) > MAX_DEPTH:
+                    raise _too_deep(text, m.start(2) + 1)
                 continue              # expect a term or ')'
             term = _var(name) if q else _const(name)
             if stack:
@@ -366,7 +388,7 @@ def parse_term(text: str) -> Term:
     if fast is not None:
         return fast
     try:
-        return _PARSER.parse(text)
+        term = _PARSER.parse(text)
     except lark.exceptions.UnexpectedCharacters as e:
         raise FormulaSyntaxError(text, e.column, _describe(e.allowed), repr(text[e.pos_in_stream])) from None
     except lark.exceptions.UnexpectedToken as e:
@@ -376,6 +398,9 @@ def parse_term(text: str) -> Term:
         raise FormulaSyntaxError(text, column, _describe(e.expected), found) from None
     except lark.exceptions.UnexpectedEOF as e:
         raise FormulaSyntaxError(text, len(text) + 1, _describe(e.expected), "the end") from None
+    if _depth(term) > MAX_DEPTH:
+        raise _too_deep(text, 1)
+    return term
 
 
 def parse_formula(text: str) -> Compound:
