@@ -143,9 +143,10 @@ class Modifier(Component):
             if decision is Decision.UNCHANGED:
                 return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run)
             problems, checked = consistency(result, decision, catalog)   # check
-            if dry_run or (problems and not confirmed):
-                return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run,
-                                problems=problems, checked=checked, pending=bool(problems) and not dry_run)
+            if dry_run or (problems and not confirmed):   # nothing stored: a pending change has no version
+                return _outcome(result, decision, base if dry_run else None, base, catalog, catalog.seq,
+                                dry_run=dry_run, problems=problems, checked=checked,
+                                pending=bool(problems) and not dry_run)
             if problems:
                 meta = {**meta, "confirmed": [problem_dict(p) for p in problems]}
             reply = self.store(result.script, base, meta)            # store

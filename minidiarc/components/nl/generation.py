@@ -424,7 +424,8 @@ def _like_change(v: Voice, change: Change | None, g) -> str:
         return f", but without {v.gerund(g(change.old))}"
     if change.op == "insert":
         if change.part == "steps":
-            return f", but I also {v.vp(g(change.new))}"
+            where = " at the end" if change.anchor is None else f" {change.side} {v.clause(g(change.anchor))}"
+            return f", but I also {v.vp(g(change.new))}{where}"
         return f", but {v.state(g(change.new))}"
     return f", but I {v.vp(g(change.new))} instead of {v.gerund(g(change.old))}"
 
