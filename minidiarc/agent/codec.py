@@ -69,9 +69,21 @@ def _kind(node) -> str:
 
 
 def compose(text: str, path: str):
-    """The YAML node tree of ``text``, refusing anything but plain YAML (no tags that build objects)."""
+    """The YAML node tree of ``text``, refusing anything but plain YAML: no tags that build objects, and no
+    aliases (``*name``): a file of aliases of aliases ("billion laughs") is a few lines that stand for
+    billions of values, and walking or copying them takes exponential time; these files never need one."""
     try:
+        for event in yaml.parse(text, Loader=_Loader):
+            if isinstance(event, yaml.AliasEvent):
+                raise ScriptFileError(path, event.start_mark.line + 1,
+                                      f"YAML alias *{event.anchor} is not allowed in script files "
+                                      f"(write the value out in full)")
         node = yaml.compose(text, Loader=_Loader)
+    except yaml.reader.ReaderError as e:      # a character YAML does not allow: no mark, a position
+        line = text.count("\n", 0, e.position) + 1 if isinstance(e.position, int) else None
+        char = e.character if isinstance(e.character, str) else chr(e.character)
+        raise ScriptFileError(path, line, f"not valid YAML: the character {char!r} is not allowed "
+                                          f"({e.reason})") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         raise ScriptFileError(path, mark.line + 1 if mark else None,
@@ -101,7 +113,11 @@ def node_to_python(node):
     """Plain Python of a composed (and tag-checked) node."""
     if node is None:
         return None
-    return yaml.load(yaml.serialize(node), Loader=_Loader)
+    loader = _Loader("")          # constructed from the nodes themselves: a null or empty scalar re-emitted
+    try:                          # as text did not always parse back
+        return loader.construct_document(node)
+    finally:
+        loader.dispose()
 
 
 def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
