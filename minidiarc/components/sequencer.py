@@ -71,6 +71,7 @@ class _Run:
     body_predicates: frozenset[str] = frozenset()
     trace: list = field(default_factory=list)
     reactions: list = field(default_factory=list)
+    lost: str | None = None          # a component the run needs that died while it ran
 
 
 def parse_binding(msg: Message) -> dict:
@@ -119,6 +120,7 @@ class Sequencer(Component):
         run = _Run(msg.field("id", str, "") or msg.id, goal)
         with self._lock:
             self._runs[run.id] = run
+        watch = self._watch_needed(run)
         try:
             run.body_predicates = self._body_predicates()
             try:
@@ -134,8 +136,26 @@ class Sequencer(Component):
                 return self._reply(run, "cancelled", V.cancelled(goal), V.CANCELLED_REASON, c.step, ())
             return self._reply(run, "succeeded", V.succeeded(goal), None, None, ())
         finally:
+            if watch is not None:
+                watch.close()
             with self._lock:
                 self._runs.pop(run.id, None)
+
+    def _watch_needed(self, run: _Run):
+        """While a run lasts, the action database's death stops the body's primitive at once: the goal
+        then fails within a second instead of when the primitive ends and the next lookup fails."""
+        def on_change(name: str, alive: bool) -> None:
+            if not alive and run.lost is None:
+                run.lost = name
+                try:
+                    self.call(self.body_name, "cancel", timeout=2.0)
+                except MinidiarcError as e:
+                    log.info("sequencer: could not stop the body after %s died: %s", name, e)
+        try:
+            return self.bus.watch_alive(self.actiondb, on_change)
+        except MinidiarcError as e:
+            log.info("sequencer: cannot watch %s: %s", self.actiondb, e)
+            return None
 
     def cancel(self, msg: Message):
         wanted = msg.field("id", str, None)
@@ -235,6 +255,8 @@ class Sequencer(Component):
             self._event(run, step, "succeeded", path)
             return
         self._event(run, step, "failed", path)
+        if run.lost is not None:
+            raise _Failure(step, V.not_responding(run.lost), path)
         if body.get("cancelled"):
             raise _Cancelled(step)
         if body.get("violated"):

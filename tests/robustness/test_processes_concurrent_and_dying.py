@@ -204,7 +204,7 @@ def test_the_action_database_killed_mid_goal_fails_it_within_a_second_and_loses_
     assert took < 1.0, took
     assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))"), r
     assert r["text"].startswith("Sorry, I cannot pass you the knife") and "not responding" in r["text"], r
-    assert r["reply"]["failed_step"] != "graspObj(self,knife)"     # the grasp itself finished
+    assert r["reply"]["failed_step"] == "graspObj(self,knife)"     # stopped in the grasp, not after it
     agent.restart("actiondb")
     assert {n: p for n, p in pids(agent).items() if n != "actiondb"} == others
     assert current_version(agent, "pass") == version and agent.script("pass") == script   # nothing lost
@@ -214,10 +214,6 @@ def test_the_action_database_killed_mid_goal_fails_it_within_a_second_and_loses_
     assert again["ok"], again
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "sequencer.py (not ours to change): the sequencer notices the action database is gone only at its next "
-    "lookup; it does not watch the actiondb's liveliness while a primitive runs, so a SIGKILL during a "
-    "two-second grasp fails the goal only when the grasp ends (~2.1 s)"))
 def test_the_action_database_killed_during_a_long_primitive_fails_the_goal_within_a_second(agent):
     agent.call("body", "configure", {"pace": 1.0})
     agent.call("body", "reset", {})
