@@ -32,11 +32,19 @@ Requests (body fields; replies):
                                                                        ``live`` ({name: [[number, since]]})
 ``commit``     ``script``, ``base`` (the version number it was made     ``committed``, ``conflict``, ``decision``,
                against, or null for a new name), ``meta``              ``version``, ``replaced``, ``current``, ``seq``
-``undo``       ``name`` (optional: else the last change of any name)   ``name``, ``undone`` (the record), ``version``
-``use_version````name``, ``number`` (optional: the one before)         ``name``, ``version``
+``undo``       ``name`` (optional: else the last change of any name)   ``kind``, ``name``, ``undone`` (the record),
+                                                                       ``version`` (null: forgotten), ``forgotten``,
+                                                                       ``script``, ``before``
+``use_version````name``, ``number`` (optional: the one before)         ``kind``, ``name``, ``version``, ``script``,
+                                                                       ``before``
 ``primitives`` --                                                      ``declared``, ``announced``, ``performable``
 ``announce``   ``primitives``: [{``name``, ``params``: [types]}]       ``performable``
 =============  =====================================================  ==========================================
+
+Undo takes back the newest change a person asked for (not an import, not a script a transcript or test
+set the store up with: ``meta.source``), and not one undone already, so each "undo that" goes one change
+further back; the name's live versions become exactly what they were before it (the same version
+numbers, the same file). Undoing the teaching of a new script forgets it (its history stays).
 
 Events: ``actiondb/events/changed`` {``name``, ``version``, ``decision``, ``seq``, ``meta``} after each change.
 """
