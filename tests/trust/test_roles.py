@@ -70,3 +70,11 @@ def test_a_role_given_at_start_up_lets_that_speaker_change_skills(tmp_path):
         assert d.say("Undo that.", "brad").text == "Sorry, Brad, only a supervisor can change how I do things."
         assert d.script("pass").steps[3] == P("moveObj(?act1,?obj,toward(?act2))")
         assert [v.speaker for v in d.versions("pass")] == ["", "andy"]
+
+
+def test_a_goal_manager_built_from_a_configuration_without_roles_reads_the_robots():
+    from minidiarc.agent.launcher import build_component
+    goals = build_component("goals", {"robot": "nao", "facts": []})
+    assert goals.roles.may_change("brad") and not goals.roles.may_change("andy")
+    goals = build_component("goals", {"robot": "nao", "roles": {"assigned": {"andy": SUPERVISOR}, "default": "user"}})
+    assert goals.roles.may_change("andy") and not goals.roles.may_change("brad")
