@@ -204,7 +204,7 @@ def _play(args, json_out) -> int:
     for t in transcripts:
         def open_session(t=t):
             return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
-                                 processes=args.processes, fresh=True)
+                                 processes=args.processes, fresh=True, roles=t.roles or None)
         snapshots = Path(args.snapshots) if args.snapshots else None
         result = play(t, open_session, snapshots)
         results.append(result)

@@ -120,7 +120,7 @@ class Sequencer(Component):
         run = _Run(msg.field("id", str, "") or msg.id, goal)
         with self._lock:
             self._runs[run.id] = run
-        watch = self._watch_needed(run)
+        alive_watch = self._watch_needed(run)
         try:
             run.body_predicates = self._body_predicates()
             try:
@@ -136,8 +136,8 @@ class Sequencer(Component):
                 return self._reply(run, "cancelled", V.cancelled(goal), V.CANCELLED_REASON, c.step, ())
             return self._reply(run, "succeeded", V.succeeded(goal), None, None, ())
         finally:
-            if watch is not None:
-                watch.close()
+            if alive_watch is not None:
+                alive_watch.close()
             with self._lock:
                 self._runs.pop(run.id, None)
 

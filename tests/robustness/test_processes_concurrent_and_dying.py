@@ -235,9 +235,6 @@ def test_the_action_database_killed_during_a_long_primitive_fails_the_goal_withi
     assert took < 1.0, f"failed {took:.2f} s after the kill"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "nl/generation.py (another engineer's): notResponding(actiondb) is said with the component's bus name, "
-    "'my actiondb is not responding', which a person does not know; it should say 'my action database'"))
 def test_a_dead_component_is_named_in_words_a_person_knows():
     from minidiarc.components.nl import explain
     text = explain(P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))"), "brad")

@@ -219,6 +219,11 @@ class Voice:
         return " ".join(w for w in words if w)
 
 
+
+COMPONENT_WORDS = {"actiondb": "action database", "goals": "goal manager", "nl": "language system",
+                   "sequencer": "sequencer", "modifier": "modifier", "body": "body"}
+"""The architecture's components in words a person knows (the bus names are for programmers)."""
+
 def _subject(f: Compound) -> Term | None:
     inner = f.args[0] if is_negation(f) and type(f.args[0]) is Compound else f
     return inner.args[0] if type(inner) is Compound and inner.args else None
@@ -684,7 +689,7 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         return _no_longer(v, f)
     if r.functor == "notResponding":
         what = r.args[0] if r.args else Const("body")
-        return f"my {' '.join(name_words(str(what)))} is not responding"
+        return f"my {COMPONENT_WORDS.get(str(what)) or ' '.join(name_words(str(what)))} is not responding"
     if r.functor == "because":
         return join([_reason(v, a, goal) for a in r.args], oxford=False)
     if r.functor in v.lexicon.predicates:
