@@ -68,6 +68,12 @@ class Version:
             return [_effect_key(f) for f in self._script.post]
         return [_text_effect_key(t) for t in self._data.get("post") or ()]
 
+    def step_functors(self) -> set[str]:
+        """The names the steps call, without decoding the script."""
+        if self._script is not None:
+            return {st.functor for st in self._script.steps}
+        return {t.partition("(")[0].strip() for t in self._data.get("steps") or ()}
+
     def __repr__(self) -> str:
         return f"Version({self.name!r}, {self.number}, seq={self.seq}, {self.event})"
 
@@ -122,6 +128,7 @@ class ScriptStore:
         self._live: dict[str, list[tuple[int, int]]] = {}      # name -> [(version, since-seq)], current last
         self._history: list[dict] = []
         self._effects: dict[tuple[str, bool], dict[str, None]] = {}  # (predicate, negated) -> names, oldest change first
+        self._callers: dict[str, set[str]] | None = None              # callee -> callers, built when first asked
         self._seq = 0
         self._journal = None
         self._lock = None
@@ -266,8 +273,40 @@ class ScriptStore:
         return out
 
     def users_of(self, name: str) -> list[str]:
-        """Current scripts that have a step calling ``name``."""
-        return [n for n in self.names() if any(s.functor == name for s in self.lookup(n).steps)]
+        """Current scripts that have a step calling ``name`` (from an index: no scan of the store)."""
+        return sorted(self._callers_index().get(name, ()))
+
+    def neighbourhood(self, names) -> set[str]:
+        """Every script a change to ``names`` can touch or be checked against: the names, everything
+        that calls them (transitively), and everything all of those call (transitively). The
+        modifier's copy is this, not the whole store, so a change costs the same in a store of 100
+        scripts or of 100,000."""
+        callers = self._callers_index()
+        up, stack = set(), [n for n in names if self._current_version(n) is not None]
+        while stack:
+            n = stack.pop()
+            if n not in up:
+                up.add(n)
+                stack.extend(callers.get(n, ()))
+        out, stack = set(), list(up)
+        while stack:
+            n = stack.pop()
+            v = None if n in out else self._current_version(n)
+            if v is None:
+                continue
+            out.add(n)
+            stack.extend(v.step_functors())
+        return out
+
+    def _callers_index(self) -> dict[str, set[str]]:
+        """callee -> the names whose current version calls it; built on first use (opening a big store
+        stays a JSON parse), then kept up to date by every change."""
+        if self._callers is None:
+            self._callers = {}
+            for name in self._live:
+                for f in self._current_version(name).step_functors():
+                    self._callers.setdefault(f, set()).add(name)
+        return self._callers
 
     def history(self, name: str | None = None) -> list[dict]:
         """The journal records (of one name, or all), oldest first."""
@@ -391,12 +430,18 @@ class ScriptStore:
         if v is not None:
             for key in v.post_functors():
                 self._effects.setdefault(key, {})[name] = None
+            if self._callers is not None:
+                for f in v.step_functors():
+                    self._callers.setdefault(f, set()).add(name)
 
     def _unindex(self, name: str) -> None:
         v = self._current_version(name)
         if v is not None:
             for key in v.post_functors():
                 self._effects.get(key, {}).pop(name, None)
+            if self._callers is not None:
+                for f in v.step_functors():
+                    self._callers.get(f, set()).discard(name)
 
     def _replay(self, journal: Path, repair: bool) -> None:
         with open(journal, "rb") as f:

@@ -28,7 +28,7 @@ Requests (body fields; replies):
 ``versions``   ``name``; ``all`` (every version, not just live ones)   ``current``, ``versions``: [{``number``, ``seq``,
                                                                        ``event``, ``live``, ``since``, ``script``, ``meta``}]
 ``history``    ``name`` (optional)                                     ``records`` (journal records, oldest first)
-``catalog``    --                                                      ``seq``, ``types``, ``scripts``, ``versions``,
+``catalog``    ``around`` (optional: names; only their neighbourhood)  ``seq``, ``types``, ``scripts``, ``versions``,
                                                                        ``live`` ({name: [[number, since]]})
 ``commit``     ``script``, ``base`` (the version number it was made     ``committed``, ``conflict``, ``decision``,
                against, or null for a new name), ``meta``              ``version``, ``replaced``, ``current``, ``seq``
@@ -351,14 +351,22 @@ class ActionDB(Component):
             return {"records": [_jsonable(r) for r in self.store.history(name)]}
 
     def catalog(self, msg: Message):
-        """Everything the operators need: the types and the current scripts, at one seq."""
+        """Everything the operators need: the types and the current scripts, at one seq. With
+        ``around`` (names), only the scripts a change to those can touch (the store's neighbourhood:
+        callers and callees, transitively), so a modification's copy does not grow with the store."""
+        around = msg.field("around", (list, type(None)), None)
+        if around is not None and not all(isinstance(n, str) for n in around):
+            raise MessageError("catalog: 'around' must be a list of script names")
         with self._lock:
             store = self.store
-            scripts = [codec.to_dict(store.lookup(n)) for n in store.names()]
+            names = sorted(store.neighbourhood(around)) if around is not None else store.names()
+            names = [n for n in names if store.lookup(n) is not None]
+            scripts = [codec.to_dict(store.lookup(n)) for n in names]
             scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
             return {"seq": store.seq, "types": store.types.to_dict(), "scripts": scripts,
-                    "versions": {n: store.current(n).number for n in store.names()},
-                    "live": {n: [list(x) for x in store.live_entries(n)] for n in store.names()}}
+                    "versions": {n: store.current(n).number for n in names},
+                    "live": {n: [list(x) for x in store.live_entries(n)] for n in names},
+                    "complete": around is None}
 
     # --- writing ----------------------------------------------------------------------------------
 

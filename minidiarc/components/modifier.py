@@ -56,7 +56,7 @@ from minidiarc.agent.modification import Modification, parse_modification
 from minidiarc.agent.operators import Change, ModResult, apply_modification
 from minidiarc.agent.script import ActionScript, Param, check_script
 from minidiarc.agent.store import MemoryCatalog
-from minidiarc.agent.terms import Compound, Const, Var, substitute, unify
+from minidiarc.agent.terms import Compound, Const, Var, substitute, unify, walk
 from minidiarc.agent.types import types_from_dict
 from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
 
@@ -123,8 +123,10 @@ class Modifier(Component):
 
     # --- the flow -------------------------------------------------------------------------------
 
-    def fetch(self) -> Snapshot:
-        return Snapshot(self.call(self.actiondb, "catalog", timeout=10.0))
+    def fetch(self, around: set[str] | None = None) -> Snapshot:
+        """The copy the operators work on: the scripts a change to ``around`` can touch (or all)."""
+        body = {"around": sorted(around)} if around is not None else None
+        return Snapshot(self.call(self.actiondb, "catalog", body, timeout=10.0))
 
     def store(self, script: ActionScript, base: int | None, meta: dict) -> Message:
         return self.call(self.actiondb, "commit", {"script": codec.to_dict(script), "base": base, "meta": meta},
@@ -135,8 +137,9 @@ class Modifier(Component):
         meta = _meta(msg, str(mod))
         dry_run = msg.field("dry_run", bool, False)
         confirmed = msg.field("confirmed", bool, False)
+        around = touched_names(mod)
         for _ in range(MAX_ATTEMPTS):
-            catalog = self.fetch()                                   # fetch (and copy)
+            catalog = self.fetch(around)                             # fetch (and copy)
             result = apply_modification(mod, catalog)                # apply
             decision = decide(result.original, result.script)        # compare
             base = catalog.versions.get(result.script.name) if result.original is not None else None
@@ -162,8 +165,9 @@ class Modifier(Component):
     def learn(self, msg: Message):
         goal = msg.formula("predicate")
         meta = _meta(msg, str(goal))
+        around = {t.functor for t in walk(goal) if type(t) is Compound}
         for _ in range(MAX_ATTEMPTS):
-            catalog = self.fetch()
+            catalog = self.fetch(around)
             script = learned_script(goal, catalog)
             original = catalog.lookup(script.name)
             if original is not None and original.primitive:
@@ -181,6 +185,21 @@ class Modifier(Component):
             return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
                             catalog, reply.body.get("seq"))
         raise StoreError(f"{goal.args[1].functor} kept changing while it was taught; gave up")
+
+
+def touched_names(mod: Modification) -> set[str]:
+    """The scripts a modification names: its target (and base), and the actions of the steps it inserts,
+    removes or anchors on; the action database adds their callers and callees."""
+    names = {mod.target.functor}
+    if mod.base is not None:
+        names.add(mod.base.functor)
+    if mod.on_steps:
+        op = mod.op
+        items = [op.new, op.old] if hasattr(op, "new") else [op.item]
+        if mod.location.anchor is not None:
+            items.append(mod.location.anchor)
+        names.update(i.functor for i in items)
+    return names
 
 
 def _meta(msg: Message, predicate: str) -> dict:

@@ -128,3 +128,24 @@ def test_list_and_catalog(bus, actiondb):
     cat = ask(bus, "actiondb", "catalog").body
     assert cat["versions"]["pass"] == 1 and "agent" in cat["types"]["types"]
     assert len(cat["scripts"]) == len(names)
+
+
+def test_catalog_around_names_is_the_neighbourhood_only(tmp_path):
+    """A modification's copy holds what the change can touch, not the whole store."""
+    from minidiarc.agent.bus import Bus, loopback_config
+    from minidiarc.agent.store import copy_store, shipped_db_path
+    from minidiarc.components.actiondb import ActionDB
+    db = copy_store(shipped_db_path(), tmp_path / "db")
+    bus = Bus("scoped", loopback_config())
+    adb = ActionDB(str(db))
+    try:
+        adb.start(bus)
+        full = bus.request("actiondb/rpc", "catalog", {}).body
+        scoped = bus.request("actiondb/rpc", "catalog", {"around": ["pass"]}).body
+        names = {d["name"] for d in scoped["scripts"]}
+        assert names == {"pass", "findObj", "graspObj", "moveObj", "releaseObj"}
+        assert len(full["scripts"]) > len(scoped["scripts"]) and full["complete"] and not scoped["complete"]
+        assert set(scoped["versions"]) == names
+    finally:
+        adb.stop()
+        bus.close()

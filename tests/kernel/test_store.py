@@ -108,3 +108,18 @@ def test_restore_and_make_current(db_dir):
         assert [v.number for v in s.live_versions("pickUp")] == [2, 1]
     with ScriptStore.open(db_dir) as s:
         assert s.lookup("pickUp").post == set()
+
+
+def test_users_and_neighbourhood_come_from_an_index_kept_up_to_date(db_dir):
+    with ScriptStore.open(db_dir) as s:
+        assert s.users_of("squat") == []
+        s.add(codec.loads("name: exercise\nparams: [{act: agent}]\nsteps:\n  - raise(?act,arms)\n  - squat(?act)\n"))
+        assert s.users_of("squat") == ["exercise"]
+        assert s.neighbourhood(["squat"]) == {"squat", "exercise", "raise", "crouch", "standUp"}
+        assert s.neighbourhood(["pass"]) == {"pass", "findObj", "graspObj", "moveObj", "releaseObj"}
+        s.modify(parse_modification(
+            "modifyAction(exercise(self),replace(crouch(self),squat(self)),step())"))
+        assert s.users_of("squat") == [] and s.users_of("crouch") == ["exercise", "squat"]
+        assert "squat" not in s.neighbourhood(["exercise"])
+    with ScriptStore.open(db_dir, writable=False) as s:      # rebuilt from the journal
+        assert s.users_of("crouch") == ["exercise", "squat"]
