@@ -141,7 +141,10 @@ class Matcher:
         if learned and tok.value in learned.actions and not tok.args:
             action = learned.actions[tok.value]
             return Compound(action.name, tuple(actor if r == "actor" else Var(r) for r in action.roles))
-        return Compound(tok.value, tuple(np_term(a) for a in tok.args))
+        args = tuple(np_term(a) for a in tok.args)
+        if tok.arity is not None and len(args) == tok.arity - 1:
+            args = (actor,) + args     # "do the exercise": a known script whose actor goes unsaid
+        return Compound(tok.value, args)
 
     def name(self, toks: list[Tok], text: str, learned: Learned | None = None) -> str:
         """The action a verb phrase names, arguments or not: 'passing', 'picking up', 'doing a squat'."""

@@ -35,6 +35,7 @@ class Tok:
     form: str = ""           # verbs: base / s / ing; pronouns: "pronoun"
     args: tuple = ()         # GENERIC: the argument tokens
     end: int = -1            # character offset just after the words
+    arity: int | None = None  # GENERIC: how many arguments the named script takes, when known
 
     def __post_init__(self):
         if self.end < 0:
@@ -322,7 +323,7 @@ class Tokenizer:
                     said = " ".join(x.text for x in name_toks)
                     last = args[-1] if args else name_toks[-1]
                     out.append(Tok("GENERICING" if t.type == "VING" else "GENERIC", name,
-                                   f"{t.text} {said}", t.pos, t.form, tuple(args), last.end))
+                                   f"{t.text} {said}", t.pos, t.form, tuple(args), last.end, want))
         # commas: none at the ends, no doubles
         cleaned: list[Tok] = []
         for t in out:
