@@ -14,6 +14,7 @@ from __future__ import annotations
 import concurrent.futures
 import os
 import shlex
+import time
 from pathlib import Path
 from typing import Callable
 
@@ -182,11 +183,15 @@ class Repl:
         if not rows:
             self.console.print(f"[robot.fail]I know no script called {escape(args[0])}.[/robot.fail]")
         for v in rows:
+            mark = "current" if getattr(v, "current", False) else "live" if getattr(v, "live", False) else "replaced"
+            when = v.meta.get("time")
+            stamp = time.strftime("%Y-%m-%d %H:%M", time.localtime(when)) if isinstance(when, (int, float)) else ""
             who = v.meta.get("speaker", "")
-            said = v.meta.get("utterance", "")
-            extra = f" by {who}" if who else ""
-            extra += f': "{said}"' if said else ""
-            self.console.print(f"  version {v.number} [hint]({v.event}{escape(extra)})[/hint]")
+            said = v.meta.get("utterance") or v.meta.get("predicate") or ""
+            line = f"  version {v.number} [hint]({v.event}, {mark}{', ' + stamp if stamp else ''})[/hint]"
+            if who or said:
+                line += f" {escape(who)}{': ' if who and said else ''}{escape(repr(said) if said else '')}"
+            self.console.print(line, soft_wrap=True)
 
     def cmd_diff(self, args) -> None:
         change = self.dialogue.last_change()

@@ -109,3 +109,12 @@ def test_a_session_with_nonsense_commands_ctrl_c_and_ctrl_d(repl, tmp_path):
     assert repl.proc.wait(timeout=30) == 0
     history = tmp_path / "state" / "minidiarc" / "repl_history"
     assert "Pass me the knife." in history.read_text()
+
+
+def test_history_shows_who_changed_what(repl):
+    repl.type("When you pass me the knife replace move the knife forward with move the knife toward me.\n")
+    repl.read_until(r"brad> ")
+    repl.type("/history pass\n")
+    screen = repl.read_until(r"brad> ")
+    assert "version 1 (import, replaced" in screen
+    assert re.search(r"version 2 \(overwrite, current, \d{4}-\d\d-\d\d \d\d:\d\d\) brad: 'When you pass me the knife", screen), screen
