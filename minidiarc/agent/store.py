@@ -11,10 +11,13 @@ Layout of a store directory::
 A plain directory of YAML files is a store too: its files are imported as version 1 when it is first
 opened for writing. Every name has *live* versions — one, or several after a change that was retained
 (DESIGN.md "Retain or overwrite") — and the newest live version is the name's *current* version. A
-script written against an older version keeps resolving to it (:meth:`ScriptStore.resolve`). Files
-are written atomically (temporary file, fsync, rename, fsync of the directory) after the journal record
-that makes the change durable, so a crash leaves every file either old or new; on open, the file of
-the last journalled change is rewritten, and a torn last journal line (never acknowledged) is dropped.
+script written against an older version keeps resolving to it (:meth:`ScriptStore.resolve`).
+
+Durability is the journal's: a change is acknowledged once its record is fsynced (one fsync). The
+script file is then replaced atomically (temporary file, rename), so readers see it old or new, never
+half, but without an fsync of its own: a writer that closes syncs the files it wrote and appends a
+``clean`` marker, and an open that finds changes after the last marker (the writer died, or power was
+lost) rewrites those files from the journal. A torn last journal line (never acknowledged) is dropped.
 """
 
 from __future__ import annotations
@@ -38,6 +41,8 @@ from .terms import Compound, Var, is_negation, unify
 from .types import TypeSystem, check_formula, load_types, shipped_types_path
 
 JOURNAL = "journal.jsonl"
+CLEAN = "clean"
+"""The journal record a writer appends when it closes with every file synced (it has no seq)."""
 META_DIR = ".minidiarc"
 
 
@@ -129,6 +134,8 @@ class ScriptStore:
         self._history: list[dict] = []
         self._effects: dict[tuple[str, bool], dict[str, None]] = {}  # (predicate, negated) -> names, oldest change first
         self._callers: dict[str, set[str]] | None = None              # callee -> callers, built when first asked
+        self._dirty: set[str] = set()          # files written since the last sync
+        self._since_clean: set[str] = set()    # names changed in the journal since its last clean close
         self._seq = 0
         self._journal = None
         self._lock = None
@@ -162,7 +169,7 @@ class ScriptStore:
                 store._journal = open(journal, "ab")
                 if fresh:
                     store._append_many(fresh)
-                store._repair_last_file()
+                store._repair_files()
                 for stale in d.glob(".*.yaml.*.tmp"):   # a writer died between write and rename
                     stale.unlink(missing_ok=True)
         except BaseException:
@@ -182,6 +189,15 @@ class ScriptStore:
         return store
 
     def close(self) -> None:
+        if self._journal is not None and (self._dirty or self._since_clean):
+            try:
+                self._sync_files()
+                self._since_clean.clear()
+                self._journal.write(json.dumps({"event": CLEAN}).encode() + b"\n")
+                self._journal.flush()
+                os.fsync(self._journal.fileno())
+            except OSError:
+                pass   # no marker: the next open checks the files of every change since the last one
         for f in (self._journal, self._lock):
             if f is not None:
                 try:
@@ -189,6 +205,21 @@ class ScriptStore:
                 except OSError:
                     pass
         self._journal = self._lock = None
+
+    def _sync_files(self) -> None:
+        for name in sorted(self._dirty):
+            path = self.directory / f"{name}.yaml"
+            try:
+                fd = os.open(path, os.O_RDONLY)
+            except FileNotFoundError:
+                continue
+            try:
+                os.fsync(fd)
+            finally:
+                os.close(fd)
+        if self._dirty:
+            fsync_dir(self.directory)
+        self._dirty.clear()
 
     def __enter__(self):
         return self
@@ -455,6 +486,10 @@ class ScriptStore:
         if records is None or not all(isinstance(r, dict) for r in records):
             records = [self._decode_line(journal, n, raw) for n, raw in enumerate(lines, 1)]
         for n, rec in enumerate(records, 1):
+            if rec.get("event") == CLEAN:
+                self._since_clean.clear()
+                continue
+            self._since_clean.add(rec.get("name"))
             try:
                 self._apply_record(rec)
             except (ValueError, KeyError, TypeError, MinidiarcError) as e:
@@ -513,39 +548,53 @@ class ScriptStore:
             except TypeCheckError as e:
                 raise ScriptFileError(smap.path, smap.line("steps", i), str(e)) from None
 
-    def _repair_last_file(self) -> None:
-        """The file of the last journalled change may be stale if the process died right after it."""
-        if self._history:
-            name = self._history[-1]["name"]
+    def _repair_files(self) -> None:
+        """Files of every change since the last clean close may be stale (the process died, or the
+        machine lost power before the page cache reached the disk): make each agree with the journal."""
+        for name in sorted(self._since_clean):
             path = self.directory / f"{name}.yaml"
-            if self.lookup(name) is None:
+            script = self.lookup(name)
+            if script is None:
                 path.unlink(missing_ok=True)
-                return
-            text = codec.dumps(self.lookup(name))
+                continue
+            text = codec.dumps(script)
             try:
                 if path.read_text(encoding="utf-8") == text:
-                    return
-            except OSError:
+                    continue
+            except (OSError, UnicodeDecodeError):
                 pass
-            self._materialize(name)
+            atomic_write(path, text)
+        if self._since_clean:
+            fsync_dir(self.directory)
 
     def _materialize(self, name: str) -> None:
+        """Bring ``name``'s file up to date with the journal. Not fsynced: the journal record, fsynced
+        before this, is what makes a change durable; a file a power cut left stale is rewritten from
+        the journal on the next open (see :meth:`_repair_files`), and :meth:`close` syncs the files."""
+        self._dirty.add(name)
         script = self.lookup(name)
         if script is None:          # forgotten: its file goes (the journal keeps its versions)
             (self.directory / f"{name}.yaml").unlink(missing_ok=True)
             return
-        atomic_write(self.directory / f"{name}.yaml", codec.dumps(script))
+        atomic_write(self.directory / f"{name}.yaml", codec.dumps(script), durable=False)
 
 
-def atomic_write(path: Path, text: str) -> None:
-    """Write, fsync, rename over, fsync the directory: readers see the old file or the new, never half."""
+def atomic_write(path: Path, text: str, durable: bool = True) -> None:
+    """Write a temporary file and rename it over ``path``: readers see the old file or the new, never
+    half. ``durable`` also fsyncs the file and the directory, so the new file survives a power cut."""
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     with open(tmp, "w", encoding="utf-8") as f:
         f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
+        if durable:
+            f.flush()
+            os.fsync(f.fileno())
     os.replace(tmp, path)
-    dfd = os.open(path.parent, os.O_RDONLY)
+    if durable:
+        fsync_dir(path.parent)
+
+
+def fsync_dir(directory: Path) -> None:
+    dfd = os.open(directory, os.O_RDONLY)
     try:
         os.fsync(dfd)
     finally:

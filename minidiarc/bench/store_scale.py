@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 
 from minidiarc.agent import codec
+from minidiarc.agent.store import CLEAN
 from minidiarc.agent.evaluation import generator
 
 from .figures import Measurement, Spec, at_most, ratio_at_most
@@ -75,6 +76,8 @@ def build_store(directory: Path, n_scripts: int, seed: int) -> dict:
                    "meta": {"file": f"{script.name}.yaml"}, "seq": seq}
             journal.write(json.dumps(rec, separators=(",", ":"), sort_keys=True).encode() + b"\n")
             (directory / f"{script.name}.yaml").write_text(codec.dumps(script), encoding="utf-8")
+        # as a writer that closed cleanly leaves it: the files agree with the journal
+        journal.write(json.dumps({"event": CLEAN}).encode() + b"\n")
     return {"scripts": len(dicts), "journal_bytes": (meta / "journal.jsonl").stat().st_size}
 
 
@@ -159,7 +162,7 @@ def _modifications(big, small, reps: int) -> dict:
 
 
 def child(big_dir: str, small_dir: str, reps: int, open_reps: int, seed: int) -> dict:
-    from minidiarc.agent.store import ScriptStore
+    from minidiarc.agent.store import CLEAN, ScriptStore
     rng = random.Random(seed)
     journal = Path(big_dir) / ".minidiarc" / "journal.jsonl"
     journal.read_bytes()                     # the page cache holds it for every timing alike

@@ -79,14 +79,27 @@ def test_torn_last_journal_line_is_dropped_and_stale_file_repaired(db_dir):
     with ScriptStore.open(db_dir) as s:
         s.modify(parse_modification(PAPER_MODS["pass"]))
     journal = db_dir / ".minidiarc" / "journal.jsonl"
-    good = journal.read_bytes()
-    # a crash in the middle of appending the next record, and the yaml file left as before
+    lines = journal.read_bytes().splitlines(keepends=True)
+    assert json.loads(lines[-1]) == {"event": "clean"}       # the writer closed cleanly ...
+    good = b"".join(lines[:-1])                               # ... but say it had died instead:
+    # a crash in the middle of appending the next record, and the yaml file not yet on disk
     journal.write_bytes(good + b'{"event":"overwrite","name":"pass","scr')
     (db_dir / "pass.yaml").write_text((db_dir / "pass.yaml").read_text().replace("toward(?act2)", "forward"))
     with ScriptStore.open(db_dir) as s:
         assert str(s.lookup("pass").steps[3]) == "moveObj(?act1,?obj,toward(?act2))"
-    assert journal.read_bytes() == good
-    assert "toward(?act2)" in (db_dir / "pass.yaml").read_text()
+        assert journal.read_bytes() == good                   # the torn record is gone
+        assert "toward(?act2)" in (db_dir / "pass.yaml").read_text()   # the file agrees with the journal
+    assert json.loads(journal.read_bytes().splitlines()[-1]) == {"event": "clean"}
+
+
+def test_a_clean_close_syncs_and_marks_so_the_next_open_checks_nothing(db_dir):
+    with ScriptStore.open(db_dir) as s:
+        s.modify(parse_modification(PAPER_MODS["squat"]))
+        assert s._dirty == {"squat"}
+    with ScriptStore.open(db_dir) as s:
+        assert s._since_clean == set()
+    journal = (db_dir / ".minidiarc" / "journal.jsonl").read_bytes().splitlines()
+    assert journal.count(b'{"event": "clean"}') == 1     # an open that changed nothing adds no marker
 
 
 def test_corrupt_journal_record_is_reported_with_its_line(db_dir):
