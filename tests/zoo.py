@@ -1,4 +1,5 @@
-"""The shared scenario zoo: the paper's four modifications as predicates."""
+"""The shared scenario zoo: the paper's four modifications as predicates, and the larger exercise of its
+future-work section (repeated squats with the arms up) that a change to squat can break."""
 
 PAPER_MODS = {
     "pass": "modifyAction(pass(self,brad,knife),replace(moveObj(self,knife,toward(brad)),moveObj(self,knife,forward)),step())",
@@ -6,3 +7,14 @@ PAPER_MODS = {
     "show": "modifyAction(show(self,brad,knife),pass(self,brad,knife),remove(releaseObj(self,knife)),step())",
     "pickUp": "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))",
 }
+
+EXERCISE = """name: exercise
+params:
+  - act: agent
+operating:
+  - raised(?act,arms)
+steps:
+  - raise(?act,arms)
+  - squat(?act)
+  - squat(?act)
+"""

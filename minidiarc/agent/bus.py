@@ -387,7 +387,18 @@ class Service(_Entity):
                 log.debug("%s: late query: %s", self.key, e)
 
 
-class Subscription(_Entity):
+class _Listening(_Entity):
+    """An entity whose zenoh subscriber feeds a worker queue: closing undeclares it, then stops the workers."""
+
+    def _close(self) -> None:
+        try:
+            self._subscriber.undeclare()
+        except Exception as e:
+            log.debug("%s: undeclare: %s", self.key, e)
+        self._workers.stop()
+
+
+class Subscription(_Listening):
     """A subscriber whose callback ``callback(key, message)`` runs on a worker thread; see
     :meth:`Bus.subscribe`. ``key`` is relative to ``minidiarc/<agent>/``."""
 
@@ -418,12 +429,6 @@ class Subscription(_Entity):
         except Exception:
             log.exception("%s: the subscriber callback raised on %s", self.key, key)
 
-    def _close(self) -> None:
-        try:
-            self._subscriber.undeclare()
-        except Exception as e:
-            log.debug("%s: undeclare: %s", self.key, e)
-        self._workers.stop()
 
 
 class Publisher(_Entity):
@@ -478,7 +483,7 @@ class Token(_Entity):
             log.debug("%s: undeclare: %s", self.key, e)
 
 
-class Watch(_Entity):
+class Watch(_Listening):
     """A liveliness watcher; ``on_change(name, alive)`` runs on a worker thread; see
     :meth:`Bus.watch_alive`."""
 
@@ -500,12 +505,6 @@ class Watch(_Entity):
         except Exception:
             log.exception("%s: the liveliness callback raised for %s", self.key, name)
 
-    def _close(self) -> None:
-        try:
-            self._subscriber.undeclare()
-        except Exception as e:
-            log.debug("%s: undeclare: %s", self.key, e)
-        self._workers.stop()
 
 
 class _AliveTracker:

@@ -4,18 +4,8 @@ from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import apply_modification
 from minidiarc.agent.store import MemoryCatalog, ScriptStore, shipped_db_path
 from minidiarc.agent.terms import Const, Var, parse_formula as F
-from zoo import PAPER_MODS
+from zoo import EXERCISE, PAPER_MODS
 
-EXERCISE = """name: exercise
-params:
-  - act: agent
-operating:
-  - raised(?act,arms)
-steps:
-  - raise(?act,arms)
-  - squat(?act)
-  - squat(?act)
-"""
 
 
 def catalog(*extra):

@@ -20,22 +20,13 @@ from minidiarc.components.goals.roles import Roles
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.nl.component import Language
 from minidiarc.components.sequencer import Sequencer
+from zoo import EXERCISE
 
 PRIMITIVES = {"findObj": ["agent", "object"], "graspObj": ["agent", "object"],
               "moveObj": ["agent", "object", "direction"], "releaseObj": ["agent", "object"],
               "locate": ["agent", "agent"], "raise": ["agent", "bodypart"], "lower": ["agent", "bodypart"],
               "crouch": ["agent"], "standUp": ["agent"], "placeOn": ["agent", "object", "object"]}
 
-EXERCISE = """name: exercise
-params:
-  - act: agent
-operating:
-  - raised(?act,arms)
-steps:
-  - raise(?act,arms)
-  - squat(?act)
-  - squat(?act)
-"""
 
 SERVE = """name: serve
 params: [{act1: agent}, {act2: agent}, {obj: object}]
