@@ -17,6 +17,8 @@ from pybullet_utils.bullet_client import BulletClient
 
 from minidiarc.agent.errors import SimulationError
 
+MAX_BEHIND = 0.05
+"""Seconds the GUI's clock may fall behind before it stops trying to catch up."""
 TIME_STEP = 1.0 / 240.0
 GRAVITY = -9.81
 SOLVER_ITERATIONS = 10   # measured: 50 (the default) costs 3.4x the time for no visible gain here
@@ -55,9 +57,14 @@ class Physics:
             c.stepSimulation()
         self.steps += n
         if self.gui:
-            lag = self.steps * TIME_STEP - (time.perf_counter() - self._wall_start)
+            now = time.perf_counter()
+            lag = self.steps * TIME_STEP - (now - self._wall_start)
             if lag > 0:
                 time.sleep(lag)
+            elif lag < -MAX_BEHIND:
+                # behind (building the scene, waiting for the next command): do not race to catch up,
+                # keep real time from here on
+                self._wall_start = now - self.steps * TIME_STEP
 
     @property
     def time(self) -> float:

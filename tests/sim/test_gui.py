@@ -1,0 +1,34 @@
+"""--gui: the pybullet window opens (on a virtual screen) and the robot works in it at real time."""
+
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+CHILD = """
+import time
+from minidiarc.sim import World
+from minidiarc.agent.terms import parse_term
+w = World("pr2", gui=True)
+t = time.perf_counter()
+for s in ["findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)"]:
+    o = w.perform(parse_term(s))
+    assert o.ok, (s, o)
+wall = time.perf_counter() - t
+assert w.holds(parse_term("holding(self,knife)"))
+png = w.snapshot_png()
+assert png[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
+print("GUI-OK", round(wall / w.sim_time, 2))
+w.close()
+"""
+
+
+@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no virtual screen (xvfb) on this machine")
+def test_the_gui_runs_the_robot_at_real_time():
+    p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", sys.executable, "-c", CHILD],
+                       capture_output=True, text=True, timeout=180)
+    line = next((ln for ln in p.stdout.splitlines() if ln.startswith("GUI-OK")), None)
+    assert p.returncode == 0 and line, p.stdout[-2000:] + p.stderr[-2000:]
+    wall_per_sim_second = float(line.split()[1])
+    assert 0.8 < wall_per_sim_second < 3.0     # real time with a window, not 20x faster than it
