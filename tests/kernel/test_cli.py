@@ -87,3 +87,18 @@ def test_eval_reports_a_mismatch_and_exits_non_zero(monkeypatch, capsys):
     matched, total = map(int, out.out.strip().split("/"))
     assert total == 180 and matched < total
     assert "mismatch in action_" in out.err
+
+
+def test_parse_prints_one_predicate_per_utterance_and_errors_in_place(tmp_path):
+    f = tmp_path / "dialogue.txt"
+    f.write_text("Pick up the knife.\nAfter you pick up the object successfully you are holding the object.\n"
+                 "blorp the knife\nHand me the knife.\n")
+    p = run("parse", "--from", str(f), check=False)
+    lines = p.stdout.strip().splitlines()
+    assert lines == ["pickUp(self,knife)",
+                     "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))",
+                     lines[2], "handOver(self,brad,knife)"]
+    assert lines[2].startswith("error: Sorry, I don't understand the word 'blorp'")
+    assert p.returncode == 1
+    p = run("parse", "--speaker", "andy", "Pass me the knife.")
+    assert p.stdout.strip() == "pass(self,andy,knife)"
