@@ -254,38 +254,58 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
     """The inverse of :func:`to_dict`, with the same checks as reading a file (no line numbers)."""
     if not isinstance(data, dict):
         raise ScriptFileError(where, None, f"expected a script mapping, found {type(data).__name__}")
-    unknown = set(data) - _KEY_SET
-    if unknown:
+    if not _KEY_SET.issuperset(data):
+        unknown = set(data) - _KEY_SET
         raise ScriptFileError(where, None, f"unknown key(s) {sorted(unknown)}; expected some of {', '.join(KEYS)}")
     try:
         name = data["name"]
-        params = []
-        for item in data.get("params") or ():
-            if not (isinstance(item, dict) and len(item) == 1):
-                raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
-            (pname, ptype), = item.items()
-            params.append(Param(str(pname).lstrip("?"), ptype))
-        conds = {k: CondSet(_parse_list(data.get(k), k)) for k in CONDITION_KINDS}
-        return ActionScript(name=name, params=tuple(params), steps=tuple(_parse_list(data.get("steps"), "steps")),
-                            primitive=bool(data.get("primitive", False)), description=data.get("description"),
-                            **conds)
+        params = tuple(_param(item) for item in data.get("params") or ())
+        get = data.get
+        return ActionScript(name=name, params=params, steps=_parse_list(get("steps"), "steps"),
+                            primitive=bool(get("primitive", False)), description=get("description"),
+                            pre=CondSet.of_formulas(_parse_list(get("pre"), "pre")),
+                            operating=CondSet.of_formulas(_parse_list(get("operating"), "operating")),
+                            post=CondSet.of_formulas(_parse_list(get("post"), "post")),
+                            failure=CondSet.of_formulas(_parse_list(get("failure"), "failure")))
     except KeyError:
         raise ScriptFileError(where, None, "missing key 'name'") from None
     except (ScriptError, FormulaSyntaxError) as e:
         raise ScriptFileError(where, None, str(e)) from None
 
 
-def _parse_list(value, key):
-    if value is None:
-        return []
+_PARAMS: dict[tuple[str, str], Param] = {}
+"""Checked parameters by (name, type): stores repeat the same few thousand (a Param is immutable)."""
+
+
+def _param(item) -> Param:
+    if not (isinstance(item, dict) and len(item) == 1):
+        raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
+    (pname, ptype), = item.items()
+    key = (str(pname).lstrip("?"), ptype)
+    if type(ptype) is not str:
+        return Param(*key)                  # raises the error that names it
+    p = _PARAMS.get(key)
+    if p is None:
+        if len(_PARAMS) > 1 << 16:
+            _PARAMS.clear()
+        p = _PARAMS[key] = Param(*key)
+    return p
+
+
+def _parse_list(value, key) -> tuple:
+    if not value:
+        if value is None or value == []:
+            return ()
     if not isinstance(value, list):
         raise ScriptError(f"{key}: expected a list, found {type(value).__name__}")
     out = []
     for item in value:
-        if not isinstance(item, str):
-            raise ScriptError(f"{key}: expected a formula as text, found {item!r}")
+        if type(item) is not str:
+            if not isinstance(item, str):
+                raise ScriptError(f"{key}: expected a formula as text, found {item!r}")
+            item = str(item)
         out.append(parse_formula(item))
-    return out
+    return tuple(out)
 
 
 # --- writing ----------------------------------------------------------------------------------------

@@ -38,6 +38,18 @@ class CondSet:
         object.__setattr__(self, "_items", ordered)
         object.__setattr__(self, "_set", frozenset(ordered))
 
+    @classmethod
+    def of_formulas(cls, formulas: tuple) -> "CondSet":
+        """A set of values already known to be formulas (the parser's compounds): the per-item type
+        check is skipped, nothing else."""
+        if not formulas:
+            return _EMPTY
+        c = object.__new__(cls)
+        ordered = tuple(dict.fromkeys(formulas)) if len(formulas) > 1 else formulas
+        object.__setattr__(c, "_items", ordered)
+        object.__setattr__(c, "_set", frozenset(ordered))
+        return c
+
     def __setattr__(self, key, value):
         raise AttributeError("condition sets are immutable")
 
@@ -81,6 +93,9 @@ class CondSet:
         if new in self._set:
             return self.remove(old)
         return CondSet(new if x == old else x for x in self._items)
+
+
+_EMPTY = CondSet()
 
 
 @dataclass(frozen=True)

@@ -32,12 +32,12 @@ from typing import Iterable, Iterator
 
 from . import codec
 from .decision import Decision, decide
-from .errors import (MinidiarcError, NotFoundError, ScriptFileError, StoreError, StoreLockedError,
+from .errors import (FormulaSyntaxError, MinidiarcError, NotFoundError, ScriptFileError, StoreError, StoreLockedError,
                      TypeCheckError)
 from .modification import Modification
 from .operators import ModResult, apply_modification
 from .script import ActionScript, check_script, check_step
-from .terms import Compound, Var, is_negation, unify
+from .terms import _FLAT, Compound, Const, Var, is_negation, parse_formula, unify
 from .types import TypeSystem, check_formula, load_types, shipped_types_path
 
 JOURNAL = "journal.jsonl"
@@ -63,9 +63,24 @@ class Version:
     @property
     def script(self) -> ActionScript:
         if self._script is None:
-            self._script = codec.from_dict(self._data, f"version {self.number} of {self.name} (journal seq {self.seq})")
+            try:
+                script = codec.from_dict(self._data)
+            except ScriptFileError:          # again, for the error that says which version it is
+                script = codec.from_dict(self._data, f"version {self.number} of {self.name} (journal seq {self.seq})")
+            self._script = script
             self._data = None
         return self._script
+
+    def post_formulas(self) -> tuple[Compound, ...] | None:
+        """The success post-conditions, parsed without decoding the whole script (None: the record's
+        post-conditions are not well-formed, and only decoding it says why)."""
+        if self._script is not None:
+            return self._script.post.items
+        try:
+            posts = self._data.get("post") or ()
+            return tuple(parse_formula(t) for t in posts) if isinstance(posts, list) else None
+        except (FormulaSyntaxError, TypeError, AttributeError):
+            return None
 
     def post_functors(self) -> list[tuple[str, bool]]:
         """The (predicate, negated) keys of the success post-conditions, without decoding the script."""
@@ -95,6 +110,37 @@ def _text_effect_key(text: str) -> tuple[str, bool]:
     if head == "not":
         return (rest.partition("(")[0].strip(), True)
     return (head, False)
+
+
+def _ground_positions(goal: Compound) -> tuple | None:
+    """For a flat, positive goal with a constant somewhere: (arity, ((position, name), ...)), the
+    cheap test :func:`_may_unify` looks at; None when it does not apply."""
+    if type(goal) is not Compound or not goal.args or goal.functor == "not":
+        return None
+    consts = tuple((i, a.name) for i, a in enumerate(goal.args) if type(a) is Const)
+    return (len(goal.args), consts) if consts else None
+
+
+def _may_unify(texts, ground) -> bool:
+    """False only when no text in ``texts`` can unify with the goal ``ground`` describes: every text is a
+    flat canonical compound (one regex match) whose argument at some constant's position is another
+    constant, or whose arity differs. Anything else (nesting, odd text) says True, and is unified."""
+    if type(texts) is not list:
+        return True
+    arity, consts = ground
+    for text in texts:
+        if type(text) is not str or _FLAT.match(text) is None:
+            return True
+        args = text[text.index("(") + 1:-1].split(",")
+        if len(args) != arity:
+            continue
+        for i, name in consts:
+            a = args[i]
+            if a != name and a[0] != "?":
+                break
+        else:
+            return True
+    return False
 
 
 @dataclass(frozen=True)
@@ -293,11 +339,18 @@ class ScriptStore:
         """Current scripts whose success post-conditions unify with ``goal``, newest change first,
         with the unifiers; at most ``limit`` of them."""
         out = []
+        ground = _ground_positions(goal)
         for name in reversed(self._effects.get(_effect_key(goal), {})):
-            for f in self.lookup(name).post:
+            version = self._current_version(name)
+            if ground and version._script is None and not _may_unify(version._data.get("post"), ground):
+                continue
+            posts = version.post_formulas()
+            if posts is None:                 # a malformed record: decoding it raises the error
+                posts = version.script.post.items
+            for f in posts:
                 theta = unify(f, goal)
                 if theta is not None:
-                    out.append((self.lookup(name), theta))
+                    out.append((version.script, theta))
                     break
             if limit is not None and len(out) >= limit:
                 break

@@ -379,12 +379,38 @@ def _fast_parse(text: str) -> Term | None:
     return result
 
 
+_NAME = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
+_FLAT = re.compile(rf"({_NAME})\((\??{_NAME}(?:,\??{_NAME})*)?\)\Z")
+"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``."""
+
+_ATOMS: dict[str, Term] = {}
+"""Constants and variables by their text, shared by every flat compound parsed (terms are immutable)."""
+
+
+def _atom(text: str) -> Term:
+    t = _ATOMS.get(text)
+    if t is None:
+        if len(_ATOMS) > 1 << 16:      # bounded: a stream of new names cannot grow it without limit
+            _ATOMS.clear()
+        t = _ATOMS[text] = _var(text[1:]) if text[0] == "?" else _const(text)
+    return t
+
+
+def _flat_parse(text: str) -> Compound | None:
+    """The commonest formulas, with one regex match that checks every name; None for anything else."""
+    m = _FLAT.match(text)
+    if m is None:
+        return None
+    functor, args = m.groups()
+    return _compound(functor, tuple(map(_atom, args.split(","))) if args else ())
+
+
 @lru_cache(maxsize=1 << 16)
 def parse_term(text: str) -> Term:
     """Parse the canonical text of a term; raise :class:`FormulaSyntaxError` saying where and why."""
     if not isinstance(text, str):
         raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
-    fast = _fast_parse(text)
+    fast = _flat_parse(text) or _fast_parse(text)
     if fast is not None:
         return fast
     try:
