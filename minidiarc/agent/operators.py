@@ -325,10 +325,43 @@ def _checked_condition(f: Compound, script: ActionScript, catalog: Catalog, kind
 
 
 def calls(caller: str, callee: str, catalog: Catalog) -> bool:
-    """Does ``caller`` (or anything it calls, through current versions) call ``callee``?"""
+    """Does ``caller`` (or anything it calls, through current versions) call ``callee``?
+
+    With a catalog that indexes its callers (``callers_of``), the search runs from both ends at once
+    (down from ``caller``, up from ``callee``), one node each in turn, and stops when they meet or
+    either side has nothing left: it costs about twice the smaller side, not the caller's whole call
+    graph, which grows with the pool of scripts."""
     first = catalog.lookup(caller)
-    if caller != callee and (first is None or first.primitive):
+    if caller == callee:
+        return True
+    if first is None or first.primitive:
         return False
+    callers_of = getattr(catalog, "callers_of", None)
+    if callers_of is None or callers_of(callee) is None:
+        return _calls_down(caller, callee, catalog)
+    down_seen, down = {caller}, [caller]
+    up_seen, up = {callee}, [callee]
+    lookup = catalog.lookup
+    while down and up:
+        s = lookup(down.pop())
+        if s is not None and not s.primitive:
+            for step in s.steps:
+                f = step.functor
+                if f not in down_seen:
+                    if f in up_seen:
+                        return True
+                    down_seen.add(f)
+                    down.append(f)
+        for c in callers_of(up.pop()) or ():
+            if c not in up_seen:
+                if c in down_seen:
+                    return True
+                up_seen.add(c)
+                up.append(c)
+    return False
+
+
+def _calls_down(caller: str, callee: str, catalog: Catalog) -> bool:
     seen, stack = {caller}, [caller]
     while stack:
         name = stack.pop()

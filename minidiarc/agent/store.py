@@ -158,6 +158,7 @@ class MemoryCatalog:
     def __init__(self, types: TypeSystem, scripts: Iterable[ActionScript] = ()):
         self.types = types
         self._scripts = {s.name: s for s in scripts}
+        self._callers: dict[str, set[str]] | None = None     # callee -> callers, built when first asked
 
     def lookup(self, name: str) -> ActionScript | None:
         return self._scripts.get(name)
@@ -166,7 +167,25 @@ class MemoryCatalog:
         return self._scripts.keys()
 
     def put(self, script: ActionScript) -> None:
+        old = self._scripts.get(script.name)
         self._scripts[script.name] = script
+        callers = self._callers
+        if callers is not None:
+            if old is not None:
+                for st in old.steps:
+                    callers.get(st.functor, set()).discard(old.name)
+            for st in script.steps:
+                callers.setdefault(st.functor, set()).add(script.name)
+
+    def callers_of(self, name: str) -> set[str]:
+        """The names whose script has a step calling ``name`` (an index kept up to date by put)."""
+        if self._callers is None:
+            callers: dict[str, set[str]] = {}
+            for s in self._scripts.values():
+                for st in s.steps:
+                    callers.setdefault(st.functor, set()).add(s.name)
+            self._callers = callers
+        return self._callers.get(name, ())
 
 
 class ScriptStore:
@@ -355,6 +374,13 @@ class ScriptStore:
             if limit is not None and len(out) >= limit:
                 break
         return out
+
+    def callers_of(self, name: str) -> set[str] | None:
+        """Current scripts calling ``name``, once the callers index exists (None before: building it
+        reads every version, which a single change to a big store need not pay)."""
+        if self._callers is None:
+            return None
+        return self._callers.get(name, ())
 
     def users_of(self, name: str) -> list[str]:
         """Current scripts that have a step calling ``name`` (from an index: no scan of the store)."""
