@@ -33,7 +33,7 @@ from typing import Iterable, Iterator
 from . import codec
 from .decision import Decision, decide
 from .errors import (FormulaSyntaxError, MinidiarcError, NotFoundError, ScriptFileError, StoreError, StoreLockedError,
-                     TypeCheckError)
+                     TypeCheckError, UnknownNameError)
 from .modification import Modification
 from .operators import ModResult, apply_modification
 from .script import ActionScript, check_script, check_step
@@ -443,7 +443,10 @@ class ScriptStore:
     def add(self, script: ActionScript, meta: dict | None = None, *, check: bool = True) -> Version:
         """Teach a new script (or replace one wholesale): retain-or-overwrite against the current one."""
         if check:
-            check_script(script, self.types, self.lookup, self.names())
+            try:      # the known names only serve the "did you mean" of an unknown one: listing them is O(store)
+                check_script(script, self.types, self.lookup, ())
+            except UnknownNameError:
+                check_script(script, self.types, self.lookup, self.names())
         original = self.lookup(script.name)
         if original is not None and original.primitive != script.primitive:
             raise StoreError(f"{script.name} is a {'primitive' if original.primitive else 'script'} already")
@@ -662,11 +665,16 @@ def atomic_write(path: Path, text: str, durable: bool = True) -> None:
     """Write a temporary file and rename it over ``path``: readers see the old file or the new, never
     half. ``durable`` also fsyncs the file and the directory, so the new file survives a power cut."""
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
+    data = text.encode("utf-8")
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_CLOEXEC, 0o666)
+    try:
+        view = memoryview(data)
+        while view:
+            view = view[os.write(fd, view):]
         if durable:
-            f.flush()
-            os.fsync(f.fileno())
+            os.fsync(fd)
+    finally:
+        os.close(fd)
     os.replace(tmp, path)
     if durable:
         fsync_dir(path.parent)

@@ -363,10 +363,17 @@ class ActionDB(Component):
             names = [n for n in names if store.lookup(n) is not None]
             scripts = [codec.to_dict(store.lookup(n)) for n in names]
             scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
-            return {"seq": store.seq, "types": store.types.to_dict(), "scripts": scripts,
+            return {"seq": store.seq, "types": self._types_dict(), "scripts": scripts,
                     "versions": {n: store.current(n).number for n in names},
                     "live": {n: [list(x) for x in store.live_entries(n)] for n in names},
                     "complete": around is None}
+
+    def _types_dict(self) -> dict:
+        """The store's types as a dict, made once per TypeSystem (immutable) rather than per catalog."""
+        cached = getattr(self, "_types_cache", None)
+        if cached is None or cached[0] is not self.store.types:
+            cached = self._types_cache = (self.store.types, self.store.types.to_dict())
+        return cached[1]
 
     # --- writing ----------------------------------------------------------------------------------
 

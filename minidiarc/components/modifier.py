@@ -71,8 +71,7 @@ class Snapshot(MemoryCatalog):
 
     def __init__(self, reply: Message):
         body = reply.body
-        super().__init__(types_from_dict(body["types"], "the action database's types"),
-                         [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
+        super().__init__(_types(body["types"]), [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
         self.seq = body["seq"]
         self.versions: dict[str, int] = dict(body["versions"])
         self.live: dict[str, list[tuple[int, int]]] = {n: [tuple(x) for x in v]
@@ -82,6 +81,20 @@ class Snapshot(MemoryCatalog):
         """The seq the current version of ``name`` counts as written at (None: not known)."""
         live = self.live.get(name)
         return live[-1][1] if live else None
+
+
+_LAST_TYPES: list = [None, None]
+"""The last types dict a catalog carried and the TypeSystem built from it: the action database sends the
+same types with every catalog, and a TypeSystem is immutable, so an equal dict gets the same one."""
+
+
+def _types(data):
+    last, types = _LAST_TYPES
+    if last is not None and data == last:
+        return types
+    types = types_from_dict(data, "the action database's types")
+    _LAST_TYPES[:] = [data, types]
+    return types
 
 
 def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
