@@ -151,6 +151,32 @@ class ActionScript:
             raise ScriptError(f"primitive {self.name} cannot have steps")
         object.__setattr__(self, "steps", steps)
 
+    @classmethod
+    def _decoded(cls, name, params: tuple, pre: CondSet, operating: CondSet, post: CondSet, failure: CondSet,
+                 steps: tuple, primitive: bool, description) -> "ActionScript":
+        """The constructor for the codec, whose parts are already of the right kinds (a tuple of Params,
+        CondSets, a tuple of the parser's compounds): the same checks as ``__post_init__`` on the rest."""
+        if type(name) is not str or not NAME_RE.match(name) or "-" in name:
+            raise ScriptError(f"invalid action name {name!r}: letters, digits and '_' only")
+        if len(params) > 1 and len({p.name for p in params}) != len(params):
+            names = [p.name for p in params]
+            dup = next(n for n in names if names.count(n) > 1)
+            raise ScriptError(f"action {name}: parameter {dup} is declared twice")
+        if primitive and steps:
+            raise ScriptError(f"primitive {name} cannot have steps")
+        self = object.__new__(cls)
+        put = object.__setattr__
+        put(self, "name", name)
+        put(self, "params", params)
+        put(self, "pre", pre)
+        put(self, "operating", operating)
+        put(self, "post", post)
+        put(self, "failure", failure)
+        put(self, "steps", steps)
+        put(self, "primitive", primitive)
+        put(self, "description", description)
+        return self
+
     # --- derived views ----------------------------------------------------------------------------
 
     @property
