@@ -156,21 +156,27 @@ def pids(agent) -> dict[str, int]:
     return {name: child.pid for name, child in agent.children.items()}
 
 
-def test_the_body_killed_mid_goal_fails_it_within_a_second_in_words_and_the_agent_serves_again(agent):
-    agent.call("body", "configure", {"pace": 1.0})            # real time: the grasp takes about two seconds
-    started, sub = wait_for_step(agent, "graspObj(self,knife)")
+def kill_during(agent, step: str, victim: str, settle: float = 0.0):
+    """Say "pass me the knife", SIGKILL ``victim`` once ``step`` has started (and ``settle`` s more), and
+    return the robot's reply, the seconds from the kill to the reply, and the other components' pids."""
+    started, sub = wait_for_step(agent, step)
     try:
         thread, box = hear_in_background(agent, "pass me the knife")
         assert started.wait(20)
-        time.sleep(0.2)
-        others = {n: p for n, p in pids(agent).items() if n != "body"}
+        time.sleep(settle)
+        others = {n: p for n, p in pids(agent).items() if n != victim}
         killed = time.monotonic()
-        agent.kill("body")
+        agent.kill(victim)
         thread.join(10)
         took = time.monotonic() - killed
     finally:
         sub.close()
-    r = box["r"]
+    return box["r"], took, others
+
+
+def test_the_body_killed_mid_goal_fails_it_within_a_second_in_words_and_the_agent_serves_again(agent):
+    agent.call("body", "configure", {"pace": 1.0})            # real time: the grasp takes about two seconds
+    r, took, others = kill_during(agent, "graspObj(self,knife)", "body", settle=0.2)
     print(f"\nbody SIGKILLed mid-grasp: the goal failed {took * 1e3:.0f} ms later: {r['text']!r}")
     assert took < 1.0, took
     assert r["status"] == "failed" and not r["ok"]
@@ -188,18 +194,7 @@ def test_the_action_database_killed_mid_goal_fails_it_within_a_second_and_loses_
     agent.call("body", "reset", {})
     agent.call("goals", "believe", {"formulas": ["not(holding(self,knife))"]})
     version, script = current_version(agent, "pass"), agent.script("pass")
-    started, sub = wait_for_step(agent, "graspObj(self,knife)")
-    try:
-        thread, box = hear_in_background(agent, "pass me the knife")
-        assert started.wait(20)
-        others = {n: p for n, p in pids(agent).items() if n != "actiondb"}
-        killed = time.monotonic()
-        agent.kill("actiondb")
-        thread.join(10)
-        took = time.monotonic() - killed
-    finally:
-        sub.close()
-    r = box["r"]
+    r, took, others = kill_during(agent, "graspObj(self,knife)", "actiondb")
     print(f"\nactiondb SIGKILLed mid-goal: the goal failed {took * 1e3:.0f} ms later: {r['text']!r}")
     assert took < 1.0, took
     assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))"), r
@@ -218,20 +213,12 @@ def test_the_action_database_killed_during_a_long_primitive_fails_the_goal_withi
     agent.call("body", "configure", {"pace": 1.0})
     agent.call("body", "reset", {})
     agent.call("goals", "believe", {"formulas": ["not(holding(self,knife))"]})
-    started, sub = wait_for_step(agent, "graspObj(self,knife)")
     try:
-        thread, box = hear_in_background(agent, "pass me the knife")
-        assert started.wait(20)
-        time.sleep(0.2)
-        killed = time.monotonic()
-        agent.kill("actiondb")
-        thread.join(10)
-        took = time.monotonic() - killed
+        r, took, _ = kill_during(agent, "graspObj(self,knife)", "actiondb", settle=0.2)
     finally:
-        sub.close()
         agent.restart("actiondb")
         agent.call("body", "configure", {"pace": None})
-    assert P(box["r"]["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))")
+    assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))")
     assert took < 1.0, f"failed {took:.2f} s after the kill"
 
 
