@@ -1,12 +1,15 @@
 """The bus's request/reply round trip: the baseline of every path that crosses the bus.
 
-Two topologies, the two an agent runs in: one process (a loopback peer listening nowhere, requester
-and service on the same session) and two processes (this process is the hub, a router on
-``tcp/127.0.0.1:PORT``; the service is a zenoh client in a child process started with ``subprocess``).
-On each, two levels: *raw* zenoh — a ``get`` answered by a bare callback queryable that echoes the
+The three topologies an agent's requests take: one process (a loopback peer listening nowhere,
+requester and service on the same session); *remote* — this process is the hub, a router on
+``tcp/127.0.0.1:PORT``, and the service is a zenoh client in a child process (the launcher asking a
+component); and *relay* — requester and service are clients in two child processes and the request
+crosses the router in this one (a component asking another, when each has its own process). On
+each, two levels: *raw* zenoh — a ``get`` answered by a bare callback queryable that echoes the
 payload — and the :class:`~minidiarc.agent.bus.Bus` API a component uses (``request``/``serve``: the
-JSON envelope, the worker thread, liveliness-checked requests are not used here). The raw figure is
-the Bus figure's baseline; a path's figure is later compared with the Bus round trip × its hops.
+JSON envelope, the worker thread; liveliness-checked requests are not used here). The raw figure is
+the Bus figure's baseline, and the raw round trips are the baseline of the utterance → stored path
+(:mod:`minidiarc.bench.dialogue`).
 
 Sessions are opened only through the kernel's builders (loopback, multicast scouting off); the raw
 level reaches the session a :class:`Bus` opened, so zenoh is still imported by the bus module only.
@@ -15,6 +18,7 @@ level reaches the session a :class:`Bus` opened, so zenoh is still imported by t
 from __future__ import annotations
 
 import argparse
+import json
 import subprocess
 import sys
 import time
@@ -34,6 +38,10 @@ SPECS = (
          "service = client child)", None),
     Spec("bus.remote.us", "µs", "Bus.request/serve across two processes, same topology",
          "raw zenoh, two processes"),
+    Spec("bus.relay.raw.us", "µs", "raw zenoh get/reply between two client processes through the router "
+         "(hub) in a third", None),
+    Spec("bus.relay.us", "µs", "Bus.request/serve between two client processes through the router",
+         "raw zenoh, the same topology"),
 )
 
 AGENT = "bench"
@@ -101,22 +109,58 @@ def remote_rtts(n: int, progress=lambda line: None) -> tuple[list[float], list[f
     router = open_router(port, agent=AGENT)
     child = None
     try:
-        child = subprocess.Popen([PYTHON, "-m", "minidiarc.bench.bus_rtt", "--serve", str(port)],
-                                 stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                 env=child_env())
+        child = _echo_child(port)
         if not router.wait_alive(READY, timeout=20.0):
             raise RuntimeError("the echo child was not alive within 20 s: "
                                + (child.stderr.read().decode(errors="replace")[-2000:] if child.poll() is not None else ""))
         return _rtts(router, n)
     finally:
         try:
-            if child is not None:
-                child.stdin.close()            # the child's signal to close its session and exit
-                try:
-                    child.wait(10)
-                except subprocess.TimeoutExpired:
-                    child.kill()
-                    child.wait()
+            _stop_child(child)
+        finally:
+            router.close()
+
+
+def _echo_child(port: int):
+    return subprocess.Popen([PYTHON, "-m", "minidiarc.bench.bus_rtt", "--serve", str(port)],
+                            stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            env=child_env())
+
+
+def _stop_child(child) -> None:
+    if child is None:
+        return
+    try:
+        child.stdin.close()            # the child's signal to close its session and exit
+    except OSError:
+        pass
+    try:
+        child.wait(10)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        child.wait()
+
+
+def relay_rtts(n: int) -> tuple[list[float], list[float]]:
+    """Round trips from a client child to the echo client child through the router here: the pinger
+    child measures and prints its samples as JSON."""
+    port = free_port()
+    router = open_router(port, agent=AGENT)
+    echo = None
+    try:
+        echo = _echo_child(port)
+        if not router.wait_alive(READY, timeout=20.0):
+            raise RuntimeError("the echo child was not alive within 20 s: "
+                               + (echo.stderr.read().decode(errors="replace")[-2000:] if echo.poll() is not None else ""))
+        proc = subprocess.run([PYTHON, "-m", "minidiarc.bench.bus_rtt", "--ping", str(port), "--n", str(n)],
+                              capture_output=True, text=True, env=child_env(), timeout=300)
+        if proc.returncode != 0:
+            raise RuntimeError(f"the relay pinger failed ({proc.returncode}): {proc.stderr.strip()[-2000:]}")
+        data = json.loads(proc.stdout)
+        return data["raw"], data["api"]
+    finally:
+        try:
+            _stop_child(echo)
         finally:
             router.close()
 
@@ -130,6 +174,9 @@ def measure(ctx: Context) -> dict:
     raw, api = remote_rtts(n, ctx.progress)
     out["bus.remote.raw.us"] = Measurement.of(Summary.of(raw), scale=us)
     out["bus.remote.us"] = Measurement.of(Summary.of(api), Summary.of(raw), scale=us)
+    raw, api = relay_rtts(n)
+    out["bus.relay.raw.us"] = Measurement.of(Summary.of(raw), scale=us)
+    out["bus.relay.us"] = Measurement.of(Summary.of(api), Summary.of(raw), scale=us)
     return out
 
 
@@ -149,11 +196,29 @@ def child_main(port: int) -> int:
     return 0
 
 
+def ping_main(port: int, n: int) -> int:
+    """The requester of the relay figures: a client of the hub timing round trips to the echo child."""
+    bus = Bus(AGENT, client_config(port, wait=20.0))
+    try:
+        if not bus.wait_alive(READY, timeout=20.0):
+            raise SystemExit("the echo child is not alive")
+        raw, api = _rtts(bus, n)
+    finally:
+        bus.close()
+    json.dump({"raw": raw, "api": api}, sys.stdout)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m minidiarc.bench.bus_rtt",
-                                description="The bus benchmark's echo child (two-process figures).")
-    p.add_argument("--serve", type=int, required=True, metavar="PORT", help="the hub's port on 127.0.0.1")
-    return child_main(p.parse_args(argv).serve)
+                                description="The bus benchmark's children: the echo service, and the relay "
+                                            "figures' requester.")
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--serve", type=int, metavar="PORT", help="serve the echo on the hub at 127.0.0.1:PORT")
+    g.add_argument("--ping", type=int, metavar="PORT", help="time round trips to the echo through the hub")
+    p.add_argument("--n", type=int, default=1000, help="round trips to time (--ping)")
+    a = p.parse_args(argv)
+    return child_main(a.serve) if a.serve is not None else ping_main(a.ping, a.n)
 
 
 if __name__ == "__main__":

@@ -7,9 +7,14 @@ modifier has fetched, applied, compared and committed, and the action database h
 the new version. Iterations alternate the instruction and its reverse, so each one changes the script.
 
 Both agent assemblies are measured: every component in this process on one session, and one process
-per component (clients of a router in this process). The baseline is the Bus round trip on the matching
-topology times the number of requests one modification takes (counted from the components' services in
-the one-process run), measured in the same family, right before.
+per component (clients of a router in this process). The baseline is the issue's: the *raw* zenoh
+request/reply round trip on the same topology times the number of requests one modification takes
+(counted from the components' services in the one-process run), measured in the same family, right
+before. In one process every request is an in-process round trip; with processes the first (the
+launcher's ``submit`` to the goal manager) goes router → client and each later one (goal manager →
+modifier, modifier → action database twice) client → router → client. The note also gives the ratio to
+the :class:`~minidiarc.agent.bus.Bus` round trip × the same hops (what the work adds beyond the bus
+layer) and the journal fsync of the same run, which no bus saves.
 """
 
 from __future__ import annotations
@@ -27,10 +32,11 @@ TOWARD_TO_FORWARD = "When you pass me the knife replace move the knife toward me
 
 SPECS = (
     Spec("path.local.ms", "ms", "utterance → understood → submitted → modification committed (fsync) → "
-         "confirmed, every component in one process", "Bus round trip (one process) × the bus hops of one "
-         "modification", (at_most(3.0), ratio_at_most(3.0))),
+         "confirmed, every component in one process", "raw zenoh round trip (one process) × the bus hops "
+         "of one modification", (at_most(3.0), ratio_at_most(3.0))),
     Spec("path.processes.ms", "ms", "the same with one process per component (zenoh clients of a router "
-         "here)", "Bus round trip (two processes) × the same hops", (at_most(10.0), ratio_at_most(3.0))),
+         "here)", "raw zenoh round trips on the same topology: router → client for the first hop, client → "
+         "router → client for each later one", (at_most(10.0), ratio_at_most(3.0))),
 )
 
 
@@ -64,6 +70,22 @@ def _path_times(agent, n: int, count_hops: bool = False) -> tuple[list[float], i
     return out, hops
 
 
+def _fsync_seconds(directory, n: int) -> float:
+    """The median fsync of a journal-sized append on the disk the store is on (the floor no bus saves)."""
+    import os
+    path = directory / "fsync-probe"
+    times = []
+    with open(path, "ab") as f:
+        for _ in range(n):
+            f.write(b"x" * 1500 + b"\n")
+            f.flush()
+            t0 = time.perf_counter()
+            os.fsync(f.fileno())
+            times.append(time.perf_counter() - t0)
+    path.unlink()
+    return Summary.of(times).median
+
+
 def measure(ctx: Context) -> dict:
     try:
         from minidiarc.agent.launcher import Agent
@@ -74,19 +96,29 @@ def measure(ctx: Context) -> dict:
     from . import bus_rtt
     n = ctx.reps(200, 30)
     rtt_n = ctx.reps(1000, 200)
+    ms = 1e3
     out: dict = {}
-    local_rtt = Summary.of(bus_rtt.local_rtts(rtt_n)[1])
+    raw, api = bus_rtt.local_rtts(rtt_n)
+    local_raw, local_bus = Summary.of(raw).median, Summary.of(api).median
     db = copy_store(shipped_db_path(), ctx.workdir / "db-local")
+    fsync = _fsync_seconds(ctx.workdir, ctx.reps(100, 20))
     agent = Agent.start("pr2", db=db)
     try:
         times, hops = _path_times(agent, n, count_hops=True)
     finally:
         agent.stop()
-    out["path.local.ms"] = Measurement.of(Summary.of(times), local_rtt.median * hops, scale=1e3,
-                                          note=f"{hops} bus requests per modification"
-                                               + (" (submit, modify, catalog, commit)" if hops == 4 else "")
-                                               + f"; round trip {local_rtt.median * 1e6:.0f} µs")
-    remote_rtt = Summary.of(bus_rtt.remote_rtts(rtt_n)[1])
+    local = Summary.of(times)
+    named = " (submit, modify, catalog, commit)" if hops == 4 else ""
+    out["path.local.ms"] = Measurement.of(
+        local, local_raw * hops, scale=ms,
+        note=f"{hops} bus requests per modification{named} × raw round trip {local_raw * 1e6:.0f} µs; "
+             f"against the Bus round trip ({local_bus * 1e6:.0f} µs) × {hops}: ratio "
+             f"{local.median / (local_bus * hops):.2f}; the journal fsync alone takes {fsync * ms:.2f} ms "
+             f"= {fsync / local_raw:.1f} raw round trips")
+    raw, api = bus_rtt.remote_rtts(rtt_n)
+    remote_raw, remote_bus = Summary.of(raw).median, Summary.of(api).median
+    raw, api = bus_rtt.relay_rtts(rtt_n)
+    relay_raw, relay_bus = Summary.of(raw).median, Summary.of(api).median
     db = copy_store(shipped_db_path(), ctx.workdir / "db-processes")
     ctx.progress("  starting one process per component ...")
     agent = Agent.start("pr2", db=db, processes=True)
@@ -94,10 +126,14 @@ def measure(ctx: Context) -> dict:
         times, _ = _path_times(agent, n)
     finally:
         agent.stop()
-    out["path.processes.ms"] = Measurement.of(Summary.of(times), remote_rtt.median * hops, scale=1e3,
-                                              note=f"{hops} requests × {remote_rtt.median * 1e6:.0f} µs (router ↔ "
-                                                   f"client); component-to-component requests take one more "
-                                                   f"leg (client → router → client)")
+    procs = Summary.of(times)
+    base = remote_raw + relay_raw * (hops - 1)
+    out["path.processes.ms"] = Measurement.of(
+        procs, base, scale=ms,
+        note=f"raw round trips: 1 × {remote_raw * 1e6:.0f} µs (router → client) + {hops - 1} × "
+             f"{relay_raw * 1e6:.0f} µs (client → router → client); against the Bus round trips "
+             f"({remote_bus * 1e6:.0f} / {relay_bus * 1e6:.0f} µs): ratio "
+             f"{procs.median / (remote_bus + relay_bus * (hops - 1)):.2f}")
     return out
 
 

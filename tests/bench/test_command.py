@@ -15,6 +15,7 @@ MEASURED_ALWAYS = {
     "store.open.s", "store.lookup.cold.us", "store.lookup.warm.us", "store.by_effect.cold.us",
     "store.by_effect.us", "store.modify.ms", "store.modify.memory.us", "store.memory.MiB",
     "bus.local.raw.us", "bus.local.us", "bus.remote.raw.us", "bus.remote.us",
+    "bus.relay.raw.us", "bus.relay.us",
     "sim.rtf", "sim.total.s",
 }
 
