@@ -26,7 +26,7 @@ NOT_SALIENT_AFTER = frozenset(("on",))
 """An object said right after these words (a destination: "put it on the table") does not become "it"."""
 
 
-@dataclass
+@dataclass(slots=True)
 class Tok:
     type: str
     value: object            # a term for noun phrases, a lemma for verbs, the word(s) otherwise
@@ -130,6 +130,15 @@ _IS_S = frozenset(("it's", "what's", "that's", "there's", "he's", "she's", "who'
 
 
 def _split_word(w: str) -> list[str]:
+    """One matched word (letters, digits, '_' and apostrophes) as the words it stands for, lower case."""
+    if w and "'" not in w:                  # the common case: only "cannot" opens without an apostrophe
+        w = w.lower()
+        return ["can", "not"] if w == "cannot" else [w]
+    return _split_apostrophe(w)
+
+
+def _split_apostrophe(w: str) -> list[str]:
+    """The general rule of :func:`_split_word` (tests compare the fast path with it on every word)."""
     w = w.lower().strip("'")
     if w in _CONTRACTIONS:
         return list(_CONTRACTIONS[w])
@@ -144,13 +153,34 @@ def _split_word(w: str) -> list[str]:
     return [w] if w else []
 
 
+_WORD_RE = re.compile(r"[A-Za-z0-9_']+|,")
+
+
 def words_of(text: str) -> list[tuple[str, int]]:
     """The words of ``text`` (lower case, contractions opened, punctuation but commas dropped) and offsets."""
+    return [(w, p) for w, p, _ in spans_of(text)]
+
+
+def spans_of(text: str) -> list[tuple[str, int, int]]:
+    """:func:`words_of` with each word's end offset too (the end of what was said, so a token's end needs
+    no second regex match). Understanding computes these once per utterance, for the fixed-phrase lookup
+    and the tokenizer both."""
     out = []
-    for m in re.finditer(r"[A-Za-z0-9_']+|,", text):
-        for w in _split_word(m.group(0)) if m.group(0) != "," else [","]:
-            if w:
-                out.append((w, m.start()))
+    append = out.append
+    for m in _WORD_RE.finditer(text):
+        g = m.group()
+        if "'" not in g:                    # the fast path of _split_word, inlined
+            w = g.lower()
+            if w == "cannot":
+                append(("can", m.start(), m.end()))
+                append(("not", m.start(), m.end()))
+            else:
+                append((w, m.start(), m.end()))
+        else:
+            start, end = m.start(), m.end()
+            for w in _split_apostrophe(g):
+                if w:
+                    append((w, start, end))
     return out
 
 
@@ -160,6 +190,8 @@ class Vocabulary:
     lexicon: Lexicon
     phrases: dict = field(default_factory=dict)        # first word -> [(tuple of words, [(type, value)])]
     known: frozenset = frozenset()
+    entries: dict = field(default_factory=dict)        # first word -> [(length, words, said, [(type, term)])]
+    constant_first: frozenset = frozenset()            # the first words of the constants' phrases
 
     @classmethod
     def build(cls, lexicon: Lexicon) -> "Vocabulary":
@@ -177,6 +209,13 @@ class Vocabulary:
             v.phrases.setdefault(words[0], []).append((words, toks))
         for lst in v.phrases.values():
             lst.sort(key=lambda e: -len(e[0]))
+        # the same, ready to emit: (length, words, as said, [(type, value)]) with noun phrases' constants
+        # made once here (terms are immutable, so every token may share them)
+        v.entries = {first: [(len(words), words, " ".join(words),
+                              [(typ, Const(value) if typ in NP_TYPES else value) for typ, value in toks])
+                             for words, toks in lst]
+                     for first, lst in v.phrases.items()}
+        v.constant_first = frozenset(words[0] for words in lexicon.constant_phrases)
         known = set(lexicon.words) | set(lexicon.verb_forms) | set(_AUX_WORDS) | set(_DETERMINERS)
         known |= {w for p in _KEYWORDS for w in p.split()} | _OBJ_PRONOUNS | _SPEAKER | _THIRD
         known |= {w for words in lexicon.constant_phrases for w in words}
@@ -184,85 +223,104 @@ class Vocabulary:
         return v
 
 
+_SELF = Const("self")
+_DROPPED = _DETERMINERS - {"that"}
+"""Determiners the tokenizer drops always ("that" only when the utterance is more than that word)."""
+
+
 class Tokenizer:
     def __init__(self, lexicon: Lexicon):
         self.lexicon = lexicon
         self.vocab = Vocabulary.build(lexicon)
         self._start_fillers = sorted((tuple(f.split()) for f in _START_FILLERS), key=lambda t: -len(t))
+        self._fillers_by_first: dict[str, list[tuple[str, ...]]] = {}
+        for f in self._start_fillers:                 # longest first within each first word, as above
+            self._fillers_by_first.setdefault(f[0], []).append(f)
 
     # --- the steps --------------------------------------------------------------------------------
 
-    def strip_fillers(self, words: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    def strip_fillers(self, words: list[tuple]) -> list[tuple]:
         """``words`` without the fillers and commas at the start ("ok so, can you ..."). One pass with an
-        index (never re-slicing the list), so a long run of fillers costs linear time."""
+        index (never re-slicing the list), so a long run of fillers costs linear time; only the fillers
+        that start with the word at hand are tried. ``words`` are (word, ...) tuples: pairs or spans."""
         start, total = 0, len(words)
-        changed = True
-        while changed and start < total:
-            changed = False
-            if words[start][0] == ",":
+        by_first = self._fillers_by_first
+        while start < total:
+            w = words[start][0]
+            if w == ",":
                 start += 1
-                changed = True
                 continue
-            for f in self._start_fillers:
+            for f in by_first.get(w, ()):
                 n = len(f)
-                if total - start > n and tuple(w for w, _ in words[start:start + n]) == f and \
+                if total - start > n and tuple(x[0] for x in words[start:start + n]) == f and \
                         not (f[-1] == "you" and words[start + n][0] in ("see", "hold")):
                     start += n
-                    changed = True
                     break
+            else:
+                break
         return words[start:]
 
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
                  last_agent: Term | None = None, learned: Learned | None = None,
-                 arity: Callable[[str], int | None] | None = None) -> tuple[list[Tok], Term | None, Term | None]:
-        """The tokens, and the object and the person last mentioned once they are said (for the context)."""
-        words = [(w, p) for w, p in self.strip_fillers(words_of(text))
-                 if w not in _DETERMINERS or w == "that"]
+                 arity: Callable[[str], int | None] | None = None,
+                 spans: list[tuple[str, int, int]] | None = None) -> tuple[list[Tok], Term | None, Term | None]:
+        """The tokens, and the object and the person last mentioned once they are said (for the context).
+        ``spans`` are ``spans_of(text)`` when the caller has them already (so they are made once)."""
+        if spans is None:
+            spans = spans_of(text)
+        words = [s for s in self.strip_fillers(spans) if s[0] not in _DROPPED]
         if len(words) > 1:
-            words = [(w, p) for w, p in words if w != "that"]
+            words = [s for s in words if s[0] != "that"]
         lex = self.lexicon
-        learned_verbs = learned.verbs() if learned else set()
-        learned_words = learned.words() if learned else set()
+        vocab = self.vocab
+        entries, known, verb_forms = vocab.entries, vocab.known, lex.verb_forms
+        if learned is not None and learned.actions:
+            learned_verbs, learned_words = learned.verbs(), learned.words()
+        else:
+            learned_verbs = learned_words = frozenset()
+        me = None                                     # Const(speaker), made when first needed
+        ws = [s[0] for s in words]
         toks: list[Tok] = []
+        append = toks.append
         i, n = 0, len(words)
         while i < n:
-            w, pos = words[i]
+            w, pos, end = words[i]
             hit = None
-            for phrase, emit in self.vocab.phrases.get(w, ()):
-                k = len(phrase)
-                if tuple(x for x, _ in words[i:i + k]) == phrase:
-                    hit = (k, emit)
+            for k, phrase, said, emit in entries.get(w, ()):
+                if k == 1 or tuple(ws[i:i + k]) == phrase:
+                    hit = (k, said, emit)
                     break
             if hit is not None:
-                k, emit = hit
-                said = " ".join(x for x, _ in words[i:i + k])
-                end = _end(text, words[i + k - 1][1])
+                k, said, emit = hit
+                end = words[i + k - 1][2]
                 for typ, value in emit:
-                    toks.append(Tok(typ, Const(value) if typ in NP_TYPES else value, said, pos, end=end))
+                    append(Tok(typ, value, said, pos, end=end))
                 i += k
                 continue
             i += 1
             if w in _OBJ_PRONOUNS:
-                toks.append(Tok("OBJ", None, w, pos, "pronoun", end=_end(text, pos)))
+                append(Tok("OBJ", None, w, pos, "pronoun", end=end))
             elif w == "i":
-                toks.append(Tok("I", Const(speaker), w, pos, "speaker", end=_end(text, pos)))
+                me = me or Const(speaker)
+                append(Tok("I", me, w, pos, "speaker", end=end))
             elif w in _SPEAKER:
-                toks.append(Tok("AGENT", Const(speaker), w, pos, "speaker", end=_end(text, pos)))
+                me = me or Const(speaker)
+                append(Tok("AGENT", me, w, pos, "speaker", end=end))
             elif w in _THIRD:
-                if w == "her" and i < n and (words[i][0] in self.vocab.known and words[i][0] not in _AUX_WORDS):
-                    nxt = words[i][0]
-                    if any(nxt == ph[0] for ph in lex.constant_phrases) or nxt in _OBJ_PRONOUNS:
+                if w == "her" and i < n and (ws[i] in known and ws[i] not in _AUX_WORDS):
+                    nxt = ws[i]
+                    if nxt in vocab.constant_first or nxt in _OBJ_PRONOUNS:
                         continue      # "her arms": a determiner
-                toks.append(Tok("AGENT", None, w, pos, "pronoun", end=_end(text, pos)))
-            elif w in lex.verb_forms:
-                lemma, form = lex.verb_forms[w]
-                toks.append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form, end=_end(text, pos)))
+                append(Tok("AGENT", None, w, pos, "pronoun", end=end))
+            elif w in verb_forms:
+                lemma, form = verb_forms[w]
+                append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form, end=end))
             elif w in learned_verbs:
-                toks.append(Tok("VERB", w, w, pos, "base", end=_end(text, pos)))
-            elif (w in self.vocab.known or w in learned_words) and not w.isdigit():
-                toks.append(Tok("WORD", w, w, pos, end=_end(text, pos)))
+                append(Tok("VERB", w, w, pos, "base", end=end))
+            elif (w in known or w in learned_words) and not w.isdigit():
+                append(Tok("WORD", w, w, pos, end=end))
             else:
-                toks.append(Tok("NEW", w, w, pos, end=_end(text, pos)))
+                append(Tok("NEW", w, w, pos, end=end))
         toks = self._context_rules(toks, arity)
         last_object, last_agent = self._resolve(toks, text, last_object, last_agent)
         return toks, last_object, last_agent
@@ -283,7 +341,7 @@ class Tokenizer:
                 t = Tok("QAUX", t.value, t.text, t.pos, end=t.end)
             # "toward you": the robot
             if t.type == "YOU" and out and out[-1].type == "TOWARD":
-                t = Tok("AGENT", Const("self"), t.text, t.pos, end=t.end)
+                t = Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
@@ -359,7 +417,7 @@ class Tokenizer:
                         raise NotUnderstoodError(
                             text, f"Sorry, I don't understand: I don't know who '{t.text}' is.", t.text, t.pos)
                     t.value = agent
-                elif t.value not in (Const("self"),) and t.form != "speaker":
+                elif t.value != _SELF and t.form != "speaker":
                     agent = t.value
             elif t.type == "TOWARDX":
                 for a in t.args:
@@ -374,14 +432,6 @@ class Tokenizer:
         return obj, agent
 
 
-_WORD_RE = re.compile(r"[A-Za-z0-9_']+|,")
-
-
-def _end(text: str, pos: int) -> int:
-    m = _WORD_RE.match(text, pos)
-    return m.end() if m else pos
-
-
 def _starts_np(toks: list[Tok], i: int) -> bool:
     return i < len(toks) and (toks[i].type in NP_TYPES or toks[i].type == "TOWARD" or toks[i].type == "YOU")
 
@@ -391,10 +441,10 @@ def _np(toks: list[Tok], i: int) -> tuple[int, Tok]:
     if t.type == "TOWARD" and i + 1 < len(toks) and toks[i + 1].type in ("AGENT", "YOU"):
         who = toks[i + 1]
         if who.type == "YOU":
-            who = Tok("AGENT", Const("self"), who.text, who.pos, end=who.end)
+            who = Tok("AGENT", _SELF, who.text, who.pos, end=who.end)
         return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,), who.end)
     if t.type == "YOU":
-        return i + 1, Tok("AGENT", Const("self"), t.text, t.pos, end=t.end)
+        return i + 1, Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
     return i + 1, t
 
 

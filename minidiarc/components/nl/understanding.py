@@ -30,7 +30,7 @@ from minidiarc.agent.terms import Compound, Const, Term, load_grammar, substitut
 
 from .frames import SELF, Matcher, said
 from .lexicon import Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon
-from .tokens import NP_TYPES, Tok, Tokenizer, np_term
+from .tokens import NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
 
@@ -82,6 +82,7 @@ class Understander:
         self.lexicon = lexicon or shipped_lexicon()
         self.tokenizer = Tokenizer(self.lexicon)
         self.matcher = Matcher(self.lexicon)
+        self._longest_phrase = max((len(k.split()) for k in self.lexicon.phrases), default=0)
 
     def understand(self, text: str, speaker: str = "brad", context: DialogueContext | None = None) -> Compound:
         try:
@@ -93,12 +94,13 @@ class Understander:
         if not isinstance(text, str):
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
-        fixed = self._phrase(text)
+        spans = spans_of(text)
+        fixed = self._phrase(spans)
         if fixed is not None:
             return fixed
         toks, last_object, last_agent = self.tokenizer.tokenize(
             text, speaker, last_object=ctx.last_object, last_agent=ctx.last_agent, learned=ctx.learned,
-            arity=ctx.arity)
+            arity=ctx.arity, spans=spans)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
         tree = self._parse(text, toks)
@@ -110,10 +112,15 @@ class Understander:
             ctx.learned.add(action)
         return goal
 
-    def _phrase(self, text: str) -> Compound | None:
-        key = normalise_phrase(" ".join(w for w, _ in self.tokenizer.strip_fillers(
-            [(w, p) for w, p in _words(text) if w != "please"])))
-        return self.lexicon.phrases.get(key)
+    def _phrase(self, spans: list[tuple[str, int, int]]) -> Compound | None:
+        """The fixed meaning of a whole utterance ("why", "undo that"), from its words (``spans_of``), or
+        None. Each word is at least one word of the normalised key, so an utterance with more words than
+        the longest fixed phrase is none of them, and no key is made for it."""
+        words = [w for w, _, _ in self.tokenizer.strip_fillers([s for s in spans if s[0] != "please"])
+                 if w != ","]
+        if len(words) > self._longest_phrase:
+            return None
+        return self.lexicon.phrases.get(normalise_phrase(" ".join(words)))
 
     def _parse(self, text: str, toks: list[Tok]) -> Tree:
         stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
@@ -161,11 +168,6 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     if len(reason) > MAX_REASON:
         reason = reason[:MAX_REASON - 4] + " ..."
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
-
-
-def _words(text: str):
-    from .tokens import words_of
-    return words_of(text)
 
 
 def _hint(expected: set) -> str:
