@@ -28,7 +28,9 @@ Requests (body fields; replies):
 ``versions``   ``name``; ``all`` (every version, not just live ones)   ``current``, ``versions``: [{``number``, ``seq``,
                                                                        ``event``, ``live``, ``since``, ``script``, ``meta``}]
 ``history``    ``name`` (optional)                                     ``records`` (journal records, oldest first)
-``catalog``    ``around`` (optional: names; only their neighbourhood)  ``seq``, ``types``, ``scripts``, ``versions``,
+``catalog``    ``around`` (optional: names; only their neighbourhood), ``seq``, ``types_digest``, ``types`` (left
+               ``types_digest`` (optional: the digest of the types     out when the asker's digest is the
+               the asker holds)                                        current one), ``scripts``, ``versions``,
                                                                        ``live`` ({name: [[number, since]]})
 ``commit``     ``script``, ``base`` (the version number it was made     ``committed``, ``conflict``, ``decision``,
                against, or null for a new name), ``meta``              ``version``, ``replaced``, ``current``, ``seq``
@@ -51,6 +53,8 @@ Events: ``actiondb/events/changed`` {``name``, ``version``, ``decision``, ``seq`
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 import threading
 from pathlib import Path
@@ -357,23 +361,31 @@ class ActionDB(Component):
         around = msg.field("around", (list, type(None)), None)
         if around is not None and not all(isinstance(n, str) for n in around):
             raise MessageError("catalog: 'around' must be a list of script names")
+        held = msg.field("types_digest", (str, type(None)), None)
         with self._lock:
             store = self.store
             names = sorted(store.neighbourhood(around)) if around is not None else store.names()
             names = [n for n in names if store.lookup(n) is not None]
             scripts = [codec.to_dict(store.lookup(n)) for n in names]
             scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
-            return {"seq": store.seq, "types": self._types_dict(), "scripts": scripts,
-                    "versions": {n: store.current(n).number for n in names},
-                    "live": {n: [list(x) for x in store.live_entries(n)] for n in names},
-                    "complete": around is None}
+            types, digest = self._types_dict()
+            out = {"seq": store.seq, "types_digest": digest, "scripts": scripts,
+                   "versions": {n: store.current(n).number for n in names},
+                   "live": {n: [list(x) for x in store.live_entries(n)] for n in names},
+                   "complete": around is None}
+            if held != digest:             # the asker has not got these types yet: ~1 KB it need not get again
+                out["types"] = types
+            return out
 
-    def _types_dict(self) -> dict:
-        """The store's types as a dict, made once per TypeSystem (immutable) rather than per catalog."""
+    def _types_dict(self) -> tuple[dict, str]:
+        """The store's types as a dict and its digest, made once per TypeSystem (immutable) rather than
+        per catalog."""
         cached = getattr(self, "_types_cache", None)
         if cached is None or cached[0] is not self.store.types:
-            cached = self._types_cache = (self.store.types, self.store.types.to_dict())
-        return cached[1]
+            d = self.store.types.to_dict()
+            digest = hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:32]
+            cached = self._types_cache = (self.store.types, d, digest)
+        return cached[1], cached[2]
 
     # --- writing ----------------------------------------------------------------------------------
 

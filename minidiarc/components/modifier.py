@@ -71,8 +71,10 @@ class Snapshot(MemoryCatalog):
 
     def __init__(self, reply: Message):
         body = reply.body
-        super().__init__(_types(body["types"]), [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
+        super().__init__(_types(body.get("types"), body.get("types_digest")),
+                         [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
         self.seq = body["seq"]
+        self.types_digest = body.get("types_digest")
         self.versions: dict[str, int] = dict(body["versions"])
         self.live: dict[str, list[tuple[int, int]]] = {n: [tuple(x) for x in v]
                                                        for n, v in (body.get("live") or {}).items()}
@@ -84,16 +86,29 @@ class Snapshot(MemoryCatalog):
 
 
 _LAST_TYPES: list = [None, None]
-"""The last types dict a catalog carried and the TypeSystem built from it: the action database sends the
-same types with every catalog, and a TypeSystem is immutable, so an equal dict gets the same one."""
+"""The last types dict a catalog carried and the TypeSystem built from it: a TypeSystem is immutable, so
+equal types get the same one."""
+
+_BY_DIGEST: dict[str, object] = {}
+"""TypeSystems by the action database's digest of them, so that a catalog may leave its types out when
+the request names a digest the modifier holds (a few: several agents can share a process)."""
 
 
-def _types(data):
-    last, types = _LAST_TYPES
-    if last is not None and data == last:
+def _types(data, digest=None):
+    if data is None:
+        types = _BY_DIGEST.get(digest) if isinstance(digest, str) else None
+        if types is None:
+            raise MessageError(f"the catalog has no types, and its types digest {digest!r} is not one the "
+                               f"modifier holds")
         return types
-    types = types_from_dict(data, "the action database's types")
-    _LAST_TYPES[:] = [data, types]
+    last, types = _LAST_TYPES
+    if last is None or data != last:
+        types = types_from_dict(data, "the action database's types")
+        _LAST_TYPES[:] = [data, types]
+    if isinstance(digest, str):
+        if len(_BY_DIGEST) >= 16:
+            _BY_DIGEST.pop(next(iter(_BY_DIGEST)))
+        _BY_DIGEST[digest] = types
     return types
 
 
@@ -124,6 +139,7 @@ class Modifier(Component):
     def __init__(self, name: str | None = None, actiondb: str = ACTIONDB):
         super().__init__(name)
         self.actiondb = actiondb
+        self._types_digest: str | None = None     # of the types the last catalog had
 
     def start(self, bus) -> None:
         super().start(bus)
@@ -138,8 +154,12 @@ class Modifier(Component):
 
     def fetch(self, around: set[str] | None = None) -> Snapshot:
         """The copy the operators work on: the scripts a change to ``around`` can touch (or all)."""
-        body = {"around": sorted(around)} if around is not None else None
-        return Snapshot(self.call(self.actiondb, "catalog", body, timeout=10.0))
+        body = {"around": sorted(around)} if around is not None else {}
+        if self._types_digest in _BY_DIGEST:
+            body["types_digest"] = self._types_digest
+        snapshot = Snapshot(self.call(self.actiondb, "catalog", body, timeout=10.0))
+        self._types_digest = snapshot.types_digest
+        return snapshot
 
     def store(self, script: ActionScript, base: int | None, meta: dict) -> Message:
         return self.call(self.actiondb, "commit", {"script": codec.to_dict(script), "base": base, "meta": meta},

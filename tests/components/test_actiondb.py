@@ -146,6 +146,12 @@ def test_catalog_around_names_is_the_neighbourhood_only(tmp_path):
         assert names == {"pass", "findObj", "graspObj", "moveObj", "releaseObj"}
         assert len(full["scripts"]) > len(scoped["scripts"]) and full["complete"] and not scoped["complete"]
         assert set(scoped["versions"]) == names
+        # the types travel once: a request naming the digest it holds gets none, any other digest gets them
+        digest = scoped["types_digest"]
+        again = bus.request("actiondb/rpc", "catalog", {"around": ["pass"], "types_digest": digest}).body
+        assert "types" not in again and again["types_digest"] == digest and again["scripts"] == scoped["scripts"]
+        other = bus.request("actiondb/rpc", "catalog", {"around": ["pass"], "types_digest": "0" * 32}).body
+        assert other["types"] == scoped["types"] and "agent" in other["types"]["types"]
     finally:
         adb.stop()
         bus.close()

@@ -120,3 +120,12 @@ def test_the_modifier_says_when_the_actiondb_is_gone(bus, db_dir):
     with started(bus, Modifier()):
         with pytest.raises(RemoteError, match="actiondb"):
             modify(bus, PAPER_MODS["pass"])
+
+
+def test_a_catalog_without_types_needs_a_digest_the_modifier_holds():
+    from minidiarc.agent.errors import MessageError
+    from minidiarc.agent.messages import Message
+    from minidiarc.components.modifier import Snapshot
+    body = {"seq": 1, "scripts": [], "versions": {}, "live": {}, "types_digest": "f" * 32}
+    with pytest.raises(MessageError, match="not one the modifier holds"):
+        Snapshot(Message("catalog", body))
