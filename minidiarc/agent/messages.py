@@ -80,10 +80,27 @@ class Message:
         if not isinstance(self.body, Mapping):
             raise MessageError(f"message body must be an object, found {type(self.body).__name__}")
         for k in self.body:
-            if not isinstance(k, str):
+            if type(k) is not str and not isinstance(k, str):
                 raise MessageError(f"message body keys must be strings, found {k!r}")
         if not isinstance(self.body, MappingProxyType):
-            object.__setattr__(self, "body", MappingProxyType(dict(self.body)))
+            raw = dict(self.body)
+            object.__setattr__(self, "body", MappingProxyType(raw))
+            object.__setattr__(self, "_raw", raw)      # what encode serialises (no copy of the view)
+
+    @classmethod
+    def _decoded(cls, kind: str, body: dict, id: str, sender: str) -> "Message":
+        """A message from :func:`decode`, which has checked every field's type and owns ``body`` (a
+        fresh JSON object, whose keys are strings): only the kind's form is left to check."""
+        if not KIND_RE.match(kind):
+            raise MessageError(f"message kind must be a name (letters, digits, '_', '-', '.'), found {kind!r}")
+        self = object.__new__(cls)
+        put = object.__setattr__
+        put(self, "kind", kind)
+        put(self, "body", MappingProxyType(body))
+        put(self, "id", id)
+        put(self, "sender", sender)
+        put(self, "_raw", body)
+        return self
 
     # --- answers --------------------------------------------------------------------------------
 
@@ -172,7 +189,8 @@ def encode(msg: Message) -> bytes:
     """The wire form of ``msg``; terms (and tuples/sets of them) become canonical text."""
     if not isinstance(msg, Message):
         raise MessageError(f"can only encode a Message, not {type(msg).__name__}")
-    envelope = {"v": VERSION, "kind": msg.kind, "id": msg.id, "sender": msg.sender, "body": msg.body}
+    body = msg.__dict__.get("_raw", msg.body)
+    envelope = {"v": VERSION, "kind": msg.kind, "id": msg.id, "sender": msg.sender, "body": body}
     try:
         data = json.dumps(envelope, default=_to_json, separators=(",", ":"), ensure_ascii=False,
                           allow_nan=False).encode("utf-8")
@@ -213,7 +231,7 @@ def decode(data: bytes | bytearray | memoryview) -> Message:
         if not isinstance(obj[name], typ):
             raise MessageError(f"message field {name!r} must be {_type_words(typ)}, "
                                f"found {_json_type(obj[name])} {_short(obj[name])}")
-    return Message(obj["kind"], obj["body"], obj["id"], obj["sender"])
+    return Message._decoded(obj["kind"], obj["body"], obj["id"], obj["sender"])
 
 
 def _no_constant(name: str):
