@@ -75,6 +75,99 @@ class _ListLexer(Lexer):
 _PARSER = lark.Lark(load_grammar("utterance.lark"), parser="lalr", lexer=_ListLexer, strict=True)
 
 
+class _SyntaxError(Exception):
+    """Where the parse stopped: the index of the token not expected (None: the utterance ended too
+    early) and the terminals the parser expected there."""
+
+    def __init__(self, index: int | None, expected):
+        self.index, self.expected = index, expected
+
+
+def _expected(row: dict) -> set:
+    return {s for s in row if s.isupper()}         # as lark's UnexpectedToken.expected
+
+
+def _lark_parse(toks: list[Tok]) -> Tree:
+    """lark's own parse of ``toks``, with the :class:`Tok` as the tree's leaves. The reference that
+    tests compare :func:`_lalr_parse` with, and its stand-in should lark's tables not be readable."""
+    stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
+    try:
+        tree = _PARSER.parse(stream)
+    except lark.exceptions.UnexpectedToken as e:
+        raise _SyntaxError(None if e.token.type == "$END" else e.token.start_pos, e.expected) from None
+    except lark.exceptions.UnexpectedEOF as e:
+        raise _SyntaxError(None, e.expected) from None
+    for t in tree.iter_subtrees():
+        t.children = [toks[c.start_pos] if isinstance(c, Token) else c for c in t.children]
+    return tree
+
+
+def _tables(parser: lark.Lark):
+    """lark's LALR table for the utterance grammar, flattened for :func:`_lalr_parse`: state -> {symbol:
+    (True, next state) | (False, (rule length, lark's tree-building callback, rule's name))}, and the
+    start and end states. None if this lark keeps them elsewhere."""
+    try:
+        from lark.parsers.lalr_analysis import Shift
+        inner = parser.parser.parser.parser
+        table, callbacks = inner.parse_table, inner.callbacks
+        rows = {state: {str(sym): (True, arg) if action is Shift else
+                        (False, (len(arg.expansion), callbacks[arg], str(arg.origin.name)))
+                        for sym, (action, arg) in row.items()}
+                for state, row in table.states.items()}
+        return rows, table.start_states["start"], table.end_states["start"]
+    except (AttributeError, ImportError, KeyError, TypeError):
+        return None
+
+
+_TABLES = _tables(_PARSER)
+
+
+def _lalr_parse(toks: list[Tok]) -> Tree:
+    """The tree of ``toks`` (its leaves the :class:`Tok` themselves), by lark's LALR loop
+    (``ParserState.feed_token``) run here over lark's own table and callbacks: the same trees and the
+    same errors as ``_PARSER.parse``, without a lark ``Token`` per word, a lexer thread, or lark's
+    per-token overhead (a third of understanding a paper instruction, in a profile)."""
+    if _TABLES is None:
+        return _lark_parse(toks)
+    rows, state, end = _TABLES
+    states, values = [state], []
+    for i, tok in enumerate(toks):
+        typ = tok.type
+        while True:
+            row = rows[states[-1]]
+            if typ not in row:
+                raise _SyntaxError(i, _expected(row))
+            shift, arg = row[typ]
+            if shift:
+                states.append(arg)
+                values.append(tok)
+                break
+            size, build, origin = arg
+            if size:
+                children = values[-size:]
+                del states[-size:]
+                del values[-size:]
+            else:
+                children = []
+            values.append(build(children))
+            states.append(rows[states[-1]][origin][1])
+    while True:                                    # the end: reduce until the start symbol is complete
+        row = rows[states[-1]]
+        if "$END" not in row:
+            raise _SyntaxError(None, _expected(row))
+        _, (size, build, origin) = row["$END"]     # never a shift (lark asserts as much)
+        if size:
+            children = values[-size:]
+            del states[-size:]
+            del values[-size:]
+        else:
+            children = []
+        values.append(build(children))
+        states.append(rows[states[-1]][origin][1])
+        if states[-1] == end:
+            return values[-1]
+
+
 class Understander:
     """Utterance + speaker + context -> goal predicate. Build once; ``understand`` is cheap."""
 
@@ -123,18 +216,17 @@ class Understander:
         return self.lexicon.phrases.get(normalise_phrase(" ".join(words)))
 
     def _parse(self, text: str, toks: list[Tok]) -> Tree:
-        stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
         try:
-            return _PARSER.parse(stream)
-        except lark.exceptions.UnexpectedToken as e:
-            raise self._syntax_error(text, toks, e.token, e.expected) from None
-        except lark.exceptions.UnexpectedEOF as e:
-            raise self._syntax_error(text, toks, None, e.expected) from None
+            return _lalr_parse(toks)
+        except _SyntaxError as e:
+            raise self._syntax_error(text, toks, e.index, e.expected) from None
 
-    def _syntax_error(self, text: str, toks: list[Tok], token, expected) -> NotUnderstoodError:
+    def _syntax_error(self, text: str, toks: list[Tok], index: int | None, expected) -> NotUnderstoodError:
+        """``index``: the token the parser did not expect; None when the utterance ended too early."""
         new = next((t for t in toks if t.type == "NEW"), None)
-        at_end = token is None or token.type == "$END"
-        index = len(toks) if at_end else token.start_pos
+        at_end = index is None
+        if at_end:
+            index = len(toks)
         if new is not None and toks.index(new) <= index:
             return NotUnderstoodError(text, f"Sorry, I don't understand the word '{new.text}'.", new.text, new.pos,
                                       self.matcher.suggest(new.text))
@@ -204,16 +296,13 @@ class _Reading:
 
     # helpers --------------------------------------------------------------------------------------
 
-    def tok(self, token: Token) -> Tok:
-        return self.toks[token.start_pos]
-
     @staticmethod
     def trees(tree: Tree) -> list[Tree]:
         return [c for c in tree.children if isinstance(c, Tree)]
 
     @staticmethod
-    def tokens(tree: Tree) -> list[Token]:
-        return [c for c in tree.children if isinstance(c, Token)]
+    def tokens(tree: Tree) -> list[Tok]:
+        return [c for c in tree.children if isinstance(c, Tok)]
 
     def sub(self, tree: Tree, data: str) -> Tree | None:
         for c in tree.children:
@@ -229,10 +318,10 @@ class _Reading:
     def vp_toks(self, tree: Tree) -> list[Tok]:
         out = []
         for c in tree.children:
-            if isinstance(c, Token):
-                out.append(self.tok(c))
+            if isinstance(c, Tok):
+                out.append(c)
             else:                                   # item
-                out.append(self.tok(c.children[0]))
+                out.append(c.children[0])
         return out
 
     def goal(self, vp_tree: Tree, actor: Term, missing_ok: bool = False) -> Compound:
@@ -241,13 +330,13 @@ class _Reading:
     def step(self, tree: Tree, missing_ok: bool = False) -> Compound:
         """step_self / step_caused / step_ing: an order."""
         if tree.data == "step_caused":
-            agent = self.tok(self.tokens(tree)[1])
+            agent = self.tokens(tree)[1]
             return self.goal(self.trees(tree)[0], np_term(agent), missing_ok)
         return self.goal(self.trees(tree)[0], SELF, missing_ok)
 
     def clause(self, tree: Tree) -> Compound:
         if tree.data in ("clause_agent", "clause_i"):
-            agent = self.tok(self.tokens(tree)[0])
+            agent = self.tokens(tree)[0]
             return self.goal(self.trees(tree)[0], np_term(agent))
         return self.goal(self.trees(tree)[0], SELF)
 
@@ -284,7 +373,7 @@ class _Reading:
     # questions ------------------------------------------------------------------------------------
 
     def query_wh(self, node: Tree) -> Compound:
-        items = [self.tok(s.children[0]) for s in self.trees(node)]
+        items = [s.children[0] for s in self.trees(node)]
         f, _ = self.u.matcher.state(None, items, self.text, query=True)
         return Compound("queryState", (SELF, f))
 
@@ -302,12 +391,12 @@ class _Reading:
         """state_you / state / state_body: (formula, mode)."""
         subj_tree = self.sub(tree, "subject")
         if subj_tree is not None:
-            subject = np_term(self.tok(subj_tree.children[0]))
+            subject = np_term(subj_tree.children[0])
         elif tree.data == "state_i":
             subject = Const(self.speaker)
         else:
             subject = SELF
-        items = [self.tok(s.children[0]) for s in self.trees(tree) if s.data in ("sitem", "bitem")]
+        items = [s.children[0] for s in self.trees(tree) if s.data in ("sitem", "bitem")]
         return self.u.matcher.state(subject, items, self.text)
 
     def cstate(self, tree: Tree):
@@ -323,7 +412,7 @@ class _Reading:
         old_tree = next(t for t in self.trees(tree) if t is not states[0])
         if old_tree.data == "bare_state":
             subject = self.state_subject(states[0])
-            items = [self.tok(s.children[0]) for s in self.trees(old_tree)]
+            items = [s.children[0] for s in self.trees(old_tree)]
             old, _ = self.u.matcher.state(subject, items, self.text)
         else:
             old, _ = self.state(old_tree)
@@ -332,7 +421,7 @@ class _Reading:
     def state_subject(self, tree: Tree) -> Term:
         subj_tree = self.sub(tree, "subject")
         if subj_tree is not None:
-            return np_term(self.tok(subj_tree.children[0]))
+            return np_term(subj_tree.children[0])
         return Const(self.speaker) if tree.data == "state_i" else SELF
 
     # teaching -------------------------------------------------------------------------------------
@@ -427,7 +516,7 @@ class _Reading:
             op = Replace(self.step(steps[0]), self.step(steps[1]))
         elif kind in ("rep_ellipsis", "like_ellipsis"):
             new = self.step(steps[0])
-            op = Replace(new, self.ellipsis(new, [self.tok(t.children[0]) for t in self.trees(tree)
+            op = Replace(new, self.ellipsis(new, [t.children[0] for t in self.trees(tree)
                                                   if t.data == "item"]))
         else:                                               # rep_instead_first
             op = Replace(self.step(steps[1]), self.step(steps[0]))
@@ -494,7 +583,7 @@ class _Reading:
         if tree.data == "failure":
             return self.goal(self.trees(tree)[0], SELF), "failure"
         if tree.data == "failure_agent":
-            agent = np_term(self.tok(self.tokens(tree)[1]))
+            agent = np_term(self.tokens(tree)[1])
             return self.goal(self.trees(tree)[0], agent), "failure"
         return self.clause(self.trees(tree)[0]), tree.data
 
@@ -502,7 +591,7 @@ class _Reading:
         trees = self.trees(node)
         target = self.clause(trees[0])
         ex = trees[1]
-        kinds = [self.tok(t).value for t in self.tokens(ex) if t.type == "CONDKIND"]
+        kinds = [t.value for t in self.tokens(ex) if t.type == "CONDKIND"]
         states = [t for t in self.trees(ex) if t.data in ("state", "state_you", "state_i")]
         if ex.data == "cond_insert":
             op = Insert(self.state(states[0])[0])
