@@ -90,10 +90,27 @@ def _match_frame(frame: Frame, items: list[Tok], missing_ok: bool):
 class Matcher:
     lexicon: Lexicon
 
+    def __post_init__(self):
+        # verb -> [(action, frame)] in the lexicon's order: a verb phrase tries only its verb's frames
+        # (the lexicon is immutable, so this is made once)
+        self._by_verb: dict[str, list[tuple[Action, Frame]]] = {}
+        for action in self.lexicon.actions.values():
+            for frame in action.frames:
+                self._by_verb.setdefault(frame.verb, []).append((action, frame))
+
     def actions(self, learned: Learned | None) -> Iterable[Action]:
         yield from self.lexicon.actions.values()
         if learned:
             yield from learned.actions.values()
+
+    def frames_of(self, verb: str, learned: Learned | None) -> Iterable[tuple[Action, Frame]]:
+        """The (action, frame) pairs said with ``verb``, in the order of :meth:`actions`."""
+        yield from self._by_verb.get(verb, ())
+        if learned:
+            for action in learned.actions.values():
+                for frame in action.frames:
+                    if frame.verb == verb:
+                        yield action, frame
 
     def vp(self, toks: list[Tok], actor: Term, text: str, learned: Learned | None = None,
            missing_ok: bool = False) -> Compound:
@@ -103,21 +120,18 @@ class Matcher:
             return self.generic(head, actor, text, learned)
         items = _items_with_towards(toks[1:])
         best = (-1, None)
-        for action in self.actions(learned):
-            for frame in action.frames:
-                if frame.verb != head.value:
-                    continue
-                binding, depth = _match_frame(frame, items, missing_ok)
-                if binding is not None:
-                    args = []
-                    for role in action.roles:
-                        if role == "actor":
-                            args.append(actor)
-                        else:
-                            args.append(binding.get(role, Var(role)))
-                    return Compound(action.name, tuple(args))
-                if depth > best[0]:
-                    best = (depth, frame)
+        for action, frame in self.frames_of(head.value, learned):
+            binding, depth = _match_frame(frame, items, missing_ok)
+            if binding is not None:
+                args = []
+                for role in action.roles:
+                    if role == "actor":
+                        args.append(actor)
+                    else:
+                        args.append(binding[role] if role in binding else Var(role))
+                return Compound(action.name, tuple(args))
+            if depth > best[0]:
+                best = (depth, frame)
         depth, frame = best
         phrase = said(toks, text)
         if frame is None:
@@ -152,10 +166,9 @@ class Matcher:
         if head.type in ("GENERIC", "GENERICING"):
             return head.value
         words = tuple(t.text for t in toks[1:] if t.type not in NP_TYPES and t.type != "TOWARD")
-        for action in self.actions(learned):
-            for frame in action.frames:
-                if frame.verb == head.value and frame.literals[1:] == words:
-                    return action.name
+        for action, frame in self.frames_of(head.value, learned):
+            if frame.literals[1:] == words:
+                return action.name
         try:
             return self.vp(toks, SELF, text, learned, missing_ok=True).functor
         except NotUnderstoodError:
