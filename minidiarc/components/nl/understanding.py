@@ -104,18 +104,18 @@ def _lark_parse(toks: list[Tok]) -> Tree:
 
 def _tables(parser: lark.Lark):
     """lark's LALR table for the utterance grammar, flattened for :func:`_lalr_parse`: state -> {symbol:
-    (True, next state) | (False, (rule length, lark's tree-building callback, rule's name))}, and the
-    start and end states. None if this lark keeps them elsewhere."""
+    next state (an int: shift or goto) | (rule length, lark's tree-building callback, rule's name)
+    (reduce)}, and the start and end states. None if this lark keeps them elsewhere."""
     try:
         from lark.parsers.lalr_analysis import Shift
         inner = parser.parser.parser.parser
         table, callbacks = inner.parse_table, inner.callbacks
-        rows = {state: {str(sym): (True, arg) if action is Shift else
-                        (False, (len(arg.expansion), callbacks[arg], str(arg.origin.name)))
+        rows = {state: {str(sym): int(arg) if action is Shift else
+                        (len(arg.expansion), callbacks[arg], str(arg.origin.name))
                         for sym, (action, arg) in row.items()}
                 for state, row in table.states.items()}
         return rows, table.start_states["start"], table.end_states["start"]
-    except (AttributeError, ImportError, KeyError, TypeError):
+    except (AttributeError, ImportError, KeyError, TypeError, ValueError):
         return None
 
 
@@ -134,15 +134,15 @@ def _lalr_parse(toks: list[Tok]) -> Tree:
     for i, tok in enumerate(toks):
         typ = tok.type
         while True:
-            row = rows[states[-1]]
-            if typ not in row:
-                raise _SyntaxError(i, _expected(row))
-            shift, arg = row[typ]
-            if shift:
-                states.append(arg)
+            act = rows[state].get(typ)
+            if act is None:
+                raise _SyntaxError(i, _expected(rows[state]))
+            if act.__class__ is int:               # shift
+                state = act
+                states.append(state)
                 values.append(tok)
                 break
-            size, build, origin = arg
+            size, build, origin = act              # reduce, then go to the rule's state
             if size:
                 children = values[-size:]
                 del states[-size:]
@@ -150,12 +150,13 @@ def _lalr_parse(toks: list[Tok]) -> Tree:
             else:
                 children = []
             values.append(build(children))
-            states.append(rows[states[-1]][origin][1])
+            state = rows[states[-1]][origin]
+            states.append(state)
     while True:                                    # the end: reduce until the start symbol is complete
-        row = rows[states[-1]]
-        if "$END" not in row:
-            raise _SyntaxError(None, _expected(row))
-        _, (size, build, origin) = row["$END"]     # never a shift (lark asserts as much)
+        act = rows[state].get("$END")
+        if act is None:
+            raise _SyntaxError(None, _expected(rows[state]))
+        size, build, origin = act                  # never a shift (lark asserts as much)
         if size:
             children = values[-size:]
             del states[-size:]
@@ -163,8 +164,9 @@ def _lalr_parse(toks: list[Tok]) -> Tree:
         else:
             children = []
         values.append(build(children))
-        states.append(rows[states[-1]][origin][1])
-        if states[-1] == end:
+        state = rows[states[-1]][origin]
+        states.append(state)
+        if state == end:
             return values[-1]
 
 
@@ -346,17 +348,20 @@ class _Reading:
 
     # the start ------------------------------------------------------------------------------------
 
+    _HANDLERS = {
+        "command": "command", "describe": "describe", "learn": "learn",
+        "modify_when": "modify_when", "modify_when_loc": "modify_when_loc",
+        "modify_after": "modify_after", "modify_explicit": "modify_explicit",
+        "condition": "condition", "condition_after": "condition",
+        "like": "like", "query_wh": "query_wh", "query_yn": "query_yn",
+        "undo_to": "undo_to", "use_old": "use_old",
+    }
+    """The start rule's alternatives -> the method reading each (names, so no bound methods are made
+    per utterance)."""
+
     def start(self, tree: Tree) -> Compound:
         node = tree.children[0]
-        handler = {
-            "command": self.command, "describe": self.describe, "learn": self.learn,
-            "modify_when": self.modify_when, "modify_when_loc": self.modify_when_loc,
-            "modify_after": self.modify_after, "modify_explicit": self.modify_explicit,
-            "condition": self.condition, "condition_after": self.condition,
-            "like": self.like, "query_wh": self.query_wh, "query_yn": self.query_yn,
-            "undo_to": self.undo_to, "use_old": self.use_old,
-        }[node.data]
-        return handler(node)
+        return getattr(self, self._HANDLERS[node.data])(node)
 
     def command(self, node: Tree) -> Compound:
         return self.step(self.trees(node)[0])
