@@ -190,7 +190,7 @@ class Vocabulary:
     lexicon: Lexicon
     phrases: dict = field(default_factory=dict)        # first word -> [(tuple of words, [(type, value)])]
     known: frozenset = frozenset()
-    entries: dict = field(default_factory=dict)        # first word -> [(length, words, said, [(type, term)])]
+    entries: dict = field(default_factory=dict)        # first word -> [(length, words, said, [(type, term, lazy)])]
     constant_first: frozenset = frozenset()            # the first words of the constants' phrases
 
     @classmethod
@@ -209,10 +209,10 @@ class Vocabulary:
             v.phrases.setdefault(words[0], []).append((words, toks))
         for lst in v.phrases.values():
             lst.sort(key=lambda e: -len(e[0]))
-        # the same, ready to emit: (length, words, as said, [(type, value)]) with noun phrases' constants
-        # made once here (terms are immutable, so every token may share them)
-        v.entries = {first: [(len(words), words, " ".join(words),
-                              [(typ, Const(value) if typ in NP_TYPES else value) for typ, value in toks])
+        # the same, ready to emit: (length, words, as said, [(type, value, make a Const when said)]) with
+        # noun phrases' constants made once here (terms are immutable, so every token may share them); a
+        # name no Const accepts is left to fail when said, as it always has
+        v.entries = {first: [(len(words), words, " ".join(words), [_emitted(typ, value) for typ, value in toks])
                              for words, toks in lst]
                      for first, lst in v.phrases.items()}
         v.constant_first = frozenset(words[0] for words in lexicon.constant_phrases)
@@ -221,6 +221,15 @@ class Vocabulary:
         known |= {w for words in lexicon.constant_phrases for w in words}
         v.known = frozenset(known)
         return v
+
+
+def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
+    if typ not in NP_TYPES:
+        return typ, value, False
+    try:
+        return typ, Const(value), False
+    except ValueError:
+        return typ, value, True
 
 
 _SELF = Const("self")
@@ -293,8 +302,8 @@ class Tokenizer:
             if hit is not None:
                 k, said, emit = hit
                 end = words[i + k - 1][2]
-                for typ, value in emit:
-                    append(Tok(typ, value, said, pos, end=end))
+                for typ, value, when_said in emit:
+                    append(Tok(typ, Const(value) if when_said else value, said, pos, end=end))
                 i += k
                 continue
             i += 1
