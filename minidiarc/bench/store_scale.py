@@ -13,6 +13,15 @@ memory is the store's and nothing else's: ``ScriptStore.open(dir, writable=False
 version) and warm; ``by_effect(goal, limit=1)``; and one modification, with its durable write (journal
 fsync, atomic file write, directory fsync), interleaved on the large and the 100-script store so disk
 noise falls on both alike. The 100-script store is every figure's baseline except open's and memory's.
+
+"Cold" is the store's state, not the interpreter's: the child first runs every timed path on a
+throwaway store of its own, so no first-call cost of a fresh Python (imports, empty interning
+tables, code never run) is timed; then each cold round opens the store anew and empties the formula
+parse cache (``parse_term``), which a process that has not read this store would not have filled.
+The interning tables of names and typed parameters stay as the warm-up left them: they hold the
+vocabulary, which any process that has done anything knows. A cold ``by_effect`` sample is a goal
+whose returned script no earlier call of that round decoded (a goal whose script was decoded already
+is counted and left out); a cold ``lookup`` is the first of that name.
 """
 
 from __future__ import annotations
@@ -24,6 +33,7 @@ import resource
 import subprocess
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 from minidiarc.agent import codec
@@ -40,8 +50,9 @@ SPECS = (
     Spec("store.lookup.cold.us", "µs", "lookup(name), first time for that name (decodes the version)",
          "the same on a 100-script store", (at_most(20.0),)),
     Spec("store.lookup.warm.us", "µs", "lookup(name) again", "the same on a 100-script store", (at_most(20.0),)),
-    Spec("store.by_effect.cold.us", "µs", "by_effect(goal, limit=1) right after open (random ground goals)",
-         "the same on a 100-script store", (at_most(20.0),)),
+    Spec("store.by_effect.cold.us", "µs", "by_effect(goal, limit=1) on a store just opened, returning a script "
+         "not decoded before (every ground goal of the generator's vocabulary, shuffled; a warm process, "
+         "its formula cache emptied)", "the same on a 100-script store", (at_most(20.0),)),
     Spec("store.by_effect.us", "µs", "by_effect(goal, limit=1), warm", "the same on a 100-script store",
          (at_most(20.0),)),
     Spec("store.modify.ms", "ms", "one modification of a writable large store, durable (journal fsync, "
@@ -53,10 +64,20 @@ SPECS = (
 )
 
 SMALL = 100
-GOAL_TEXTS = [f"{p}({a},{b})" for p, a, b in (
-    ("holding", "andy", "ball"), ("holding", "laura", "mug"), ("on", "mug", "table"), ("on", "ball", "cup"),
-    ("touching", "andy", "cup"), ("touching", "tyler", "dempster"), ("see", "laura", "mug"),
-    ("see", "dempster", "ball"), ("holding", "tyler", "cup"), ("on", "cup", "mug"))]
+WARM_UP = 40          # scripts in the throwaway store the child warms up on
+SMALL_ROUNDS = 10     # cold rounds on the 100-script store (opening it is cheap; the large one is
+                      # opened --open-reps times anyway, and each of those opens is a cold round)
+
+
+def ground_goals() -> list[str]:
+    """Every well-typed ground goal of the generator's vocabulary (112: its four predicates over its
+    constants), the goals a state goal of the evaluation's world can be."""
+    out = []
+    for pred, slots in generator.CONDITIONS.items():
+        values = [[c for kind, consts in generator.CONSTANTS.items() if generator.fits(slot, kind) for c in consts]
+                  for slot in slots]
+        out += [f"{pred}({a},{b})" for a in values[0] for b in values[1]]
+    return out
 
 
 # --- building (untimed) ---------------------------------------------------------------------------
@@ -121,15 +142,58 @@ def _batches(fn, items, batches: int) -> list[float]:
     return out
 
 
-def _reads(store, rng: random.Random, k: int, batches: int) -> dict:
-    from minidiarc.agent.terms import parse_formula
-    names = _names(store, k, rng)
-    goals = [parse_formula(t) for t in GOAL_TEXTS]
+def _forget_formulas() -> None:
+    """Empty the formula parse cache: the state of a process that has not read this store."""
+    from minidiarc.agent.terms import parse_term
+    parse_term.cache_clear()
+
+
+def _warm_up(directory: str, goals) -> None:
+    """Run every timed path on a throwaway store first, so a fresh interpreter's first calls are not
+    what "cold" measures."""
+    from minidiarc.agent.store import ScriptStore
+    with ScriptStore.open(directory, writable=False) as store:
+        for _ in range(2):
+            for g in goals:
+                store.by_effect(g, limit=1)
+            for n in store.names():
+                store.lookup(n)
+
+
+def _cold_effects(store, goals, rng: random.Random) -> tuple[list[float], dict, set[str]]:
+    """One cold round on a store just opened: each goal (shuffled) timed once. A sample is a goal that
+    returned a script no earlier goal of the round returned (and so decoded); the others are only
+    counted (``decoded``: its script was; ``none``: nothing found, no decode to time). Returns the
+    samples, those counts, and the names decoded."""
+    _forget_formulas()
+    order = list(goals)
+    rng.shuffle(order)
+    clock = time.perf_counter
+    decoded: set[str] = set()
+    out, left_out = [], {"decoded": 0, "none": 0}
+    for g in order:
+        t0 = clock()
+        found = store.by_effect(g, limit=1)
+        dt = clock() - t0
+        if not found:
+            left_out["none"] += 1
+        elif found[0][0].name in decoded:
+            left_out["decoded"] += 1
+        else:
+            out.append(dt)
+            decoded.add(found[0][0].name)
+    return out, left_out, decoded
+
+
+def _reads(store, rng: random.Random, k: int, batches: int, goals, decoded: set[str]) -> dict:
+    """The reads after a store's first cold round: lookups cold (of names that round did not decode)
+    and warm, by_effect warm."""
+    _forget_formulas()
+    names = [n for n in _names(store, k, rng) if n not in decoded]
     effect = lambda g: store.by_effect(g, limit=1)
-    return {"effect_cold": _per_call(effect, goals),
-            "lookup_cold": _per_call(store.lookup, names),
+    return {"lookup_cold": _per_call(store.lookup, names),
             "lookup_warm": _batches(store.lookup, names, batches),
-            "effect_warm": _batches(effect, goals * 10, batches)}
+            "effect_warm": _batches(effect, goals, batches)}
 
 
 def _modifications(big, small, reps: int) -> dict:
@@ -161,32 +225,46 @@ def _modifications(big, small, reps: int) -> dict:
     return out
 
 
-def child(big_dir: str, small_dir: str, reps: int, open_reps: int, seed: int) -> dict:
-    from minidiarc.agent.store import CLEAN, ScriptStore
+def child(big_dir: str, small_dir: str, warm_dir: str, reps: int, open_reps: int, seed: int) -> dict:
+    from minidiarc.agent.store import ScriptStore
+    from minidiarc.agent.terms import parse_formula
     rng = random.Random(seed)
+    goals = [parse_formula(t) for t in ground_goals()]
+    _warm_up(warm_dir, goals)
     journal = Path(big_dir) / ".minidiarc" / "journal.jsonl"
     journal.read_bytes()                     # the page cache holds it for every timing alike
-    res: dict = {"rss_before": _peak_rss_bytes()}
-    t0 = time.perf_counter()
-    big = ScriptStore.open(big_dir, writable=False)
-    res["open"] = [time.perf_counter() - t0]
-    res["rss_after"] = _peak_rss_bytes()
-    res["scripts"] = len(big)
-    res["big"] = _reads(big, rng, 5000, 20)
-    big.close()
-    del big
-    for _ in range(open_reps - 1):
+    res: dict = {"rss_before": _peak_rss_bytes(), "open": [], "goals": len(goals)}
+    cold, left_out = [], Counter()
+    for i in range(open_reps):               # every open of the large store is a cold round too
         t0 = time.perf_counter()
-        ScriptStore.open(big_dir, writable=False).close()
+        big = ScriptStore.open(big_dir, writable=False)
         res["open"].append(time.perf_counter() - t0)
+        if i == 0:
+            res["rss_after"] = _peak_rss_bytes()
+            res["scripts"] = len(big)
+        samples, n, decoded = _cold_effects(big, goals, rng)
+        cold += samples
+        left_out.update(n)
+        if i == 0:
+            res["big"] = _reads(big, rng, 5000, 20, goals, decoded)
+        big.close()
+        del big
+    res["big"].update(effect_cold=cold, effect_left_out=left_out, rounds=open_reps)
     res["json"] = []
     for _ in range(open_reps):
         t0 = time.perf_counter()
         data = journal.read_bytes()
         json.loads(b"[" + b",".join(data.splitlines()) + b"]")
         res["json"].append(time.perf_counter() - t0)
-    with ScriptStore.open(small_dir, writable=False) as small:
-        res["small"] = _reads(small, rng, 5000, 20)
+    cold, left_out = [], Counter()
+    for i in range(SMALL_ROUNDS):
+        with ScriptStore.open(small_dir, writable=False) as small:
+            samples, n, decoded = _cold_effects(small, goals, rng)
+            cold += samples
+            left_out.update(n)
+            if i == 0:
+                res["small"] = _reads(small, rng, 5000, 20, goals, decoded)
+    res["small"].update(effect_cold=cold, effect_left_out=left_out, rounds=SMALL_ROUNDS)
     with ScriptStore.open(big_dir) as big, ScriptStore.open(small_dir) as small:
         res["modify"] = _modifications(big, small, reps)
     return res
@@ -198,12 +276,13 @@ def measure(ctx: Context) -> dict:
     n = ctx.reps(100_000, 20_000)
     ctx.progress(f"  building a store of {n:,} scripts (untimed) ...")
     t0 = time.perf_counter()
-    big_dir, small_dir = ctx.workdir / "large", ctx.workdir / "small"
+    big_dir, small_dir, warm_dir = ctx.workdir / "large", ctx.workdir / "small", ctx.workdir / "warm-up"
     sizes = build_store(big_dir, n, ctx.seed)
     build_store(small_dir, SMALL - len(generator.INITIAL_ACTIONS), ctx.seed)
+    build_store(warm_dir, WARM_UP, ctx.seed + 1)
     built = time.perf_counter() - t0
     ctx.progress(f"  built in {built:.1f} s; measuring in a child process ...")
-    proc = subprocess.run([PYTHON, "-m", "minidiarc.bench.store_scale", str(big_dir), str(small_dir),
+    proc = subprocess.run([PYTHON, "-m", "minidiarc.bench.store_scale", str(big_dir), str(small_dir), str(warm_dir),
                            "--reps", str(ctx.reps(40, 12)), "--open-reps", str(ctx.reps(5, 2)),
                            "--seed", str(ctx.seed)],
                           capture_output=True, text=True, env=child_env(), timeout=600)
@@ -220,8 +299,9 @@ def measure(ctx: Context) -> dict:
         "store.lookup.cold.us": Measurement.of(S(big["lookup_cold"]), S(small["lookup_cold"]), scale=us,
                                                note=f"{len(big['lookup_cold'])} names, each timed once"),
         "store.lookup.warm.us": Measurement.of(S(big["lookup_warm"]), S(small["lookup_warm"]), scale=us),
-        "store.by_effect.cold.us": Measurement.of(S(big["effect_cold"]), S(small["effect_cold"]), scale=us,
-                                                  note=f"{len(GOAL_TEXTS)} goals, each timed once"),
+        "store.by_effect.cold.us": Measurement.of(
+            S(big["effect_cold"]), S(small["effect_cold"]), scale=us,
+            note=_cold_note(big, r["goals"]) + "; baseline: " + _cold_note(small, r["goals"])),
         "store.by_effect.us": Measurement.of(S(big["effect_warm"]), S(small["effect_warm"]), scale=us),
         "store.modify.ms": Measurement.of(S(r["modify"]["big"]), S(r["modify"]["small"]), scale=1e3),
         "store.modify.memory.us": Measurement.of(S(r["modify"]["big_dry"]), S(r["modify"]["small_dry"]), scale=us),
@@ -233,6 +313,12 @@ def measure(ctx: Context) -> dict:
     return out
 
 
+def _cold_note(reads: dict, goals: int) -> str:
+    left = reads["effect_left_out"]
+    return (f"{len(reads['effect_cold'])} samples of {reads['rounds']} × {goals} goals, left out "
+            f"{left.get('decoded', 0)} whose script was decoded, {left.get('none', 0)} finding nothing")
+
+
 FAMILY = Family("store", "Store at scale", SPECS, measure)
 
 
@@ -241,11 +327,12 @@ def main(argv: list[str] | None = None) -> int:
                                 description="The store benchmark's measuring child: prints JSON samples.")
     p.add_argument("large")
     p.add_argument("small")
+    p.add_argument("warm", help="a throwaway store to warm the interpreter up on")
     p.add_argument("--reps", type=int, default=40)
     p.add_argument("--open-reps", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args(argv)
-    json.dump(child(a.large, a.small, a.reps, a.open_reps, a.seed), sys.stdout)
+    json.dump(child(a.large, a.small, a.warm, a.reps, a.open_reps, a.seed), sys.stdout)
     return 0
 
 
