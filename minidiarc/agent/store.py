@@ -25,6 +25,7 @@ from __future__ import annotations
 import fcntl
 import json
 import os
+import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,7 +38,7 @@ from .errors import (FormulaSyntaxError, MinidiarcError, NotFoundError, ScriptFi
 from .modification import Modification
 from .operators import ModResult, apply_modification
 from .script import ActionScript, check_script, check_step
-from .terms import _FLAT, Compound, Const, Var, is_negation, parse_formula, unify
+from .terms import _FLAT, _NAME, Compound, Const, Var, _atom, is_negation, parse_formula, unify
 from .types import TypeSystem, check_formula, load_types, shipped_types_path
 
 JOURNAL = "journal.jsonl"
@@ -53,23 +54,28 @@ class Version:
     a store of 100,000 scripts costs a JSON parse per record, not a formula parse per condition.
     """
 
-    __slots__ = ("name", "number", "seq", "event", "meta", "_data", "_script")
+    __slots__ = ("name", "number", "seq", "event", "meta", "_data", "_script", "_flat")
 
     def __init__(self, name: str, number: int, seq: int, event: str, meta: dict,
                  script: ActionScript | None = None, data: dict | None = None):
         self.name, self.number, self.seq, self.event, self.meta = name, number, seq, event, meta
         self._script, self._data = script, data
+        self._flat = False      # every post text is a flat canonical compound (set by post_functors)
 
     @property
     def script(self) -> ActionScript:
-        if self._script is None:
+        script = self._script
+        if script is None:
+            data = self._data
+            if data is None:                 # another thread decoded it meanwhile
+                return self._script
             try:
-                script = codec.from_dict(self._data)
+                script = codec.from_dict(data)
             except ScriptFileError:          # again, for the error that says which version it is
-                script = codec.from_dict(self._data, f"version {self.number} of {self.name} (journal seq {self.seq})")
+                script = codec.from_dict(data, f"version {self.number} of {self.name} (journal seq {self.seq})")
             self._script = script
             self._data = None
-        return self._script
+        return script
 
     def post_formulas(self) -> tuple[Compound, ...] | None:
         """The success post-conditions, parsed without decoding the whole script (None: the record's
@@ -83,10 +89,27 @@ class Version:
             return None
 
     def post_functors(self) -> list[tuple[str, bool]]:
-        """The (predicate, negated) keys of the success post-conditions, without decoding the script."""
+        """The (predicate, negated) keys of the success post-conditions, without decoding the script.
+
+        On the way it notes whether every post text is a flat canonical compound (one ``_FLAT`` match,
+        at about the cost of reading the key off the text): by_effect then unifies a ground goal
+        with them by comparing texts, and need not check each of them again."""
         if self._script is not None:
             return [_effect_key(f) for f in self._script.post]
-        return [_text_effect_key(t) for t in self._data.get("post") or ()]
+        posts = self._data.get("post")
+        if type(posts) is not list:
+            return []
+        keys, flat, match = [], True, _FLAT.match
+        for t in posts:
+            if type(t) is not str:
+                flat = False
+            elif (m := match(t)) is not None:
+                keys.append((m.group(1), False))
+            else:
+                flat = False
+                keys.append(_text_effect_key(t))
+        self._flat = flat
+        return keys
 
     def step_functors(self) -> set[str]:
         """The names the steps call, without decoding the script."""
@@ -104,34 +127,170 @@ def _effect_key(f: Compound) -> tuple[str, bool]:
     return (f.functor, False)
 
 
+_NEG_FLAT = re.compile(rf"not\(({_NAME})\([^()]*\)\)\Z")
+"""``not(`` a flat compound ``)``, the common negated post-condition: its key needs no parse."""
+
+
 def _text_effect_key(text: str) -> tuple[str, bool]:
+    """:func:`_effect_key` of the formula ``text``, read off the text (a JSON parse per record is all
+    opening a big store may cost). Rare negations (``not(?x)``, ``not(a,b)``, nested) are parsed, so the
+    key is the decoded script's: the name is unindexed by that one after a lookup decoded it."""
     head, _, rest = text.partition("(")
     head = head.strip()
-    if head == "not":
+    if head != "not":
+        return (head, False)
+    m = _NEG_FLAT.match(text)
+    if m is not None:
+        return (m.group(1), True)
+    try:
+        return _effect_key(parse_formula(text))
+    except FormulaSyntaxError:      # malformed: decoding it reports why; any key will do
         return (rest.partition("(")[0].strip(), True)
-    return (head, False)
 
 
-def _ground_positions(goal: Compound) -> tuple | None:
-    """For a flat, positive goal with a constant somewhere: (arity, ((position, name), ...)), the
-    cheap test :func:`_may_unify` looks at; None when it does not apply."""
-    if type(goal) is not Compound or not goal.args or goal.functor == "not":
+class _Undecided:
+    """The answer of :func:`_text_unifier` when only parsing the texts can tell."""
+
+    def __repr__(self) -> str:
+        return "UNDECIDED"
+
+
+UNDECIDED = _Undecided()
+
+
+def _ground_goal(goal: Compound) -> tuple | None:
+    """For a goal whose arguments are all constants, bare or under one ``not``: (negated, functor,
+    constant names, constants, the goal under the ``not``), what :func:`_text_unifier` and
+    :func:`_formula_unifier` compare post-conditions with; None for any other goal."""
+    negated = is_negation(goal) and type(goal.args[0]) is Compound
+    inner = goal.args[0] if negated else goal
+    for a in inner.args:
+        if type(a) is not Const:
+            return None
+    return (negated, inner.functor, tuple(a.name for a in inner.args), inner.args, inner)
+
+
+def _formula_unifier(posts, ground: tuple) -> dict | None:
+    """:func:`unify` of the goal ``ground`` describes with the first of the (parsed) ``posts`` that
+    unifies, done for a goal of constants in one pass over each post's arguments: a constant must be the
+    goal's, a variable is bound to it (consistently), a compound never unifies with a constant. The
+    same unifier, bound in the same order (last argument first), as :func:`unify` gives."""
+    negated, functor, names, consts = ground[0], ground[1], ground[2], ground[3]
+    n = len(names)
+    for f in posts:
+        if negated:
+            if f.functor != "not" or len(f.args) != 1:
+                continue
+            f = f.args[0]
+            if type(f) is not Compound:
+                if type(f) is Var:
+                    return {f: ground[4]}
+                continue
+        if f.functor != functor or len(f.args) != n:
+            continue
+        theta: dict = {}
+        args = f.args
+        for i in range(n - 1, -1, -1):
+            a = args[i]
+            t = type(a)
+            if t is Const:
+                if a.name != names[i]:
+                    break
+            elif t is Var:
+                b = theta.get(a)
+                if b is None:
+                    theta[a] = consts[i]
+                elif b.name != names[i]:
+                    break
+            else:
+                break
+        else:
+            return theta
+    return None
+
+
+def _text_unifier(texts, ground: tuple):
+    """What unifying the goal ``ground`` describes with the post-condition texts gives, decided on the
+    texts: the unifier with the first text that unifies, None when none does, or UNDECIDED.
+
+    Exact for flat canonical texts (one ``_FLAT`` match: each argument a name or ``?name``) and for
+    ``not(`` such a text ``)``: an argument unifies with the goal's constant when it is that constant
+    or a variable, the same variable with the same constant everywhere. Anything else met before a
+    text that unifies (nesting, spaces, a malformed text, ``not(?x)`` against a negated goal) is
+    UNDECIDED, as is a list that is not one: the caller then parses, as before. Texts after the one
+    that unifies are not looked at: the script found is decoded, which parses (and checks) them all.
+    The unifier binds its variables in the order :func:`unify` does (last argument first), to the
+    goal's own constants.
+    """
+    if type(texts) is not list:
+        return UNDECIDED
+    negated, functor = ground[0], ground[1]
+    match = _FLAT.match
+    for text in texts:
+        if type(text) is not str:
+            return UNDECIDED
+        m = match(text)
+        if m is None:
+            if not text.startswith("not(") or text[-1] != ")" or (m := match(text, 4, len(text) - 1)) is None:
+                return UNDECIDED
+            if not negated:
+                continue               # not(f(...)) against f(c,...) or not(c): never unifies
+        elif negated:
+            if m.group(1) == "not":
+                return UNDECIDED       # not(?x) unifies with not(f(c,...)): left to unify
+            continue
+        f, args = m.groups()
+        if f == functor and (theta := _args_unifier(args or "", ground)) is not None:
+            return theta
+    return None
+
+
+def _args_unifier(args: str, ground: tuple) -> dict | None:
+    """The unifier of the arguments of a flat canonical text (``args``, between its parentheses) with
+    the goal's constants, or None: each is the constant, or a variable bound to it consistently."""
+    names = ground[2]
+    if not args:
+        return None if names else {}
+    args = args.split(",")
+    n = len(names)
+    if len(args) != n:
         return None
-    consts = tuple((i, a.name) for i, a in enumerate(goal.args) if type(a) is Const)
-    return (len(goal.args), consts) if consts else None
+    bound: dict[str, int] = {}
+    for i in range(n - 1, -1, -1):
+        a = args[i]
+        if a[0] == "?":
+            j = bound.setdefault(a, i)
+            if j != i and names[j] != names[i]:
+                return None
+        elif a != names[i]:
+            return None
+    consts = ground[3]
+    return {_atom(a): consts[i] for a, i in bound.items()}
 
 
-def _may_unify(texts, ground) -> bool:
-    """False only when no text in ``texts`` can unify with the goal ``ground`` describes: every text is a
-    flat canonical compound (one regex match) whose argument at some constant's position is another
-    constant, or whose arity differs. Anything else (nesting, odd text) says True, and is unified."""
+def _goal_sieve(goal: Compound) -> tuple | None:
+    """For a compound goal with a variable somewhere (not a negation): (functor + "(", arity,
+    ((position, constant name), ...)), what :func:`_may_unify` sifts texts with."""
+    if goal.functor == "not":
+        return None
+    return (goal.functor + "(", len(goal.args), tuple((i, a.name) for i, a in enumerate(goal.args) if type(a) is Const))
+
+
+def _may_unify(texts, sieve: tuple, flat: bool) -> bool:
+    """False only when no text in ``texts`` can unify with the goal ``sieve`` describes: every text is
+    a flat canonical compound (``flat``: known to be so) of another predicate or arity, or with another
+    constant where the goal has one. Anything else says True, and is parsed and unified."""
     if type(texts) is not list:
         return True
-    arity, consts = ground
+    prefix, arity, consts = sieve
+    start = len(prefix)
     for text in texts:
-        if type(text) is not str or _FLAT.match(text) is None:
+        if not flat and (type(text) is not str or _FLAT.match(text) is None):
             return True
-        args = text[text.index("(") + 1:-1].split(",")
+        if not text.startswith(prefix):
+            continue
+        args = text[start:-1]
+        args = args.split(",") if args else ()
         if len(args) != arity:
             continue
         for i, name in consts:
@@ -141,6 +300,19 @@ def _may_unify(texts, ground) -> bool:
         else:
             return True
     return False
+
+
+def _unify_posts(version: "Version", goal: Compound) -> dict | None:
+    """The unifier of ``goal`` with the first of the version's success post-conditions that unifies
+    (parsing them, or decoding the version when they are malformed, which raises the error)."""
+    posts = version.post_formulas()
+    if posts is None:
+        posts = version.script.post.items
+    for f in posts:
+        theta = unify(f, goal)
+        if theta is not None:
+            return theta
+    return None
 
 
 @dataclass(frozen=True)
@@ -197,7 +369,8 @@ class ScriptStore:
         self._versions: dict[str, dict[int, Version]] = {}
         self._live: dict[str, list[tuple[int, int]]] = {}      # name -> [(version, since-seq)], current last
         self._history: list[dict] = []
-        self._effects: dict[tuple[str, bool], dict[str, None]] = {}  # (predicate, negated) -> names, oldest change first
+        self._effects: dict[tuple[str, bool], dict[str, Version]] = {}  # (predicate, negated) -> name -> its
+        #                                                    current version, oldest change first
         self._callers: dict[str, set[str]] | None = None              # callee -> callers, built when first asked
         self._dirty: set[str] = set()          # files written since the last sync
         self._since_clean: set[str] = set()    # names changed in the journal since its last clean close
@@ -356,23 +529,42 @@ class ScriptStore:
 
     def by_effect(self, goal: Compound, limit: int | None = None) -> list[tuple[ActionScript, dict]]:
         """Current scripts whose success post-conditions unify with ``goal``, newest change first,
-        with the unifiers; at most ``limit`` of them."""
-        out = []
-        ground = _ground_positions(goal)
-        for name in reversed(self._effects.get(_effect_key(goal), {})):
-            version = self._current_version(name)
-            if ground and version._script is None and not _may_unify(version._data.get("post"), ground):
-                continue
-            posts = version.post_formulas()
-            if posts is None:                 # a malformed record: decoding it raises the error
-                posts = version.script.post.items
-            for f in posts:
-                theta = unify(f, goal)
-                if theta is not None:
-                    out.append((version.script, theta))
+        with the unifiers; at most ``limit`` of them.
+
+        An effect has thousands of candidates in a big store, and most are not decoded: a goal of
+        constants is unified with their texts (:func:`_text_unifier`), any other compound goal sifts
+        them on the texts (:func:`_may_unify`) before parsing; only the scripts returned are decoded."""
+        out: list[tuple[ActionScript, dict]] = []
+        if limit is not None and limit <= 0:
+            return out
+        candidates = self._effects.get(_effect_key(goal))
+        if not candidates:
+            return out
+        ground = _ground_goal(goal)
+        sieve = _goal_sieve(goal) if ground is None else None
+        prefix = None if ground is None or ground[0] else ground[1] + "("
+        start = len(prefix) if prefix else 0
+        for version in reversed(candidates.values()):
+            data = version._data
+            if ground is None:
+                if sieve is not None and data is not None and not _may_unify(data.get("post"), sieve, version._flat):
+                    continue
+                theta = _unify_posts(version, goal)
+            elif data is None:                # decoded (data goes once the script is there)
+                theta = _formula_unifier(version._script.post.items, ground)
+            elif prefix and version._flat:    # texts known flat: only those of the goal's predicate count
+                theta = None
+                for text in data["post"]:
+                    if text.startswith(prefix) and (theta := _args_unifier(text[start:-1], ground)) is not None:
+                        break
+            else:
+                theta = _text_unifier(data.get("post"), ground)
+                if theta is UNDECIDED:
+                    theta = _unify_posts(version, goal)
+            if theta is not None:
+                out.append((version.script, theta))
+                if limit is not None and len(out) >= limit:
                     break
-            if limit is not None and len(out) >= limit:
-                break
         return out
 
     def callers_of(self, name: str) -> set[str] | None:
@@ -542,7 +734,7 @@ class ScriptStore:
         v = self._current_version(name)
         if v is not None:
             for key in v.post_functors():
-                self._effects.setdefault(key, {})[name] = None
+                self._effects.setdefault(key, {})[name] = v
             if self._callers is not None:
                 for f in v.step_functors():
                     self._callers.setdefault(f, set()).add(name)
