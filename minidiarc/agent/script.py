@@ -108,10 +108,12 @@ class Param:
             raise ScriptError(f"invalid parameter name {self.name!r}")
         if not isinstance(self.type, str) or not NAME_RE.match(self.type):
             raise ScriptError(f"invalid type name {self.type!r} for parameter {self.name}")
+        object.__setattr__(self, "_var", Var(self.name))
 
     @property
     def var(self) -> Var:
-        return Var(self.name)
+        """The parameter as a variable: made once (the operators and the dry run ask for it per step)."""
+        return self._var
 
 
 Signature = tuple  # (name, (type, ...))

@@ -221,7 +221,10 @@ def substitute(term: Term, binding: Mapping[Term, Term]) -> Term:
     if type(term) is Compound and term.args:
         new_args = tuple(substitute(a, binding) for a in term.args)
         if new_args != term.args:
-            return Compound(term.functor, new_args)
+            for a in new_args:       # the functor is a checked one already; a binding's value may not be a term
+                if type(a) not in _TERM_TYPES:
+                    return Compound(term.functor, new_args)      # raises the error that names it
+            return _compound(term.functor, new_args)
     return term
 
 
