@@ -76,10 +76,16 @@ def raw_request(bus: Bus, payload: bytes = b'{"kind":"ping"}') -> bytes:
 
 
 def _rtts(bus: Bus, n: int) -> tuple[list[float], list[float]]:
-    clock = time.perf_counter
     for _ in range(max(n // 10, 20)):          # warm-up: connections, routes, caches
         raw_request(bus)
         bus.request(ECHO, "ping", {})
+    return interleaved_rtts(bus, n)
+
+
+def interleaved_rtts(bus: Bus, n: int) -> tuple[list[float], list[float]]:
+    """``n`` raw round trips and ``n`` Bus round trips to the echo :func:`serve_echo` declared on
+    ``bus``, alternating (no warm-up)."""
+    clock = time.perf_counter
     raw, api = [], []
     for _ in range(n):                          # interleaved, so drift falls on both
         t0 = clock()

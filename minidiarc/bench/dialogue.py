@@ -10,7 +10,8 @@ Both agent assemblies are measured: every component in this process on one sessi
 per component (clients of a router in this process). The baseline is the issue's: the *raw* zenoh
 request/reply round trip on the same topology times the number of requests one modification takes
 (counted from the components' services in the one-process run), measured in the same family, right
-before. In one process every request is an in-process round trip; with processes the first (the
+before and after (in one process: on the agent's own session, between the path's iterations). In one
+process every request is an in-process round trip; with processes the first (the
 launcher's ``submit`` to the goal manager) goes router → client and each later one (goal manager →
 modifier, modifier → action database twice) client → router → client. The note also gives the ratio to
 the :class:`~minidiarc.agent.bus.Bus` round trip × the same hops (what the work adds beyond the bus
@@ -44,7 +45,9 @@ def _hops(agent) -> dict[str, int]:
     return {n: c._service.handled for n, c in agent.components.items() if c._service is not None}
 
 
-def _path_times(agent, n: int, count_hops: bool = False) -> tuple[list[float], int | None]:
+def _path_times(agent, n: int, count_hops: bool = False, between=None) -> tuple[list[float], int | None]:
+    """``n`` timed modifications (after an untimed warm-up that counts the requests one takes);
+    ``between()`` runs after each, untimed here (the baseline's round trips, interleaved)."""
     from minidiarc.components.nl import DialogueContext, Understander
     u, ctx = Understander(), DialogueContext()
     texts = (FORWARD_TO_TOWARD, TOWARD_TO_FORWARD)
@@ -67,6 +70,8 @@ def _path_times(agent, n: int, count_hops: bool = False) -> tuple[list[float], i
         out.append(clock() - t0)
         if not result.ok:
             raise RuntimeError(f"the modification failed: {result.status} {result.justification}")
+        if between is not None:
+            between()
     return out, hops
 
 
@@ -98,15 +103,29 @@ def measure(ctx: Context) -> dict:
     rtt_n = ctx.reps(1000, 200)
     ms = 1e3
     out: dict = {}
-    raw, api = bus_rtt.local_rtts(rtt_n)
-    local_raw, local_bus = Summary.of(raw).median, Summary.of(api).median
     db = copy_store(shipped_db_path(), ctx.workdir / "db-local")
     fsync = _fsync_seconds(ctx.workdir, ctx.reps(100, 20))
     agent = Agent.start("pr2", db=db)
     try:
-        times, hops = _path_times(agent, n, count_hops=True)
+        # the baseline on the agent's own session, between the path's iterations: same topology, same moment
+        service, queryable = bus_rtt.serve_echo(agent.bus)
+        try:
+            bus_rtt.interleaved_rtts(agent.bus, 50)                  # warm-up of the echo
+            per = max(rtt_n // n, 1)
+            samples: tuple[list, list] = ([], [])
+
+            def between():
+                r, a = bus_rtt.interleaved_rtts(agent.bus, per)
+                samples[0].extend(r)
+                samples[1].extend(a)
+            times, hops = _path_times(agent, n, count_hops=True, between=between)
+        finally:
+            queryable.undeclare()
+            service.close()
     finally:
         agent.stop()
+    raw, api = samples
+    local_raw, local_bus = Summary.of(raw).median, Summary.of(api).median
     local = Summary.of(times)
     named = " (submit, modify, catalog, commit)" if hops == 4 else ""
     out["path.local.ms"] = Measurement.of(
@@ -115,10 +134,9 @@ def measure(ctx: Context) -> dict:
              f"against the Bus round trip ({local_bus * 1e6:.0f} µs) × {hops}: ratio "
              f"{local.median / (local_bus * hops):.2f}; the journal fsync alone takes {fsync * ms:.2f} ms "
              f"= {fsync / local_raw:.1f} raw round trips")
-    raw, api = bus_rtt.remote_rtts(rtt_n)
-    remote_raw, remote_bus = Summary.of(raw).median, Summary.of(api).median
-    raw, api = bus_rtt.relay_rtts(rtt_n)
-    relay_raw, relay_bus = Summary.of(raw).median, Summary.of(api).median
+    half = rtt_n // 2        # the two-process baselines right before and right after the path, pooled
+    remote = bus_rtt.remote_rtts(half)
+    relay = bus_rtt.relay_rtts(half)
     db = copy_store(shipped_db_path(), ctx.workdir / "db-processes")
     ctx.progress("  starting one process per component ...")
     agent = Agent.start("pr2", db=db, processes=True)
@@ -126,6 +144,10 @@ def measure(ctx: Context) -> dict:
         times, _ = _path_times(agent, n)
     finally:
         agent.stop()
+    remote = [a + b for a, b in zip(remote, bus_rtt.remote_rtts(half))]
+    relay = [a + b for a, b in zip(relay, bus_rtt.relay_rtts(half))]
+    remote_raw, remote_bus = (Summary.of(x).median for x in remote)
+    relay_raw, relay_bus = (Summary.of(x).median for x in relay)
     procs = Summary.of(times)
     base = remote_raw + relay_raw * (hops - 1)
     out["path.processes.ms"] = Measurement.of(
