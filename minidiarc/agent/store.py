@@ -15,7 +15,8 @@ script written against an older version keeps resolving to it (:meth:`ScriptStor
 
 Durability is the journal's: a change is acknowledged once its record is fsynced (one fsync). The
 script file is then replaced atomically (temporary file, rename), so readers see it old or new, never
-half, but without an fsync of its own: a writer that closes syncs the files it wrote and appends a
+half, but without an fsync of its own, and behind the reply: a thread of the store writes it
+(:meth:`ScriptStore.flush` waits for it). A writer that closes writes and syncs the files and appends a
 ``clean`` marker, and an open that finds changes after the last marker (the writer died, or power was
 lost) rewrites those files from the journal. A torn last journal line (never acknowledged) is dropped.
 """
@@ -24,8 +25,10 @@ from __future__ import annotations
 
 import fcntl
 import json
+import logging
 import os
 import re
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,6 +43,8 @@ from .operators import ModResult, apply_modification
 from .script import ActionScript, check_script, check_step
 from .terms import _FLAT, _NAME, Compound, Const, Var, _atom, is_negation, parse_formula, unify
 from .types import TypeSystem, check_formula, load_types, shipped_types_path
+
+log = logging.getLogger(__name__)
 
 JOURNAL = "journal.jsonl"
 CLEAN = "clean"
@@ -360,6 +365,91 @@ class MemoryCatalog:
         return self._callers.get(name, ())
 
 
+class _FileWriter:
+    """The thread that writes a store's script files behind the journal.
+
+    Writing a file (~0.2 ms) need not delay the reply to a change: the change is durable once its
+    journal record is fsynced, and a file left stale by a crash is rewritten from the journal on the
+    next open. Each name is queued with the script to write (scripts are immutable, so the thread never
+    reads the store, which its owner changes under a lock of its own); a name queued again before its
+    file is written is written once, newest. A file that cannot be written is logged and kept by name
+    until it is written, for :meth:`ScriptStore.flush` to report.
+    """
+
+    def __init__(self, directory: Path):
+        self.directory = directory
+        self._cv = threading.Condition()
+        self._pending: dict[str, ActionScript | None] = {}   # name -> script to write (None: remove the file)
+        self._busy = False
+        self._failed: dict[str, str] = {}                     # name -> why its file could not be written
+        self._written: set[str] = set()                       # files written or removed, not yet taken
+        self._thread: threading.Thread | None = None
+        self._stopping = False
+
+    def put(self, name: str, script: ActionScript | None) -> None:
+        with self._cv:
+            self._pending[name] = script
+            if self._thread is None:      # started on the first change, not by every open
+                self._thread = threading.Thread(target=self._run, name=f"script files of {self.directory}",
+                                                daemon=True)
+                self._thread.start()
+            self._cv.notify_all()
+
+    def _run(self) -> None:
+        cv = self._cv
+        while True:
+            with cv:
+                while not self._pending and not self._stopping:
+                    cv.wait()
+                if not self._pending:
+                    return
+                name = next(iter(self._pending))
+                script = self._pending.pop(name)
+                self._busy = True
+            path = self.directory / f"{name}.yaml"
+            error = None
+            try:
+                if script is None:        # forgotten: its file goes (the journal keeps its versions)
+                    path.unlink(missing_ok=True)
+                else:
+                    atomic_write(path, codec.dumps(script), durable=False)
+            except Exception as e:        # anything: the thread must go on, and the error be told
+                error = f"{path}: {e}"
+                log.error("store: could not write the script file %s", error, exc_info=not isinstance(e, OSError))
+            with cv:
+                self._busy = False
+                if error is None:
+                    self._failed.pop(name, None)
+                    self._written.add(name)
+                else:
+                    self._failed[name] = error
+                cv.notify_all()
+
+    def wait(self) -> dict[str, str]:
+        """Block until every queued file is written; the files that could not be, by name."""
+        with self._cv:
+            while self._pending or self._busy:
+                if self._thread is None or not self._thread.is_alive():
+                    raise StoreError(f"the script file writer of {self.directory} stopped with "
+                                     f"{', '.join(sorted(self._pending))}.yaml not written")
+                self._cv.wait(1.0)
+            return dict(self._failed)
+
+    def taken(self) -> set[str]:
+        """The names whose files were written (or removed) since the last call."""
+        with self._cv:
+            out, self._written = self._written, set()
+            return out
+
+    def stop(self) -> None:
+        with self._cv:
+            self._stopping = True
+            self._cv.notify_all()
+            thread = self._thread
+        if thread is not None:
+            thread.join()
+
+
 class ScriptStore:
     """Scripts by name, their versions, and lookup by effect; persistent when it has a directory."""
 
@@ -372,8 +462,9 @@ class ScriptStore:
         self._effects: dict[tuple[str, bool], dict[str, Version]] = {}  # (predicate, negated) -> name -> its
         #                                                    current version, oldest change first
         self._callers: dict[str, set[str]] | None = None              # callee -> callers, built when first asked
-        self._dirty: set[str] = set()          # files written since the last sync
+        self._dirty: set[str] = set()          # files written since the last sync (as far as flush has seen)
         self._since_clean: set[str] = set()    # names changed in the journal since its last clean close
+        self._files: _FileWriter | None = None  # writes the script files behind the journal, from the first change
         self._seq = 0
         self._journal = None
         self._lock = None
@@ -426,23 +517,59 @@ class ScriptStore:
                 check_script(s, types, store.lookup, store.names())
         return store
 
+    def flush(self) -> None:
+        """Wait until every script file agrees with the journal (the files are written behind it).
+
+        A file that could not be written is tried once more, from the current version; if it fails
+        again, StoreError names it (the journal has the change: the next open rewrites the file)."""
+        if self._files is not None:
+            self._flush(self._files)
+
+    def _flush(self, files: _FileWriter) -> None:
+        failed = files.wait()
+        if failed:
+            for name in failed:
+                files.put(name, self.lookup(name))
+            failed = files.wait()
+        self._dirty |= files.taken()
+        if failed:
+            raise StoreError(f"could not write {len(failed)} script file(s): {'; '.join(failed.values())} "
+                             f"(the journal has every change; the next open rewrites them)")
+
     def close(self) -> None:
-        if self._journal is not None and (self._dirty or self._since_clean):
-            try:
-                self._sync_files()
-                self._since_clean.clear()
-                self._journal.write(json.dumps({"event": CLEAN}).encode() + b"\n")
-                self._journal.flush()
-                os.fsync(self._journal.fileno())
-            except OSError:
-                pass   # no marker: the next open checks the files of every change since the last one
-        for f in (self._journal, self._lock):
-            if f is not None:
+        """Write the pending script files, sync them, mark the journal clean, and let go of the store.
+
+        A file that could not be written leaves no clean marker, so the next open rewrites it from the
+        journal; the StoreError naming it is raised once everything is closed."""
+        error = None
+        try:
+            files, self._files = self._files, None
+            if files is not None:
                 try:
-                    f.close()
+                    self._flush(files)
+                except StoreError as e:
+                    error = e
+                finally:
+                    files.stop()
+            if self._journal is not None and error is None and (self._dirty or self._since_clean):
+                try:
+                    self._sync_files()
+                    self._since_clean.clear()
+                    self._journal.write(json.dumps({"event": CLEAN}).encode() + b"\n")
+                    self._journal.flush()
+                    os.fsync(self._journal.fileno())
                 except OSError:
-                    pass
-        self._journal = self._lock = None
+                    pass   # no marker: the next open checks the files of every change since the last one
+        finally:
+            for f in (self._journal, self._lock):
+                if f is not None:
+                    try:
+                        f.close()
+                    except OSError:
+                        pass
+            self._journal = self._lock = None
+        if error is not None:
+            raise error
 
     def _sync_files(self) -> None:
         for name in sorted(self._dirty):
@@ -462,8 +589,13 @@ class ScriptStore:
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
-        self.close()
+    def __exit__(self, exc_type, exc, tb):
+        try:
+            self.close()
+        except StoreError:
+            if exc_type is None:
+                raise
+            # an error is on its way out already; the writer logged the file it could not write
 
     # --- reading ----------------------------------------------------------------------------------
 
@@ -678,7 +810,8 @@ class ScriptStore:
         return self.current(script.name)
 
     def _persist(self, records: list[dict]) -> None:
-        """Journal first (durable = acknowledged), then apply in memory, then the script file."""
+        """Apply in memory, journal (durable = acknowledged), then queue the script files: the store's
+        writer thread writes them after this returns."""
         if self.directory is not None and self._journal is None:
             raise StoreError(f"store {self.directory} is open read-only")
         for rec in records:
@@ -686,8 +819,10 @@ class ScriptStore:
             self._apply_record(rec)
         if self._journal is not None:
             self._append_many(records)
+            if self._files is None:
+                self._files = _FileWriter(self.directory)
             for rec in records:
-                self._materialize(rec["name"])
+                self._files.put(rec["name"], self.lookup(rec["name"]))
 
     def _append_many(self, records: list[dict]) -> None:
         data = b"".join(json.dumps(r, separators=(",", ":"), sort_keys=True).encode() + b"\n" for r in records)
@@ -840,17 +975,6 @@ class ScriptStore:
             atomic_write(path, text)
         if self._since_clean:
             fsync_dir(self.directory)
-
-    def _materialize(self, name: str) -> None:
-        """Bring ``name``'s file up to date with the journal. Not fsynced: the journal record, fsynced
-        before this, is what makes a change durable; a file a power cut left stale is rewritten from
-        the journal on the next open (see :meth:`_repair_files`), and :meth:`close` syncs the files."""
-        self._dirty.add(name)
-        script = self.lookup(name)
-        if script is None:          # forgotten: its file goes (the journal keeps its versions)
-            (self.directory / f"{name}.yaml").unlink(missing_ok=True)
-            return
-        atomic_write(self.directory / f"{name}.yaml", codec.dumps(script), durable=False)
 
 
 def atomic_write(path: Path, text: str, durable: bool = True) -> None:

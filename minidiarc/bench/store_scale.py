@@ -10,9 +10,9 @@ actions as primitives.
 Everything is measured in a child process (``python -m minidiarc.bench.store_scale``), so its peak
 memory is the store's and nothing else's: ``ScriptStore.open(dir, writable=False)`` against the plain
 ``json.loads`` of the same journal; lookup by name cold (the first lookup of a name decodes its
-version) and warm; ``by_effect(goal, limit=1)``; and one modification, with its durable write (journal
-fsync, atomic file write, directory fsync), interleaved on the large and the 100-script store so disk
-noise falls on both alike. The 100-script store is every figure's baseline except open's and memory's.
+version) and warm; ``by_effect(goal, limit=1)``; and one modification until it is durable (the journal
+fsync; the script file is written behind it by the store's thread, and flushed untimed between
+samples), interleaved on the large and the 100-script store so disk noise falls on both alike. The 100-script store is every figure's baseline except open's and memory's.
 
 "Cold" is the store's state, not the interpreter's: the child first runs every timed path on a
 throwaway store of its own, so no first-call cost of a fresh Python (imports, empty interning
@@ -55,8 +55,9 @@ SPECS = (
          "its formula cache emptied)", "the same on a 100-script store", (at_most(20.0),)),
     Spec("store.by_effect.us", "µs", "by_effect(goal, limit=1), warm", "the same on a 100-script store",
          (at_most(20.0),)),
-    Spec("store.modify.ms", "ms", "one modification of a writable large store, durable (journal fsync, "
-         "file write, directory fsync)", "the same modification on a 100-script store", (ratio_at_most(1.5),)),
+    Spec("store.modify.ms", "ms", "one modification of a writable large store, until it is durable and "
+         "acknowledged (journal fsync; the store's thread writes the script file behind it, flushed "
+         "untimed between samples)", "the same modification on a 100-script store", (ratio_at_most(1.5),)),
     Spec("store.modify.memory.us", "µs", "the same modification not written (dry run: operators + "
          "retain-or-overwrite decision)", "the same on a 100-script store", (ratio_at_most(1.5),)),
     Spec("store.memory.MiB", "MiB", "peak memory (peak RSS, VmHWM) the loaded large store adds to its process",
@@ -208,7 +209,7 @@ def _modifications(big, small, reps: int) -> dict:
         step = f"graspObj({who},ball)"
         mods[label] = (parse_modification(f"modifyAction({head},insert({step}),step())"),
                        parse_modification(f"modifyAction({head},remove({step}),step(after({s.steps[-1]})))"))
-    out = {"big": [], "small": [], "big_dry": [], "small_dry": []}
+    out = {"big": [], "small": [], "big_dry": [], "small_dry": [], "big_file": [], "small_file": []}
     clock = time.perf_counter
     for label, store in (("big", big), ("small", small)):   # untimed warm-up of both
         store.modify(mods[label][0], dry_run=True)
@@ -219,9 +220,13 @@ def _modifications(big, small, reps: int) -> dict:
             store.modify(insert, dry_run=True)
             out[label + "_dry"].append(clock() - t0)
             t0 = clock()
-            store.modify(insert)
-            out[label].append(clock() - t0)
+            store.modify(insert)          # returns once the journal record is fsynced
+            t1 = clock()
+            store.flush()                 # its file, written behind (not part of the figure)
+            out[label].append(t1 - t0)
+            out[label + "_file"].append(clock() - t1)
             store.modify(remove)          # back as it was (untimed)
+            store.flush()                 # no file write left to overlap the next sample
     return out
 
 
@@ -303,7 +308,9 @@ def measure(ctx: Context) -> dict:
             S(big["effect_cold"]), S(small["effect_cold"]), scale=us,
             note=_cold_note(big, r["goals"]) + "; baseline: " + _cold_note(small, r["goals"])),
         "store.by_effect.us": Measurement.of(S(big["effect_warm"]), S(small["effect_warm"]), scale=us),
-        "store.modify.ms": Measurement.of(S(r["modify"]["big"]), S(r["modify"]["small"]), scale=1e3),
+        "store.modify.ms": Measurement.of(S(r["modify"]["big"]), S(r["modify"]["small"]), scale=1e3,
+                                          note=f"its file written behind in {S(r['modify']['big_file']).median * 1e3:.3f} ms "
+                                               f"more (median flush right after)"),
         "store.modify.memory.us": Measurement.of(S(r["modify"]["big_dry"]), S(r["modify"]["small_dry"]), scale=us),
         "store.memory.MiB": Measurement((r["rss_after"] - r["rss_before"]) / 2**20, None, 1,
                                         sizes["journal_bytes"] / 2**20,

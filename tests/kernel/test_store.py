@@ -1,4 +1,7 @@
 import json
+import subprocess
+import sys
+import threading
 
 import pytest
 
@@ -95,6 +98,7 @@ def test_torn_last_journal_line_is_dropped_and_stale_file_repaired(db_dir):
 def test_a_clean_close_syncs_and_marks_so_the_next_open_checks_nothing(db_dir):
     with ScriptStore.open(db_dir) as s:
         s.modify(parse_modification(PAPER_MODS["squat"]))
+        s.flush()
         assert s._dirty == {"squat"}
     with ScriptStore.open(db_dir) as s:
         assert s._since_clean == set()
@@ -136,3 +140,108 @@ def test_users_and_neighbourhood_come_from_an_index_kept_up_to_date(db_dir):
         assert "squat" not in s.neighbourhood(["exercise"])
     with ScriptStore.open(db_dir, writable=False) as s:      # rebuilt from the journal
         assert s.users_of("crouch") == ["exercise", "squat"]
+
+
+def test_script_files_are_written_behind_the_reply_and_flush_waits_for_them(db_dir):
+    with ScriptStore.open(db_dir) as s:
+        for _ in range(3):        # the same file queued again and again: the newest version is what is written
+            s.modify(parse_modification(PAPER_MODS["squat"]))
+            s.modify(parse_modification("modifyAction(squat(self),remove(lower(self,arms)),step())"))
+        s.modify(parse_modification(PAPER_MODS["pass"]))
+        s.flush()
+        for name in ("squat", "pass"):
+            assert codec.load(db_dir / f"{name}.yaml") == s.lookup(name)
+        assert not list(db_dir.glob(".*.tmp"))
+
+
+def test_changes_from_several_threads_leave_every_file_current(db_dir):
+    """Request threads change the store under their own lock (as the action database does); the
+    writer thread reads none of the store's state, only what was queued."""
+    lock = threading.Lock()
+    names = [f"w{i}" for i in range(8)]
+
+    def teach(i):
+        for k in range(6):
+            with lock:
+                s.add(codec.loads(f"name: {names[i]}\nparams: [{{act: agent}}]\nsteps:\n" +
+                                  "".join("  - raise(?act,arms)\n" for _ in range(k + 1))))
+
+    with ScriptStore.open(db_dir) as s:
+        threads = [threading.Thread(target=teach, args=(i,)) for i in range(len(names))]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        s.flush()
+        for name in names:
+            assert len(codec.load(db_dir / f"{name}.yaml").steps) == 6 == len(s.lookup(name).steps)
+
+
+def test_a_file_that_cannot_be_written_is_reported_and_repaired_on_the_next_open(db_dir):
+    journal = db_dir / ".minidiarc" / "journal.jsonl"
+    for _ in range(2):      # imported, then checked and marked clean: the next open repairs nothing
+        with ScriptStore.open(db_dir):
+            pass
+    (db_dir / "squat.yaml").unlink()
+    (db_dir / "squat.yaml").mkdir()                     # a directory where the file goes: the rename fails
+    (db_dir / "squat.yaml" / "keep").write_text("")
+    s = ScriptStore.open(db_dir)
+    s.modify(parse_modification(PAPER_MODS["squat"]))
+    with pytest.raises(StoreError, match=r"could not write 1 script file\(s\): .*squat\.yaml"):
+        s.flush()
+    s.modify(parse_modification(PAPER_MODS["pass"]))   # the store goes on; other files are written
+    with pytest.raises(StoreError, match=r"squat\.yaml"):
+        s.close()                                        # still failing: reported, and no clean marker
+    assert json.loads(journal.read_bytes().splitlines()[-1])["event"] != "clean"
+    assert "toward(?act2)" in (db_dir / "pass.yaml").read_text()
+    (db_dir / "squat.yaml" / "keep").unlink()
+    (db_dir / "squat.yaml").rmdir()
+    with ScriptStore.open(db_dir) as s:                  # the journal is the authority: the file is rewritten
+        assert codec.load(db_dir / "squat.yaml") == s.lookup("squat")
+        assert len(s.lookup("squat").steps) == 4
+        assert not list(db_dir.glob(".*.tmp"))
+    assert json.loads(journal.read_bytes().splitlines()[-1]) == {"event": "clean"}
+
+
+def test_flush_tries_a_failed_file_again(db_dir, caplog):
+    for _ in range(2):
+        with ScriptStore.open(db_dir):
+            pass
+    (db_dir / "squat.yaml").unlink()
+    (db_dir / "squat.yaml").mkdir()
+    with ScriptStore.open(db_dir) as s:
+        s.modify(parse_modification(PAPER_MODS["squat"]))
+        with pytest.raises(StoreError, match=r"squat\.yaml"):
+            s.flush()
+        assert "could not write the script file" in caplog.text and "squat.yaml" in caplog.text   # logged too
+        (db_dir / "squat.yaml").rmdir()                  # the obstacle gone, the next flush writes it
+        s.flush()
+        assert codec.load(db_dir / "squat.yaml") == s.lookup("squat")
+    assert json.loads((db_dir / ".minidiarc" / "journal.jsonl").read_bytes().splitlines()[-1]) == {"event": "clean"}
+
+
+EXIT_AFTER_REPLY = """
+import os, sys
+from minidiarc.agent.modification import parse_modification
+from minidiarc.agent.store import ScriptStore
+s = ScriptStore.open(sys.argv[1])
+s.modify(parse_modification(sys.argv[2]))
+print("ACK", flush=True)
+os._exit(0)        # dies right after the reply: its files may or may not have been written
+"""
+
+
+def test_a_writer_that_dies_right_after_the_reply_loses_no_file(db_dir):
+    for _ in range(3):
+        out = subprocess.run([sys.executable, "-c", EXIT_AFTER_REPLY, str(db_dir), PAPER_MODS["pass"]],
+                             capture_output=True, text=True, timeout=60)
+        assert out.stdout.strip() == "ACK", out.stderr
+        with ScriptStore.open(db_dir) as s:
+            assert codec.load(db_dir / "pass.yaml") == s.lookup("pass")
+        out = subprocess.run([sys.executable, "-c", EXIT_AFTER_REPLY, str(db_dir),
+                              "modifyAction(pass(self,brad,knife),replace(moveObj(self,knife,forward),"
+                              "moveObj(self,knife,toward(brad))),step())"], capture_output=True, text=True, timeout=60)
+        assert out.stdout.strip() == "ACK", out.stderr
+        with ScriptStore.open(db_dir) as s:
+            assert codec.load(db_dir / "pass.yaml") == s.lookup("pass")
+            assert "forward" in str(s.lookup("pass").steps[3])
