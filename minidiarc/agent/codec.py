@@ -16,7 +16,7 @@ import yaml
 
 from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
 from .script import CONDITION_KINDS, ActionScript, CondSet, Param
-from .terms import parse_formula
+from .terms import Compound, parse_formula, parse_term
 
 import re
 
@@ -305,7 +305,8 @@ def _parse_list(value, key) -> tuple:
             if not isinstance(item, str):
                 raise ScriptError(f"{key}: expected a formula as text, found {item!r}")
             item = str(item)
-        out.append(parse_formula(item))
+        f = parse_term(item)             # cached; parse_formula's own check only when it is not a compound
+        out.append(f if type(f) is Compound else parse_formula(item))
     return tuple(out)
 
 

@@ -146,12 +146,12 @@ def _var(name: str) -> Var:
     return v
 
 
-def _compound(functor: str, args: tuple) -> Compound:
-    c = object.__new__(Compound)
-    object.__setattr__(c, "functor", functor)
-    object.__setattr__(c, "args", args)
-    object.__setattr__(c, "_hash", hash((functor, args)))
-    object.__setattr__(c, "_text", None)
+def _compound(functor: str, args: tuple, _new=object.__new__, _set=object.__setattr__) -> Compound:
+    c = _new(Compound)
+    _set(c, "functor", functor)
+    _set(c, "args", args)
+    _set(c, "_hash", hash((functor, args)))
+    _set(c, "_text", None)
     return c
 
 
@@ -405,7 +405,10 @@ def _flat_parse(text: str) -> Compound | None:
     if m is None:
         return None
     functor, args = m.groups()
-    return _compound(functor, tuple(map(_atom, args.split(","))) if args else ())
+    if not args:
+        return _compound(functor, ())
+    get = _ATOMS.get
+    return _compound(functor, tuple([get(a) or _atom(a) for a in args.split(",")]))
 
 
 @lru_cache(maxsize=1 << 16)
