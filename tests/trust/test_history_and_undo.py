@@ -99,13 +99,23 @@ def test_use_the_old_way_and_what_did_you_change_after_it(bus, db_dir):
         assert hear(bus, "Undo that.")["ok"] and current(bus, "pass") == pass1
 
 
+def soon(condition, timeout: float = 2.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.005)
+    return True
+
+
 def test_undoing_a_taught_script_forgets_it_but_keeps_its_history(bus, db_dir):
     with robot(bus, db_dir):
         r = submit(bus, "learnAction(self,fetch(self,knife),steps(findObj(self,knife),graspObj(self,knife)))")
-        assert r.ok and current(bus, "fetch") is not None and (db_dir / "fetch.yaml").exists()
+        # script files are written behind the journal (the authority): give the store's writer a moment
+        assert r.ok and current(bus, "fetch") is not None and soon(lambda: (db_dir / "fetch.yaml").exists())
         undone = submit(bus, "undo(self)")
         assert undone.ok and undone.reply["forgotten"] is True
-        assert current(bus, "fetch") is None and not (db_dir / "fetch.yaml").exists()
+        assert current(bus, "fetch") is None and soon(lambda: not (db_dir / "fetch.yaml").exists())
         assert submit(bus, "fetch(self,knife)").reason == P("not(knowHow(self,fetch))")
         vs = ask(bus, "actiondb", "versions", {"name": "fetch", "all": True}).body
         assert vs["current"] is None and [v["number"] for v in vs["versions"]] == [1]
