@@ -502,7 +502,7 @@ class ScriptStore:
                 for stale in d.glob(".*.yaml.*.tmp"):   # a writer died between write and rename
                     stale.unlink(missing_ok=True)
         except BaseException:
-            store.close()
+            store._close(mark_clean=False)
             raise
         return store
 
@@ -541,6 +541,11 @@ class ScriptStore:
 
         A file that could not be written leaves no clean marker, so the next open rewrites it from the
         journal; the StoreError naming it is raised once everything is closed."""
+        self._close(mark_clean=True)
+
+    def _close(self, mark_clean: bool) -> None:
+        """``mark_clean=False``: an open that failed half-way (its repair of the files may not have
+        run) lets go without claiming that the files agree with the journal."""
         error = None
         try:
             files, self._files = self._files, None
@@ -551,7 +556,7 @@ class ScriptStore:
                     error = e
                 finally:
                     files.stop()
-            if self._journal is not None and error is None and (self._dirty or self._since_clean):
+            if mark_clean and self._journal is not None and error is None and (self._dirty or self._since_clean):
                 try:
                     self._sync_files()
                     self._since_clean.clear()
@@ -963,18 +968,25 @@ class ScriptStore:
         for name in sorted(self._since_clean):
             path = self.directory / f"{name}.yaml"
             script = self.lookup(name)
-            if script is None:
-                path.unlink(missing_ok=True)
-                continue
-            text = codec.dumps(script)
             try:
-                if path.read_text(encoding="utf-8") == text:
+                if script is None:
+                    path.unlink(missing_ok=True)
                     continue
-            except (OSError, UnicodeDecodeError):
-                pass
-            atomic_write(path, text)
+                text = codec.dumps(script)
+                try:
+                    if path.read_text(encoding="utf-8") == text:
+                        continue
+                except (OSError, UnicodeDecodeError):
+                    pass
+                atomic_write(path, text)
+            except OSError as e:
+                raise StoreError(f"{path}: cannot bring the script file up to date with the journal "
+                                 f"({e.strerror or e})") from None
         if self._since_clean:
-            fsync_dir(self.directory)
+            try:
+                fsync_dir(self.directory)
+            except OSError as e:
+                raise StoreError(f"{self.directory}: cannot sync the directory ({e.strerror or e})") from None
 
 
 def atomic_write(path: Path, text: str, durable: bool = True) -> None:

@@ -203,6 +203,25 @@ def test_a_file_that_cannot_be_written_is_reported_and_repaired_on_the_next_open
     assert json.loads(journal.read_bytes().splitlines()[-1]) == {"event": "clean"}
 
 
+def test_a_file_the_open_cannot_repair_is_a_store_error_naming_it(db_dir):
+    for _ in range(2):
+        with ScriptStore.open(db_dir):
+            pass
+    (db_dir / "squat.yaml").unlink()
+    (db_dir / "squat.yaml").mkdir()
+    (db_dir / "squat.yaml" / "keep").write_text("")
+    s = ScriptStore.open(db_dir)
+    s.modify(parse_modification(PAPER_MODS["squat"]))
+    with pytest.raises(StoreError):
+        s.close()                                        # no clean marker: the next open must repair squat
+    with pytest.raises(StoreError, match=r"squat\.yaml: cannot bring the script file up to date"):
+        ScriptStore.open(db_dir)                         # not a bare OSError
+    (db_dir / "squat.yaml" / "keep").unlink()
+    (db_dir / "squat.yaml").rmdir()
+    with ScriptStore.open(db_dir) as s:                  # nothing was lost: the journal still has the change
+        assert len(s.lookup("squat").steps) == 4 and codec.load(db_dir / "squat.yaml") == s.lookup("squat")
+
+
 def test_flush_tries_a_failed_file_again(db_dir, caplog):
     for _ in range(2):
         with ScriptStore.open(db_dir):
