@@ -926,10 +926,12 @@ class ScriptStore:
     def _import_new_files(self, check: bool) -> list[dict]:
         """Scripts in files the journal does not know yet (a plain directory, or a file added by hand)."""
         loaded = []
-        for path in sorted(self.directory.glob("*.yaml")):
-            if path.name == "types.yaml" or path.stem in self._live:
-                continue
-            script, smap = codec.load_with_map(path)
+        live = self._live
+        with os.scandir(self.directory) as entries:   # names only: 100,000 Path objects sorted cost ~0.5 s
+            fresh = sorted(e.name for e in entries if e.name.endswith(".yaml") and e.name != "types.yaml"
+                           and e.name[:-5] not in live)
+        for fname in fresh:
+            script, smap = codec.load_with_map(self.directory / fname)
             loaded.append((script, smap))
         records = []
         for script, _ in loaded:
