@@ -588,7 +588,6 @@ class Bus:
         self._lock = threading.Lock()
         self._entities: list[_Entity] = []
         self._tracker: _AliveTracker | None = None
-        self._poster: _Workers | None = None
         self._closed = False
         try:
             self._session = zenoh.open(config)
@@ -689,32 +688,6 @@ class Bus:
             raise BusError(f"publish on {self.key(key)} failed: {e}") from None
         return msg
 
-    def post(self, key: str, kind: str, body: Mapping[str, Any] | None = None, *,
-             sender: str | None = None) -> Message:
-        """Like :meth:`publish`, but the put happens on this bus's posting thread, in order, so that the
-        caller does not wait for it: a component's events (a goal's status, a changed script) are
-        notifications, and a request's reply should not queue behind them. The message is built and
-        encoded here (a body that cannot be sent raises at once); a put that fails later is logged.
-        :meth:`close` sends what is still queued before it closes the session."""
-        self._check_open()
-        full = self.key(key)
-        msg = Message(kind, body or {}, sender=sender or self.sender)
-        data = encode(msg)
-        with self._lock:
-            if self._closed:
-                raise BusError(f"the bus of agent {self.agent!r} is closed")
-            if self._poster is None:
-                self._poster = _Workers(f"post:{self.agent}", self._put)
-            self._poster.queue.put((full, data))
-        return msg
-
-    def _put(self, item) -> None:
-        key, data = item
-        try:
-            self._session.put(key, data)
-        except zenoh.ZError as e:
-            log.warning("posting an event on %s failed: %s", key, e)
-
     def publisher(self, key: str, *, sender: str | None = None) -> Publisher:
         return self._add(lambda: Publisher(self, self.key(key), sender or self.sender))
 
@@ -814,10 +787,7 @@ class Bus:
             self._closed = True
             entities, self._entities = list(reversed(self._entities)), []
             tracker, self._tracker = self._tracker, None
-            poster, self._poster = self._poster, None
         try:
-            if poster is not None:
-                poster.stop()          # the events still queued go out before anything is undeclared
             for entity in entities:
                 try:
                     entity.close()

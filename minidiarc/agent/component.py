@@ -161,9 +161,8 @@ class Component:
                                    require_alive=component, sender=self.sender)
 
     def emit(self, topic: str, kind: str, body: Mapping[str, Any] | None = None) -> Message:
-        """Publish an event on ``minidiarc/<agent>/<name>/events/<topic>``, posted (:meth:`Bus.post`):
-        a handler that emits does not wait for the put, so its reply is not held up by it."""
-        return self._bus().post(event_key(self.name, topic), kind, body, sender=self.sender)
+        """Publish an event on ``minidiarc/<agent>/<name>/events/<topic>``."""
+        return self._bus().publish(event_key(self.name, topic), kind, body, sender=self.sender)
 
     def _bus(self) -> Bus:
         if self.bus is None or self.state is not State.RUNNING:

@@ -241,34 +241,3 @@ def test_close_is_idempotent_and_joins_workers():
     with pytest.raises(BusError, match="closed"):
         b.publish("x", "y")
     c.stop()  # stopping a component whose bus is gone is harmless
-
-
-def test_post_keeps_order_and_refuses_a_bad_body_at_once(bus):
-    got: queue.SimpleQueue = queue.SimpleQueue()
-    bus.subscribe("goals/events/status", lambda key, msg: got.put(msg.body["i"]))
-    with pytest.raises(MessageError, match="not JSON-serialisable"):
-        bus.post(event_key("goals", "status"), "status", {"i": object()})
-    for i in range(300):
-        bus.post(event_key("goals", "status"), "status", {"i": i})
-    assert [got.get(timeout=2) for _ in range(300)] == list(range(300))
-    time.sleep(0.05)
-    assert got.empty()          # the refused one was never sent
-
-
-def test_closing_a_bus_sends_the_events_still_posted_first():
-    from minidiarc.agent.bus import client_config, free_port, open_router
-    port = free_port()
-    with open_router(port, agent="robot") as hub:
-        got: queue.SimpleQueue = queue.SimpleQueue()
-        hub.subscribe(event_key("goals", "status"), lambda key, msg: got.put(msg.body["i"]))
-        client = Bus("robot", client_config(port, wait=5.0))
-        try:
-            with client.publisher(event_key("goals", "status")) as pub:
-                assert pub.wait_for_subscribers(2.0)
-            for i in range(200):
-                client.post(event_key("goals", "status"), "status", {"i": i})
-        finally:
-            client.close()                       # at once: the queue is drained before the session goes
-        assert [got.get(timeout=3) for _ in range(200)] == list(range(200))
-        with pytest.raises(BusError, match="closed"):
-            client.post(event_key("goals", "status"), "status", {"i": -1})
