@@ -23,9 +23,10 @@ Design choices, each following a measured pitfall of zenoh 1.10 (``/work/shared/
   Several processes meet through one hub: :func:`open_router` (a Python session in router mode; no
   zenohd is needed) and :func:`client_config` for the others. A user deploying across machines passes
   a config file of their own (:func:`config_from_file`).
-- **Callbacks never block.** Every zenoh callback only puts the sample, query or reply on an unbounded
-  queue (``indirect=False``: it runs on the zenoh thread and returns at once); handlers run on worker
-  threads the bus owns. A handler's exception becomes an error reply and the service keeps serving.
+- **Callbacks never block.** Every zenoh callback only puts the sample or reply on an unbounded queue
+  (``indirect=False``: it runs on the zenoh thread and returns at once); queries go to zenoh's own
+  channel (no Python, and so no GIL, on zenoh's thread). Handlers run on worker threads the bus owns.
+  A handler's exception becomes an error reply and the service keeps serving.
 - **Queries are always finalised** (``with query:``), so a caller never waits for a reply that will not
   come; replies are not consolidated (``ConsolidationMode.NONE``), so the first arrives at once.
 - **A dead component fails fast.** ``request(..., require_alive=name)`` watches the component's
@@ -51,7 +52,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping
 
 import zenoh
-from zenoh.handlers import Callback
+from zenoh.handlers import Callback, FifoChannel
 
 from .errors import BusConfigError, BusError, BusTimeoutError, MessageError, MinidiarcError, RemoteError
 from .messages import ERROR, Message, decode, encode, error_message
@@ -74,6 +75,8 @@ ALIVE = "alive"
 """The chunk under which liveliness tokens live: ``minidiarc/<agent>/alive/<name>``."""
 
 _JOIN_TIMEOUT = 2.0
+_QUERY_QUEUE = 1 << 16
+"""Queries a service's zenoh channel holds before zenoh waits for its workers (effectively unbounded)."""
 _ALIVE_CHECK_TIMEOUT = 0.5
 _ALIVE_GRACE = 0.25
 """Seconds a request waits for a token its tracker has not seen before it asks the network."""
@@ -332,15 +335,43 @@ class Service(_Entity):
 
     def __init__(self, bus: "Bus", key: str, handler: Handler, workers: int, sender: str):
         super().__init__(bus, key)
+        if workers < 1:
+            raise BusError(f"serve:{key}: at least one worker thread is needed, found {workers}")
         self._handler, self._sender = handler, sender
         self.handled = 0  # requests answered, errors included
-        self._workers = _Workers(f"serve:{key}", self._answer, workers)
+        self._closing = False
+        # zenoh's own channel, not a Python callback: a query arriving needs no GIL on zenoh's thread, and
+        # the worker waits in zenoh with the GIL released (a Python queue fed from a callback made every
+        # request take the GIL once more, which cost ~0.3 ms per modification in one process)
+        self._queryable = bus._session.declare_queryable(key, FifoChannel(_QUERY_QUEUE))
+        # the workers wait on the channel itself: a thread inside the queryable's recv() holds it
+        # borrowed, and undeclaring it would fail ("Already borrowed") for as long as one waits
+        self._channel = self._queryable.handler
+        self._threads = [threading.Thread(target=self._run, name=f"serve:{key}#{i}", daemon=True)
+                         for i in range(workers)]
+        for t in self._threads:
+            t.start()
+
+    def _run(self) -> None:
+        while True:
+            try:
+                query = self._channel.recv()
+            except zenoh.ZError:          # undeclared, and every query queued before has been taken
+                return
+            if self._closing:             # arrived too late: finalise it, never leave a caller waiting
+                self._refuse(query)
+                continue
+            try:
+                self._answer(query)
+            except Exception:  # the worker must survive anything a handler does
+                log.exception("%s: unhandled error", threading.current_thread().name)
+
+    def _refuse(self, query) -> None:
         try:
-            self._queryable = bus._session.declare_queryable(
-                key, Callback(self._workers.queue.put, indirect=False))
-        except Exception:
-            self._workers.stop()
-            raise
+            with query:
+                query.reply_err(encode(error_message(BusError(f"{self.key} is closing"))))
+        except Exception as e:
+            log.debug("%s: late query: %s", self.key, e)
 
     def _answer(self, query) -> None:
         with query:  # always finalised, whatever happens below
@@ -375,16 +406,23 @@ class Service(_Entity):
                 self.handled += 1
 
     def _close(self) -> None:
+        self._closing = True
+        try:   # undeclaring drops what the channel holds: refuse those first, so no caller is left waiting
+            while (query := self._channel.try_recv()) is not None:
+                self._refuse(query)
+        except zenoh.ZError:
+            pass
         try:
-            self._queryable.undeclare()
+            self._queryable.undeclare()   # its channel closes: the workers stop
         except Exception as e:  # the session may be closing already
             log.debug("%s: undeclare: %s", self.key, e)
-        for query in self._workers.stop():  # arrived too late: finalise them, never leave a caller waiting
-            try:
-                with query:
-                    query.reply_err(encode(error_message(BusError(f"{self.key} is closing"))))
-            except Exception as e:
-                log.debug("%s: late query: %s", self.key, e)
+        deadline = time.monotonic() + _JOIN_TIMEOUT
+        for t in self._threads:
+            if t is threading.current_thread():
+                continue
+            t.join(max(deadline - time.monotonic(), 0))
+            if t.is_alive():
+                log.warning("%s did not finish within %g s; left running (daemon)", t.name, _JOIN_TIMEOUT)
 
 
 class _Listening(_Entity):

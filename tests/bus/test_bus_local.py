@@ -241,3 +241,48 @@ def test_close_is_idempotent_and_joins_workers():
     with pytest.raises(BusError, match="closed"):
         b.publish("x", "y")
     c.stop()  # stopping a component whose bus is gone is harmless
+
+
+def test_a_request_queued_when_its_service_closes_is_refused_not_left_waiting(bus):
+    started = threading.Event()
+
+    def handler(msg):
+        started.set()
+        time.sleep(0.3)
+        return {"done": True}
+
+    service = bus.serve("slow/rpc", handler)            # one worker: the second request waits in the queue
+    results: dict = {}
+
+    def ask_it(label):
+        try:
+            results[label] = bus.request("slow/rpc", "go", timeout=5).body["done"]
+        except Exception as e:           # the refusal is an error reply
+            results[label] = e
+
+    first = threading.Thread(target=ask_it, args=("first",))
+    first.start()
+    assert started.wait(2)
+    second = threading.Thread(target=ask_it, args=("second",))
+    second.start()
+    time.sleep(0.05)                                      # queued behind the first
+    t0 = time.monotonic()
+    service.close()
+    first.join(3)
+    second.join(3)
+    assert results["first"] is True                       # the one being handled finishes
+    assert isinstance(results["second"], RemoteError) and "closing" in str(results["second"])
+    assert time.monotonic() - t0 < 2
+
+
+def test_a_service_with_many_workers_closes_at_once_and_joins_them_all(caplog):
+    before = set(threading.enumerate())
+    with Bus("robot") as b:
+        service = b.serve("many/rpc", lambda m: {"ok": True}, workers=8)
+        assert b.request("many/rpc", "go").body["ok"] is True
+        assert len(set(threading.enumerate()) - before) >= 8
+        t0 = time.monotonic()
+        service.close()                 # every worker is waiting in zenoh's channel: all must wake and stop
+        assert time.monotonic() - t0 < 1.0
+    assert set(threading.enumerate()) - before == set()
+    assert "did not finish" not in caplog.text
