@@ -22,6 +22,7 @@ import json
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 
 from minidiarc.agent.bus import Bus, client_config, free_port, open_router
 
@@ -110,21 +111,29 @@ def local_rtts(n: int) -> tuple[list[float], list[float]]:
         bus.close()
 
 
-def remote_rtts(n: int, progress=lambda line: None) -> tuple[list[float], list[float]]:
+@contextmanager
+def _hub_with_echo():
+    """A router here and the echo service in a client child, alive: yields (the router's bus, its port)."""
     port = free_port()
     router = open_router(port, agent=AGENT)
-    child = None
+    echo = None
     try:
-        child = _echo_child(port)
+        echo = _echo_child(port)
         if not router.wait_alive(READY, timeout=20.0):
             raise RuntimeError("the echo child was not alive within 20 s: "
-                               + (child.stderr.read().decode(errors="replace")[-2000:] if child.poll() is not None else ""))
-        return _rtts(router, n)
+                               + (echo.stderr.read().decode(errors="replace")[-2000:] if echo.poll() is not None else ""))
+        yield router, port
     finally:
         try:
-            _stop_child(child)
+            _stop_child(echo)
         finally:
             router.close()
+
+
+def remote_rtts(n: int) -> tuple[list[float], list[float]]:
+    """Round trips from the router here to the echo client child."""
+    with _hub_with_echo() as (router, _):
+        return _rtts(router, n)
 
 
 def _echo_child(port: int):
@@ -150,25 +159,13 @@ def _stop_child(child) -> None:
 def relay_rtts(n: int) -> tuple[list[float], list[float]]:
     """Round trips from a client child to the echo client child through the router here: the pinger
     child measures and prints its samples as JSON."""
-    port = free_port()
-    router = open_router(port, agent=AGENT)
-    echo = None
-    try:
-        echo = _echo_child(port)
-        if not router.wait_alive(READY, timeout=20.0):
-            raise RuntimeError("the echo child was not alive within 20 s: "
-                               + (echo.stderr.read().decode(errors="replace")[-2000:] if echo.poll() is not None else ""))
+    with _hub_with_echo() as (_, port):
         proc = subprocess.run([PYTHON, "-m", "minidiarc.bench.bus_rtt", "--ping", str(port), "--n", str(n)],
                               capture_output=True, text=True, env=child_env(), timeout=300)
         if proc.returncode != 0:
             raise RuntimeError(f"the relay pinger failed ({proc.returncode}): {proc.stderr.strip()[-2000:]}")
         data = json.loads(proc.stdout)
         return data["raw"], data["api"]
-    finally:
-        try:
-            _stop_child(echo)
-        finally:
-            router.close()
 
 
 def measure(ctx: Context) -> dict:
@@ -177,7 +174,7 @@ def measure(ctx: Context) -> dict:
     raw, api = local_rtts(n)
     out = {"bus.local.raw.us": Measurement.of(Summary.of(raw), scale=us),
            "bus.local.us": Measurement.of(Summary.of(api), Summary.of(raw), scale=us)}
-    raw, api = remote_rtts(n, ctx.progress)
+    raw, api = remote_rtts(n)
     out["bus.remote.raw.us"] = Measurement.of(Summary.of(raw), scale=us)
     out["bus.remote.us"] = Measurement.of(Summary.of(api), Summary.of(raw), scale=us)
     raw, api = relay_rtts(n)

@@ -142,32 +142,29 @@ def _lalr_parse(toks: list[Tok]) -> Tree:
                 states.append(state)
                 values.append(tok)
                 break
-            size, build, origin = act              # reduce, then go to the rule's state
-            if size:
-                children = values[-size:]
-                del states[-size:]
-                del values[-size:]
-            else:
-                children = []
-            values.append(build(children))
-            state = rows[states[-1]][origin]
-            states.append(state)
+            state = _reduce(act, rows, states, values)
     while True:                                    # the end: reduce until the start symbol is complete
         act = rows[state].get("$END")
         if act is None:
             raise _SyntaxError(None, _expected(rows[state]))
-        size, build, origin = act                  # never a shift (lark asserts as much)
-        if size:
-            children = values[-size:]
-            del states[-size:]
-            del values[-size:]
-        else:
-            children = []
-        values.append(build(children))
-        state = rows[states[-1]][origin]
-        states.append(state)
+        state = _reduce(act, rows, states, values)  # never a shift (lark asserts as much)
         if state == end:
             return values[-1]
+
+
+def _reduce(act: tuple, rows: dict, states: list, values: list) -> int:
+    """One reduction of the LALR loop: the rule's children become its tree, then go to the rule's state."""
+    size, build, origin = act
+    if size:
+        children = values[-size:]
+        del states[-size:]
+        del values[-size:]
+    else:
+        children = []
+    values.append(build(children))
+    state = rows[states[-1]][origin]
+    states.append(state)
+    return state
 
 
 class Understander:
