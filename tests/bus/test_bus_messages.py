@@ -41,6 +41,14 @@ def test_body_is_read_only():
     msg = Message("goal", {"a": 1})
     with pytest.raises(TypeError):
         msg.body["a"] = 2
+    back = decode(encode(msg))               # decode builds its message without the constructor
+    assert back == msg and hash(back.kind) == hash(msg.kind)
+    with pytest.raises(TypeError):
+        back.body["a"] = 2
+    source = {"a": [1]}
+    built = Message("goal", source)
+    source["a"] = "changed later"             # the message keeps what it was given
+    assert json.loads(encode(built))["body"] == {"a": [1]}
 
 
 @pytest.mark.parametrize("data, match", [
