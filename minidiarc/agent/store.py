@@ -385,6 +385,7 @@ class _FileWriter:
         self._written: set[str] = set()                       # files written or removed, not yet taken
         self._thread: threading.Thread | None = None
         self._stopping = False
+        self._fatal: str | None = None                         # what stopped the thread, if it died
 
     def put(self, name: str, script: ActionScript | None) -> None:
         with self._cv:
@@ -413,9 +414,16 @@ class _FileWriter:
                     path.unlink(missing_ok=True)
                 else:
                     atomic_write(path, codec.dumps(script), durable=False)
-            except Exception as e:        # anything: the thread must go on, and the error be told
-                error = f"{path}: {e}"
+            except BaseException as e:    # anything: the error must be told (and the thread go on if it can)
+                error = f"{path}: {type(e).__name__}: {e}" if not isinstance(e, OSError) else f"{path}: {e}"
                 log.error("store: could not write the script file %s", error, exc_info=not isinstance(e, OSError))
+                if not isinstance(e, Exception):
+                    with cv:
+                        self._busy = False
+                        self._failed[name] = error
+                        self._fatal = error
+                        cv.notify_all()
+                    return                # told (logged, and by flush and close); the thread ends
             with cv:
                 self._busy = False
                 if error is None:
@@ -430,8 +438,10 @@ class _FileWriter:
         with self._cv:
             while self._pending or self._busy:
                 if self._thread is None or not self._thread.is_alive():
-                    raise StoreError(f"the script file writer of {self.directory} stopped with "
-                                     f"{', '.join(sorted(self._pending))}.yaml not written")
+                    left = sorted(set(self._pending) | set(self._failed))
+                    raise StoreError(f"the script file writer of {self.directory} stopped "
+                                     f"({self._fatal or 'no error told'}) with "
+                                     f"{', '.join(n + '.yaml' for n in left)} not written")
                 self._cv.wait(1.0)
             return dict(self._failed)
 
@@ -468,6 +478,7 @@ class ScriptStore:
         self._seq = 0
         self._journal = None
         self._lock = None
+        self._broken: str | None = None        # why the store can no longer be written, if it cannot
 
     # --- opening ----------------------------------------------------------------------------------
 
@@ -670,7 +681,11 @@ class ScriptStore:
 
         An effect has thousands of candidates in a big store, and most are not decoded: a goal of
         constants is unified with their texts (:func:`_text_unifier`), any other compound goal sifts
-        them on the texts (:func:`_may_unify`) before parsing; only the scripts returned are decoded."""
+        them on the texts (:func:`_may_unify`) before parsing; only the scripts returned are decoded.
+
+        Candidates are indexed by (predicate, negated): a post-condition negating a bare variable,
+        ``not(?x)``, is found only by ``not(?y)``-style goals filed under the same key, and a goal
+        ``not(?y)`` does not search every negated predicate (neither says what the robot achieves)."""
         out: list[tuple[ActionScript, dict]] = []
         if limit is not None and limit <= 0:
             return out
@@ -815,25 +830,42 @@ class ScriptStore:
         return self.current(script.name)
 
     def _persist(self, records: list[dict]) -> None:
-        """Apply in memory, journal (durable = acknowledged), then queue the script files: the store's
-        writer thread writes them after this returns."""
+        """Journal (durable = acknowledged), then apply in memory, then queue the script files: the
+        store's writer thread writes them after this returns. A journal that cannot be written leaves
+        memory as it was and the store closed for writing (StoreError)."""
         if self.directory is not None and self._journal is None:
-            raise StoreError(f"store {self.directory} is open read-only")
-        for rec in records:
-            rec["seq"] = self._seq + 1
-            self._apply_record(rec)
+            raise StoreError(self._broken or f"store {self.directory} is open read-only")
+        for i, rec in enumerate(records, 1):
+            rec["seq"] = self._seq + i
         if self._journal is not None:
             self._append_many(records)
+        for rec in records:
+            self._apply_record(rec)
+        if self._journal is not None:
             if self._files is None:
                 self._files = _FileWriter(self.directory)
             for rec in records:
                 self._files.put(rec["name"], self.lookup(rec["name"]))
 
     def _append_many(self, records: list[dict]) -> None:
-        data = b"".join(json.dumps(r, separators=(",", ":"), sort_keys=True).encode() + b"\n" for r in records)
-        self._journal.write(data)
-        self._journal.flush()
-        os.fsync(self._journal.fileno())
+        data = b"".join(json.dumps({k: v for k, v in r.items() if k != "_script"}, separators=(",", ":"),
+                                   sort_keys=True).encode() + b"\n" for r in records)
+        try:
+            self._journal.write(data)
+            self._journal.flush()
+            os.fsync(self._journal.fileno())
+        except OSError as e:
+            # unacknowledged: a record that reached the disk whole may be replayed by the next open, a
+            # torn one is dropped; this handle's position is unknown now, so it writes no more
+            journal, self._journal = self._journal, None
+            try:
+                journal.close()
+            except OSError:
+                pass
+            self._broken = (f"{self.directory / META_DIR / JOURNAL}: cannot write the journal "
+                            f"({e.strerror or e}); nothing was changed, and the store must be opened "
+                            f"again to be written")
+            raise StoreError(self._broken) from None
 
     def _apply_record(self, rec: dict) -> None:
         name, event, seq = rec["name"], rec["event"], rec["seq"]
@@ -926,10 +958,14 @@ class ScriptStore:
     def _import_new_files(self, check: bool) -> list[dict]:
         """Scripts in files the journal does not know yet (a plain directory, or a file added by hand)."""
         loaded = []
-        live = self._live
-        with os.scandir(self.directory) as entries:   # names only: 100,000 Path objects sorted cost ~0.5 s
+        live, versions, unsettled = self._live, self._versions, self._since_clean
+        # names only: 100,000 Path objects sorted cost ~0.5 s. A file of a name the journal changed since
+        # its last clean close is the journal's to repair, not a new script: a script forgotten just
+        # before a crash may still have its file, which must not come back as an import.
+        with os.scandir(self.directory) as entries:
             fresh = sorted(e.name for e in entries if e.name.endswith(".yaml") and e.name != "types.yaml"
-                           and e.name[:-5] not in live)
+                           and e.name[:-5] not in live
+                           and not (e.name[:-5] in unsettled and e.name[:-5] in versions))
         for fname in fresh:
             script, smap = codec.load_with_map(self.directory / fname)
             loaded.append((script, smap))

@@ -264,3 +264,69 @@ def test_a_writer_that_dies_right_after_the_reply_loses_no_file(db_dir):
         with ScriptStore.open(db_dir) as s:
             assert codec.load(db_dir / "pass.yaml") == s.lookup("pass")
             assert "forward" in str(s.lookup("pass").steps[3])
+
+
+FORGET_THEN_DIE = """
+import os, sys
+from minidiarc.agent.store import ScriptStore
+s = ScriptStore.open(sys.argv[1])
+s.restore("squat", [])          # forgotten: acknowledged once this returns; its file goes behind
+print("ACK", flush=True)
+os._exit(0)
+"""
+
+
+def test_a_script_forgotten_just_before_a_crash_stays_forgotten(db_dir):
+    for _ in range(2):
+        with ScriptStore.open(db_dir):
+            pass
+    for _ in range(5):          # whether or not the writer removed the file before the process died
+        with ScriptStore.open(db_dir) as s:
+            if "squat" not in s:
+                s.make_current("squat", 1)
+        out = subprocess.run([sys.executable, "-c", FORGET_THEN_DIE, str(db_dir)], capture_output=True, text=True)
+        assert out.stdout.strip() == "ACK", out.stderr
+        with ScriptStore.open(db_dir) as s:
+            assert "squat" not in s and s.history("squat")[-1]["event"] == "restore"   # not imported again
+        assert not (db_dir / "squat.yaml").exists()
+
+
+def test_a_journal_that_cannot_be_written_changes_nothing(db_dir, monkeypatch):
+    import os as _os
+    s = ScriptStore.open(db_dir)
+    before, seq = s.lookup("squat"), s.seq
+    real = _os.fsync
+    monkeypatch.setattr("minidiarc.agent.store.os.fsync", lambda fd: (_ for _ in ()).throw(OSError(5, "Input/output error")))
+    with pytest.raises(StoreError, match=r"journal\.jsonl: cannot write the journal \(Input/output error\); nothing was changed"):
+        s.modify(parse_modification(PAPER_MODS["squat"]))
+    monkeypatch.setattr("minidiarc.agent.store.os.fsync", real)
+    assert s.lookup("squat") == before and s.seq == seq            # memory as it was
+    with pytest.raises(StoreError, match="must be opened again"):
+        s.modify(parse_modification(PAPER_MODS["squat"]))
+    s.close()
+    with ScriptStore.open(db_dir) as s:      # the record reached the disk whole: replayed, as unacknowledged ones may be
+        s.modify(parse_modification(PAPER_MODS["pass"]))
+        seqs = [r["seq"] for r in s.history()]
+        assert seqs == sorted(set(seqs))                           # no seq written twice
+
+
+def test_a_writer_stopped_by_a_base_exception_says_why(db_dir, monkeypatch):
+    import minidiarc.agent.store as store_module
+
+    def gremlin(path, text, durable=True):
+        raise SystemExit("disk gremlin")
+    for _ in range(2):
+        with ScriptStore.open(db_dir):
+            pass
+    s = ScriptStore.open(db_dir)
+    monkeypatch.setattr(store_module, "atomic_write", gremlin)
+    s.modify(parse_modification(PAPER_MODS["squat"]))
+    with pytest.raises(StoreError, match=r"squat\.yaml: SystemExit: disk gremlin"):
+        s.flush()
+    with pytest.raises(StoreError, match="squat"):
+        s.close()
+    monkeypatch.undo()
+    journal = db_dir / ".minidiarc" / "journal.jsonl"
+    assert json.loads(journal.read_bytes().splitlines()[-1])["event"] != "clean"
+    with ScriptStore.open(db_dir) as s:                  # repaired from the journal
+        assert codec.load(db_dir / "squat.yaml") == s.lookup("squat")
