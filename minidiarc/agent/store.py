@@ -704,8 +704,8 @@ class ScriptStore:
                 theta = _unify_posts(version, goal)
             elif data is None:                # decoded (data goes once the script is there)
                 theta = _formula_unifier(version._script.post.items, ground)
-            elif prefix and version._flat:    # texts known flat: only those of the goal's predicate count
-                theta = None
+            elif prefix and version._flat:    # texts known flat: _text_unifier's rule, inlined (the hot case);
+                theta = None                  # only the texts of the goal's predicate can unify
                 for text in data["post"]:
                     if text.startswith(prefix) and (theta := _args_unifier(text[start:-1], ground)) is not None:
                         break
