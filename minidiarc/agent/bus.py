@@ -243,6 +243,17 @@ class _Gone:
         self.name = name
 
 
+def _join_all(threads: list[threading.Thread], timeout: float) -> None:
+    """Join ``threads`` within ``timeout`` s in all; one still running is logged and left (a daemon)."""
+    deadline = time.monotonic() + timeout
+    for t in threads:
+        if t is threading.current_thread():
+            continue
+        t.join(max(deadline - time.monotonic(), 0))
+        if t.is_alive():
+            log.warning("%s did not finish within %g s; left running (daemon)", t.name, timeout)
+
+
 class _Workers:
     """``count`` threads taking items from an unbounded queue and calling ``work(item)``."""
 
@@ -270,13 +281,7 @@ class _Workers:
         """Stop after the queued items; return what was queued too late to be handled."""
         for _ in self._threads:
             self.queue.put(_STOP)
-        deadline = time.monotonic() + timeout
-        for t in self._threads:
-            if t is threading.current_thread():
-                continue
-            t.join(max(deadline - time.monotonic(), 0))
-            if t.is_alive():
-                log.warning("%s did not finish within %g s; left running (daemon)", t.name, timeout)
+        _join_all(self._threads, timeout)
         left = []
         while True:
             try:
@@ -416,13 +421,7 @@ class Service(_Entity):
             self._queryable.undeclare()   # its channel closes: the workers stop
         except Exception as e:  # the session may be closing already
             log.debug("%s: undeclare: %s", self.key, e)
-        deadline = time.monotonic() + _JOIN_TIMEOUT
-        for t in self._threads:
-            if t is threading.current_thread():
-                continue
-            t.join(max(deadline - time.monotonic(), 0))
-            if t.is_alive():
-                log.warning("%s did not finish within %g s; left running (daemon)", t.name, _JOIN_TIMEOUT)
+        _join_all(self._threads, _JOIN_TIMEOUT)
 
 
 class _Listening(_Entity):
