@@ -294,7 +294,7 @@ class _ToTerm(lark.Transformer):
 
 
 def load_grammar(name: str) -> str:
-    """The text of a grammar shipped in ``minidiarc/grammars``."""
+    """The text of a grammar shipped in ``grammars/``."""
     return resources.files("minidiarc.grammars").joinpath(name).read_text(encoding="utf-8")
 
 

@@ -27,13 +27,13 @@ SPECS = (
 
 def transcripts_dir() -> Path | None:
     """The repository's ``transcripts/`` (the paper's four cases), if this is a checkout."""
-    here = Path(__file__).resolve().parents[2] / "transcripts"
+    here = Path(__file__).resolve().parents[1] / "transcripts"
     return here if here.is_dir() else None
 
 
 def paper_dialogues() -> list[tuple[str, list[tuple[str, str]]]]:
     """(transcript name, [(speaker, utterance)]) for the transcripts numbered 01-04."""
-    from minidiarc.agent.transcript import load_transcript
+    from minidiarc.agent.app.transcript import load_transcript
     d = transcripts_dir()
     if d is None:
         raise FileNotFoundError("no transcripts/ directory next to the package")

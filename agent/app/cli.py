@@ -13,7 +13,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from .errors import MinidiarcError
+from minidiarc.agent.errors import MinidiarcError
 
 console = Console(highlight=False)
 err_console = Console(stderr=True, highlight=False)
@@ -27,9 +27,9 @@ def fail(message: str) -> int:
 # --- modify -----------------------------------------------------------------------------------------
 
 def cmd_modify(args) -> int:
-    from .describe import change_line
-    from .modification import parse_modification
-    from .store import ScriptStore
+    from minidiarc.agent.app.describe import change_line
+    from minidiarc.agent.modification import parse_modification
+    from minidiarc.agent.store import ScriptStore
     predicates = list(args.predicates)
     if args.from_file:
         predicates += _lines(args.from_file)
@@ -59,9 +59,9 @@ def _lines(path: str) -> list[str]:
 # --- scripts ----------------------------------------------------------------------------------------
 
 def cmd_scripts(args) -> int:
-    from . import codec
-    from .describe import script_table
-    from .store import ScriptStore, shipped_db_path
+    from minidiarc.agent import codec
+    from minidiarc.agent.app.describe import script_table
+    from minidiarc.agent.store import ScriptStore, shipped_db_path
     db = args.db or shipped_db_path()
     with ScriptStore.open(db, writable=False) as store:
         if args.action == "list":
@@ -94,7 +94,7 @@ def cmd_scripts(args) -> int:
 
 def cmd_eval(args) -> int:
     from rich.progress import Progress
-    from .evaluation.run import evaluate
+    from minidiarc.agent.evaluation.run import evaluate
     if args.scripts < 1 or args.mods < 1:
         return fail("--scripts and --mods must be at least 1")
     total = args.scripts * args.mods
@@ -125,8 +125,8 @@ def _wait_for_interrupt() -> None:
 
 
 def cmd_up(args) -> int:
-    from .bus import config_from_file
-    from .launcher import Agent
+    from minidiarc.agent.bus import config_from_file
+    from minidiarc.agent.app.launcher import Agent
     zconf = config_from_file(args.zenoh_config) if args.zenoh_config else None
     agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf,
                         agent=args.agent)
@@ -142,9 +142,9 @@ def cmd_up(args) -> int:
 
 def cmd_component(args) -> int:
     import threading
-    from .bus import Bus, client_config, config_from_file
-    from .component import serve_component
-    from .launcher import BUILDERS, build_component, initial_facts
+    from minidiarc.agent.bus import Bus, client_config, config_from_file
+    from minidiarc.agent.component import serve_component
+    from minidiarc.agent.app.launcher import BUILDERS, build_component, initial_facts
     if args.name not in BUILDERS:
         return fail(f"unknown component {args.name!r}; components: {', '.join(BUILDERS)}")
     if bool(args.connect) == bool(args.zenoh_config):
@@ -187,16 +187,16 @@ def cmd_parse(args) -> int:
 def cmd_play(args) -> int:
     if not args.json:
         return _play(args, None)
-    from .stdio import stdout_to_stderr
+    from minidiarc.agent.app.stdio import stdout_to_stderr
     with stdout_to_stderr() as out:
         return _play(args, out)
 
 
 def _play(args, json_out) -> int:
     import json
-    from .dialogue import Dialogue
-    from .player import play, render
-    from .transcript import load_transcript, transcript_paths
+    from minidiarc.agent.app.dialogue import Dialogue
+    from minidiarc.agent.app.player import play, render
+    from minidiarc.agent.app.transcript import load_transcript, transcript_paths
     transcripts = [load_transcript(p) for p in transcript_paths(args.paths)]
     if not transcripts:
         return fail("no transcripts found in " + ", ".join(args.paths))
@@ -224,8 +224,8 @@ def _play(args, json_out) -> int:
 
 def cmd_repl(args) -> int:
     import signal
-    from .dialogue import Dialogue
-    from .repl import THEME, Repl
+    from minidiarc.agent.app.dialogue import Dialogue
+    from minidiarc.agent.app.repl import THEME, Repl
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.

@@ -10,8 +10,8 @@ import difflib
 
 from rich.table import Table
 
-from . import codec
-from .script import ActionScript
+from minidiarc.agent import codec
+from minidiarc.agent.script import ActionScript
 
 _ROWS = (("Pre-Conditions", "pre"), ("Operating-Conditions", "operating"),
          ("Post-Conditions", "post"), ("Failure-Conditions", "failure"))

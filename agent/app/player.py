@@ -11,10 +11,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Protocol
 
-from . import codec
-from .script import CONDITION_KINDS, ActionScript
-from .terms import Compound
-from .transcript import Transcript, Turn
+from minidiarc.agent import codec
+from minidiarc.agent.script import CONDITION_KINDS, ActionScript
+from minidiarc.agent.terms import Compound
+from minidiarc.agent.app.transcript import Transcript, Turn
 
 
 class Reply(Protocol):

@@ -2,7 +2,7 @@
 
 A transcript is read once, checked completely (keys, types, regular expressions, formulas, script
 excerpts), and turned into immutable :class:`Transcript` / :class:`Turn` values; every error names the
-file and the line. Running them is :mod:`minidiarc.agent.player`'s job.
+file and the line. Running them is :mod:`minidiarc.agent.app.player`'s job.
 """
 
 from __future__ import annotations
@@ -13,10 +13,10 @@ from pathlib import Path
 
 import yaml
 
-from . import codec
-from .errors import FormulaSyntaxError, ScriptFileError
-from .script import ActionScript
-from .terms import Compound, parse_formula, parse_term
+from minidiarc.agent import codec
+from minidiarc.agent.errors import FormulaSyntaxError, ScriptFileError
+from minidiarc.agent.script import ActionScript
+from minidiarc.agent.terms import Compound, parse_formula, parse_term
 
 TOP_KEYS = ("robot", "speaker", "scene", "scripts", "facts", "roles", "turns")
 TURN_KEYS = ("say", "speaker", "goal", "reply", "script", "world", "belief")

@@ -206,7 +206,7 @@ def normalise_phrase(text: str) -> str:
 
 @lru_cache(maxsize=1)
 def shipped_lexicon() -> Lexicon:
-    """The lexicon shipped in ``minidiarc/grammars/lexicon.yaml`` (read once)."""
+    """The lexicon shipped in ``grammars/lexicon.yaml`` (read once)."""
     text = resources.files("minidiarc.grammars").joinpath("lexicon.yaml").read_text(encoding="utf-8")
     return Lexicon(yaml.load(text, Loader=_Loader))
 

@@ -8,7 +8,7 @@ import pytest
 
 
 def play(*args):
-    return subprocess.run([sys.executable, "-m", "minidiarc.agent.cli", "play", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", *args], capture_output=True,
                           text=True, timeout=600)
 
 

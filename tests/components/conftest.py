@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from minidiarc.agent.bus import Bus
-from minidiarc.agent.launcher import Agent
+from minidiarc.agent.app.launcher import Agent
 
 
 @pytest.fixture

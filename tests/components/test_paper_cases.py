@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from minidiarc.agent.launcher import Agent
+from minidiarc.agent.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 import paper_dialogues as cases

@@ -5,7 +5,7 @@ import pytest
 from minidiarc.agent.codec import load
 from minidiarc.components.nl import DialogueContext, Understander
 
-DB = Path(__file__).resolve().parents[2] / "minidiarc" / "scripts_db"
+DB = Path(__file__).resolve().parents[2] / "scripts_db"
 
 
 @pytest.fixture(scope="session")

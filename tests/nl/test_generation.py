@@ -66,7 +66,7 @@ def test_explanations(justification, text):
 def catalog():
     from pathlib import Path
     from minidiarc.agent.codec import load
-    db = Path(__file__).resolve().parents[2] / "minidiarc" / "scripts_db"
+    db = Path(__file__).resolve().parents[2] / "scripts_db"
     return MemoryCatalog(load_types(shipped_types_path()), [load(p) for p in db.glob("*.yaml") if p.stem != "types"])
 
 

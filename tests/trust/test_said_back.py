@@ -83,7 +83,7 @@ CASES = [  # (operator × location, predicate, sentence)
 
 @pytest.fixture(scope="module")
 def catalog():
-    db = Path(__file__).resolve().parents[2] / "minidiarc" / "scripts_db"
+    db = Path(__file__).resolve().parents[2] / "scripts_db"
     cat = MemoryCatalog(load_types(shipped_types_path()), [codec.load(p) for p in db.glob("*.yaml") if p.stem != "types"])
     cat.put(codec.loads("name: pickUp\nparams: [{act1: agent}, {obj: object}]\nfailure: ['on(?obj,table)']\n"
                         "steps: ['findObj(?act1,?obj)', 'graspObj(?act1,?obj)', 'moveObj(?act1,?obj,up)']\n"))

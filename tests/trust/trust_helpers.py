@@ -12,7 +12,7 @@ from pathlib import Path
 
 from minidiarc.agent import codec
 from minidiarc.agent.component import Component, rpc_key
-from minidiarc.agent.launcher import GoalResult
+from minidiarc.agent.app.launcher import GoalResult
 from minidiarc.agent.store import ScriptStore
 from minidiarc.components.actiondb import ActionDB
 from minidiarc.components.goals import GoalManager

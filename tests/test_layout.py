@@ -1,0 +1,89 @@
+"""The design card's layout holds: the folders at the root, the "may import" table, one name per module."""
+
+import importlib
+import pkgutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import minidiarc.agent
+from layout import FOLDERS, import_violations, twice_loaded
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_design_cards_folders_are_at_the_root():
+    for folder in [*FOLDERS, "tests", "transcripts"]:
+        assert (ROOT / folder).is_dir(), folder
+    assert (ROOT / "pyproject.toml").is_file() and (ROOT / "README.md").is_file()
+    assert not (ROOT / "minidiarc").exists()
+
+
+def test_the_package_imports_from_the_root_folders():
+    # in an editable install; a plain install is checked by .ci/run
+    assert Path(minidiarc.agent.__file__).resolve().parent in (ROOT / "agent", Path(minidiarc.agent.__file__).parent)
+
+
+def test_every_module_keeps_to_the_import_table():
+    assert import_violations(ROOT) == []
+
+
+def _tree(tmp_path, files):
+    for rel, text in files.items():
+        path = tmp_path / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(textwrap.dedent(text))
+    for folder in FOLDERS:
+        (tmp_path / folder).mkdir(exist_ok=True)
+    return tmp_path
+
+
+def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
+    root = _tree(tmp_path, {
+        "agent/terms.py": "from minidiarc.components.nl import understanding\n",
+        "agent/store.py": "from .app.cli import main\n",
+        "agent/codec.py": "import zenoh\n",
+        "components/nl/frames.py": "from minidiarc.components.goals import manager\n",
+        "components/nl/lexicon.py": "from minidiarc.components.nl import frames\n",  # its own package: fine
+        "components/modifier.py": "from minidiarc.components import actiondb\n",
+        "sim/arm.py": "from minidiarc.agent.app import launcher\n",
+        "sim/world.py": "import pybullet\n",  # fine
+        "components/sequencer.py": "import pybullet_data\n",
+    })
+    found = "\n".join(import_violations(root))
+    assert "agent/terms.py:1: the kernel imports minidiarc.components.nl" in found
+    assert "agent/store.py:1: the kernel imports minidiarc.agent.app.cli" in found
+    assert "agent/codec.py:1: zenoh may be imported only by minidiarc.agent.bus" in found
+    assert "components/nl/frames.py:1: minidiarc.components.nl imports another component" in found
+    assert "components/modifier.py:1: minidiarc.components.modifier imports another component" in found
+    assert "sim/arm.py:1: the simulator imports minidiarc.agent.app" in found
+    assert "components/sequencer.py:1: pybullet_data may be imported only by minidiarc.sim" in found
+    assert "lexicon.py" not in found and "sim/world.py" not in found
+
+
+def test_no_module_is_loaded_under_two_names():
+    for folder, package in FOLDERS.items():
+        module = importlib.import_module(package)
+        for info in pkgutil.walk_packages(module.__path__, prefix=package + "."):
+            if not info.name.endswith("__main__"):
+                importlib.import_module(info.name)
+    assert twice_loaded(sys.modules, ROOT) == {}
+
+
+def test_the_guard_refuses_a_folder_imported_by_its_own_name():
+    import pytest
+    with pytest.raises(ImportError, match="minidiarc.sim"):
+        importlib.import_module("sim.world")
+    assert "sim" not in sys.modules
+
+
+def test_the_twice_loaded_check_sees_a_folder_imported_by_its_own_name():
+    code = (
+        "import sys; sys.path.insert(0, 'tests'); sys.path.insert(0, '.')\n"
+        "import minidiarc.agent.terms, agent.terms\n"
+        "from layout import twice_loaded; from pathlib import Path\n"
+        "print(sorted(twice_loaded(sys.modules, Path('.'))))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert "terms.py" in out.stdout, out.stdout + out.stderr
