@@ -1,7 +1,7 @@
 """The script file format (DESIGN.md) to and from :class:`ActionScript`.
 
-Reading never executes code: YAML is composed with the safe loader into nodes, and the nodes are read
-here one by one, so every error names the file, the line, what was found and what was expected. The
+Reading never executes code: :mod:`~minidiarc.agent.yamlsafe` composes the YAML into nodes, and the nodes
+are read here one by one, so every error names the file, the line, what was found and what was expected. The
 same checks serve the plain-dict form used on the bus and in the store's journal (:func:`from_dict`).
 Writing is done by hand, so files look the same whoever wrote them and ``load(dump(s)) == s``.
 """
@@ -9,29 +9,16 @@ Writing is done by hand, so files look the same whoever wrote them and ``load(du
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from . import yamlsafe
 from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
 from .script import CONDITION_KINDS, ActionScript, CondSet, Param
 from .terms import Compound, parse_formula, parse_term
-
-import re
-
-
-class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
-    """The safe loader with YAML 1.2 booleans: only true/false, so a predicate or constant named
-    ``on``, ``off``, ``yes`` or ``no`` stays a name."""
-
-
-_Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
-    for k, v in _Loader.yaml_implicit_resolvers.items()}
-for _first in "tTfF":
-    _Loader.yaml_implicit_resolvers.setdefault(_first, []).insert(
-        0, ("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")))
 
 KEYS = ("name", "description", "primitive", "params") + CONDITION_KINDS + ("steps",)
 _KEY_SET = frozenset(KEYS)
@@ -49,134 +36,63 @@ class SourceMap:
 
 # --- reading ----------------------------------------------------------------------------------------
 
-def _line(node) -> int:
-    return node.start_mark.line + 1
-
-
-def _scalar(node, path, what) -> str:
-    if not isinstance(node, yaml.ScalarNode) or node.tag == "tag:yaml.org,2002:null":
-        found = "nothing" if isinstance(node, yaml.ScalarNode) else _kind(node)
-        raise ScriptFileError(path, _line(node), f"{what}: expected text, found {found}")
-    return node.value
-
-
-def _kind(node) -> str:
-    if isinstance(node, yaml.MappingNode):
-        return "a mapping"
-    if isinstance(node, yaml.SequenceNode):
-        return "a list"
-    return f"{node.value!r}"
-
-
-def compose(text: str, path: str):
-    """The YAML node tree of ``text``, refusing anything but plain YAML: no tags that build objects, and no
-    aliases (``*name``): a file of aliases of aliases ("billion laughs") is a few lines that stand for
-    billions of values, and walking or copying them takes exponential time; these files never need one."""
-    try:
-        for event in yaml.parse(text, Loader=_Loader):
-            if isinstance(event, yaml.AliasEvent):
-                raise ScriptFileError(path, event.start_mark.line + 1,
-                                      f"YAML alias *{event.anchor} is not allowed in script files "
-                                      f"(write the value out in full)")
-        node = yaml.compose(text, Loader=_Loader)
-    except yaml.reader.ReaderError as e:      # a character YAML does not allow: no mark, a position
-        line = text.count("\n", 0, e.position) + 1 if isinstance(e.position, int) else None
-        char = e.character if isinstance(e.character, str) else chr(e.character)
-        raise ScriptFileError(path, line, f"not valid YAML: the character {char!r} is not allowed "
-                                          f"({e.reason})") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        raise ScriptFileError(path, mark.line + 1 if mark else None,
-                              f"not valid YAML: {getattr(e, 'problem', None) or e}") from None
-    if node is not None:
-        _refuse_tags(node, path)
-    return node
-
-
-_PLAIN_TAGS = {"tag:yaml.org,2002:" + t for t in ("str", "int", "float", "bool", "null", "map", "seq", "timestamp")}
-
-
-def _refuse_tags(node, path):
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        if n.tag not in _PLAIN_TAGS:
-            raise ScriptFileError(path, _line(n), f"YAML tag {n.tag} is not allowed in script files")
-        if isinstance(n, yaml.MappingNode):
-            for k, v in n.value:
-                stack += [k, v]
-        elif isinstance(n, yaml.SequenceNode):
-            stack += n.value
-
-
-def node_to_python(node):
-    """Plain Python of a composed (and tag-checked) node."""
-    if node is None:
-        return None
-    loader = _Loader("")          # constructed from the nodes themselves: a null or empty scalar re-emitted
-    try:                          # as text did not always parse back
-        return loader.construct_document(node)
-    finally:
-        loader.dispose()
-
-
 def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
     if node is None:
         raise ScriptFileError(path, 1, "the file is empty; expected a script with at least 'name'")
     if not isinstance(node, yaml.MappingNode):
-        raise ScriptFileError(path, _line(node), f"expected a mapping with keys such as name, params, steps; found {_kind(node)}")
+        raise ScriptFileError(path, yamlsafe.line(node), f"expected a mapping with keys such as name, params, steps; found {yamlsafe.kind(node)}")
     smap = SourceMap(path)
     fields: dict[str, Any] = {}
     seen = {}
     for knode, vnode in node.value:
-        key = _scalar(knode, path, "a key")
+        key = yamlsafe.text(knode, path, "a key")
         if key not in _KEY_SET:
             import difflib
             close = difflib.get_close_matches(key, KEYS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise ScriptFileError(path, _line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
+            raise ScriptFileError(path, yamlsafe.line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
         if key in seen:
-            raise ScriptFileError(path, _line(knode), f"key {key!r} appears twice (first on line {seen[key]})")
-        seen[key] = _line(knode)
-        smap.lines[(key,)] = _line(knode)
-        fields[key] = (vnode, _line(vnode))
+            raise ScriptFileError(path, yamlsafe.line(knode), f"key {key!r} appears twice (first on line {seen[key]})")
+        seen[key] = yamlsafe.line(knode)
+        smap.lines[(key,)] = yamlsafe.line(knode)
+        fields[key] = (vnode, yamlsafe.line(vnode))
     if "name" not in fields:
-        raise ScriptFileError(path, _line(node), "missing key 'name'")
+        raise ScriptFileError(path, yamlsafe.line(node), "missing key 'name'")
 
     name_node = fields["name"][0]
-    name = _scalar(name_node, path, "name")
+    name = yamlsafe.text(name_node, path, "name")
     primitive = False
     if "primitive" in fields:
         pnode = fields["primitive"][0]
-        if not (isinstance(pnode, yaml.ScalarNode) and pnode.tag == "tag:yaml.org,2002:bool"):
-            raise ScriptFileError(path, _line(pnode), f"primitive: expected true or false, found {_kind(pnode)}")
+        if not (isinstance(pnode, yaml.ScalarNode) and pnode.tag == yamlsafe.BOOL):
+            raise ScriptFileError(path, yamlsafe.line(pnode), f"primitive: expected true or false, found {yamlsafe.kind(pnode)}")
         primitive = pnode.value.lower() == "true"
     description = None
     if "description" in fields:
         dnode = fields["description"][0]
-        if not (isinstance(dnode, yaml.ScalarNode) and dnode.tag == "tag:yaml.org,2002:null"):
-            description = _scalar(dnode, path, "description")
+        if not yamlsafe.is_null(dnode):
+            description = yamlsafe.text(dnode, path, "description")
 
     params = []
     if "params" in fields:
         pnode = fields["params"][0]
         for i, item in enumerate(_seq(pnode, path, "params")):
-            smap.lines[("params", i)] = _line(item)
+            smap.lines[("params", i)] = yamlsafe.line(item)
             if not (isinstance(item, yaml.MappingNode) and len(item.value) == 1):
-                raise ScriptFileError(path, _line(item), f"params: expected an item 'name: type', found {_kind(item)}")
+                raise ScriptFileError(path, yamlsafe.line(item), f"params: expected an item 'name: type', found {yamlsafe.kind(item)}")
             k, v = item.value[0]
-            pname, ptype = _scalar(k, path, "a parameter name"), _scalar(v, path, f"the type of parameter {k.value}")
+            pname, ptype = yamlsafe.text(k, path, "a parameter name"), yamlsafe.text(v, path, f"the type of parameter {k.value}")
             try:
                 params.append(Param(pname.lstrip("?"), ptype))
             except ScriptError as e:
-                raise ScriptFileError(path, _line(item), str(e)) from None
+                raise ScriptFileError(path, yamlsafe.line(item), str(e)) from None
 
     conds = {}
     for kind in CONDITION_KINDS:
         items = []
         if kind in fields:
             for i, item in enumerate(_seq(fields[kind][0], path, kind)):
-                smap.lines[(kind, i)] = _line(item)
+                smap.lines[(kind, i)] = yamlsafe.line(item)
                 items.append(_formula(item, path, kind))
         conds[kind] = CondSet(items)
 
@@ -185,34 +101,34 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
         if primitive:
             raise ScriptFileError(path, fields["steps"][1], "a primitive has no steps (remove 'steps' or 'primitive: true')")
         for i, item in enumerate(_seq(fields["steps"][0], path, "steps")):
-            smap.lines[("steps", i)] = _line(item)
+            smap.lines[("steps", i)] = yamlsafe.line(item)
             steps.append(_formula(item, path, "steps"))
     try:
         script = ActionScript(name=name, params=tuple(params), steps=tuple(steps), primitive=primitive,
                               description=description, **conds)
     except ScriptError as e:
-        raise ScriptFileError(path, _line(name_node), str(e)) from None
+        raise ScriptFileError(path, yamlsafe.line(name_node), str(e)) from None
     return script, smap
 
 
 def _seq(node, path, key):
-    if isinstance(node, yaml.ScalarNode) and node.tag == "tag:yaml.org,2002:null":
+    if yamlsafe.is_null(node):
         return []
     if not isinstance(node, yaml.SequenceNode):
-        raise ScriptFileError(path, _line(node), f"{key}: expected a list, found {_kind(node)}")
+        raise ScriptFileError(path, yamlsafe.line(node), f"{key}: expected a list, found {yamlsafe.kind(node)}")
     return node.value
 
 
 def _formula(node, path, key):
-    text = _scalar(node, path, f"an item of {key}")
+    text = yamlsafe.text(node, path, f"an item of {key}")
     try:
         return parse_formula(text)
     except FormulaSyntaxError as e:
-        raise ScriptFileError(path, _line(node), f"{key}: {e}") from None
+        raise ScriptFileError(path, yamlsafe.line(node), f"{key}: {e}") from None
 
 
 def loads(text: str, path: str = "<text>") -> ActionScript:
-    return script_from_node(compose(text, path), path)[0]
+    return script_from_node(yamlsafe.compose(text, path), path)[0]
 
 
 def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
@@ -223,7 +139,7 @@ def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
         raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
     except UnicodeDecodeError as e:
         raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
-    script, smap = script_from_node(compose(text, str(path)), str(path))
+    script, smap = script_from_node(yamlsafe.compose(text, str(path)), str(path))
     if script.name != path.stem:
         raise ScriptFileError(str(path), smap.line("name"),
                               f"the file of script {script.name!r} must be named {script.name}.yaml")
@@ -274,23 +190,20 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
         raise ScriptFileError(where, None, str(e)) from None
 
 
-_PARAMS: dict[tuple[str, str], Param] = {}
-"""Checked parameters by (name, type): stores repeat the same few thousand (a Param is immutable)."""
-
-
 def _param(item) -> Param:
     if not (isinstance(item, dict) and len(item) == 1):
         raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
     (pname, ptype), = item.items()
-    key = (str(pname).lstrip("?"), ptype)
     if type(ptype) is not str:
-        return Param(*key)                  # raises the error that names it
-    p = _PARAMS.get(key)
-    if p is None:
-        if len(_PARAMS) > 1 << 16:
-            _PARAMS.clear()
-        p = _PARAMS[key] = Param(*key)
-    return p
+        return Param(str(pname).lstrip("?"), ptype)       # raises the error that names it
+    return _checked_param(str(pname).lstrip("?"), ptype)
+
+
+@lru_cache(maxsize=1 << 16)
+def _checked_param(name: str, type_: str) -> Param:
+    """One shared, checked Param per (name, type): stores repeat the same few thousand (Params are
+    immutable, and a failed check is not cached)."""
+    return Param(name, type_)
 
 
 def _parse_list(value, key) -> tuple:

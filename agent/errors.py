@@ -94,7 +94,7 @@ class NoMatchError(ModificationError):
 
     def __init__(self, what: str, wanted: str, script: str, candidates: tuple[str, ...] = ()):
         self.what, self.wanted, self.script, self.candidates = what, wanted, script, tuple(candidates)
-        listed = f"; it has: {', '.join(candidates)}" if candidates else f"; it has none"
+        listed = f"; it has: {', '.join(candidates)}" if candidates else "; it has none"
         super().__init__(f"no {what} of {script} matches {wanted}{listed}")
 
 

@@ -17,9 +17,10 @@ from typing import Iterable, Literal, Protocol
 
 from .errors import ArityError, MalformedModificationError, NoMatchError, ScriptError, UnknownActionError
 from .modification import Insert, Modification, Remove
-from .script import ActionScript, check_step
+from .script import ActionScript
 from .terms import Compound, Const, Term, Var, substitute
-from .types import TypeSystem, check_formula
+from .typecheck import check_formula, check_step
+from .types import TypeSystem
 
 
 class Catalog(Protocol):

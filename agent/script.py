@@ -6,17 +6,17 @@ signature and conditions and no steps (a body performs it). Condition sets are :
 for equality, but they remember insertion order, so files, descriptions and diffs read the way the person
 wrote them. Every change returns a new value (``dataclasses.replace``).
 
-:func:`check_script` type-checks a script against a :class:`TypeSystem` and the signatures of the
-actions its steps call, raising an error that names the step, the argument, the expected and actual type.
+Type-checking a script against a types file and the signatures its steps call is
+:mod:`minidiarc.agent.typecheck`'s job.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Callable, Iterable, Iterator, Mapping
+from typing import Iterable, Iterator
 
-from .errors import ArgumentTypeError, ArityError, ScriptError, UnknownNameError
-from .terms import NAME_RE, Compound, Term, Var, is_term
+from .errors import ArityError, ScriptError
+from .terms import NAME_RE, Compound, Term, Var
 
 CONDITION_KINDS = ("pre", "operating", "post", "failure")
 """The four condition sets Π, Ω, Σ, Φ, by their file keys."""
@@ -228,41 +228,3 @@ class ActionScript:
 def same_interface(a: ActionScript, b: ActionScript) -> bool:
     """Signature, pre-conditions and effects unchanged: the paper's overwrite condition."""
     return a.signature == b.signature and a.pre == b.pre and a.post == b.post and a.failure == b.failure
-
-
-# --- checking ---------------------------------------------------------------------------------------
-
-Lookup = Callable[[str], "ActionScript | None"]
-
-
-def check_step(step: Compound, script: ActionScript, types, lookup: Lookup, known: Iterable[str] = ()) -> None:
-    """A step must call a known action with the right number and types of arguments."""
-    callee = lookup(step.functor)
-    where = script.name
-    if callee is None:
-        raise UnknownNameError("action", step.functor, tuple(known), where=f"step {step} of {where}")
-    if len(step.args) != len(callee.params):
-        raise ArityError("action", step.functor, len(callee.params), len(step.args), f"step {step} of {where}")
-    ptypes = script.param_types
-    for i, (arg, p) in enumerate(zip(step.args, callee.params)):
-        got = types.type_of(arg, ptypes, where=f"step {step} of {where}")
-        if not types.is_subtype(got, p.type):
-            raise ArgumentTypeError(str(step), i, str(arg), p.type, got, script=where)
-
-
-def check_script(script: ActionScript, types, lookup: Lookup, known: Iterable[str] = ()) -> None:
-    """Type-check a whole script: parameter types, conditions and steps."""
-    from .types import check_formula
-    for p in script.params:
-        types.require_type(p.type, where=f"parameter {p.name} of {script.name}")
-    ptypes = script.param_types
-    for kind in CONDITION_KINDS:
-        for f in script.conditions(kind):
-            check_formula(types, f, ptypes, where=f"{kind} condition {f} of {script.name}")
-    known = tuple(known)
-    for step in script.steps:
-        check_step(step, script, types, lookup, known)
-
-
-def is_action_goal(x) -> bool:
-    return is_term(x) and type(x) is Compound

@@ -40,9 +40,10 @@ from .errors import (FormulaSyntaxError, MinidiarcError, NotFoundError, ScriptFi
                      TypeCheckError, UnknownNameError)
 from .modification import Modification
 from .operators import ModResult, apply_modification
-from .script import ActionScript, check_script, check_step
-from .terms import _FLAT, _NAME, Compound, Const, Var, _atom, is_negation, parse_formula, unify
-from .types import TypeSystem, check_formula, load_types, shipped_types_path
+from .script import ActionScript
+from .terms import FLAT_COMPOUND as _FLAT, NAME_PATTERN as _NAME, Compound, Const, Var, atom as _atom, is_negation, parse_formula, unify
+from .typecheck import check_formula, check_script, check_step
+from .types import TypeSystem, load_types, shipped_types_path
 
 log = logging.getLogger(__name__)
 

@@ -382,33 +382,30 @@ def _fast_parse(text: str) -> Term | None:
     return result
 
 
-_NAME = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
-_FLAT = re.compile(rf"({_NAME})\((\??{_NAME}(?:,\??{_NAME})*)?\)\Z")
-"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``."""
+NAME_PATTERN = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
+"""A constant's, variable's or functor's name, as a regular expression to build others from."""
 
-_ATOMS: dict[str, Term] = {}
-"""Constants and variables by their text, shared by every flat compound parsed (terms are immutable)."""
+FLAT_COMPOUND = re.compile(rf"({NAME_PATTERN})\((\??{NAME_PATTERN}(?:,\??{NAME_PATTERN})*)?\)\Z")
+"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``;
+group 1 is the functor, group 2 the arguments' texts joined by commas."""
 
 
-def _atom(text: str) -> Term:
-    t = _ATOMS.get(text)
-    if t is None:
-        if len(_ATOMS) > 1 << 16:      # bounded: a stream of new names cannot grow it without limit
-            _ATOMS.clear()
-        t = _ATOMS[text] = _var(text[1:]) if text[0] == "?" else _const(text)
-    return t
+@lru_cache(maxsize=1 << 16)
+def atom(text: str) -> Term:
+    """The constant or variable (``?name``) of a text already known to match :data:`NAME_PATTERN`: one
+    shared value per name for every flat compound parsed (terms are immutable)."""
+    return _var(text[1:]) if text[0] == "?" else _const(text)
 
 
 def _flat_parse(text: str) -> Compound | None:
     """The commonest formulas, with one regex match that checks every name; None for anything else."""
-    m = _FLAT.match(text)
+    m = FLAT_COMPOUND.match(text)
     if m is None:
         return None
     functor, args = m.groups()
     if not args:
         return _compound(functor, ())
-    get = _ATOMS.get
-    return _compound(functor, tuple([get(a) or _atom(a) for a in args.split(",")]))
+    return _compound(functor, tuple([atom(a) for a in args.split(",")]))
 
 
 @lru_cache(maxsize=1 << 16)

@@ -3,8 +3,8 @@
 A :class:`TypeSystem` is an immutable value read from a ``types.yaml`` (DESIGN.md's types file): types
 form a forest (``thing > agent, object``), constants have one type, functions such as ``toward(agent) ->
 direction`` build compound arguments, and predicates optionally fix their argument types so that
-conditions are checked too. It answers ``is_subtype`` and ``type_of``; checking whole steps against action
-signatures is in :mod:`minidiarc.agent.script`.
+conditions are checked too. It answers ``is_subtype`` and ``type_of``; checking conditions, steps and
+whole scripts against it is :mod:`minidiarc.agent.typecheck`'s job.
 """
 
 from __future__ import annotations
@@ -14,10 +14,9 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
-import yaml
-
-from .errors import ScriptFileError, TypeCheckError, UnknownNameError
-from .terms import NAME_RE, Compound, Const, Term, Var
+from . import yamlsafe
+from .errors import ArgumentTypeError, ArityError, ScriptFileError, TypeCheckError, UnknownNameError
+from .terms import NAME_RE, Const, Term, Var
 
 
 @dataclass(frozen=True)
@@ -102,7 +101,6 @@ class TypeSystem:
         fn = self.functions.get(term.functor)
         if fn is None:
             raise UnknownNameError("function", term.functor, tuple(self.functions), where)
-        from .errors import ArgumentTypeError, ArityError
         if len(term.args) != len(fn.args):
             raise ArityError("function", term.functor, len(fn.args), len(term.args), where)
         for i, (a, want) in enumerate(zip(term.args, fn.args)):
@@ -173,36 +171,14 @@ def types_from_dict(data, path: str = "<types>") -> TypeSystem:
 def load_types(path: str | Path) -> TypeSystem:
     path = Path(path)
     try:
-        from .codec import _Loader
-        data = yaml.load(path.read_text(encoding="utf-8"), Loader=_Loader)
-    except yaml.YAMLError as e:
-        line = e.problem_mark.line + 1 if getattr(e, "problem_mark", None) else None
-        raise ScriptFileError(str(path), line, f"not valid YAML: {getattr(e, 'problem', e)}") from None
+        text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
-    return types_from_dict(data, str(path))
+    except UnicodeDecodeError as e:
+        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
+    return types_from_dict(yamlsafe.load(text, str(path)), str(path))
 
 
 def shipped_types_path() -> Path:
     from importlib import resources
     return Path(str(resources.files("minidiarc.scripts_db").joinpath("types.yaml")))
-
-
-def check_formula(types: TypeSystem, formula: Compound, param_types: Mapping[str, str], where: str) -> None:
-    """Check a condition against the predicate signatures, when the types file declares them."""
-    from .errors import ArgumentTypeError, ArityError
-    if formula.functor == "not" and len(formula.args) == 1 and type(formula.args[0]) is Compound:
-        return check_formula(types, formula.args[0], param_types, where)
-    if types.predicates is None:
-        for a in formula.args:  # arguments must be known even without predicate signatures
-            types.type_of(a, param_types, where)
-        return
-    sig = types.predicates.get(formula.functor)
-    if sig is None:
-        raise UnknownNameError("predicate", formula.functor, tuple(types.predicates), where)
-    if len(sig) != len(formula.args):
-        raise ArityError("predicate", formula.functor, len(sig), len(formula.args), where)
-    for i, (a, want) in enumerate(zip(formula.args, sig)):
-        got = types.type_of(a, param_types, where)
-        if not types.is_subtype(got, want):
-            raise ArgumentTypeError(str(formula), i, str(a), want, got, where)

@@ -54,7 +54,8 @@ from minidiarc.agent.errors import (MalformedModificationError, MessageError, Mo
 from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import Modification, parse_modification
 from minidiarc.agent.operators import Change, ModResult, apply_modification
-from minidiarc.agent.script import ActionScript, Param, check_script
+from minidiarc.agent.script import ActionScript, Param
+from minidiarc.agent.typecheck import check_script
 from minidiarc.agent.store import MemoryCatalog
 from minidiarc.agent.terms import Compound, Const, Var, substitute, unify, walk
 from minidiarc.agent.types import types_from_dict

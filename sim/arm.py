@@ -16,10 +16,10 @@ import pybullet
 
 from minidiarc.agent.terms import Compound, Const, pred
 from minidiarc.sim.grip import attach, detach, settle
+from minidiarc.sim.contact import resting_on
 from minidiarc.sim.kitchen import TABLE_TOP, Kitchen, clamp_to_table, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.truth import resting_on
 
 ARM_JOINTS = tuple(range(7))
 FINGERS = (9, 10)

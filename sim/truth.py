@@ -10,30 +10,21 @@ answer follows from where things came to rest, not from a flag set by a primitiv
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import Compound, Const, is_ground, is_negation, pred
+from minidiarc.agent.vocabulary import SELF
+from minidiarc.sim.contact import resting_on
 
-if TYPE_CHECKING:  # only for annotations: truth reads a world, it does not build one
-    from minidiarc.sim.world import World
-
-SELF = "self"
-
-
-def resting_on(client, upper: int, lower: int) -> bool:
-    """``upper`` touches ``lower`` from above: a contact whose normal on ``lower`` points up."""
-    for cp in client.getContactPoints(bodyA=upper, bodyB=lower):
-        if cp[7][2] > 0.7 and cp[8] < 0.005:
-            return True
-    return False
+ME = SELF.name
 
 
 class GroundTruth:
-    """The world predicates of one :class:`~minidiarc.sim.world.World`."""
+    """The world predicates of one kitchen and the robot body in it (a :class:`~minidiarc.sim.world.World`'s)."""
 
-    def __init__(self, world: "World"):
-        self.world = world
+    def __init__(self, kitchen, body):
+        self.kitchen, self.body = kitchen, body
         self.tests: dict[str, tuple[int, Callable[..., bool]]] = {
             "holding": (2, self.holding),
             "on": (2, self.on),
@@ -68,59 +59,56 @@ class GroundTruth:
         return test(*(a.name for a in formula.args))
 
     def facts(self) -> list[Compound]:
-        w = self.world
-        agents = (SELF,) + tuple(w.kitchen.people)
-        objects = tuple(w.kitchen.objects)
+        agents = (SELF,) + tuple(self.kitchen.people)
+        objects = tuple(self.kitchen.objects)
         candidates = []
         candidates += [pred("holding", a, o) for a in agents for o in objects]
         candidates += [pred("on", o, t) for o in objects for t in objects + ("table",) if t != o]
         candidates += [pred("within_reach", o, a) for o in objects for a in agents]
-        candidates += [pred("raised", SELF, p) for p in w.body.BODYPARTS]
+        candidates += [pred("raised", SELF, p) for p in self.body.BODYPARTS]
         candidates += [pred(p, a) for p in ("crouching", "standing") for a in agents]
-        candidates += [pred("see", a, x) for a in agents for x in objects + tuple(w.kitchen.people) if x != a]
+        candidates += [pred("see", a, x) for a in agents for x in objects + tuple(self.kitchen.people) if x != a]
         return sorted((f for f in candidates if self.holds(f)), key=str)
 
     # --- the predicates -------------------------------------------------------------------------------
 
     def holding(self, agent: str, obj: str) -> bool:
-        w = self.world
-        if obj not in w.kitchen.objects:
+        if obj not in self.kitchen.objects:
             return False
-        if agent == SELF:
-            return w.body.holding(obj)
-        return w.kitchen.person_holding(obj) == agent
+        if agent == ME:
+            return self.body.holding(obj)
+        return self.kitchen.person_holding(obj) == agent
 
     def on(self, upper: str, lower: str) -> bool:
-        k = self.world.kitchen
+        k = self.kitchen
         a, b = k.objects.get(upper), k.body_of(lower)
         if a is None or b is None or upper == lower:
             return False
         return resting_on(k.client, a, b)
 
     def within_reach(self, obj: str, agent: str) -> bool:
-        w = self.world
-        if obj not in w.kitchen.objects:
+        if obj not in self.kitchen.objects:
             return False
-        where = w.kitchen.position(obj)
-        if agent == SELF:
-            return math.dist(w.body.reach_point, where) <= w.body.reach
-        person = w.kitchen.people.get(agent)
+        where = self.kitchen.position(obj)
+        if agent == ME:
+            return math.dist(self.body.reach_point, where) <= self.body.reach
+        person = self.kitchen.people.get(agent)
         return person is not None and math.dist(person.hand, where) <= person.reach
 
     def raised(self, agent: str, part: str) -> bool:
-        return agent == SELF and self.world.body.raised(part)
+        return agent == ME and self.body.raised(part)
 
     def crouching(self, agent: str) -> bool:
-        return agent == SELF and self.world.body.crouching()
+        return agent == ME and self.body.crouching()
 
     def standing(self, agent: str) -> bool:
-        if agent == SELF:
-            return self.world.body.standing()
-        return agent in self.world.kitchen.people   # people in the scene stand
+        if agent == ME:
+            return self.body.standing()
+        return agent in self.kitchen.people   # people in the scene stand
 
     def see(self, agent: str, thing: str) -> bool:
-        k = self.world.kitchen
+        k = self.kitchen
         present = thing in k.objects or thing in k.people
-        if agent == SELF:
+        if agent == ME:
             return present and thing not in k.undetectable
         return agent in k.people and present and thing != agent

@@ -119,3 +119,58 @@ def twice_loaded(modules: dict, root: Path) -> dict[str, list[str]]:
         if path.is_relative_to(root) and path.relative_to(root).parts[0] in FOLDERS:
             names.setdefault(str(path), []).append(name)
     return {file: sorted(n) for file, n in names.items() if len(n) > 1 or not n[0].startswith("minidiarc.")}
+
+
+
+def _modules(root: Path, folders) -> dict[str, Path]:
+    return {module_name(root, path): path for folder in folders for path in sorted((root / folder).rglob("*.py"))}
+
+
+def import_graph(root: Path, folders=tuple(FOLDERS)) -> dict[str, dict[str, int]]:
+    """Module -> {module it imports: the line}, over the package modules of ``folders``.
+
+    Every import counts, at the top of a file or inside a function or an ``if TYPE_CHECKING:``: an import
+    moved into a function to dodge a circle is still a circle. ``from package import module`` is an edge
+    to the module only, and a module's own package is no edge: a package's ``__init__`` that re-exports
+    its modules makes no circle with them."""
+    modules = _modules(root, folders)
+    graph: dict[str, dict[str, int]] = {}
+    for name, path in modules.items():
+        found = imports_of(path, name)
+        submodules = {t for _, t in found if t in modules}
+        edges: dict[str, int] = {}
+        for line, target in found:
+            if any(t.rpartition(".")[0] == target for t in submodules):
+                continue                                # the package of ``from package import module``
+            while target and target not in modules:     # ``from module import name``
+                target = target.rpartition(".")[0]
+            if target and target != name:
+                edges.setdefault(target, line)
+        graph[name] = edges
+    return graph
+
+
+def import_cycles(root: Path, folders=tuple(FOLDERS)) -> list[str]:
+    """One line per import circle found among the modules of ``folders`` (at least one for each circle
+    there is): ``a -> b (a.py:3) -> a (b.py:7)``, each arrow with the file and line of its import."""
+    graph, files = import_graph(root, folders), _modules(root, folders)
+    cycles: list[str] = []
+    done: set[str] = set()
+    path: list[str] = []
+
+    def visit(node: str) -> None:     # depth first: an import of a module on the current path closes a circle
+        path.append(node)
+        for nxt in sorted(graph[node]):
+            if nxt in path:
+                loop = path[path.index(nxt):] + [nxt]
+                cycles.append(" -> ".join([loop[0]] + [
+                    f"{b} ({files[a].relative_to(root)}:{graph[a][b]})" for a, b in zip(loop, loop[1:])]))
+            elif nxt not in done and nxt in graph:
+                visit(nxt)
+        path.pop()
+        done.add(node)
+
+    for node in sorted(graph):
+        if node not in done:
+            visit(node)
+    return cycles

@@ -8,7 +8,7 @@ import textwrap
 from pathlib import Path
 
 import minidiarc.agent
-from layout import FOLDERS, import_violations, twice_loaded
+from layout import FOLDERS, import_cycles, import_violations, twice_loaded
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -60,6 +60,32 @@ def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
     assert "sim/arm.py:1: the simulator imports minidiarc.agent.app" in found
     assert "components/sequencer.py:1: pybullet_data may be imported only by minidiarc.sim" in found
     assert "lexicon.py" not in found and "sim/world.py" not in found
+
+
+def test_the_kernel_and_the_simulator_import_without_circles():
+    assert import_cycles(ROOT, ("agent", "sim")) == []
+
+
+def test_the_circle_check_finds_circles_however_they_are_hidden(tmp_path):
+    root = _tree(tmp_path, {
+        "agent/codec.py": "from .script import ActionScript\n",
+        "agent/script.py": "def check():\n    from .types import check_formula\n",     # inside a function
+        "agent/types.py": "import yaml\nfrom minidiarc.agent import codec\n",
+        "sim/truth.py": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from minidiarc.sim.world import World\n",
+        "sim/world.py": "from minidiarc.sim.truth import GroundTruth\n",
+        "sim/__init__.py": "from minidiarc.sim.world import World\n",              # a package's re-export: fine
+        "sim/arm.py": "from minidiarc.sim import contact\n",                       # the module, not the package
+        "sim/contact.py": "",
+        "agent/evaluation/__init__.py": "from minidiarc.agent.evaluation.generator import generate\n",
+        "agent/evaluation/generator.py": "from minidiarc.agent.evaluation import reference\n",
+        "agent/evaluation/reference.py": "",
+    })
+    found = import_cycles(root, ("agent", "sim"))
+    assert found == [
+        "minidiarc.agent.codec -> minidiarc.agent.script (agent/codec.py:1) -> minidiarc.agent.types "
+        "(agent/script.py:2) -> minidiarc.agent.codec (agent/types.py:2)",
+        "minidiarc.sim.world -> minidiarc.sim.truth (sim/world.py:1) -> minidiarc.sim.world (sim/truth.py:3)",
+    ], found
 
 
 def test_no_module_is_loaded_under_two_names():

@@ -10,7 +10,7 @@ reference but the plain-dict script format.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Iterable
+from typing import Callable
 
 from .. import codec
 from ..modification import parse_modification
