@@ -302,10 +302,6 @@ class _Entity:
         self._closed = False
         self._close_lock = threading.Lock()
 
-    @property
-    def closed(self) -> bool:
-        return self._closed
-
     def close(self) -> None:
         with self._close_lock:
             if self._closed:
@@ -791,10 +787,6 @@ class Bus:
             return self._tracker
 
     # --- lifecycle ------------------------------------------------------------------------------
-
-    @property
-    def closed(self) -> bool:
-        return self._closed
 
     def _check_open(self) -> None:
         if self._closed:

@@ -145,18 +145,6 @@ class BusTimeoutError(BusError, TimeoutError):
         super().__init__(f"no reply on {key} within {timeout:g} s")
 
 
-class ComponentGoneError(BusTimeoutError):
-    """The component that should answer is not alive (its liveliness token is missing or vanished)."""
-
-    def __init__(self, component: str, key: str, timeout: float = 0.0):
-        self.component = component
-        BusTimeoutError.__init__(self, key, timeout)
-        self.args = (f"{component} is not responding (no live component behind {key})",)
-
-    def __str__(self) -> str:
-        return self.args[0]
-
-
 class RemoteError(BusError):
     """The component that answered reported an error; ``kind`` names its exception class."""
 

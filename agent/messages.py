@@ -104,10 +104,6 @@ class Message:
 
     # --- answers --------------------------------------------------------------------------------
 
-    @property
-    def is_error(self) -> bool:
-        return self.kind == ERROR
-
     def reply(self, body: Mapping[str, Any] | None = None, sender: str = "") -> "Message":
         """The successful answer to this request: kind :data:`REPLY`, the same id."""
         return Message(REPLY, body or {}, self.id, sender)

@@ -18,7 +18,7 @@ from typing import Iterable, Literal, Protocol
 from .errors import ArityError, MalformedModificationError, NoMatchError, ScriptError, UnknownActionError
 from .modification import Insert, Modification, Remove
 from .script import ActionScript
-from .terms import Compound, Const, Term, Var, substitute
+from .terms import Compound, Const, Term, Var, parse_formula, substitute
 from .typecheck import check_formula, check_step
 from .types import TypeSystem
 
@@ -94,16 +94,22 @@ class Change:
 
 def change_to_dict(c: Change) -> dict:
     """A change in the plain form bus messages carry (terms as canonical text)."""
-    t = lambda x: str(x) if x is not None else None  # noqa: E731
-    return {"op": c.op, "part": c.part, "script": c.script, "index": c.index, "old": t(c.old), "new": t(c.new),
-            "anchor": t(c.anchor), "side": c.side}
+    return {"op": c.op, "part": c.part, "script": c.script, "index": c.index, "old": _text(c.old),
+            "new": _text(c.new), "anchor": _text(c.anchor), "side": c.side}
 
 
 def change_from_dict(d: dict) -> Change:
-    from .terms import parse_formula
-    f = lambda x: parse_formula(x) if x is not None else None  # noqa: E731
-    return Change(d["op"], d["part"], d["script"], d.get("index"), f(d.get("old")), f(d.get("new")),
-                  f(d.get("anchor")), d.get("side"))
+    """The inverse of :func:`change_to_dict`."""
+    return Change(d["op"], d["part"], d["script"], d.get("index"), _formula(d.get("old")),
+                  _formula(d.get("new")), _formula(d.get("anchor")), d.get("side"))
+
+
+def _text(formula: Compound | None) -> str | None:
+    return None if formula is None else str(formula)
+
+
+def _formula(text: str | None) -> Compound | None:
+    return None if text is None else parse_formula(text)
 
 
 @dataclass(frozen=True)
@@ -179,7 +185,7 @@ def apply_modification(mod: Modification, catalog: Catalog, *, recursive: bool =
     script = _lookup(mod.target.functor, catalog)
     if script.primitive and mod.on_steps:
         raise ScriptError(f"{script.name} is a primitive: it has no steps to change")
-    frame = _Frame(script, _bind(script, mod.target))
+    frame = _Frame(script, script.binding(mod.target))
     return _apply(mod, frame, catalog, recursive, path=(script.name,))
 
 
@@ -188,13 +194,6 @@ def _lookup(name: str, catalog: Catalog) -> ActionScript:
     if script is None:
         raise UnknownActionError(name, tuple(catalog.names()))
     return script
-
-
-def _bind(script: ActionScript, goal: Compound) -> dict:
-    if len(goal.args) != len(script.params):
-        raise ArityError("action", script.name, len(script.params), len(goal.args))
-    # constants in the goal must be known and of fitting types
-    return {p.var: a for p, a in zip(script.params, goal.args)}
 
 
 def _apply_like(mod: Modification, catalog: Catalog, recursive: bool) -> ModResult:
@@ -210,7 +209,7 @@ def _apply_like(mod: Modification, catalog: Catalog, recursive: bool) -> ModResu
         raise ScriptError(f"{new_name} is a primitive; a script cannot replace it")
     fresh = ActionScript(name=new_name, params=base.params, pre=base.pre, operating=base.operating,
                          post=base.post, failure=base.failure, steps=base.steps)
-    frame = _Frame(fresh, _bind(base, mod.base))
+    frame = _Frame(fresh, base.binding(mod.base))
     inner = _apply(mod, frame, catalog, recursive=False, path=(new_name,))
     return ModResult(mod, existing, inner.script, inner.changes, inner.path, inner.binding, based_on=base)
 

@@ -221,9 +221,6 @@ class ActionScript:
             raise ArityError("action", self.name, len(self.params), len(goal.args))
         return {p.var: a for p, a in zip(self.params, goal.args)}
 
-    def effects(self) -> tuple[CondSet, CondSet]:
-        return (self.post, self.failure)
-
 
 def same_interface(a: ActionScript, b: ActionScript) -> bool:
     """Signature, pre-conditions and effects unchanged: the paper's overwrite condition."""

@@ -252,18 +252,6 @@ def unify(a: Term, b: Term, binding: dict[Var, Term] | None = None) -> dict[Var,
     return theta
 
 
-def resolve(term: Term, theta: Mapping[Var, Term]) -> Term:
-    """Apply a unifier fully (bindings may chain)."""
-    if type(term) is Var:
-        seen = term
-        while type(seen) is Var and seen in theta:
-            seen = theta[seen]
-        return seen if type(seen) is not Compound else resolve(seen, theta)
-    if type(term) is Compound and term.args:
-        return Compound(term.functor, tuple(resolve(a, theta) for a in term.args))
-    return term
-
-
 def _walk_var(t: Term, theta):
     while type(t) is Var and t in theta:
         t = theta[t]

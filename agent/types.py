@@ -72,9 +72,6 @@ class TypeSystem:
 
     # --- questions ------------------------------------------------------------------------------
 
-    def has_type(self, name: str) -> bool:
-        return name in self.parents
-
     def require_type(self, name: str, where: str = "") -> str:
         if name not in self.parents:
             raise UnknownNameError("type", name, tuple(self.parents), where)
@@ -108,16 +105,6 @@ class TypeSystem:
             if not self.is_subtype(got, want):
                 raise ArgumentTypeError(str(term), i, str(a), want, got, where)
         return fn.result
-
-    def with_constants(self, extra: Mapping[str, str]) -> "TypeSystem":
-        """A copy that also knows ``extra`` constants (a transcript's people, a scene's objects)."""
-        merged = dict(self.constants)
-        merged.update(extra)
-        return TypeSystem(self.parents, merged, self.functions, self.predicates)
-
-    def constants_of(self, t: str) -> tuple[str, ...]:
-        """Every constant whose type is ``t`` or a subtype of it, sorted."""
-        return tuple(sorted(c for c, ct in self.constants.items() if self.is_subtype(ct, t)))
 
     # --- files ----------------------------------------------------------------------------------
 

@@ -53,11 +53,11 @@ from minidiarc.agent.decision import Decision, decide
 from minidiarc.agent.errors import (MalformedModificationError, MessageError, ModificationError, StoreError)
 from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import Modification, parse_modification
-from minidiarc.agent.operators import Change, ModResult, apply_modification
+from minidiarc.agent.operators import Change, ModResult, apply_modification, change_to_dict
 from minidiarc.agent.script import ActionScript, Param
 from minidiarc.agent.typecheck import check_script
 from minidiarc.agent.store import MemoryCatalog
-from minidiarc.agent.terms import Compound, Const, Var, substitute, unify, walk
+from minidiarc.agent.terms import Compound, Var, substitute, unify, walk
 from minidiarc.agent.types import types_from_dict
 from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
 
@@ -113,7 +113,7 @@ def _types(data, digest=None):
     return types
 
 
-def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
+def called_version(live: list[tuple[int, int]], as_of: int | None) -> int | None:
     """The version number a script written at ``as_of`` calls, by the store's rule (the newest live version
     no newer than it, else the newest); the argument types are not looked at."""
     if not live:
@@ -123,12 +123,6 @@ def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
             if since <= as_of:
                 return number
     return live[-1][0]
-
-
-def change_dict(c: Change) -> dict:
-    return {"op": c.op, "part": c.part, "script": c.script, "index": c.index,
-            "old": str(c.old) if c.old is not None else None, "new": str(c.new) if c.new is not None else None,
-            "anchor": str(c.anchor) if c.anchor is not None else None, "side": c.side}
 
 
 class Modifier(Component):
@@ -282,20 +276,6 @@ def users_of(name: str, catalog: MemoryCatalog) -> list[str]:
                   if n != name and any(s.functor == name for s in catalog.lookup(n).steps))
 
 
-def affected_by(name: str, catalog: MemoryCatalog) -> list[str]:
-    """Every script that reaches ``name`` through its steps (users, their users, ...), nearest first."""
-    out, frontier = [], [name]
-    while frontier:
-        nxt = []
-        for n in frontier:
-            for u in users_of(n, catalog):
-                if u != name and u not in out:
-                    out.append(u)
-                    nxt.append(u)
-        frontier = nxt
-    return out
-
-
 NEW = -1
 """The number the not yet stored version stands under while its reach is worked out."""
 
@@ -315,9 +295,9 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
     reached, kept = [], []
     for user in users_of(name, catalog):
         as_of = catalog.since(user)
-        if resolve(after, as_of) == NEW:
+        if called_version(after, as_of) == NEW:
             reached.append(user)
-        elif resolve(live, as_of) == resolve(after, as_of):
+        elif called_version(live, as_of) == called_version(after, as_of):
             kept.append(user)
     frontier = list(reached)
     while frontier:
@@ -327,7 +307,7 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
             for user in users_of(n, catalog):
                 if user == name or user in reached:
                     continue
-                if resolve(n_live, catalog.since(user)) == n_live[-1][0]:
+                if called_version(n_live, catalog.since(user)) == n_live[-1][0]:
                     reached.append(user)
                     nxt.append(user)
         frontier = nxt
@@ -383,7 +363,7 @@ def _outcome(result: ModResult, decision: Decision, version: int | None, replace
     return {"decision": decision.value, "name": name, "version": version, "replaced": replaced,
             "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run, "pending": pending,
             "predicate": str(result.modification) if result.modification is not None else None,
-            "changes": [change_dict(c) for c in result.changes], "path": list(result.path),
+            "changes": [change_to_dict(c) for c in result.changes], "path": list(result.path),
             "binding": {str(k): str(v) for k, v in result.binding.items()},
             "based_on": result.based_on.name if result.based_on is not None else None,
             "users": users, "affected": reached, "kept": kept,

@@ -15,6 +15,7 @@ import math
 import pybullet
 
 from minidiarc.agent.terms import Compound, Const, pred
+from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.grip import attach, detach, settle
 from minidiarc.sim.contact import resting_on
 from minidiarc.sim.kitchen import TABLE_TOP, Kitchen, clamp_to_table, over_table
@@ -46,7 +47,6 @@ FINGER_FORCE = 40.0
 #: unit displacement (forward, left, up) in the robot's frame, and its length, per named direction
 DIRECTIONS = {"up": ((0, 0, 1), 0.20), "down": ((0, 0, -1), 0.15), "forward": ((1, 0, 0), 0.25),
               "left": ((0, 1, 0), 0.20), "right": ((0, -1, 0), 0.20)}
-SELF = Const("self")
 
 
 class ArmBody:
@@ -144,7 +144,7 @@ class ArmBody:
             return Outcome.failure(pred("holding", other, name), f"{other} is holding the {name}")
         body = self.kitchen.objects[name]
         if math.dist(self.kitchen.position(name), self.shoulder) > REACH:
-            return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
+            return Outcome.failure(pred("not", pred("within_reach", name, SELF)), f"the {name} is out of my reach")
         c = self.client
         pos, orn = c.getBasePositionAndOrientation(body)
         lo, hi = c.getAABB(body)

@@ -15,6 +15,7 @@ from importlib import resources
 import pybullet
 
 from minidiarc.agent.terms import Compound, Const, pred
+from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
@@ -28,7 +29,6 @@ JOINT_FORCE = 30.0
 ARMS = {"left_arm": ("left_shoulder",), "right_arm": ("right_shoulder",),
         "arms": ("left_shoulder", "right_shoulder")}
 LEGS = ("left", "right")
-SELF = Const("self")
 
 
 def urdf_path() -> str:
@@ -119,7 +119,7 @@ class HumanoidBody:
             return Outcome.success("already crouching")
         self._fold(CROUCH_FOLD)
         if not self.crouching():
-            return Outcome.failure(pred("not", pred("crouching", "self")), "my knees did not bend far enough")
+            return Outcome.failure(pred("not", pred("crouching", SELF)), "my knees did not bend far enough")
         return Outcome.success(f"crouched: knees at {min(self.knees()):.2f} rad, pelvis at {self.pelvis_height():.3f} m")
 
     def stand_up(self) -> Outcome:
@@ -127,7 +127,7 @@ class HumanoidBody:
             return Outcome.success("already standing")
         self._fold(0.0)
         if not self.standing():
-            return Outcome.failure(pred("not", pred("standing", "self")), "I could not straighten my legs")
+            return Outcome.failure(pred("not", pred("standing", SELF)), "I could not straighten my legs")
         return Outcome.success("stood up")
 
     # --- motion -------------------------------------------------------------------------------------

@@ -16,6 +16,7 @@ from typing import Any, Mapping
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import Compound, Const, is_ground, pred
+from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.arm import ArmBody
 from minidiarc.sim.config import RobotConfig, load_robot
 from minidiarc.sim.grip import attach, detach, settle
@@ -34,7 +35,6 @@ BODY_MODELS = {ArmBody.KIND: ArmBody, HumanoidBody.KIND: HumanoidBody}
 PERSON_PRIMITIVES = {"graspObj": 2, "releaseObj": 2}
 
 SETTLE_STEPS = 30
-SELF = Const("self")
 
 
 class World:
@@ -105,7 +105,7 @@ class World:
             if agent.name in self.kitchen.people and name in PERSON_PRIMITIVES:
                 return self._person_step(step)
             if agent.name not in self.kitchen.people:
-                return Outcome.failure(pred("not", pred("see", "self", agent.name)), f"I cannot see {agent.name}")
+                return Outcome.failure(pred("not", pred("see", SELF, agent.name)), f"I cannot see {agent.name}")
             return Outcome.failure(pred("not", Compound("capable", (agent, Const(name)))),
                                    f"{agent.name} cannot {name} here; people can {', '.join(PERSON_PRIMITIVES)}")
         cannot = pred("not", pred("capable", "self", name))

@@ -3,7 +3,7 @@ from hypothesis import given, settings, strategies as st
 
 from minidiarc.agent.errors import FormulaSyntaxError
 from minidiarc.agent.terms import (Compound, Const, Var, _PARSER, _fast_parse, negate, parse_formula, parse_term,
-                                   pred, resolve, substitute, unify)
+                                   pred, substitute, unify)
 
 names = st.from_regex(r"[A-Za-z0-9_]{1,6}(-[A-Za-z0-9_]{1,4})?", fullmatch=True)
 terms = st.recursive(
@@ -81,6 +81,6 @@ def test_substitute_unify_and_negate():
     theta = unify(parse_term("holding(?x,?y)"), parse_term("holding(self,knife)"))
     assert theta == {Var("x"): Const("self"), Var("y"): Const("knife")}
     assert unify(parse_term("holding(?x,?x)"), parse_term("holding(self,knife)")) is None
-    assert resolve(parse_term("f(?x)"), unify(parse_term("f(?x)"), parse_term("f(g(a))"))) == parse_term("f(g(a))")
+    assert unify(parse_term("f(?x)"), parse_term("f(g(a))")) == {Var("x"): parse_term("g(a)")}
     f = parse_formula("holding(self,knife)")
     assert negate(negate(f)) == f and str(negate(f)) == "not(holding(self,knife))"
