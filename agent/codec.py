@@ -177,13 +177,13 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
         name = data["name"]
         params = tuple(_param(item) for item in data.get("params") or ())
         get = data.get
-        return ActionScript._decoded(name, params,
-                                     CondSet.of_formulas(_parse_list(get("pre"), "pre")),
-                                     CondSet.of_formulas(_parse_list(get("operating"), "operating")),
-                                     CondSet.of_formulas(_parse_list(get("post"), "post")),
-                                     CondSet.of_formulas(_parse_list(get("failure"), "failure")),
-                                     _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
-                                     get("description"))
+        return ActionScript.from_parts(name, params,
+                                       CondSet.of_formulas(_parse_list(get("pre"), "pre")),
+                                       CondSet.of_formulas(_parse_list(get("operating"), "operating")),
+                                       CondSet.of_formulas(_parse_list(get("post"), "post")),
+                                       CondSet.of_formulas(_parse_list(get("failure"), "failure")),
+                                       _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
+                                       get("description"))
     except KeyError:
         raise ScriptFileError(where, None, "missing key 'name'") from None
     except (ScriptError, FormulaSyntaxError) as e:

@@ -136,11 +136,11 @@ class Message:
 
     def term(self, name: str) -> Term:
         """A term carried in canonical text form in field ``name``."""
-        return self._parse(name, self.text(name), formula=False)
+        return self.parse_text(name, self.text(name), formula=False)
 
     def formula(self, name: str) -> Compound:
         """A formula (a predicate or ``not(...)``) carried in canonical text form in field ``name``."""
-        return self._parse(name, self.text(name), formula=True)
+        return self.parse_text(name, self.text(name), formula=True)
 
     def formulas(self, name: str, default: Any = _MISSING) -> tuple[Compound, ...]:
         """A list of formulas in canonical text form in field ``name``, in order."""
@@ -153,10 +153,12 @@ class Message:
             if not isinstance(item, str):
                 raise MessageError(f"{self.kind} message: field {where!r} must be a formula as text, "
                                    f"found {_json_type(item)} {_short(item)}")
-            out.append(self._parse(where, item, formula=True))
+            out.append(self.parse_text(where, item, formula=True))
         return tuple(out)
 
-    def _parse(self, where: str, text: str, formula: bool):
+    def parse_text(self, where: str, text: str, formula: bool) -> Term:
+        """A term (a formula, with ``formula``) that this message carries as text at ``where`` (a field, an
+        item of one, a key of a mapping): an error names the message's kind and the place."""
         try:
             term = parse_term(text)
         except FormulaSyntaxError as e:

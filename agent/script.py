@@ -154,7 +154,7 @@ class ActionScript:
         object.__setattr__(self, "steps", steps)
 
     @classmethod
-    def _decoded(cls, name, params: tuple, pre: CondSet, operating: CondSet, post: CondSet, failure: CondSet,
+    def from_parts(cls, name, params: tuple, pre: CondSet, operating: CondSet, post: CondSet, failure: CondSet,
                  steps: tuple, primitive: bool, description) -> "ActionScript":
         """The constructor for the codec, whose parts are already of the right kinds (a tuple of Params,
         CondSets, a tuple of the parser's compounds): the same checks as ``__post_init__`` on the rest."""

@@ -58,7 +58,7 @@ from minidiarc.agent.script import ActionScript, Param
 from minidiarc.agent.typecheck import check_script
 from minidiarc.agent.store import MemoryCatalog
 from minidiarc.agent.terms import Compound, Var, substitute, unify, walk
-from minidiarc.agent.types import types_from_dict
+from minidiarc.agent.types import TypeSystem, types_from_dict
 from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
 
 log = logging.getLogger(__name__)
@@ -67,12 +67,44 @@ MAX_ATTEMPTS = 8
 """Fresh snapshots tried before a change that keeps meeting concurrent changes gives up."""
 
 
+class KnownTypes:
+    """The type systems a modifier has been sent, so that equal types build one TypeSystem (it is immutable)
+    and a catalog may leave its types out when the request names a digest held here (a few: several
+    agents can share a process)."""
+
+    KEEP = 16
+
+    def __init__(self):
+        self._last: tuple[dict, TypeSystem] | None = None
+        self._by_digest: dict[str, TypeSystem] = {}
+
+    def holds(self, digest) -> bool:
+        return digest in self._by_digest
+
+    def of(self, data, digest=None) -> TypeSystem:
+        """The TypeSystem of a catalog's ``types`` (or, without them, of its ``types_digest``)."""
+        if data is None:
+            types = self._by_digest.get(digest) if isinstance(digest, str) else None
+            if types is None:
+                raise MessageError(f"the catalog has no types, and its types digest {digest!r} is not one the "
+                                   f"modifier holds")
+            return types
+        if self._last is None or data != self._last[0]:
+            self._last = (data, types_from_dict(data, "the action database's types"))
+        types = self._last[1]
+        if isinstance(digest, str):
+            if len(self._by_digest) >= self.KEEP:
+                self._by_digest.pop(next(iter(self._by_digest)))
+            self._by_digest[digest] = types
+        return types
+
+
 class Snapshot(MemoryCatalog):
     """A copy of the action database's current scripts: the catalog the operators work on."""
 
-    def __init__(self, reply: Message):
+    def __init__(self, reply: Message, known: KnownTypes | None = None):
         body = reply.body
-        super().__init__(_types(body.get("types"), body.get("types_digest")),
+        super().__init__((known or KnownTypes()).of(body.get("types"), body.get("types_digest")),
                          [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
         self.seq = body["seq"]
         self.types_digest = body.get("types_digest")
@@ -84,33 +116,6 @@ class Snapshot(MemoryCatalog):
         """The seq the current version of ``name`` counts as written at (None: not known)."""
         live = self.live.get(name)
         return live[-1][1] if live else None
-
-
-_LAST_TYPES: list = [None, None]
-"""The last types dict a catalog carried and the TypeSystem built from it: a TypeSystem is immutable, so
-equal types get the same one."""
-
-_BY_DIGEST: dict[str, object] = {}
-"""TypeSystems by the action database's digest of them, so that a catalog may leave its types out when
-the request names a digest the modifier holds (a few: several agents can share a process)."""
-
-
-def _types(data, digest=None):
-    if data is None:
-        types = _BY_DIGEST.get(digest) if isinstance(digest, str) else None
-        if types is None:
-            raise MessageError(f"the catalog has no types, and its types digest {digest!r} is not one the "
-                               f"modifier holds")
-        return types
-    last, types = _LAST_TYPES
-    if last is None or data != last:
-        types = types_from_dict(data, "the action database's types")
-        _LAST_TYPES[:] = [data, types]
-    if isinstance(digest, str):
-        if len(_BY_DIGEST) >= 16:
-            _BY_DIGEST.pop(next(iter(_BY_DIGEST)))
-        _BY_DIGEST[digest] = types
-    return types
 
 
 def called_version(live: list[tuple[int, int]], as_of: int | None) -> int | None:
@@ -135,6 +140,7 @@ class Modifier(Component):
         super().__init__(name)
         self.actiondb = actiondb
         self._types_digest: str | None = None     # of the types the last catalog had
+        self._known_types = KnownTypes()
 
     def start(self, bus) -> None:
         super().start(bus)
@@ -150,9 +156,9 @@ class Modifier(Component):
     def fetch(self, around: set[str] | None = None) -> Snapshot:
         """The copy the operators work on: the scripts a change to ``around`` can touch (or all)."""
         body = {"around": sorted(around)} if around is not None else {}
-        if self._types_digest in _BY_DIGEST:
+        if self._known_types.holds(self._types_digest):
             body["types_digest"] = self._types_digest
-        snapshot = Snapshot(self.call(self.actiondb, "catalog", body, timeout=10.0))
+        snapshot = Snapshot(self.call(self.actiondb, "catalog", body, timeout=10.0), self._known_types)
         self._types_digest = snapshot.types_digest
         return snapshot
 

@@ -80,7 +80,7 @@ def parse_binding(msg: Message) -> dict:
     for k, v in raw.items():
         if not (isinstance(k, str) and k.startswith("?") and isinstance(v, str)):
             raise MessageError(f"{msg.kind} message: binding must map '?var' to a term as text, found {k!r}: {v!r}")
-        out[Var(k[1:])] = msg._parse(f"binding[{k}]", v, formula=False)
+        out[Var(k[1:])] = msg.parse_text(f"binding[{k}]", v, formula=False)
     return out
 
 

@@ -245,7 +245,7 @@ class Body(Component):
         return dict(self._info)
 
     def _ground_formula(self, msg: Message, text: str, where: str) -> Compound:
-        f = msg._parse(where, text, formula=True)
+        f = msg.parse_text(where, text, formula=True)
         if not is_ground(f):
             raise MessageError(f"{msg.kind} message: {where} {f} must be ground")
         inner = f.args[0] if is_negation(f) else f
