@@ -18,15 +18,16 @@ import time
 
 from minidiarc.agent.store import copy_store, shipped_db_path
 
-from .figures import Measurement, Spec
+from .figures import Measurement, Spec, at_most
 from .runner import Context, Family
 from .stats import Summary
 
 SPECS = (
     Spec("reaction.body.ms", "ms", "violation injected in the world → the body stops the primitive "
-         "(watched operating condition)", "the body's check period (check_every physics steps of wall time)"),
+         "(watched operating condition)", "the body's check period (check_every physics steps of wall time)",
+         (at_most(10.0),)),
     Spec("reaction.caller.ms", "ms", "violation → the stop's reply received by the requester (the "
-         "sequencer's seat), one process", "the body stopping it"),
+         "sequencer's seat), one process", "the body stopping it", (at_most(10.0),)),
 )
 
 

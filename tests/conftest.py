@@ -1,11 +1,21 @@
-"""Shared fixtures: a fresh copy of the shipped store for each test that writes one."""
+"""Shared fixtures (a real loopback bus; a fresh copy of the shipped store for each test that writes one),
+the guard against a folder imported by its own name, and the hypothesis profiles.
+
+Hypothesis runs the ``dev`` profile, or ``ci`` when the ``CI`` environment variable is set (CI's
+``.ci/run`` sets it); ``HYPOTHESIS_PROFILE`` names either one explicitly. ``ci`` is derandomized (the same
+examples every run, so a red CI is reproducible) and tries more of them, without a deadline, because a
+shared machine's timing is no property of the code.
+"""
 
 import importlib.abc
+import os
 import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
+from minidiarc.agent.bus import Bus
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 
 from layout import FOLDERS
@@ -23,6 +33,17 @@ class FolderNameGuard(importlib.abc.MetaPathFinder):
 
 
 sys.meta_path.insert(0, FolderNameGuard())
+
+settings.register_profile("dev", max_examples=100)
+settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "dev"))
+
+
+@pytest.fixture
+def bus():
+    """A real zenoh session on loopback (agent ``robot``), closed after the test."""
+    with Bus("robot") as b:
+        yield b
 
 
 @pytest.fixture

@@ -8,6 +8,17 @@ PAPER_MODS = {
     "pickUp": "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))",
 }
 
+SERVE = """name: serve
+params: [{act1: agent}, {act2: agent}, {obj: object}]
+steps: ["pickUp(?act1,?obj)", "handOver(?act1,?act2,?obj)"]
+"""
+
+PICKUP_WITH_EFFECT = """name: pickUp
+params: [{act1: agent}, {obj: object}]
+post: ["holding(?act1,?obj)"]
+steps: ["findObj(?act1,?obj)", "graspObj(?act1,?obj)", "moveObj(?act1,?obj,up)"]
+"""
+
 EXERCISE = """name: exercise
 params:
   - act: agent

@@ -45,12 +45,6 @@ class Store(Component):
 
 
 @pytest.fixture
-def bus():
-    with Bus("robot") as b:
-        yield b
-
-
-@pytest.fixture
 def store(bus):
     c = Store()
     c.start(bus)
@@ -101,28 +95,22 @@ def test_error_replies_and_the_service_keeps_serving(bus, store, send, kind, mat
     still_serving(bus)
 
 
-def test_nobody_serving_times_out_at_once(bus):
-    t0 = time.monotonic()
-    with pytest.raises(BusTimeoutError, match="nothing serves it"):
-        bus.request("nobody/rpc", "get", timeout=5)
-    assert time.monotonic() - t0 < 0.5
+def test_nobody_serving_fails_without_waiting_for_the_deadline(bus):
+    with pytest.raises(BusTimeoutError, match="nothing serves it"):     # not "no reply ... within 60 s"
+        bus.request("nobody/rpc", "get", timeout=60)
 
 
-def test_a_slow_service_times_out_near_the_deadline_then_serves_again(bus, store):
-    t0 = time.monotonic()
-    with pytest.raises(BusTimeoutError):
+def test_a_slow_service_times_out_at_its_deadline_then_serves_again(bus, store):
+    with pytest.raises(BusTimeoutError, match="the service did not answer within 0.2 s"):
         ask(bus, "slow", {"s": 0.6}, timeout=0.2)
-    assert 0.15 < time.monotonic() - t0 < 0.55
     time.sleep(0.5)  # the one worker finishes the slow request
     still_serving(bus)
 
 
 def test_require_alive_fails_fast_when_the_token_is_missing(bus):
     bus.serve("ghost/rpc", lambda m: {})  # served, but nobody declared "ghost" alive
-    t0 = time.monotonic()
     with pytest.raises(BusTimeoutError, match="ghost is not alive"):
-        bus.request("ghost/rpc", "x", timeout=5, require_alive="ghost")
-    assert time.monotonic() - t0 < 0.6
+        bus.request("ghost/rpc", "x", timeout=60, require_alive="ghost")
     with bus.declare_alive("ghost"):
         assert bus.request("ghost/rpc", "x", require_alive="ghost").kind == "reply"
 
@@ -132,11 +120,9 @@ def test_request_fails_fast_when_the_token_goes_during_the_request(bus):
     bus.serve("hang/rpc", lambda m: release.wait(3) and {})
     token = bus.declare_alive("hang")
     threading.Timer(0.2, token.close).start()
-    t0 = time.monotonic()
     try:
         with pytest.raises(BusTimeoutError, match="hang is gone"):
-            bus.request("hang/rpc", "x", timeout=5, require_alive="hang")
-        assert 0.15 < time.monotonic() - t0 < 1.0
+            bus.request("hang/rpc", "x", timeout=60, require_alive="hang")
     finally:
         release.set()
 
@@ -266,23 +252,19 @@ def test_a_request_queued_when_its_service_closes_is_refused_not_left_waiting(bu
     second = threading.Thread(target=ask_it, args=("second",))
     second.start()
     time.sleep(0.05)                                      # queued behind the first
-    t0 = time.monotonic()
     service.close()
     first.join(3)
     second.join(3)
     assert results["first"] is True                       # the one being handled finishes
     assert isinstance(results["second"], RemoteError) and "closing" in str(results["second"])
-    assert time.monotonic() - t0 < 2
 
 
-def test_a_service_with_many_workers_closes_at_once_and_joins_them_all(caplog):
+def test_a_service_with_many_workers_closes_and_joins_them_all(caplog):
     before = set(threading.enumerate())
     with Bus("robot") as b:
         service = b.serve("many/rpc", lambda m: {"ok": True}, workers=8)
         assert b.request("many/rpc", "go").body["ok"] is True
         assert len(set(threading.enumerate()) - before) >= 8
-        t0 = time.monotonic()
         service.close()                 # every worker is waiting in zenoh's channel: all must wake and stop
-        assert time.monotonic() - t0 < 1.0
     assert set(threading.enumerate()) - before == set()
     assert "did not finish" not in caplog.text

@@ -63,24 +63,20 @@ def test_sigkilled_component_is_seen_gone_within_a_second(hub, echo):
     result: queue.SimpleQueue = queue.SimpleQueue()
 
     def stuck_request():  # in flight when the child dies
-        t0 = time.monotonic()
         try:
             hub.request(rpc_key("echo"), "sleep", {"seconds": 5}, timeout=10, require_alive="echo")
-            result.put(("replied", 0.0))
+            result.put("replied")
         except BusTimeoutError as e:
-            result.put((type(e).__name__, time.monotonic() - t0))
+            result.put(type(e).__name__)
 
     t = threading.Thread(target=stuck_request)
     t.start()
     time.sleep(0.3)
-    killed = time.monotonic()
     echo.kill()
     assert gone.wait(1.0)
-    seen = time.monotonic() - killed
-    outcome, _ = result.get(timeout=1.0)
+    outcome = result.get(timeout=1.0)            # the request in flight fails with the death, not at its 10 s
     t.join(1)
-    assert outcome == "BusTimeoutError" and seen < 1.0
-    assert time.monotonic() - killed < 2.0 and not hub.alive("echo")
+    assert outcome == "BusTimeoutError" and not hub.alive("echo")
 
 
 def test_events_to_and_from_a_child_are_delivered(hub, echo):

@@ -1,17 +1,10 @@
-"""Fixtures of the component tests: a real loopback bus and a whole agent on a fresh store."""
+"""Fixtures of the component tests: a whole agent on a fresh store (the bus is tests/conftest.py's)."""
 
 from __future__ import annotations
 
 import pytest
 
-from minidiarc.agent.bus import Bus
 from minidiarc.agent.app.launcher import Agent
-
-
-@pytest.fixture
-def bus():
-    with Bus("robot") as b:
-        yield b
 
 
 @pytest.fixture

@@ -11,7 +11,8 @@ from minidiarc.agent.errors import RemoteError
 from minidiarc.agent.store import ScriptStore
 from minidiarc.components.actiondb import ActionDB
 
-from component_helpers import FakeBody, ask, started
+from helpers import ask, started
+from minidiarc.sim.scripted import ScriptedBody
 
 
 @pytest.fixture
@@ -99,7 +100,7 @@ def test_undo_and_use_version(bus, actiondb):
 
 def test_the_body_announces_what_it_can_perform(bus, actiondb):
     assert ask(bus, "actiondb", "primitives").body["performable"] == []
-    with started(bus, FakeBody()):
+    with started(bus, ScriptedBody.of_robot("pr2")):
         for _ in range(200):
             if ask(bus, "actiondb", "primitives").body["performable"]:
                 break

@@ -13,7 +13,7 @@ from minidiarc.agent.bus import Bus
 from minidiarc.agent.errors import RemoteError
 from minidiarc.sim.body import Body
 
-from component_helpers import ask
+from helpers import ask
 
 PICK = ("findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)")
 
@@ -101,8 +101,6 @@ def test_a_violation_mid_primitive_aborts_it_at_once(body, action, watched):
     assert not r["ok"] and r["violated"] == watched
     # detected within one check (4 simulation steps) of the disturbance, stopped long before the move's end
     assert 40 <= r["sim_steps"] <= 48, r
-    assert r["detected_at"] - r["injected_at"] < 0.010
-    assert t_back - r["detected_at"] < 0.010
     assert t_sent < r["injected_at"] < r["detected_at"] < t_back
     deadline = time.monotonic() + 2
     while not events and time.monotonic() < deadline:

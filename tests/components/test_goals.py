@@ -8,14 +8,14 @@ import time
 
 import pytest
 
-from minidiarc.agent.app.launcher import GoalResult
 from minidiarc.agent.terms import parse_term
 from minidiarc.components.actiondb import ActionDB
 from minidiarc.components.goals import Beliefs, GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from component_helpers import FakeBody, ask, started
+from helpers import ask, started, submit, wait_performable
+from minidiarc.sim.scripted import ScriptedBody
 from zoo import PAPER_MODS
 
 P = parse_term
@@ -23,23 +23,16 @@ P = parse_term
 
 @pytest.fixture
 def body():
-    return FakeBody(fail={"findObj(self,fork)": "not(see(self,fork))"})
+    return ScriptedBody.of_robot("pr2", fail={"findObj(self,fork)": "not(see(self,fork))"},
+                                 predicates=("holding", "see", "on"))
 
 
 @pytest.fixture
 def parts(bus, db_dir, body):
     with started(bus, ActionDB(db_dir), Modifier(), GoalManager(facts=["on(knife,table)"]), Sequencer(),
                  body) as cs:
-        for _ in range(300):
-            if ask(bus, "actiondb", "primitives").body["performable"]:
-                break
-            time.sleep(0.01)
+        wait_performable(bus)
         yield cs
-
-
-def submit(bus, goal, **kw) -> GoalResult:
-    return GoalResult.from_body(ask(bus, "goals", "submit", {"goal": goal, "speaker": "brad", **kw},
-                                    timeout=30).body)
 
 
 def test_beliefs_closed_world():
@@ -131,7 +124,7 @@ def test_describe_list_query(bus, parts):
     names = [s["name"] for s in submit(bus, "listActions(self)").reply["scripts"]]
     assert "pass" in names and "handOver" in names
     q = submit(bus, "queryState(self,on(?x,table))").reply
-    assert q["believed"] == ["on(knife,table)"] and q["world"] is None  # the fake body knows "on", but no facts
+    assert q["believed"] == ["on(knife,table)"] and q["world"] is None  # the scripted body knows "on", but no facts
     q = submit(bus, "queryState(self,touching(self,knife))").reply
     assert q["believed"] is False and q["world_known"] is False
 
@@ -154,19 +147,17 @@ def test_answer_has_nothing_to_confirm(bus, parts):
 
 
 def test_requests_are_served_while_a_goal_runs_and_cancel_stops_it(bus, parts, body):
-    body.gate.clear()
+    body.hold()
     box = {}
     t = threading.Thread(target=lambda: box.setdefault("r", submit(bus, "pass(self,brad,knife)")))
     t.start()
     assert body.entered.wait(5)
-    t0 = time.monotonic()
-    assert submit(bus, "describeAction(self,pass)").ok       # served while pass runs
-    assert time.monotonic() - t0 < 1.0
+    assert submit(bus, "describeAction(self,pass)").ok       # served while pass is held in its first step
     queued = ask(bus, "goals", "submit", {"goal": "pickUp(self,knife)", "wait": False}).body
     assert queued["status"] == "accepted"
     c = submit(bus, "cancel(self)")
     assert set(c.reply["cancelled"]) == {queued["id"], "g1"}
-    body.gate.set()
+    body.release()
     t.join(5)
     assert box["r"].status == "cancelled" and box["r"].justification == P("cancelled(pass(self,brad,knife))")
     later = ask(bus, "goals", "result", {"id": queued["id"], "timeout": 5}).body

@@ -10,7 +10,7 @@ from minidiarc.agent.errors import RemoteError
 from minidiarc.components.actiondb import ActionDB
 from minidiarc.components.modifier import Modifier
 
-from component_helpers import ask, started
+from helpers import ask, started
 from zoo import PAPER_MODS
 
 

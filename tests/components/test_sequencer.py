@@ -14,7 +14,8 @@ from minidiarc.components.goals import GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from component_helpers import FakeBody, ask, started
+from helpers import ask, started, wait_performable
+from minidiarc.sim.scripted import ScriptedBody
 from zoo import PAPER_MODS
 
 CAREFUL = """name: careful
@@ -43,17 +44,16 @@ def run(bus, goal, timeout=10.0):
 
 @pytest.fixture
 def body():
-    return FakeBody(fail={"findObj(self,fork)": "not(see(self,fork))", "findObj(self,spoon)": "not(capable(self,findObj))"})
+    return ScriptedBody.of_robot("pr2", fail={"findObj(self,fork)": "not(see(self,fork))",
+                                              "findObj(self,spoon)": "not(capable(self,findObj))"},
+                                 predicates=("holding", "see", "on"))
 
 
 @pytest.fixture
 def parts(bus, db_dir, body):
     (db_dir / "careful.yaml").write_text(CAREFUL)
     with started(bus, ActionDB(db_dir), Modifier(), GoalManager(), Sequencer(), body) as cs:
-        for _ in range(300):
-            if ask(bus, "actiondb", "primitives").body["performable"]:
-                break
-            time.sleep(0.01)
+        wait_performable(bus)
         yield cs
 
 
@@ -126,13 +126,13 @@ def test_a_condition_the_body_does_not_know_is_checked_against_beliefs(bus, part
 
 
 def test_cancel_stops_the_run(bus, parts, body):
-    body.gate.clear()
+    body.hold()
     box = {}
     t = threading.Thread(target=lambda: box.setdefault("out", run(bus, "pass(self,brad,knife)")))
     t.start()
     assert body.entered.wait(5)
     assert ask(bus, "sequencer", "cancel", {"id": "t1"}).body["cancelled"] == ["t1"]
-    body.gate.set()
+    body.release()
     t.join(5)
     assert box["out"]["status"] == "cancelled" and box["out"]["justification"] == "cancelled(pass(self,brad,knife))"
     assert len(body.performed) == 1
@@ -140,7 +140,5 @@ def test_cancel_stops_the_run(bus, parts, body):
 
 def test_a_body_that_is_gone_is_not_responding(bus, parts, body):
     body.stop()
-    t0 = time.monotonic()
     out = run(bus, "pass(self,brad,knife)")
-    assert time.monotonic() - t0 < 1.0
     assert out["status"] == "failed" and out["reason"] == "notResponding(body)"

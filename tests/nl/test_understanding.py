@@ -316,6 +316,7 @@ def test_parse_lines_is_one_dialogue_with_errors_inline():
     assert len(out) == 4
 
 
+@pytest.mark.perf
 def test_understanding_is_fast(understander):
     texts = [t for _, t, _ in PAPER]
     ctx = DialogueContext()

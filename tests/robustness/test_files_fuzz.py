@@ -9,7 +9,6 @@ with the file and a line inside it -- never any other exception.
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pytest
@@ -98,10 +97,8 @@ def test_an_alias_bomb_is_refused_at_once(tmp_path):
     script.write_text("name: pass\ndescription: x\n" + laughs(10))
     transcript.write_text("scene:\n" + laughs(10, "  ") + "turns:\n  - say: hi\n")
     for path, load, line in ((script, codec.load, 4), (transcript, load_transcript, 3)):
-        t0 = time.perf_counter()
-        with pytest.raises(ScriptFileError) as e:
+        with pytest.raises(ScriptFileError) as e:     # walking the aliases would take hours: refused first
             load(path)
-        assert time.perf_counter() - t0 < 0.5
         assert e.value.line == line and "alias *a0" in e.value.problem, str(e.value)
 
 

@@ -33,9 +33,12 @@ FUZZ = dict(deadline=None, database=None, suppress_health_check=[HealthCheck.too
 U = Understander()
 PRIMED = primed_context(U)
 COUNTS = {"understood": 0, "refused": 0}
+RAN: set[str] = set()
+"""The fuzz tests that have run in this session (each adds its name when hypothesis calls it)."""
 
 
-def run(text: str) -> None:
+def run(text: str, test: str) -> None:
+    RAN.add(test)
     ctx = copy_context(PRIMED)
     goal = check_understanding(U, text, ctx)
     COUNTS["understood" if goal is not None else "refused"] += 1
@@ -53,14 +56,14 @@ def test_the_primed_context_has_something_in_every_part():
 @example("are you")                    # once "Sorry, I don't understand '': what is the state?"
 @example("is the knife")
 def test_word_salad(text):
-    run(text)
+    run(text, "word salad")
 
 
 @settings(max_examples=examples(3500), **FUZZ)
 @given(mutated())
 @example("When you pass me the knife replace move the knife forward with move the knife toward me.")
 def test_mutated_utterances(text):
-    run(text)
+    run(text, "mutated")
 
 
 @settings(max_examples=examples(2000), **FUZZ)
@@ -69,7 +72,7 @@ def test_mutated_utterances(text):
 @example("\x00" * 10)
 @example("\u202epass me the knife")
 def test_arbitrary_unicode(text):
-    run(text)
+    run(text, "unicode")
 
 
 @settings(max_examples=examples(300), **FUZZ)
@@ -89,10 +92,13 @@ def test_a_dialogue_of_fuzz_keeps_its_context_straight(texts):
 
 def test_the_fuzz_ran_ten_thousand_cases_of_both_outcomes():
     """Guards the strategies: at least 10,000 utterances were checked above, and both outcomes were
-    common (were they all rejections, the success side would go unchecked, and the other way round)."""
+    common (were they all rejections, the success side would go unchecked, and the other way round).
+    Run alone (``-k``), it runs the three fuzz tests itself first."""
+    for name, test in (("word salad", test_word_salad), ("mutated", test_mutated_utterances),
+                       ("unicode", test_arbitrary_unicode)):
+        if name not in RAN:
+            test()
     total = COUNTS["understood"] + COUNTS["refused"]
-    if total < 5000:
-        pytest.skip("run with the three fuzz tests above")
     print(f"\nlanguage fuzz: {total} utterances, {COUNTS['understood']} understood, {COUNTS['refused']} refused")
     assert total >= 10_000 * min(SCALE, 1.0), COUNTS
     assert COUNTS["understood"] > 200 and COUNTS["refused"] > 2000, COUNTS
@@ -105,24 +111,20 @@ LONG_PIECES = ["ok ", ", ", "can you ", "please ", "the ", "and ", "it ", "when 
 
 
 @pytest.mark.parametrize("piece", LONG_PIECES, ids=repr)
-def test_very_long_input_is_answered_fast_and_briefly(piece):
-    """100,000 characters of one piece: answered within a second or two (no quadratic step: a long run of
-    leading fillers once took 2.5 s for 60,000 characters, and grew with the square), and a rejection
-    quotes the utterance shortened, not whole."""
+def test_very_long_input_is_answered_briefly(piece):
+    """100,000 characters of one piece: a rejection quotes the utterance shortened, not whole (that it
+    is answered in linear time is the ``perf`` test below)."""
     text = piece * (100_000 // len(piece))
-    t0 = time.perf_counter()
     try:
         goal = U.understand(text, "brad", DialogueContext())
     except NotUnderstoodError as e:
-        took = time.perf_counter() - t0
         assert str(e).startswith("Sorry, I") and len(e.reason) <= MAX_REASON
         assert names_a_word_or_place(e, text), str(e)
     else:
-        took = time.perf_counter() - t0
         assert parse_term(str(goal)) == goal
-    assert took < 2.0, f"{piece!r} x {len(text) // len(piece)}: {took:.2f} s"
 
 
+@pytest.mark.perf
 def test_long_input_costs_linear_time():
     """Ten times the input costs about ten times the time, not a hundred."""
     def cost(n):
@@ -193,8 +195,8 @@ def test_through_the_agent_a_refusal_changes_nothing(agent, text):
 
 
 def test_after_the_refusals_store_beliefs_world_and_context_are_as_before(agent):
-    if len(REFUSED_SAMPLE) < 2:
-        pytest.skip("run with the test above")
+    if len(REFUSED_SAMPLE) < 2:      # run alone: the refusals first
+        test_through_the_agent_a_refusal_changes_nothing(agent=agent)
     store, beliefs, facts = REFUSED_SAMPLE[0]
     assert len(REFUSED_SAMPLE) > 10
     assert store_state(agent) == store

@@ -5,9 +5,9 @@ SIGKILLed in the middle of a goal.
   send the modifier ``modify`` requests on the same script at the same instant, round after round. Both
   changes are applied, in some order: the second was made against the version the first produced (the
   modifier retries on the actiondb's conflict), and the script afterwards holds both.
-- **Dying components**: the body, or the action database, SIGKILLed mid-goal: the goal fails within a
-  second with ``notResponding(body)`` / ``notResponding(actiondb)`` and an English reply saying so;
-  restarted (only that component), the agent serves again, and the store lost nothing.
+- **Dying components**: the body, or the action database, SIGKILLed mid-goal: the goal fails (within a
+  second: the ``perf`` test) with ``notResponding(body)`` / ``notResponding(actiondb)`` and an English
+  reply saying so; restarted (only that component), the agent serves again, and the store lost nothing.
 
 tests/components/test_robustness.py kills the body mid-grasp through ``submit``; here it is through
 ``hear`` (the English), and the action database too.
@@ -174,11 +174,10 @@ def kill_during(agent, step: str, victim: str, settle: float = 0.0):
     return box["r"], took, others
 
 
-def test_the_body_killed_mid_goal_fails_it_within_a_second_in_words_and_the_agent_serves_again(agent):
+def test_the_body_killed_mid_goal_fails_it_in_words_and_the_agent_serves_again(agent):
     agent.call("body", "configure", {"pace": 1.0})            # real time: the grasp takes about two seconds
     r, took, others = kill_during(agent, "graspObj(self,knife)", "body", settle=0.2)
     print(f"\nbody SIGKILLed mid-grasp: the goal failed {took * 1e3:.0f} ms later: {r['text']!r}")
-    assert took < 1.0, took
     assert r["status"] == "failed" and not r["ok"]
     assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(body)))")
     assert r["text"].startswith("Sorry, I cannot pass you the knife") and "body is not responding" in r["text"], r
@@ -189,14 +188,13 @@ def test_the_body_killed_mid_goal_fails_it_within_a_second_in_words_and_the_agen
     assert agent.world("not(within_reach(knife,brad))")
 
 
-def test_the_action_database_killed_mid_goal_fails_it_within_a_second_and_loses_nothing(agent):
+def test_the_action_database_killed_mid_goal_fails_it_and_loses_nothing(agent):
     agent.call("body", "configure", {"pace": None})          # as fast as it goes: each step a few 10 ms
     agent.call("body", "reset", {})
     agent.call("goals", "believe", {"formulas": ["not(holding(self,knife))"]})
     version, script = current_version(agent, "pass"), agent.script("pass")
     r, took, others = kill_during(agent, "graspObj(self,knife)", "actiondb")
     print(f"\nactiondb SIGKILLed mid-goal: the goal failed {took * 1e3:.0f} ms later: {r['text']!r}")
-    assert took < 1.0, took
     assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))"), r
     assert r["text"].startswith("Sorry, I cannot pass you the knife") and "not responding" in r["text"], r
     assert r["reply"]["failed_step"] == "graspObj(self,knife)"     # stopped in the grasp, not after it
@@ -209,16 +207,18 @@ def test_the_action_database_killed_mid_goal_fails_it_within_a_second_and_loses_
     assert again["ok"], again
 
 
-def test_the_action_database_killed_during_a_long_primitive_fails_the_goal_within_a_second(agent):
+@pytest.mark.perf
+@pytest.mark.parametrize("victim", ["body", "actiondb"])
+def test_a_component_killed_during_a_long_primitive_fails_the_goal_within_a_second(agent, victim):
     agent.call("body", "configure", {"pace": 1.0})
     agent.call("body", "reset", {})
     agent.call("goals", "believe", {"formulas": ["not(holding(self,knife))"]})
     try:
-        r, took, _ = kill_during(agent, "graspObj(self,knife)", "actiondb", settle=0.2)
+        r, took, _ = kill_during(agent, "graspObj(self,knife)", victim, settle=0.2)
     finally:
-        agent.restart("actiondb")
+        agent.restart(victim)
         agent.call("body", "configure", {"pace": None})
-    assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(actiondb)))")
+    assert P(r["justification"]) == P(f"cannot(pass(self,brad,knife),because(notResponding({victim})))")
     assert took < 1.0, f"failed {took:.2f} s after the kill"
 
 

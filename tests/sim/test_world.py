@@ -1,7 +1,6 @@
 """The World's contracts: ground truth, scene validation, pictures, reset and determinism."""
 
 import struct
-import time
 import zlib
 
 import pytest
@@ -145,9 +144,9 @@ def test_two_fresh_worlds_end_bitwise_identical():
     assert ends[0]["knife"] != start["knife"] and ends[0]["arm/link11"] != start["arm/link11"]
 
 
-def test_a_pick_and_place_runs_faster_than_real_time(pr2):
-    steps, wall = pr2.steps_simulated, time.perf_counter()
+def test_a_pick_and_place_takes_seconds_of_simulated_time(pr2):
+    """Simulated, not wall-clock time: how much faster than real time it runs is ``minidiarc bench``'s
+    ``sim.rtf``."""
+    steps = pr2.steps_simulated
     run(pr2, *PASS)
-    simulated = (pr2.steps_simulated - steps) / 240.0
-    assert simulated > 2.0
-    assert simulated / (time.perf_counter() - wall) > 3.0
+    assert (pr2.steps_simulated - steps) / 240.0 > 2.0

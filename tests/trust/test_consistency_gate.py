@@ -14,7 +14,8 @@ from minidiarc.agent.store import MemoryCatalog, ScriptStore, shipped_db_path
 from minidiarc.agent.terms import parse_term as P
 from minidiarc.components.nl.generation import keep_question, problem_sentence
 
-from trust_helpers import EXERCISE, ask, current, hear, history, robot, seed, submit
+from helpers import GOAL_TIMEOUT, ask, current, hear, history, robot, seed, submit
+from zoo import EXERCISE
 
 SQUAT_LOWER = "modifyAction(squat(self),insert(lower(self,arms)),step(after(standUp(self))))"
 SAY_SQUAT_LOWER = "When you do a squat make sure you lower your arms after you stand up."
@@ -26,15 +27,15 @@ def test_the_modifier_does_not_store_a_flagged_change_unless_confirmed(bus, db_d
     seed(db_dir, EXERCISE)
     with robot(bus, db_dir):
         squat0, n0 = current(bus, "squat"), len(history(bus))
-        out = ask(bus, "modifier", "modify", {"predicate": SQUAT_LOWER, "meta": {"speaker": "brad"}}).body
+        out = ask(bus, "modifier", "modify", {"predicate": SQUAT_LOWER, "meta": {"speaker": "brad"}}, GOAL_TIMEOUT).body
         assert out["pending"] and out["version"] is None and out["checked"] == ["squat", "exercise"]
         assert out["problems"] == [{"kind": "operating", "script": "exercise", "step_index": None, "step": None,
                                     "condition": "raised(self,arms)", "broken_by": 1, "breaker": "squat(self)"}]
         assert current(bus, "squat") == squat0 and len(history(bus)) == n0
-        dry = ask(bus, "modifier", "modify", {"predicate": SQUAT_LOWER, "dry_run": True}).body
+        dry = ask(bus, "modifier", "modify", {"predicate": SQUAT_LOWER, "dry_run": True}, GOAL_TIMEOUT).body
         assert dry["problems"] == out["problems"] and not dry["pending"] and current(bus, "squat") == squat0
         done = ask(bus, "modifier", "modify", {"predicate": SQUAT_LOWER, "confirmed": True,
-                                               "meta": {"speaker": "brad"}}).body
+                                               "meta": {"speaker": "brad"}}, GOAL_TIMEOUT).body
         assert not done["pending"] and done["version"] == 2 and done["affected"] == ["exercise"]
         assert current(bus, "squat").steps[-1] == P("lower(?act,arms)")
         rec = history(bus, "squat")[-1]

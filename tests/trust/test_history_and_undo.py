@@ -16,7 +16,7 @@ from minidiarc.agent.errors import NotFoundError
 from minidiarc.agent.store import ScriptStore
 from minidiarc.agent.terms import parse_term as P
 
-from trust_helpers import ask, current, history, hear, robot, submit
+from helpers import ask, current, hear, history, robot, submit
 
 PASS_TOWARD = "When you pass me the knife replace move the knife forward with move the knife toward me."
 PASS_PRED = ("modifyAction(pass(self,brad,knife),replace(moveObj(self,knife,toward(brad)),"

@@ -13,7 +13,8 @@ from minidiarc.agent.store import ScriptStore, shipped_db_path
 from minidiarc.components.modifier import Snapshot, called_version, reach
 from minidiarc.components.nl.generation import impact
 
-from trust_helpers import EXERCISE, SERVE, hear, robot, seed, submit
+from helpers import hear, robot, seed, submit
+from zoo import EXERCISE, SERVE
 
 WORKOUT = "name: workout\nparams: [{act: agent}]\nsteps: ['exercise(?act)', 'crouch(?act)']\n"
 

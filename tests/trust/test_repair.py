@@ -7,7 +7,9 @@ from __future__ import annotations
 from minidiarc.agent.terms import parse_term as P
 from minidiarc.components.nl.generation import offer
 
-from trust_helpers import PICKUP_WITH_EFFECT, ScriptedBody, hear, robot, seed, submit
+from minidiarc.sim.scripted import ScriptedBody, shipped_primitives
+from helpers import hear, robot, seed, submit
+from zoo import PICKUP_WITH_EFFECT
 
 HAND = "handOver(self,brad,knife)"
 PICKUP_STEPS = ["findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)"]
@@ -51,7 +53,7 @@ def test_the_plan_chains_backwards_over_pre_conditions(bus, db_dir):
          "name: look\nprimitive: true\nparams: [{act: agent}, {obj: object}]\npost: ['see(?act,?obj)']\n",
          "name: takeSeen\nparams: [{act1: agent}, {obj: object}]\npre: ['see(?act1,?obj)']\n"
          "post: ['holding(?act1,?obj)']\nsteps: ['graspObj(?act1,?obj)']\n")
-    body = ScriptedBody({"look": ["agent", "object"]})
+    body = ScriptedBody({**shipped_primitives(), "look": ["agent", "object"]})
     with robot(bus, db_dir, body=body):
         r = submit(bus, HAND)
         assert r.reply["offer"] == ["look(self,knife)", "takeSeen(self,knife)"]

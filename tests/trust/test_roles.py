@@ -12,7 +12,7 @@ from minidiarc.agent.terms import parse_term as P
 from minidiarc.components.goals.roles import SUPERVISOR, Roles
 from minidiarc.components.nl.generation import explain
 
-from trust_helpers import current, hear, history, robot, submit
+from helpers import current, hear, history, robot, submit
 
 REFUSAL = "Sorry, Andy, only a supervisor can change how I do things."
 ROLES = Roles({"Brad": SUPERVISOR})

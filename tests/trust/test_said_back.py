@@ -15,7 +15,7 @@ from minidiarc.agent.store import MemoryCatalog
 from minidiarc.agent.types import load_types, shipped_types_path
 from minidiarc.components.nl.generation import changed, confirm
 
-from trust_helpers import hear, robot
+from helpers import hear, robot
 
 T = "pass(self,brad,knife)"
 H = "handOver(self,brad,knife)"
