@@ -294,6 +294,14 @@ class _Workers:
 
 # --- declared things ------------------------------------------------------------------------------
 
+def _undeclare(handle, what: str) -> None:
+    """Undeclare a zenoh entity; failing because the session is closing under it is logged, not raised."""
+    try:
+        handle.undeclare()
+    except Exception as e:
+        log.debug("%s: undeclare: %s", what, e)
+
+
 class _Entity:
     """Something declared on a bus; closing it undeclares it. Closing the bus closes it too."""
 
@@ -413,10 +421,7 @@ class Service(_Entity):
                 self._refuse(query)
         except zenoh.ZError:
             pass
-        try:
-            self._queryable.undeclare()   # its channel closes: the workers stop
-        except Exception as e:  # the session may be closing already
-            log.debug("%s: undeclare: %s", self.key, e)
+        _undeclare(self._queryable, self.key)   # its channel closes: the workers stop
         _join_all(self._threads, _JOIN_TIMEOUT)
 
 
@@ -424,10 +429,7 @@ class _Listening(_Entity):
     """An entity whose zenoh subscriber feeds a worker queue: closing undeclares it, then stops the workers."""
 
     def _close(self) -> None:
-        try:
-            self._subscriber.undeclare()
-        except Exception as e:
-            log.debug("%s: undeclare: %s", self.key, e)
+        _undeclare(self._subscriber, self.key)
         self._workers.stop()
 
 
@@ -495,10 +497,7 @@ class Publisher(_Entity):
         return True
 
     def _close(self) -> None:
-        try:
-            self._publisher.undeclare()
-        except Exception as e:
-            log.debug("%s: undeclare: %s", self.key, e)
+        _undeclare(self._publisher, self.key)
 
 
 class Token(_Entity):
@@ -510,10 +509,7 @@ class Token(_Entity):
         self._token = bus._session.liveliness().declare_token(key)
 
     def _close(self) -> None:
-        try:
-            self._token.undeclare()
-        except Exception as e:
-            log.debug("%s: undeclare: %s", self.key, e)
+        _undeclare(self._token, self.key)
 
 
 class Watch(_Listening):
@@ -591,10 +587,7 @@ class _AliveTracker:
             return self._cond.wait_for(lambda: self._count[name] > 0, timeout)
 
     def close(self) -> None:
-        try:
-            self._subscriber.undeclare()
-        except Exception as e:
-            log.debug("alive tracker: undeclare: %s", e)
+        _undeclare(self._subscriber, "alive tracker")
 
 
 # --- the bus --------------------------------------------------------------------------------------

@@ -133,13 +133,7 @@ def loads(text: str, path: str = "<text>") -> ActionScript:
 
 def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
-    except UnicodeDecodeError as e:
-        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
-    script, smap = script_from_node(yamlsafe.compose(text, str(path)), str(path))
+    script, smap = script_from_node(yamlsafe.compose(yamlsafe.read(path), str(path)), str(path))
     if script.name != path.stem:
         raise ScriptFileError(str(path), smap.line("name"),
                               f"the file of script {script.name!r} must be named {script.name}.yaml")

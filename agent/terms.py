@@ -29,62 +29,52 @@ def _check_name(name: str, what: str) -> None:
         raise ValueError(f"invalid {what} name {name!r}: letters, digits, '_' and inner '-' only")
 
 
-class Const:
-    """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
+class _Atom:
+    """What constants and variables share: a checked name, immutability and a hash computed once."""
 
     __slots__ = ("name", "_hash")
+    _TAG = ""
+    _WHAT = ""
 
     def __init__(self, name: str):
-        _check_name(name, "constant")
+        _check_name(name, self._WHAT)
         object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash(("c", name)))
+        object.__setattr__(self, "_hash", hash((self._TAG, name)))
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
 
     def __eq__(self, other):
-        return self is other or (type(other) is Const and other.name == self.name)
+        return self is other or (type(other) is type(self) and other.name == self.name)
 
     def __hash__(self):
         return self._hash
+
+    def __repr__(self):
+        return f"{type(self).__name__}({self.name!r})"
+
+    def __reduce__(self):
+        return (type(self), (self.name,))
+
+
+class Const(_Atom):
+    """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
+
+    __slots__ = ()
+    _TAG, _WHAT = "c", "constant"
 
     def __str__(self):
         return self.name
 
-    def __repr__(self):
-        return f"Const({self.name!r})"
 
-    def __reduce__(self):
-        return (Const, (self.name,))
-
-
-class Var:
+class Var(_Atom):
     """A variable, written ``?name``; in a script, a parameter."""
 
-    __slots__ = ("name", "_hash")
-
-    def __init__(self, name: str):
-        _check_name(name, "variable")
-        object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash(("v", name)))
-
-    def __setattr__(self, key, value):
-        raise AttributeError("terms are immutable")
-
-    def __eq__(self, other):
-        return self is other or (type(other) is Var and other.name == self.name)
-
-    def __hash__(self):
-        return self._hash
+    __slots__ = ()
+    _TAG, _WHAT = "v", "variable"
 
     def __str__(self):
         return "?" + self.name
-
-    def __repr__(self):
-        return f"Var({self.name!r})"
-
-    def __reduce__(self):
-        return (Var, (self.name,))
 
 
 class Compound:
@@ -135,14 +125,14 @@ def _const(name: str) -> Const:
     """A constant whose name the scanner has already matched: no second regex check."""
     c = object.__new__(Const)
     object.__setattr__(c, "name", name)
-    object.__setattr__(c, "_hash", hash(("c", name)))
+    object.__setattr__(c, "_hash", hash((Const._TAG, name)))
     return c
 
 
 def _var(name: str) -> Var:
     v = object.__new__(Var)
     object.__setattr__(v, "name", name)
-    object.__setattr__(v, "_hash", hash(("v", name)))
+    object.__setattr__(v, "_hash", hash((Var._TAG, name)))
     return v
 
 

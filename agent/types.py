@@ -157,13 +157,7 @@ def types_from_dict(data, path: str = "<types>") -> TypeSystem:
 
 def load_types(path: str | Path) -> TypeSystem:
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
-    except UnicodeDecodeError as e:
-        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
-    return types_from_dict(yamlsafe.load(text, str(path)), str(path))
+    return types_from_dict(yamlsafe.load(yamlsafe.read(path), str(path)), str(path))
 
 
 def shipped_types_path() -> Path:

@@ -12,6 +12,7 @@ file a later error comes from.
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import yaml
 
@@ -51,6 +52,16 @@ def kind(node) -> str:
 
 def is_null(node) -> bool:
     return isinstance(node, yaml.ScalarNode) and node.tag == NULL
+
+
+def read(path: Path) -> str:
+    """The text of a file, or an error naming it: unreadable, or not UTF-8."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
 
 
 def text(node, path: str, what: str) -> str:

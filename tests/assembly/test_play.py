@@ -12,9 +12,15 @@ def play(*args):
                           text=True, timeout=600)
 
 
-@pytest.mark.parametrize("mode", [[], ["--processes"]], ids=["one-process", "processes"])
+PAPER_CASES = [f"transcripts/{name}.yaml" for name in ("01-pass-the-knife", "02-squat", "03-show",
+                                                        "04-pickup-handover")]
+
+
+@pytest.mark.parametrize("mode", [["transcripts/"], ["--processes", *PAPER_CASES]], ids=["one-process", "processes"])
 def test_the_four_cases_pass(mode, tmp_path):
-    p = play("transcripts/", "--json", "--snapshots", str(tmp_path), *mode)
+    """Every transcript in one process; the paper's four with a process per component (each transcript
+    starts a fresh agent: six processes)."""
+    p = play(*mode, "--json", "--snapshots", str(tmp_path))
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)
     assert out["ok"] and len(out["transcripts"]) >= 4
