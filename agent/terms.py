@@ -304,7 +304,7 @@ def _depth(term: Term) -> int:
 
 
 def _fast_parse(text: str) -> Term | None:
-    """A scanner for well-formed input, ~20x faster than the LALR parser; None on anything doubtful.
+    """A scanner for well-formed input, beside the LALR parser; None on anything doubtful.
 
     The lark grammar stays the definition of the language: whatever this scanner does not accept
     goes to lark, which either parses it or reports the error with its place; a property test keeps

@@ -7,6 +7,7 @@ The bus itself is the ``bus`` fixture of ``tests/conftest.py``; the body without
 
 from __future__ import annotations
 
+import threading
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -46,6 +47,34 @@ def started(bus, *components):
 
 def ask(bus, component: str, kind: str, body=None, timeout: float = ASK_TIMEOUT):
     return bus.request(rpc_key(component), kind, body, timeout=timeout, require_alive=component)
+
+
+class Background:
+    """A call run on a thread of its own, for a test that acts while it blocks (a goal held in a step)."""
+
+    def __init__(self, fn, *args, **kw):
+        self._box: dict = {}
+        self._thread = threading.Thread(target=self._run, args=(fn, args, kw), daemon=True)
+        self._thread.start()
+
+    def _run(self, fn, args, kw):
+        try:
+            self._box["value"] = fn(*args, **kw)
+        except BaseException as e:          # handed to the test by result()
+            self._box["error"] = e
+
+    @property
+    def done(self) -> bool:
+        return not self._thread.is_alive()
+
+    def result(self, timeout: float = GOAL_TIMEOUT):
+        """What the call returned (or raise what it raised), once it has finished."""
+        self._thread.join(timeout)
+        if self._thread.is_alive():
+            raise TimeoutError(f"the call in the background did not finish within {timeout:g} s")
+        if "error" in self._box:
+            raise self._box["error"]
+        return self._box["value"]
 
 
 def wait_performable(bus, timeout: float = ASK_TIMEOUT) -> list[str]:

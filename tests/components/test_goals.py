@@ -3,7 +3,6 @@ effect, the conversational goals, and serving while a goal runs (with a physics-
 
 from __future__ import annotations
 
-import threading
 import time
 
 import pytest
@@ -14,7 +13,7 @@ from minidiarc.components.goals import Beliefs, GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from helpers import ask, started, submit, wait_performable
+from helpers import Background, ask, started, submit, wait_performable
 from minidiarc.sim.scripted import ScriptedBody
 from zoo import PAPER_MODS
 
@@ -148,9 +147,7 @@ def test_answer_has_nothing_to_confirm(bus, parts):
 
 def test_requests_are_served_while_a_goal_runs_and_cancel_stops_it(bus, parts, body):
     body.hold()
-    box = {}
-    t = threading.Thread(target=lambda: box.setdefault("r", submit(bus, "pass(self,brad,knife)")))
-    t.start()
+    running = Background(submit, bus, "pass(self,brad,knife)")
     assert body.entered.wait(5)
     assert submit(bus, "describeAction(self,pass)").ok       # served while pass is held in its first step
     queued = ask(bus, "goals", "submit", {"goal": "pickUp(self,knife)", "wait": False}).body
@@ -158,8 +155,8 @@ def test_requests_are_served_while_a_goal_runs_and_cancel_stops_it(bus, parts, b
     c = submit(bus, "cancel(self)")
     assert set(c.reply["cancelled"]) == {queued["id"], "g1"}
     body.release()
-    t.join(5)
-    assert box["r"].status == "cancelled" and box["r"].justification == P("cancelled(pass(self,brad,knife))")
+    r = running.result()
+    assert r.status == "cancelled" and r.justification == P("cancelled(pass(self,brad,knife))")
     later = ask(bus, "goals", "result", {"id": queued["id"], "timeout": 5}).body
     assert later["status"] == "cancelled"
     assert body.performed == ["findObj(self,knife)"]

@@ -3,7 +3,6 @@ sub-scripts with their own conditions and effects, operating conditions, failure
 
 from __future__ import annotations
 
-import threading
 import time
 
 import pytest
@@ -14,7 +13,7 @@ from minidiarc.components.goals import GoalManager
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from helpers import ask, started, wait_performable
+from helpers import Background, ask, started, wait_performable
 from minidiarc.sim.scripted import ScriptedBody
 from zoo import PAPER_MODS
 
@@ -127,14 +126,12 @@ def test_a_condition_the_body_does_not_know_is_checked_against_beliefs(bus, part
 
 def test_cancel_stops_the_run(bus, parts, body):
     body.hold()
-    box = {}
-    t = threading.Thread(target=lambda: box.setdefault("out", run(bus, "pass(self,brad,knife)")))
-    t.start()
+    running = Background(run, bus, "pass(self,brad,knife)")
     assert body.entered.wait(5)
     assert ask(bus, "sequencer", "cancel", {"id": "t1"}).body["cancelled"] == ["t1"]
     body.release()
-    t.join(5)
-    assert box["out"]["status"] == "cancelled" and box["out"]["justification"] == "cancelled(pass(self,brad,knife))"
+    out = running.result()
+    assert out["status"] == "cancelled" and out["justification"] == "cancelled(pass(self,brad,knife))"
     assert len(body.performed) == 1
 
 

@@ -58,29 +58,21 @@ TRANSCRIPT_PLACES = [
 ]
 
 
-@pytest.mark.parametrize("template,line", SCRIPT_PLACES)
-def test_a_tag_that_constructs_an_object_is_refused_anywhere_in_a_script(tmp_path, template, line):
+PLACES = ([("pass.yaml", codec.load, template, line) for template, line in SCRIPT_PLACES]
+          + [("t.yaml", load_transcript, template, line) for template, line in TRANSCRIPT_PLACES])
+
+
+@pytest.mark.parametrize("name,load,template,line", PLACES)
+def test_a_tag_that_constructs_an_object_is_refused_anywhere_in_a_script_or_transcript(tmp_path, name, load,
+                                                                                       template, line):
     marker = tmp_path / "pwned"
     for tag in dangerous_tags(marker):
-        path = tmp_path / "pass.yaml"
+        path = tmp_path / name
         path.write_text(template.replace("{TAG}", tag))
         with pytest.raises(ScriptFileError) as e:
-            codec.load(path)
+            load(path)
         assert e.value.path == str(path) and e.value.line == line, (tag, str(e.value))
         assert "tag" in e.value.problem and str(e.value).startswith(f"{path}:{line}: "), str(e.value)
-        assert not marker.exists(), f"{tag} ran"
-
-
-@pytest.mark.parametrize("template,line", TRANSCRIPT_PLACES)
-def test_a_tag_that_constructs_an_object_is_refused_anywhere_in_a_transcript(tmp_path, template, line):
-    marker = tmp_path / "pwned"
-    for tag in dangerous_tags(marker):
-        path = tmp_path / "t.yaml"
-        path.write_text(template.replace("{TAG}", tag))
-        with pytest.raises(ScriptFileError) as e:
-            load_transcript(path)
-        assert e.value.path == str(path) and e.value.line == line, (tag, str(e.value))
-        assert "tag" in e.value.problem, str(e.value)
         assert not marker.exists(), f"{tag} ran"
 
 

@@ -1,6 +1,6 @@
 """The scripted body: the real body's requests on the real bus, its outcomes by a script."""
 
-import threading
+import time
 
 import pytest
 
@@ -8,7 +8,7 @@ from minidiarc.agent.errors import RemoteError
 from minidiarc.sim.config import load_robot
 from minidiarc.sim.scripted import ScriptedBody, shipped_primitives
 
-from helpers import ask, started
+from helpers import Background, ask, started
 
 
 def test_it_announces_the_primitives_of_a_configured_robot_with_their_shipped_signatures():
@@ -39,13 +39,13 @@ def test_a_held_step_waits_until_released_or_cancelled(bus):
     body = ScriptedBody.of_robot("pr2")
     with started(bus, body):
         replies = []
-        for done, finish in enumerate((body.release, lambda: ask(bus, "body", "cancel"))):
+        for finish in (body.release, lambda: ask(bus, "body", "cancel")):
             body.hold()
-            t = threading.Thread(target=lambda: replies.append(
-                ask(bus, "body", "perform", {"step": "findObj(self,knife)"}).body))
-            t.start()
-            assert body.entered.wait(5) and len(replies) == done       # held: no reply yet
+            running = Background(ask, bus, "body", "perform", {"step": "findObj(self,knife)"})
+            assert body.entered.wait(5)
+            time.sleep(0.05)
+            assert body.performed[-1] == "findObj(self,knife)" and not running.done   # held: begun, no reply
             finish()
-            t.join(5)
+            replies.append(running.result().body)
         body.release()
     assert [(r["ok"], r["cancelled"]) for r in replies] == [(True, False), (False, True)]
