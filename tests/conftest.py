@@ -34,7 +34,7 @@ class FolderNameGuard(importlib.abc.MetaPathFinder):
 
 sys.meta_path.insert(0, FolderNameGuard())
 
-settings.register_profile("dev", max_examples=100)
+settings.register_profile("dev", max_examples=100, deadline=None)
 settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "dev"))
 
