@@ -8,6 +8,7 @@ Writing is done by hand, so files look the same whoever wrote them and ``load(du
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -47,7 +48,6 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
     for knode, vnode in node.value:
         key = yamlsafe.text(knode, path, "a key")
         if key not in _KEY_SET:
-            import difflib
             close = difflib.get_close_matches(key, KEYS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise ScriptFileError(path, yamlsafe.line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")

@@ -7,6 +7,8 @@ generator can each render it their own way. Messages name the bad value, the exp
 
 from __future__ import annotations
 
+import difflib
+
 
 class MinidiarcError(Exception):
     """Root of every error minidiarc raises on purpose."""
@@ -67,7 +69,6 @@ class UnknownNameError(TypeCheckError):
         self.kind, self.name, self.known, self.where = kind, name, tuple(known), where
         hint = ""
         if known:
-            import difflib
             close = difflib.get_close_matches(name, known, n=3)
             if close:
                 hint = f" (did you mean {', '.join(close)}?)"
