@@ -21,10 +21,11 @@ ME = SELF.name
 
 
 class GroundTruth:
-    """The world predicates of one kitchen and the robot body in it (a :class:`~minidiarc.sim.world.World`'s)."""
+    """The world predicates of one :class:`~minidiarc.sim.world.World`."""
 
-    def __init__(self, kitchen, body):
-        self.kitchen, self.body = kitchen, body
+    def __init__(self, world):
+        """``world``: a :class:`~minidiarc.sim.world.World` (its kitchen and body, read when asked)."""
+        self.world = world
         self.tests: dict[str, tuple[int, Callable[..., bool]]] = {
             "holding": (2, self.holding),
             "on": (2, self.on),
@@ -59,55 +60,58 @@ class GroundTruth:
         return test(*(a.name for a in formula.args))
 
     def facts(self) -> list[Compound]:
-        agents = (SELF,) + tuple(self.kitchen.people)
-        objects = tuple(self.kitchen.objects)
+        w = self.world
+        agents = (SELF,) + tuple(w.kitchen.people)
+        objects = tuple(w.kitchen.objects)
         candidates = []
         candidates += [pred("holding", a, o) for a in agents for o in objects]
         candidates += [pred("on", o, t) for o in objects for t in objects + ("table",) if t != o]
         candidates += [pred("within_reach", o, a) for o in objects for a in agents]
-        candidates += [pred("raised", SELF, p) for p in self.body.BODYPARTS]
+        candidates += [pred("raised", SELF, p) for p in w.body.BODYPARTS]
         candidates += [pred(p, a) for p in ("crouching", "standing") for a in agents]
-        candidates += [pred("see", a, x) for a in agents for x in objects + tuple(self.kitchen.people) if x != a]
+        candidates += [pred("see", a, x) for a in agents for x in objects + tuple(w.kitchen.people) if x != a]
         return sorted((f for f in candidates if self.holds(f)), key=str)
 
     # --- the predicates -------------------------------------------------------------------------------
 
     def holding(self, agent: str, obj: str) -> bool:
-        if obj not in self.kitchen.objects:
+        w = self.world
+        if obj not in w.kitchen.objects:
             return False
         if agent == ME:
-            return self.body.holding(obj)
-        return self.kitchen.person_holding(obj) == agent
+            return w.body.holding(obj)
+        return w.kitchen.person_holding(obj) == agent
 
     def on(self, upper: str, lower: str) -> bool:
-        k = self.kitchen
+        k = self.world.kitchen
         a, b = k.objects.get(upper), k.body_of(lower)
         if a is None or b is None or upper == lower:
             return False
         return resting_on(k.client, a, b)
 
     def within_reach(self, obj: str, agent: str) -> bool:
-        if obj not in self.kitchen.objects:
+        w = self.world
+        if obj not in w.kitchen.objects:
             return False
-        where = self.kitchen.position(obj)
+        where = w.kitchen.position(obj)
         if agent == ME:
-            return math.dist(self.body.reach_point, where) <= self.body.reach
-        person = self.kitchen.people.get(agent)
+            return math.dist(w.body.reach_point, where) <= w.body.reach
+        person = w.kitchen.people.get(agent)
         return person is not None and math.dist(person.hand, where) <= person.reach
 
     def raised(self, agent: str, part: str) -> bool:
-        return agent == ME and self.body.raised(part)
+        return agent == ME and self.world.body.raised(part)
 
     def crouching(self, agent: str) -> bool:
-        return agent == ME and self.body.crouching()
+        return agent == ME and self.world.body.crouching()
 
     def standing(self, agent: str) -> bool:
         if agent == ME:
-            return self.body.standing()
-        return agent in self.kitchen.people   # people in the scene stand
+            return self.world.body.standing()
+        return agent in self.world.kitchen.people   # people in the scene stand
 
     def see(self, agent: str, thing: str) -> bool:
-        k = self.kitchen
+        k = self.world.kitchen
         present = thing in k.objects or thing in k.people
         if agent == ME:
             return present and thing not in k.undetectable

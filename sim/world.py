@@ -61,7 +61,7 @@ class World:
         self.physics.configure()
         self.kitchen = Kitchen(self.physics, self._spec)
         self.body = self._model(self.physics, self.kitchen, self.config.base)
-        self.truth = GroundTruth(self.kitchen, self.body)
+        self.truth = GroundTruth(self)
         self.physics.step(SETTLE_STEPS)
 
     def reset(self, scene: Mapping[str, Any] | None = None) -> None:

@@ -15,12 +15,12 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from minidiarc.agent.errors import NotUnderstoodError
-from minidiarc.agent.terms import Compound, Term, Var
-from minidiarc.agent.vocabulary import SELF
+from minidiarc.agent.terms import Compound, Const, Term, Var
 
 from .lexicon import Action, Frame, Learned, Lexicon, Slot, Template
 from .tokens import NP_TYPES, Tok, np_term
 
+SELF = Const("self")
 
 _SLOT_TOKENS = {"agent": ("AGENT",), "object": ("OBJ",), "direction": ("DIR",), "bodypart": ("BODY",),
                 "thing": ("AGENT", "OBJ")}

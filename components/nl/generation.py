@@ -20,11 +20,11 @@ from minidiarc.agent.modification import (Insert, Modification, Remove,
 from minidiarc.agent.operators import Change, ModResult
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, substitute
-from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import Action, Lexicon, Slot, Template, name_words, shipped_lexicon
 from .tokens import NOT_SALIENT_AFTER
 
+SELF = Const("self")
 
 
 @dataclass

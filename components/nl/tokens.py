@@ -18,7 +18,6 @@ from typing import Callable
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.terms import Compound, Const, Term
-from minidiarc.agent.vocabulary import SELF as _SELF
 
 from .lexicon import CATEGORY_OF_TYPE, Learned, Lexicon, words_name
 
@@ -233,6 +232,7 @@ def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
         return typ, value, True
 
 
+_SELF = Const("self")
 _DROPPED = _DETERMINERS - {"that"}
 """Determiners the tokenizer drops always ("that" only when the utterance is more than that word)."""
 

@@ -1,40 +1,31 @@
-"""Shared simulated worlds: one per robot per test module, built when first asked for and rebuilt with
-reset() before each later test."""
+"""Shared simulated worlds: one per robot per test module, rebuilt with reset() before each test."""
 
 import pytest
 
 from minidiarc.sim import World
 
 
-class Worlds:
-    def __init__(self):
-        self._open: dict[str, World] = {}
+@pytest.fixture(scope="module")
+def pr2_world():
+    world = World("pr2")
+    yield world
+    world.close()
 
-    def fresh(self, robot: str) -> World:
-        world = self._open.get(robot)
-        if world is None:
-            world = self._open[robot] = World(robot)
-        else:
-            world.reset(scene={})
-        return world
 
-    def close(self) -> None:
-        for world in self._open.values():
-            world.close()
+@pytest.fixture
+def pr2(pr2_world):
+    pr2_world.reset(scene={})
+    return pr2_world
 
 
 @pytest.fixture(scope="module")
-def worlds():
-    w = Worlds()
-    yield w
-    w.close()
+def nao_world():
+    world = World("nao")
+    yield world
+    world.close()
 
 
 @pytest.fixture
-def pr2(worlds):
-    return worlds.fresh("pr2")
-
-
-@pytest.fixture
-def nao(worlds):
-    return worlds.fresh("nao")
+def nao(nao_world):
+    nao_world.reset(scene={})
+    return nao_world
