@@ -118,7 +118,7 @@ class Snapshot(MemoryCatalog):
         return live[-1][1] if live else None
 
 
-def called_version(live: list[tuple[int, int]], as_of: int | None) -> int | None:
+def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
     """The version number a script written at ``as_of`` calls, by the store's rule (the newest live version
     no newer than it, else the newest); the argument types are not looked at."""
     if not live:
@@ -301,9 +301,9 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
     reached, kept = [], []
     for user in users_of(name, catalog):
         as_of = catalog.since(user)
-        if called_version(after, as_of) == NEW:
+        if resolve(after, as_of) == NEW:
             reached.append(user)
-        elif called_version(live, as_of) == called_version(after, as_of):
+        elif resolve(live, as_of) == resolve(after, as_of):
             kept.append(user)
     frontier = list(reached)
     while frontier:
@@ -313,7 +313,7 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
             for user in users_of(n, catalog):
                 if user == name or user in reached:
                     continue
-                if called_version(n_live, catalog.since(user)) == n_live[-1][0]:
+                if resolve(n_live, catalog.since(user)) == n_live[-1][0]:
                     reached.append(user)
                     nxt.append(user)
         frontier = nxt

@@ -10,7 +10,7 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import apply_modification
 from minidiarc.agent.store import ScriptStore, shipped_db_path
-from minidiarc.components.modifier import Snapshot, called_version, reach
+from minidiarc.components.modifier import Snapshot, reach, resolve
 from minidiarc.components.nl.generation import impact
 
 from helpers import hear, robot, seed, submit
@@ -35,10 +35,10 @@ def change(cat: Snapshot, predicate: str):
     return result, decide(result.original, result.script)
 
 
-def test_the_called_version_follows_the_stores_rule():
+def test_resolve_follows_the_stores_rule():
     live = [(1, 5), (2, 9)]
-    assert [called_version(live, as_of) for as_of in (7, 9, 3, None)] == [1, 2, 2, 2]
-    assert called_version([], 4) is None
+    assert resolve(live, 7) == 1 and resolve(live, 9) == 2 and resolve(live, 3) == 2 and resolve(live, None) == 2
+    assert resolve([], 4) is None
 
 
 def test_an_overwrite_reaches_users_and_their_users():
