@@ -21,6 +21,10 @@ from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
 from .script import CONDITION_KINDS, ActionScript, CondSet, Param
 from .terms import Compound, parse_formula, parse_term
 
+compose = yamlsafe.compose
+node_to_python = yamlsafe.to_python
+"""The node reader under :func:`script_from_node`, for the formats that embed scripts (transcripts)."""
+
 KEYS = ("name", "description", "primitive", "params") + CONDITION_KINDS + ("steps",)
 _KEY_SET = frozenset(KEYS)
 

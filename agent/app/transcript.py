@@ -13,7 +13,7 @@ from pathlib import Path
 
 import yaml
 
-from minidiarc.agent import codec, yamlsafe
+from minidiarc.agent import codec
 from minidiarc.agent.errors import FormulaSyntaxError, ScriptFileError
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, parse_formula, parse_term
@@ -101,7 +101,7 @@ def load_transcript(path: str | Path) -> Transcript:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as e:
         raise ScriptFileError(path, None, f"cannot read: {e.strerror}") from None
-    root = yamlsafe.compose(text, path)
+    root = codec.compose(text, path)
     if root is None:
         raise ScriptFileError(path, 1, "the transcript is empty; expected robot, speaker and turns")
     top = _mapping(root, path, "transcript")
@@ -110,12 +110,12 @@ def load_transcript(path: str | Path) -> Transcript:
         raise ScriptFileError(path, _line(root), "transcript: missing key 'turns'")
     robot = _text(top["robot"][1], path, "robot") if "robot" in top else "pr2"
     speaker = _text(top["speaker"][1], path, "speaker") if "speaker" in top else "brad"
-    scene = yamlsafe.to_python(top["scene"][1]) if "scene" in top else {}
+    scene = codec.node_to_python(top["scene"][1]) if "scene" in top else {}
     if scene is None:
         scene = {}
     if not isinstance(scene, dict):
         raise ScriptFileError(path, _line(top["scene"][1]), "scene: expected a mapping")
-    roles = yamlsafe.to_python(top["roles"][1]) if "roles" in top else {}
+    roles = codec.node_to_python(top["roles"][1]) if "roles" in top else {}
     if not isinstance(roles, dict):
         raise ScriptFileError(path, _line(top["roles"][1]), "roles: expected a mapping of speaker: role")
     scripts = []
@@ -161,7 +161,7 @@ def _turn(node, path) -> Turn:
         _check_keys(sentries, SCRIPT_EXCERPT_KEYS, path, "script")
         if "name" not in sentries:
             raise ScriptFileError(path, _line(snode), "script: missing key 'name'")
-        script = yamlsafe.to_python(snode)
+        script = codec.node_to_python(snode)
         for key in SCRIPT_EXCERPT_KEYS[2:]:
             if key in sentries:
                 _formulas(sentries[key][1], path, f"script {key}")   # checked now, compared as text later
