@@ -17,6 +17,8 @@ from rich.console import Console
 def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--quick", action="store_true",
                         help="fewer repetitions and smaller sizes (a 20,000-script store); within 60 s")
+    parser.add_argument("--smoke", action="store_true",
+                        help="a tenth of --quick's sizes: that every family runs and reports, figures not worth quoting")
     parser.add_argument("--json", action="store_true", help="print one JSON object with every figure")
     parser.add_argument("--only", nargs="+", metavar="FAMILY",
                         help="run only these families (ops, nl, store, bus, dialogue, startup, sim, reaction)")
@@ -34,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
             err.print(line, markup=False, highlight=False, soft_wrap=True)
 
     try:
-        result = runner.run(args.quick, only=args.only, progress=progress, seed=args.seed)
+        result = runner.run(args.quick, only=args.only, progress=progress, seed=args.seed, smoke=args.smoke)
     except ValueError as e:
         err.print(f"error: {e}", markup=False)
         return 2

@@ -34,7 +34,7 @@ def _met(f: Figure) -> str:
 
 
 def table(run: Run) -> Table:
-    mode = "quick" if run.quick else "full"
+    mode = "smoke" if run.smoke else "quick" if run.quick else "full"
     m = run.machine
     t = Table(title=f"minidiarc bench ({mode}, {run.seconds:.0f} s) — {m.get('cpu') or '?'}, "
                     f"{m.get('cpus')} CPUs, Python {m.get('python')}"

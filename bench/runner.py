@@ -35,8 +35,13 @@ class Context:
     workdir: Path
     progress: Progress = lambda line: None
     seed: int = 0
+    smoke: bool = False
+    """A tenth of --quick's sizes and repetitions: that every family runs and reports (the tests), no figure
+    worth quoting."""
 
     def reps(self, full: int, quick: int) -> int:
+        if self.smoke:
+            return max(1, quick // 10)
         return quick if self.quick else full
 
 
@@ -54,13 +59,14 @@ class Family:
 @dataclass
 class Run:
     quick: bool
+    smoke: bool = False
     figures: list[Figure] = field(default_factory=list)
     errors: dict[str, str] = field(default_factory=dict)
     seconds: float = 0.0
     machine: dict = field(default_factory=dict)
 
     def to_json(self) -> dict:
-        return {"quick": self.quick, "seconds": round(self.seconds, 3), "machine": self.machine,
+        return {"quick": self.quick, "smoke": self.smoke, "seconds": round(self.seconds, 3), "machine": self.machine,
                 "errors": self.errors, "figures": [f.to_json() for f in self.figures]}
 
 
@@ -76,7 +82,7 @@ def all_specs() -> list[Spec]:
 
 
 def run(quick: bool, only: list[str] | None = None, progress: Progress = lambda line: None,
-        seed: int = 0) -> Run:
+        seed: int = 0, smoke: bool = False) -> Run:
     fams = families()
     if only:
         known = {f.name for f in fams}
@@ -85,21 +91,22 @@ def run(quick: bool, only: list[str] | None = None, progress: Progress = lambda 
             raise ValueError(f"unknown benchmark famil{'ies' if len(unknown) > 1 else 'y'} "
                              f"{', '.join(unknown)}; known: {', '.join(f.name for f in fams)}")
         fams = tuple(f for f in fams if f.name in only)
-    result = Run(quick=quick, machine=machine())
+    result = Run(quick=quick or smoke, smoke=smoke, machine=machine())
     t0 = time.perf_counter()
     workdir = Path(tempfile.mkdtemp(prefix="minidiarc-bench-"))
     try:
         with stdout_to_stderr():
-            _run_families(fams, result, workdir, progress, quick, seed)
+            _run_families(fams, result, workdir, progress, quick or smoke, seed, smoke)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     result.seconds = time.perf_counter() - t0
     return result
 
 
-def _run_families(fams, result: Run, workdir: Path, progress: Progress, quick: bool, seed: int) -> None:
+def _run_families(fams, result: Run, workdir: Path, progress: Progress, quick: bool, seed: int,
+                  smoke: bool = False) -> None:
     for fam in fams:
-        ctx = Context(quick=quick, workdir=workdir / fam.name, progress=progress, seed=seed)
+        ctx = Context(quick=quick, workdir=workdir / fam.name, progress=progress, seed=seed, smoke=smoke)
         ctx.workdir.mkdir()
         progress(f"{fam.title} ...")
         t = time.perf_counter()

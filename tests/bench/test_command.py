@@ -1,4 +1,5 @@
-"""``python -m minidiarc.bench --quick --json`` runs and reports every figure (its speed is not checked)."""
+"""``python -m minidiarc.bench --smoke --json`` (every family at a tenth of --quick's sizes) runs and reports
+every figure (its speed is not checked)."""
 
 import json
 import math
@@ -22,7 +23,7 @@ MEASURED_ALWAYS = {
 
 @pytest.fixture(scope="module")
 def quick_run():
-    proc = subprocess.run([sys.executable, "-m", "minidiarc.bench", "--quick", "--json", "--quiet"],
+    proc = subprocess.run([sys.executable, "-m", "minidiarc.bench", "--smoke", "--json", "--quiet"],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return json.loads(proc.stdout)
@@ -32,7 +33,7 @@ def test_every_declared_figure_is_reported(quick_run):
     names = [f["name"] for f in quick_run["figures"]]
     assert names == [s.name for s in runner.all_specs()]
     assert len(set(names)) == len(names)
-    assert quick_run["quick"] is True and quick_run["errors"] == {}
+    assert quick_run["quick"] is True and quick_run["smoke"] is True and quick_run["errors"] == {}
 
 
 def test_each_figure_has_a_number_or_says_why_not(quick_run):
