@@ -1,8 +1,8 @@
 """A body without physics: the robot's primitives performed by a script of outcomes.
 
 :class:`ScriptedBody` is a real component on the real bus, answering ``info``, ``perform`` and
-``cancel`` as :class:`~minidiarc.sim.body.Body` does, for the tests, docs and benchmarks that are about
-the architecture (sequencing, goals, modification, trust) and not about the simulator. Every step it is
+``cancel`` as :class:`~minidiarc.sim.body.Body` does, shipped beside it for whatever is about the
+architecture (sequencing, goals, modification, trust) and not about the simulator: today the tests. Every step it is
 asked to perform succeeds, except those the script says fail, with the reason given; it records what it
 performed and the operating conditions it was told to watch. :meth:`hold` makes the next performs wait
 until :meth:`release` (or a ``cancel``), so a test can act while a step is running.
