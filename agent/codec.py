@@ -20,6 +20,7 @@ from . import yamlsafe
 from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
 from .script import CONDITION_KINDS, ActionScript, CondSet, Param
 from .terms import Compound, parse_formula, parse_term
+from .yamlsafe import kind as _kind, line as _line, text as _scalar
 
 compose = yamlsafe.compose
 node_to_python = yamlsafe.to_python
@@ -45,58 +46,58 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
     if node is None:
         raise ScriptFileError(path, 1, "the file is empty; expected a script with at least 'name'")
     if not isinstance(node, yaml.MappingNode):
-        raise ScriptFileError(path, yamlsafe.line(node), f"expected a mapping with keys such as name, params, steps; found {yamlsafe.kind(node)}")
+        raise ScriptFileError(path, _line(node), f"expected a mapping with keys such as name, params, steps; found {_kind(node)}")
     smap = SourceMap(path)
     fields: dict[str, Any] = {}
     seen = {}
     for knode, vnode in node.value:
-        key = yamlsafe.text(knode, path, "a key")
+        key = _scalar(knode, path, "a key")
         if key not in _KEY_SET:
             close = difflib.get_close_matches(key, KEYS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise ScriptFileError(path, yamlsafe.line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
+            raise ScriptFileError(path, _line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
         if key in seen:
-            raise ScriptFileError(path, yamlsafe.line(knode), f"key {key!r} appears twice (first on line {seen[key]})")
-        seen[key] = yamlsafe.line(knode)
-        smap.lines[(key,)] = yamlsafe.line(knode)
-        fields[key] = (vnode, yamlsafe.line(vnode))
+            raise ScriptFileError(path, _line(knode), f"key {key!r} appears twice (first on line {seen[key]})")
+        seen[key] = _line(knode)
+        smap.lines[(key,)] = _line(knode)
+        fields[key] = (vnode, _line(vnode))
     if "name" not in fields:
-        raise ScriptFileError(path, yamlsafe.line(node), "missing key 'name'")
+        raise ScriptFileError(path, _line(node), "missing key 'name'")
 
     name_node = fields["name"][0]
-    name = yamlsafe.text(name_node, path, "name")
+    name = _scalar(name_node, path, "name")
     primitive = False
     if "primitive" in fields:
         pnode = fields["primitive"][0]
-        if not (isinstance(pnode, yaml.ScalarNode) and pnode.tag == yamlsafe.BOOL):
-            raise ScriptFileError(path, yamlsafe.line(pnode), f"primitive: expected true or false, found {yamlsafe.kind(pnode)}")
+        if not (isinstance(pnode, yaml.ScalarNode) and pnode.tag == "tag:yaml.org,2002:bool"):
+            raise ScriptFileError(path, _line(pnode), f"primitive: expected true or false, found {_kind(pnode)}")
         primitive = pnode.value.lower() == "true"
     description = None
     if "description" in fields:
         dnode = fields["description"][0]
-        if not yamlsafe.is_null(dnode):
-            description = yamlsafe.text(dnode, path, "description")
+        if not (isinstance(dnode, yaml.ScalarNode) and dnode.tag == "tag:yaml.org,2002:null"):
+            description = _scalar(dnode, path, "description")
 
     params = []
     if "params" in fields:
         pnode = fields["params"][0]
         for i, item in enumerate(_seq(pnode, path, "params")):
-            smap.lines[("params", i)] = yamlsafe.line(item)
+            smap.lines[("params", i)] = _line(item)
             if not (isinstance(item, yaml.MappingNode) and len(item.value) == 1):
-                raise ScriptFileError(path, yamlsafe.line(item), f"params: expected an item 'name: type', found {yamlsafe.kind(item)}")
+                raise ScriptFileError(path, _line(item), f"params: expected an item 'name: type', found {_kind(item)}")
             k, v = item.value[0]
-            pname, ptype = yamlsafe.text(k, path, "a parameter name"), yamlsafe.text(v, path, f"the type of parameter {k.value}")
+            pname, ptype = _scalar(k, path, "a parameter name"), _scalar(v, path, f"the type of parameter {k.value}")
             try:
                 params.append(Param(pname.lstrip("?"), ptype))
             except ScriptError as e:
-                raise ScriptFileError(path, yamlsafe.line(item), str(e)) from None
+                raise ScriptFileError(path, _line(item), str(e)) from None
 
     conds = {}
     for kind in CONDITION_KINDS:
         items = []
         if kind in fields:
             for i, item in enumerate(_seq(fields[kind][0], path, kind)):
-                smap.lines[(kind, i)] = yamlsafe.line(item)
+                smap.lines[(kind, i)] = _line(item)
                 items.append(_formula(item, path, kind))
         conds[kind] = CondSet(items)
 
@@ -105,34 +106,34 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
         if primitive:
             raise ScriptFileError(path, fields["steps"][1], "a primitive has no steps (remove 'steps' or 'primitive: true')")
         for i, item in enumerate(_seq(fields["steps"][0], path, "steps")):
-            smap.lines[("steps", i)] = yamlsafe.line(item)
+            smap.lines[("steps", i)] = _line(item)
             steps.append(_formula(item, path, "steps"))
     try:
         script = ActionScript(name=name, params=tuple(params), steps=tuple(steps), primitive=primitive,
                               description=description, **conds)
     except ScriptError as e:
-        raise ScriptFileError(path, yamlsafe.line(name_node), str(e)) from None
+        raise ScriptFileError(path, _line(name_node), str(e)) from None
     return script, smap
 
 
 def _seq(node, path, key):
-    if yamlsafe.is_null(node):
+    if isinstance(node, yaml.ScalarNode) and node.tag == "tag:yaml.org,2002:null":
         return []
     if not isinstance(node, yaml.SequenceNode):
-        raise ScriptFileError(path, yamlsafe.line(node), f"{key}: expected a list, found {yamlsafe.kind(node)}")
+        raise ScriptFileError(path, _line(node), f"{key}: expected a list, found {_kind(node)}")
     return node.value
 
 
 def _formula(node, path, key):
-    text = yamlsafe.text(node, path, f"an item of {key}")
+    text = _scalar(node, path, f"an item of {key}")
     try:
         return parse_formula(text)
     except FormulaSyntaxError as e:
-        raise ScriptFileError(path, yamlsafe.line(node), f"{key}: {e}") from None
+        raise ScriptFileError(path, _line(node), f"{key}: {e}") from None
 
 
 def loads(text: str, path: str = "<text>") -> ActionScript:
-    return script_from_node(yamlsafe.compose(text, path), path)[0]
+    return script_from_node(compose(text, path), path)[0]
 
 
 def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
