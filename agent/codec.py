@@ -1,37 +1,30 @@
 """The script file format (DESIGN.md) to and from :class:`ActionScript`.
 
-Reading never executes code: YAML is composed with the safe loader into nodes, and the nodes are read
-here one by one, so every error names the file, the line, what was found and what was expected. The
+Reading never executes code: :mod:`~minidiarc.agent.yamlsafe` composes the YAML into nodes, and the nodes
+are read here one by one, so every error names the file, the line, what was found and what was expected. The
 same checks serve the plain-dict form used on the bus and in the store's journal (:func:`from_dict`).
 Writing is done by hand, so files look the same whoever wrote them and ``load(dump(s)) == s``.
 """
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from . import yamlsafe
 from .errors import FormulaSyntaxError, ScriptError, ScriptFileError
 from .script import CONDITION_KINDS, ActionScript, CondSet, Param
 from .terms import Compound, parse_formula, parse_term
+from .yamlsafe import kind as _kind, line as _line, text as _scalar
 
-import re
-
-
-class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
-    """The safe loader with YAML 1.2 booleans: only true/false, so a predicate or constant named
-    ``on``, ``off``, ``yes`` or ``no`` stays a name."""
-
-
-_Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
-    for k, v in _Loader.yaml_implicit_resolvers.items()}
-for _first in "tTfF":
-    _Loader.yaml_implicit_resolvers.setdefault(_first, []).insert(
-        0, ("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")))
+compose = yamlsafe.compose
+node_to_python = yamlsafe.to_python
+"""The node reader under :func:`script_from_node`, for the formats that embed scripts (transcripts)."""
 
 KEYS = ("name", "description", "primitive", "params") + CONDITION_KINDS + ("steps",)
 _KEY_SET = frozenset(KEYS)
@@ -49,77 +42,6 @@ class SourceMap:
 
 # --- reading ----------------------------------------------------------------------------------------
 
-def _line(node) -> int:
-    return node.start_mark.line + 1
-
-
-def _scalar(node, path, what) -> str:
-    if not isinstance(node, yaml.ScalarNode) or node.tag == "tag:yaml.org,2002:null":
-        found = "nothing" if isinstance(node, yaml.ScalarNode) else _kind(node)
-        raise ScriptFileError(path, _line(node), f"{what}: expected text, found {found}")
-    return node.value
-
-
-def _kind(node) -> str:
-    if isinstance(node, yaml.MappingNode):
-        return "a mapping"
-    if isinstance(node, yaml.SequenceNode):
-        return "a list"
-    return f"{node.value!r}"
-
-
-def compose(text: str, path: str):
-    """The YAML node tree of ``text``, refusing anything but plain YAML: no tags that build objects, and no
-    aliases (``*name``): a file of aliases of aliases ("billion laughs") is a few lines that stand for
-    billions of values, and walking or copying them takes exponential time; these files never need one."""
-    try:
-        for event in yaml.parse(text, Loader=_Loader):
-            if isinstance(event, yaml.AliasEvent):
-                raise ScriptFileError(path, event.start_mark.line + 1,
-                                      f"YAML alias *{event.anchor} is not allowed in script files "
-                                      f"(write the value out in full)")
-        node = yaml.compose(text, Loader=_Loader)
-    except yaml.reader.ReaderError as e:      # a character YAML does not allow: no mark, a position
-        line = text.count("\n", 0, e.position) + 1 if isinstance(e.position, int) else None
-        char = e.character if isinstance(e.character, str) else chr(e.character)
-        raise ScriptFileError(path, line, f"not valid YAML: the character {char!r} is not allowed "
-                                          f"({e.reason})") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        raise ScriptFileError(path, mark.line + 1 if mark else None,
-                              f"not valid YAML: {getattr(e, 'problem', None) or e}") from None
-    if node is not None:
-        _refuse_tags(node, path)
-    return node
-
-
-_PLAIN_TAGS = {"tag:yaml.org,2002:" + t for t in ("str", "int", "float", "bool", "null", "map", "seq", "timestamp")}
-
-
-def _refuse_tags(node, path):
-    stack = [node]
-    while stack:
-        n = stack.pop()
-        if n.tag not in _PLAIN_TAGS:
-            raise ScriptFileError(path, _line(n), f"YAML tag {n.tag} is not allowed in script files")
-        if isinstance(n, yaml.MappingNode):
-            for k, v in n.value:
-                stack += [k, v]
-        elif isinstance(n, yaml.SequenceNode):
-            stack += n.value
-
-
-def node_to_python(node):
-    """Plain Python of a composed (and tag-checked) node."""
-    if node is None:
-        return None
-    loader = _Loader("")          # constructed from the nodes themselves: a null or empty scalar re-emitted
-    try:                          # as text did not always parse back
-        return loader.construct_document(node)
-    finally:
-        loader.dispose()
-
-
 def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
     if node is None:
         raise ScriptFileError(path, 1, "the file is empty; expected a script with at least 'name'")
@@ -131,7 +53,6 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
     for knode, vnode in node.value:
         key = _scalar(knode, path, "a key")
         if key not in _KEY_SET:
-            import difflib
             close = difflib.get_close_matches(key, KEYS, n=1)
             hint = f" (did you mean {close[0]!r}?)" if close else ""
             raise ScriptFileError(path, _line(knode), f"unknown key {key!r}{hint}; expected one of {', '.join(KEYS)}")
@@ -217,13 +138,7 @@ def loads(text: str, path: str = "<text>") -> ActionScript:
 
 def load_with_map(path: str | Path) -> tuple[ActionScript, SourceMap]:
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise ScriptFileError(str(path), None, f"cannot read: {e.strerror}") from None
-    except UnicodeDecodeError as e:
-        raise ScriptFileError(str(path), None, f"not UTF-8 text ({e.reason})") from None
-    script, smap = script_from_node(compose(text, str(path)), str(path))
+    script, smap = script_from_node(yamlsafe.compose(yamlsafe.read(path), str(path)), str(path))
     if script.name != path.stem:
         raise ScriptFileError(str(path), smap.line("name"),
                               f"the file of script {script.name!r} must be named {script.name}.yaml")
@@ -261,36 +176,33 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
         name = data["name"]
         params = tuple(_param(item) for item in data.get("params") or ())
         get = data.get
-        return ActionScript._decoded(name, params,
-                                     CondSet.of_formulas(_parse_list(get("pre"), "pre")),
-                                     CondSet.of_formulas(_parse_list(get("operating"), "operating")),
-                                     CondSet.of_formulas(_parse_list(get("post"), "post")),
-                                     CondSet.of_formulas(_parse_list(get("failure"), "failure")),
-                                     _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
-                                     get("description"))
+        return ActionScript.from_parts(name, params,
+                                       CondSet.of_formulas(_parse_list(get("pre"), "pre")),
+                                       CondSet.of_formulas(_parse_list(get("operating"), "operating")),
+                                       CondSet.of_formulas(_parse_list(get("post"), "post")),
+                                       CondSet.of_formulas(_parse_list(get("failure"), "failure")),
+                                       _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
+                                       get("description"))
     except KeyError:
         raise ScriptFileError(where, None, "missing key 'name'") from None
     except (ScriptError, FormulaSyntaxError) as e:
         raise ScriptFileError(where, None, str(e)) from None
 
 
-_PARAMS: dict[tuple[str, str], Param] = {}
-"""Checked parameters by (name, type): stores repeat the same few thousand (a Param is immutable)."""
-
-
 def _param(item) -> Param:
     if not (isinstance(item, dict) and len(item) == 1):
         raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
     (pname, ptype), = item.items()
-    key = (str(pname).lstrip("?"), ptype)
     if type(ptype) is not str:
-        return Param(*key)                  # raises the error that names it
-    p = _PARAMS.get(key)
-    if p is None:
-        if len(_PARAMS) > 1 << 16:
-            _PARAMS.clear()
-        p = _PARAMS[key] = Param(*key)
-    return p
+        return Param(str(pname).lstrip("?"), ptype)       # raises the error that names it
+    return _checked_param(str(pname).lstrip("?"), ptype)
+
+
+@lru_cache(maxsize=1 << 16)
+def _checked_param(name: str, type_: str) -> Param:
+    """One shared, checked Param per (name, type): stores repeat the same few thousand (Params are
+    immutable, and a failed check is not cached)."""
+    return Param(name, type_)
 
 
 def _parse_list(value, key) -> tuple:

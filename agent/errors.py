@@ -7,6 +7,8 @@ generator can each render it their own way. Messages name the bad value, the exp
 
 from __future__ import annotations
 
+import difflib
+
 
 class MinidiarcError(Exception):
     """Root of every error minidiarc raises on purpose."""
@@ -67,7 +69,6 @@ class UnknownNameError(TypeCheckError):
         self.kind, self.name, self.known, self.where = kind, name, tuple(known), where
         hint = ""
         if known:
-            import difflib
             close = difflib.get_close_matches(name, known, n=3)
             if close:
                 hint = f" (did you mean {', '.join(close)}?)"
@@ -94,7 +95,7 @@ class NoMatchError(ModificationError):
 
     def __init__(self, what: str, wanted: str, script: str, candidates: tuple[str, ...] = ()):
         self.what, self.wanted, self.script, self.candidates = what, wanted, script, tuple(candidates)
-        listed = f"; it has: {', '.join(candidates)}" if candidates else f"; it has none"
+        listed = f"; it has: {', '.join(candidates)}" if candidates else "; it has none"
         super().__init__(f"no {what} of {script} matches {wanted}{listed}")
 
 
@@ -143,18 +144,6 @@ class BusTimeoutError(BusError, TimeoutError):
     def __init__(self, key: str, timeout: float):
         self.key, self.timeout = key, timeout
         super().__init__(f"no reply on {key} within {timeout:g} s")
-
-
-class ComponentGoneError(BusTimeoutError):
-    """The component that should answer is not alive (its liveliness token is missing or vanished)."""
-
-    def __init__(self, component: str, key: str, timeout: float = 0.0):
-        self.component = component
-        BusTimeoutError.__init__(self, key, timeout)
-        self.args = (f"{component} is not responding (no live component behind {key})",)
-
-    def __str__(self) -> str:
-        return self.args[0]
 
 
 class RemoteError(BusError):

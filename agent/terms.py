@@ -29,62 +29,52 @@ def _check_name(name: str, what: str) -> None:
         raise ValueError(f"invalid {what} name {name!r}: letters, digits, '_' and inner '-' only")
 
 
-class Const:
-    """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
+class _Atom:
+    """What constants and variables share: a checked name, immutability and a hash computed once."""
 
     __slots__ = ("name", "_hash")
+    _TAG = ""
+    _WHAT = ""
 
     def __init__(self, name: str):
-        _check_name(name, "constant")
+        _check_name(name, self._WHAT)
         object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash(("c", name)))
+        object.__setattr__(self, "_hash", hash((self._TAG, name)))
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
 
     def __eq__(self, other):
-        return self is other or (type(other) is Const and other.name == self.name)
+        return self is other or (type(other) is type(self) and other.name == self.name)
 
     def __hash__(self):
         return self._hash
+
+    def __repr__(self):
+        return f"{type(self).__name__}({self.name!r})"
+
+    def __reduce__(self):
+        return (type(self), (self.name,))
+
+
+class Const(_Atom):
+    """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
+
+    __slots__ = ()
+    _TAG, _WHAT = "c", "constant"
 
     def __str__(self):
         return self.name
 
-    def __repr__(self):
-        return f"Const({self.name!r})"
 
-    def __reduce__(self):
-        return (Const, (self.name,))
-
-
-class Var:
+class Var(_Atom):
     """A variable, written ``?name``; in a script, a parameter."""
 
-    __slots__ = ("name", "_hash")
-
-    def __init__(self, name: str):
-        _check_name(name, "variable")
-        object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash(("v", name)))
-
-    def __setattr__(self, key, value):
-        raise AttributeError("terms are immutable")
-
-    def __eq__(self, other):
-        return self is other or (type(other) is Var and other.name == self.name)
-
-    def __hash__(self):
-        return self._hash
+    __slots__ = ()
+    _TAG, _WHAT = "v", "variable"
 
     def __str__(self):
         return "?" + self.name
-
-    def __repr__(self):
-        return f"Var({self.name!r})"
-
-    def __reduce__(self):
-        return (Var, (self.name,))
 
 
 class Compound:
@@ -135,14 +125,14 @@ def _const(name: str) -> Const:
     """A constant whose name the scanner has already matched: no second regex check."""
     c = object.__new__(Const)
     object.__setattr__(c, "name", name)
-    object.__setattr__(c, "_hash", hash(("c", name)))
+    object.__setattr__(c, "_hash", hash((Const._TAG, name)))
     return c
 
 
 def _var(name: str) -> Var:
     v = object.__new__(Var)
     object.__setattr__(v, "name", name)
-    object.__setattr__(v, "_hash", hash(("v", name)))
+    object.__setattr__(v, "_hash", hash((Var._TAG, name)))
     return v
 
 
@@ -252,18 +242,6 @@ def unify(a: Term, b: Term, binding: dict[Var, Term] | None = None) -> dict[Var,
     return theta
 
 
-def resolve(term: Term, theta: Mapping[Var, Term]) -> Term:
-    """Apply a unifier fully (bindings may chain)."""
-    if type(term) is Var:
-        seen = term
-        while type(seen) is Var and seen in theta:
-            seen = theta[seen]
-        return seen if type(seen) is not Compound else resolve(seen, theta)
-    if type(term) is Compound and term.args:
-        return Compound(term.functor, tuple(resolve(a, theta) for a in term.args))
-    return term
-
-
 def _walk_var(t: Term, theta):
     while type(t) is Var and t in theta:
         t = theta[t]
@@ -326,7 +304,7 @@ def _depth(term: Term) -> int:
 
 
 def _fast_parse(text: str) -> Term | None:
-    """A scanner for well-formed input, ~20x faster than the LALR parser; None on anything doubtful.
+    """A scanner for well-formed input, beside the LALR parser; None on anything doubtful.
 
     The lark grammar stays the definition of the language: whatever this scanner does not accept
     goes to lark, which either parses it or reports the error with its place; a property test keeps
@@ -382,33 +360,30 @@ def _fast_parse(text: str) -> Term | None:
     return result
 
 
-_NAME = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
-_FLAT = re.compile(rf"({_NAME})\((\??{_NAME}(?:,\??{_NAME})*)?\)\Z")
-"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``."""
+NAME_PATTERN = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
+"""A constant's, variable's or functor's name, as a regular expression to build others from."""
 
-_ATOMS: dict[str, Term] = {}
-"""Constants and variables by their text, shared by every flat compound parsed (terms are immutable)."""
+FLAT_COMPOUND = re.compile(rf"({NAME_PATTERN})\((\??{NAME_PATTERN}(?:,\??{NAME_PATTERN})*)?\)\Z")
+"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``;
+group 1 is the functor, group 2 the arguments' texts joined by commas."""
 
 
-def _atom(text: str) -> Term:
-    t = _ATOMS.get(text)
-    if t is None:
-        if len(_ATOMS) > 1 << 16:      # bounded: a stream of new names cannot grow it without limit
-            _ATOMS.clear()
-        t = _ATOMS[text] = _var(text[1:]) if text[0] == "?" else _const(text)
-    return t
+@lru_cache(maxsize=1 << 16)
+def atom(text: str) -> Term:
+    """The constant or variable (``?name``) of a text already known to match :data:`NAME_PATTERN`: one
+    shared value per name for every flat compound parsed (terms are immutable)."""
+    return _var(text[1:]) if text[0] == "?" else _const(text)
 
 
 def _flat_parse(text: str) -> Compound | None:
     """The commonest formulas, with one regex match that checks every name; None for anything else."""
-    m = _FLAT.match(text)
+    m = FLAT_COMPOUND.match(text)
     if m is None:
         return None
     functor, args = m.groups()
     if not args:
         return _compound(functor, ())
-    get = _ATOMS.get
-    return _compound(functor, tuple([get(a) or _atom(a) for a in args.split(",")]))
+    return _compound(functor, tuple([atom(a) for a in args.split(",")]))
 
 
 @lru_cache(maxsize=1 << 16)

@@ -10,29 +10,21 @@ answer follows from where things came to rest, not from a flag set by a primitiv
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import Compound, Const, is_ground, is_negation, pred
+from minidiarc.agent.vocabulary import SELF
+from minidiarc.sim.contact import resting_on
 
-if TYPE_CHECKING:  # only for annotations: truth reads a world, it does not build one
-    from minidiarc.sim.world import World
-
-SELF = "self"
-
-
-def resting_on(client, upper: int, lower: int) -> bool:
-    """``upper`` touches ``lower`` from above: a contact whose normal on ``lower`` points up."""
-    for cp in client.getContactPoints(bodyA=upper, bodyB=lower):
-        if cp[7][2] > 0.7 and cp[8] < 0.005:
-            return True
-    return False
+ME = SELF.name
 
 
 class GroundTruth:
     """The world predicates of one :class:`~minidiarc.sim.world.World`."""
 
-    def __init__(self, world: "World"):
+    def __init__(self, world):
+        """``world``: a :class:`~minidiarc.sim.world.World` (its kitchen and body, read when asked)."""
         self.world = world
         self.tests: dict[str, tuple[int, Callable[..., bool]]] = {
             "holding": (2, self.holding),
@@ -86,7 +78,7 @@ class GroundTruth:
         w = self.world
         if obj not in w.kitchen.objects:
             return False
-        if agent == SELF:
+        if agent == ME:
             return w.body.holding(obj)
         return w.kitchen.person_holding(obj) == agent
 
@@ -102,25 +94,25 @@ class GroundTruth:
         if obj not in w.kitchen.objects:
             return False
         where = w.kitchen.position(obj)
-        if agent == SELF:
+        if agent == ME:
             return math.dist(w.body.reach_point, where) <= w.body.reach
         person = w.kitchen.people.get(agent)
         return person is not None and math.dist(person.hand, where) <= person.reach
 
     def raised(self, agent: str, part: str) -> bool:
-        return agent == SELF and self.world.body.raised(part)
+        return agent == ME and self.world.body.raised(part)
 
     def crouching(self, agent: str) -> bool:
-        return agent == SELF and self.world.body.crouching()
+        return agent == ME and self.world.body.crouching()
 
     def standing(self, agent: str) -> bool:
-        if agent == SELF:
+        if agent == ME:
             return self.world.body.standing()
         return agent in self.world.kitchen.people   # people in the scene stand
 
     def see(self, agent: str, thing: str) -> bool:
         k = self.world.kitchen
         present = thing in k.objects or thing in k.people
-        if agent == SELF:
+        if agent == ME:
             return present and thing not in k.undetectable
         return agent in k.people and present and thing != agent
