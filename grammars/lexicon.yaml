@@ -89,6 +89,7 @@ constants:
   andy: {type: agent, words: [andy]}
   tyler: {type: agent, words: [tyler]}
   dempster: {type: agent, words: [dempster]}
+  shafer: {type: agent, words: [shafer]}
   laura: {type: agent, words: [laura]}
   knife: {type: object, words: [knife]}
   mug: {type: object, words: [mug]}

@@ -11,6 +11,7 @@ constants:
   andy: agent
   tyler: agent
   dempster: agent
+  shafer: agent
   laura: agent
   knife: object
   mug: object

@@ -64,9 +64,13 @@ class SimThread:
     def __exit__(self, *exc) -> None:
         self.close()
 
+    def _make(self, *args: Any, **kwargs: Any):
+        """Build what the thread owns (a subclass may own another kind of world)."""
+        return World(*args, **kwargs)
+
     def _run(self, ready: Future, world_args, world_kwargs) -> None:
         try:
-            world = World(*world_args, **world_kwargs)
+            world = self._make(*world_args, **world_kwargs)
         except BaseException as e:  # handed to the constructor's caller, not lost
             self._closed = True
             ready.set_exception(e)

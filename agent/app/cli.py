@@ -203,6 +203,8 @@ def _play(args, json_out) -> int:
     results = []
     for t in transcripts:
         def open_session(t=t):
+            if t.team is not None:
+                return _open_team_transcript(t, args.processes)
             return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
                                  processes=args.processes, fresh=True, roles=t.roles or None)
         snapshots = Path(args.snapshots) if args.snapshots else None
@@ -220,6 +222,14 @@ def _play(args, json_out) -> int:
         console.print(f"transcripts: {passed} passed, {len(results) - passed} failed "
                       f"({checks_ok} checks passed, {checks_bad} failed)", markup=False)
     return 0 if passed == len(results) else 1
+
+
+def _open_team_transcript(t, processes: bool):
+    from dataclasses import replace
+    from minidiarc.agent.app.team_dialogue import TeamDialogue
+    team = replace(t.team, scene=t.scene, speaker=t.speaker)
+    return TeamDialogue.open(team, scripts=t.scripts, facts=t.facts, processes=processes, fresh=True,
+                             roles=t.roles or None)
 
 
 def cmd_repl(args) -> int:

@@ -29,6 +29,7 @@ class Reply:
     ok: bool
     status: str
     justification: Compound | None = None
+    robot: str | None = None          # in a team: the robot that answered
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,8 @@ from __future__ import annotations
 import json
 import logging
 import os
+import subprocess
+import sys
 import threading
 import time
 from dataclasses import dataclass, field
@@ -30,9 +32,10 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from minidiarc.agent import vocabulary as V
-from minidiarc.agent.bus import Bus, free_port, loopback_config, open_router
-from minidiarc.agent.component import Component, ComponentProcess, rpc_key, run_component_process
-from minidiarc.agent.errors import BusError, MinidiarcError
+from minidiarc.agent.bus import (Bus, check_loopback_endpoint, config_from_file, free_port, loopback_config,
+                                 open_router)
+from minidiarc.agent.component import Component, ComponentProcess, rpc_key
+from minidiarc.agent.errors import BusConfigError, BusError, MinidiarcError
 from minidiarc.agent.messages import Message
 from minidiarc.agent.terms import Compound, parse_term
 
@@ -106,6 +109,30 @@ def component_from_env(name: str | None = None) -> Component:
     except json.JSONDecodeError as e:
         raise BusError(f"{CONFIG_ENV} is not JSON: {e}") from None
     return build_component(name or config.get("component", ""), config)
+
+
+def spawn_component(factory: str, agent: str, name: str, env: Mapping[str, str], *, connect: str | None = None,
+                    zenoh_file: str | None = None, wait: float = 30.0) -> ComponentProcess:
+    """Start component ``name`` of ``agent`` in a process of its own (subprocess, never fork): a client of
+    the loopback router at ``connect``, or a session opened with the user's ``zenoh_file``."""
+    argv = [sys.executable, "-m", "minidiarc.agent.component", factory, "--agent", agent, "--name", name]
+    if zenoh_file is not None:
+        argv += ["--zenoh-config", str(zenoh_file)]
+    elif connect is not None:
+        argv += ["--connect", check_loopback_endpoint(connect), "--wait", str(wait)]
+    else:
+        raise BusError(f"component {name}: give the router to connect to or a zenoh config file")
+    popen = subprocess.Popen(argv, env=dict(env), stdin=subprocess.DEVNULL)
+    return ComponentProcess(popen, name, agent)
+
+
+def zenoh_file_and_config(zenoh_config):
+    """A ``zenoh_config`` argument (a file's path, a zenoh Config, or None) as (path or None, Config or None)."""
+    if zenoh_config is None:
+        return None, None
+    if isinstance(zenoh_config, (str, os.PathLike)):
+        return str(zenoh_config), config_from_file(zenoh_config)
+    return None, zenoh_config
 
 
 def initial_facts(robot: str, facts: Iterable[Compound | str] = ()) -> list[str]:
@@ -190,12 +217,19 @@ class Agent:
         config = {"robot": robot, "db": str(db_dir), "scene": dict(scene or {}),
                   "facts": initial_facts(robot, facts), "pace": pace if pace is not None or not gui else 1.0,
                   "gui": gui, "roles": initial_roles(robot, roles)}
-        if processes:
+        zfile, zconf = zenoh_file_and_config(zenoh_config)
+        if processes and zconf is not None and zfile is None:
+            raise BusConfigError("with processes, give the zenoh config as a file: each component's "
+                                 "process opens its session with it")
+        if processes and zfile is not None:
+            bus = Bus(agent, zconf)
+            config["zenoh_file"] = zfile
+        elif processes:
             port = free_port()
             bus = open_router(port, agent=agent)
             config["router"] = port
         else:
-            bus = Bus(agent, zenoh_config if zenoh_config is not None else loopback_config())
+            bus = Bus(agent, zconf if zconf is not None else loopback_config())
         self = cls(bus, config, processes)
         try:
             if processes:
@@ -222,7 +256,9 @@ class Agent:
     def _spawn(self, name: str) -> ComponentProcess:
         env = dict(os.environ)
         env[CONFIG_ENV] = json.dumps({**self.config, "component": name})
-        return run_component_process(FACTORY, self.bus.agent, self.config["router"], name=name, env=env)
+        if self.config.get("zenoh_file"):
+            return spawn_component(FACTORY, self.bus.agent, name, env, zenoh_file=self.config["zenoh_file"])
+        return spawn_component(FACTORY, self.bus.agent, name, env, connect=f"tcp/127.0.0.1:{self.config['router']}")
 
     def wait_primitives(self, timeout: float = 30.0) -> list[str]:
         """Wait until the action database knows what the body can perform; return those names."""

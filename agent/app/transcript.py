@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
@@ -18,7 +19,10 @@ from minidiarc.agent.errors import FormulaSyntaxError, ScriptFileError
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, parse_formula, parse_term
 
-TOP_KEYS = ("robot", "speaker", "scene", "scripts", "facts", "roles", "turns")
+if TYPE_CHECKING:
+    from minidiarc.agent.app.team import TeamConfig
+
+TOP_KEYS = ("robot", "robots", "skills", "speaker", "scene", "scripts", "facts", "roles", "turns")
 TURN_KEYS = ("say", "speaker", "goal", "reply", "script", "world", "belief")
 SCRIPT_EXCERPT_KEYS = ("name", "params", "steps", "pre", "operating", "post", "failure")
 
@@ -45,6 +49,7 @@ class Transcript:
     scripts: tuple[ActionScript, ...] = ()
     facts: tuple[Compound, ...] = ()
     roles: dict = field(default_factory=dict)
+    team: "TeamConfig | None" = None       # ``robots:`` (and ``skills:``) in place of ``robot:``
 
     @property
     def name(self) -> str:
@@ -109,6 +114,7 @@ def load_transcript(path: str | Path) -> Transcript:
     if "turns" not in top:
         raise ScriptFileError(path, _line(root), "transcript: missing key 'turns'")
     robot = _text(top["robot"][1], path, "robot") if "robot" in top else "pr2"
+    team = _team(top, path)
     speaker = _text(top["speaker"][1], path, "speaker") if "speaker" in top else "brad"
     scene = codec.node_to_python(top["scene"][1]) if "scene" in top else {}
     if scene is None:
@@ -129,7 +135,26 @@ def load_transcript(path: str | Path) -> Transcript:
     if not isinstance(tnode, yaml.SequenceNode) or not tnode.value:
         raise ScriptFileError(path, _line(tnode), "turns: expected a non-empty list of turns")
     turns = tuple(_turn(item, path) for item in tnode.value)
-    return Transcript(path, robot, speaker, turns, scene, tuple(scripts), facts, roles)
+    return Transcript(path, robot, speaker, turns, scene, tuple(scripts), facts, roles, team)
+
+
+def _team(top: dict, path: str):
+    """``robots: {dempster: nao, shafer: nao}`` and ``skills: shared|own`` as a team, or None."""
+    from minidiarc.agent.app.team import team_config
+    if "robots" not in top:
+        if "skills" in top:
+            raise ScriptFileError(path, _line(top["skills"][0]), "skills: only a team (robots:) has skills to share")
+        return None
+    knode, node = top["robots"]
+    if "robot" in top:
+        raise ScriptFileError(path, _line(knode), "robots: give either robot (one) or robots (a team), not both")
+    data = {"robots": codec.node_to_python(node)}
+    if "skills" in top:
+        data["skills"] = codec.node_to_python(top["skills"][1])
+    try:
+        return team_config(data, path)
+    except ScriptFileError as e:
+        raise ScriptFileError(path, _line(node), e.problem) from None
 
 
 def _turn(node, path) -> Turn:

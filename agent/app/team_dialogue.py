@@ -1,0 +1,140 @@
+"""A conversation with a team: who each utterance is for, and who answers.
+
+A robot's name at the start or end of an utterance addresses it ("shafer, do a squat", "do a squat
+shafer"); otherwise it goes to the robot this speaker last addressed (the team's first robot before
+that); "hello shafer" addresses and greets. A name at the end without a comma may be an argument
+("do the dance with shafer"): it addresses only when the whole utterance is not understood and the
+rest is.
+Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
+robot (``standing(shafer)``); each is put to that robot as ``self``.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from minidiarc.agent import codec, vocabulary as V
+from minidiarc.agent.errors import MinidiarcError
+from minidiarc.agent.script import ActionScript
+from minidiarc.agent.terms import Compound, parse_term
+from minidiarc.agent.app.addressing import address, proper
+from minidiarc.agent.app.dialogue import Reply
+from minidiarc.agent.app.team import Team, TeamConfig, as_robot, names_in, prepare_stores
+
+
+class TeamDialogue:
+    def __init__(self, team: Team, scratch: Path | None = None):
+        self.team = team
+        self._scratch = scratch
+        self._last: dict[str, str] = {}
+        self.answered: str = team.robots[0]
+        """The robot that answered last (whose store a transcript's ``script:`` check reads)."""
+
+    @classmethod
+    def open(cls, team: TeamConfig, *, scripts: Iterable[ActionScript] = (), facts: Iterable = (),
+             processes: bool = False, fresh: bool = False, roles: Mapping[str, str] | None = None,
+             db: str | Path | None = None, **options) -> "TeamDialogue":
+        """Start the team. ``fresh``: scratch copies of the store (``db`` or the shipped scripts) with
+        ``scripts`` added, removed on :meth:`close`."""
+        scratch = Path(tempfile.mkdtemp(prefix="minidiarc-team-")) if fresh or scripts else None
+        base = Path(db) if db is not None else (Path(team.db) if team.db else None)
+        try:
+            stores = prepare_stores(team, base, scratch, scripts)
+            running = Team.start(team, stores, facts=facts, roles=roles, processes=processes, **options)
+        except BaseException:
+            if scratch is not None:
+                shutil.rmtree(scratch, ignore_errors=True)
+            raise
+        return cls(running, scratch)
+
+    @property
+    def robots(self) -> list[str]:
+        return self.team.robots
+
+    def current(self, speaker: str) -> str:
+        return self._last.get(speaker, self.robots[0])
+
+    # --- talking ------------------------------------------------------------------------------------
+
+    def say(self, text: str, speaker: str = "brad", robot: str | None = None) -> Reply:
+        """``robot`` addresses the utterance as a name in it would (``minidiarc say --robot``)."""
+        speaker = speaker.lower()
+        if robot is not None and robot.lower() not in self.robots:
+            return Reply(f"There is no robot called {proper(robot)} here.", None, False, "unknown-robot")
+        a = address(text, self.robots)
+        listener = self.current(speaker)
+        to, said = None, text
+        if a.unknown:
+            if a.greeting or (not self._understood(listener, text, speaker)
+                              and self._understood(listener, a.text, speaker)):
+                return Reply(f"There is no robot called {proper(a.unknown)} here.", None, False, "unknown-robot")
+        elif a.robot and a.trailing and (self._understood(listener, text, speaker)
+                                         or not self._understood(a.robot, a.text, speaker)):
+            pass   # the name is an argument: "do the dance with shafer"
+        elif a.robot or a.greeting:
+            to, said = a.robot, a.text
+        to = (robot.lower() if robot else None) or to or listener
+        self._last[speaker] = to
+        self.answered = to
+        if a.greeting and not a.unknown:
+            return Reply(f"{proper(to)}: Hello, {proper(speaker)}.", None, True, V.Status.SUCCEEDED.value, robot=to)
+        try:
+            out = self.team.agent(to).hear(said, speaker)
+        except MinidiarcError:
+            return Reply(f"{proper(to)} is not responding.", None, False, "not-responding", robot=to)
+        goal = parse_term(out["goal"]) if out.get("goal") else None
+        just = parse_term(out["justification"]) if out.get("justification") else None
+        return Reply(f"{proper(to)}: {out['text']}", goal, bool(out.get("ok")), out.get("status", ""), just,
+                     robot=to)
+
+    def _understood(self, robot: str, text: str, speaker: str) -> bool:
+        try:
+            self.team.agent(robot).call(V.NL, "parse", {"speaker": speaker, "text": text}, timeout=5.0)
+            return True
+        except MinidiarcError:
+            return False
+
+    def cancel(self) -> None:
+        for r in self.robots:
+            try:
+                self.team.agent(r).call(V.GOALS, "cancel", {})
+            except MinidiarcError:
+                pass
+
+    # --- looking ----------------------------------------------------------------------------------------
+
+    def _who(self, formula: Compound) -> tuple[str, Compound]:
+        named = names_in(formula, self.robots)
+        robot = named[0] if named else self.answered
+        return robot, as_robot(formula, robot)
+
+    def holds(self, formula: Compound) -> bool:
+        robot, f = self._who(formula)
+        return self.team.agent(robot).world(f)
+
+    def believes(self, formula: Compound) -> bool:
+        robot, f = self._who(formula)
+        return self.team.agent(robot).believes(f)
+
+    def script(self, name: str, robot: str | None = None) -> ActionScript | None:
+        found = self.team.agent(robot or self.answered).call(V.ACTIONDB, "lookup", {"name": name}).body
+        return codec.from_dict(found["script"]) if found.get("found") else None
+
+    def snapshot(self, path: Path) -> None:
+        self.team.agent(self.robots[0]).snapshot(path)
+
+    def close(self) -> None:
+        try:
+            self.team.stop()
+        finally:
+            if self._scratch is not None:
+                shutil.rmtree(self._scratch, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
