@@ -125,10 +125,12 @@ def _wait_for_interrupt() -> None:
 
 
 def cmd_up(args) -> int:
-    from minidiarc.agent.bus import config_from_file
     from minidiarc.agent.app.launcher import Agent
-    zconf = config_from_file(args.zenoh_config) if args.zenoh_config else None
-    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf,
+    if args.team:
+        return _up_team(args)
+    if args.no_bodies or args.listen:
+        return fail("--no-bodies and --listen are for a team (--team FILE)")
+    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
                         agent=args.agent)
     try:
         where = f"router tcp/127.0.0.1:{agent.config['router']}" if args.processes else "one process"
@@ -140,13 +142,137 @@ def cmd_up(args) -> int:
     return 0
 
 
+# --- teams: up --team, component bodies|store, router, say ----------------------------------------------
+
+def _stop_on_signals():
+    import signal
+    import threading
+    stop = threading.Event()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, lambda *_: stop.set())
+    return stop
+
+
+def _up_team(args) -> int:
+    from minidiarc.agent.bus import Bus, config_from_file
+    from minidiarc.agent.app.team import TEAM_AGENT, load_team
+    from minidiarc.agent.app.team_dialogue import TeamDialogue, TeamFront
+    team = load_team(args.team)
+    if args.listen and args.zenoh_config:
+        return fail("give --listen (the team's own router) or --zenoh-config FILE, not both")
+    dialogue = TeamDialogue.open(team, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
+                                 listen=args.listen or "tcp/127.0.0.1:7447", bodies=not args.no_bodies)
+    front_bus = None
+    try:
+        hub = dialogue.team.hub
+        front_bus = hub if hub is not None else Bus(TEAM_AGENT, config_from_file(args.zenoh_config))
+        front = TeamFront(dialogue)
+        front.start(front_bus)
+        where = dialogue.team.endpoint or f"the network of {args.zenoh_config}"
+        console.print(f"minidiarc team {', '.join(dialogue.robots)} ({'processes' if args.processes else 'one process'}, "
+                      f"skills {team.skills}) is up on {where}; Ctrl-C stops it", markup=False, soft_wrap=True)
+        try:
+            _wait_for_interrupt()
+        finally:
+            front.stop()
+    finally:
+        if front_bus is not None and front_bus is not dialogue.team.hub:
+            front_bus.close()
+        dialogue.close()
+    return 0
+
+
+def _component_host(args) -> int:
+    from minidiarc.agent.app.team import HOSTS, load_team, serve_host
+    if not args.team:
+        return fail(f"the component {args.name} is a team's: give --team FILE")
+    if bool(args.connect) == bool(args.zenoh_config):
+        return fail("give exactly one of --connect tcp/127.0.0.1:PORT (the team's router) or --zenoh-config FILE")
+    team = load_team(args.team)
+    from minidiarc.agent.app.team import prepare_stores
+    dbs = {r: str(d) for r, d in prepare_stores(team, Path(args.db) if args.db else None, None).items()}
+    where = {"file": args.zenoh_config} if args.zenoh_config else {"connect": args.connect}
+    stop = _stop_on_signals()
+    console.print(f"the {args.name} of team {', '.join(team.robots)} are up; Ctrl-C stops them", markup=False,
+                  soft_wrap=True)
+    serve_host(args.name, {"team": team.to_json(), "zenoh": where, "dbs": dbs}, stop)
+    return 0
+
+
+def _router_bus(listen: list[str], connect: list[str]):
+    """A router session on the endpoints given: loopback ones through the project's checked config; any
+    other (a deployment across machines) as the user asked, still without multicast scouting."""
+    import json
+    import tempfile
+    from minidiarc.agent.bus import Bus, config_from_file, loopback_config
+    from minidiarc.agent.errors import BusConfigError
+    try:
+        return Bus("router", loopback_config("router", listen=listen, connect=connect))
+    except BusConfigError:
+        if all(e.startswith(("tcp/127.", "tcp/localhost:", "unixsock-stream/")) for e in listen + connect):
+            raise
+    conf = {"mode": "router", "listen": {"endpoints": listen}, "connect": {"endpoints": connect},
+            "scouting": {"multicast": {"enabled": False}, "delay": 0}}
+    with tempfile.NamedTemporaryFile("w", suffix=".json5", delete=False) as f:
+        json.dump(conf, f)
+    try:
+        return Bus("router", config_from_file(f.name))
+    finally:
+        os.unlink(f.name)
+
+
+def cmd_router(args) -> int:
+    stop = _stop_on_signals()
+    with _router_bus(args.listen, args.connect):
+        console.print(f"zenoh router listening on {', '.join(args.listen)}"
+                      + (f", connected to {', '.join(args.connect)}" if args.connect else "")
+                      + "; Ctrl-C stops it", markup=False, soft_wrap=True)
+        while not stop.wait(0.2):
+            pass
+    return 0
+
+
+def cmd_say(args) -> int:
+    from minidiarc.agent import vocabulary as V
+    from minidiarc.agent.bus import Bus, client_config, config_from_file
+    from minidiarc.agent.component import rpc_key
+    from minidiarc.agent.errors import BusError, BusTimeoutError
+    from minidiarc.agent.app.team import FRONT, TEAM_AGENT
+    zconf = config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
+    speaker = args.speaker.lower()
+    try:
+        bus = Bus(TEAM_AGENT, zconf)
+    except BusError:
+        where = args.zenoh_config or args.connect
+        return fail(f"nothing answers at {where}: is a team ('minidiarc up --team FILE') running there?")
+    with bus:
+        try:
+            out = bus.request(rpc_key(FRONT), "say", {"text": args.text, "speaker": speaker, "robot": args.robot},
+                              timeout=args.timeout, require_alive=FRONT).body
+        except BusTimeoutError:
+            if not args.robot:
+                raise
+            out = None
+        if out is None:   # no team here: one agent, named by --robot
+            with Bus(args.robot, zconf) as agent_bus:
+                out = agent_bus.request(rpc_key(V.NL), "hear", {"text": args.text, "speaker": speaker,
+                                                                 "timeout": args.timeout},
+                                        timeout=args.timeout + 5.0, require_alive=V.NL).body
+    console.print(out["text"], markup=False, soft_wrap=True)
+    return 0 if out.get("ok") else 1
+
+
 def cmd_component(args) -> int:
     import threading
     from minidiarc.agent.bus import Bus, client_config, config_from_file
     from minidiarc.agent.component import serve_component
     from minidiarc.agent.app.launcher import BUILDERS, build_component, initial_facts
+    from minidiarc.agent.app.team import HOSTS
+    if args.name in HOSTS:
+        return _component_host(args)
     if args.name not in BUILDERS:
-        return fail(f"unknown component {args.name!r}; components: {', '.join(BUILDERS)}")
+        return fail(f"unknown component {args.name!r}; components: {', '.join(BUILDERS)}, "
+                    f"and a team's {' and '.join(HOSTS)}")
     if bool(args.connect) == bool(args.zenoh_config):
         return fail("give exactly one of --connect tcp/127.0.0.1:PORT (the agent's router) or --zenoh-config FILE")
     config = {"robot": args.robot, "facts": initial_facts(args.robot)}
@@ -232,6 +358,14 @@ def _open_team_transcript(t, processes: bool):
                              roles=t.roles or None)
 
 
+def _open_repl_team(args):
+    from minidiarc.agent.app.team import load_team
+    from minidiarc.agent.app.team_dialogue import TeamDialogue
+    if args.gui:
+        raise MinidiarcError("--gui shows one robot's scene; a team's repl runs headless")
+    return TeamDialogue.open(load_team(args.team), db=args.db, processes=args.processes)
+
+
 def cmd_repl(args) -> int:
     import signal
     from minidiarc.agent.app.dialogue import Dialogue
@@ -241,7 +375,8 @@ def cmd_repl(args) -> int:
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
-        dialogue = Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
+        dialogue = _open_repl_team(args) if args.team else \
+            Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
     finally:
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     with dialogue:
@@ -258,7 +393,7 @@ def cmd_bench(args) -> int:
 # --- the table ----------------------------------------------------------------------------------------
 
 COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up": cmd_up,
-            "component": cmd_component, "parse": cmd_parse, "play": cmd_play, "repl": cmd_repl, "bench": cmd_bench}
+            "component": cmd_component, "router": cmd_router, "say": cmd_say, "parse": cmd_parse, "play": cmd_play, "repl": cmd_repl, "bench": cmd_bench}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -287,7 +422,12 @@ def build_parser() -> argparse.ArgumentParser:
     u.add_argument("--processes", action="store_true", help="each component in its own OS process")
     u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     u.add_argument("--agent", default="robot", help="the agent's name on the bus")
-    u.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file of your own (one process)")
+    u.add_argument("--zenoh-config", metavar="FILE",
+                   help="a zenoh config file of your own, for every session (spawned components too)")
+    u.add_argument("--team", metavar="FILE", help="a team of robots (YAML: robots, skills, speaker, scene, db)")
+    u.add_argument("--listen", metavar="EP", help="a team's router endpoint (default tcp/127.0.0.1:7447)")
+    u.add_argument("--no-bodies", action="store_true",
+                   help="a team's bodies run elsewhere ('minidiarc component bodies --team FILE')")
 
     r = sub.add_parser("repl", help="talk to the robot on the simulated body")
     r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
@@ -296,6 +436,19 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")
     r.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
     r.add_argument("--processes", action="store_true", help="each component in its own OS process")
+    r.add_argument("--team", metavar="FILE", help="talk to a team of robots (YAML: robots, skills, ...)")
+
+    ro = sub.add_parser("router", help="a zenoh router alone, for components spread over machines")
+    ro.add_argument("--listen", action="append", required=True, metavar="EP", help="an endpoint to listen on")
+    ro.add_argument("--connect", action="append", default=[], metavar="EP", help="another router to join")
+
+    sa = sub.add_parser("say", help="one utterance to a running team or agent; prints the reply")
+    sa.add_argument("text", metavar="TEXT")
+    sa.add_argument("--robot", metavar="NAME", help="the robot (or agent) addressed")
+    sa.add_argument("--speaker", default="brad", help="who is talking")
+    sa.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file (a client of the team's router)")
+    sa.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="EP", help="the team's loopback router")
+    sa.add_argument("--timeout", type=float, default=600.0, help="seconds to wait for the reply")
 
     pl = sub.add_parser("play", help="run transcripts; non-zero if any check fails")
     pl.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
@@ -314,7 +467,9 @@ def build_parser() -> argparse.ArgumentParser:
     add_arguments(b)
 
     c = sub.add_parser("component", help="run one component, joining an agent elsewhere")
-    c.add_argument("name", metavar="NAME", help="actiondb, modifier, goals, sequencer or body")
+    c.add_argument("name", metavar="NAME", help="actiondb, modifier, goals, sequencer, body, nl; "
+                                                 "a team's bodies or store (with --team)")
+    c.add_argument("--team", metavar="FILE", help="the team file (for bodies and store)")
     c.add_argument("--agent", default="robot", help="the agent's name on the bus")
     c.add_argument("--connect", metavar="EP", help="the agent's router, tcp/127.0.0.1:PORT")
     c.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file of your own")

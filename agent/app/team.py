@@ -218,14 +218,13 @@ def prepare_stores(team: TeamConfig, base: Path | None, scratch: Path | None,
     names = list(team.robots)
     if scratch is None:
         if base is None:
-            from minidiarc.components.actiondb import default_db_dir
-            base = default_db_dir("team-" + "-".join(names)) if team.skills == "shared" else None
-        if team.skills == "shared":
-            return {n: Path(base) for n in names}
-        if base is not None:
-            return {n: Path(base) / n for n in names}
-        from minidiarc.components.actiondb import default_db_dir
-        return {n: default_db_dir(n) for n in names}
+            base = Path.home() / ".local" / "share" / "minidiarc" / ("team-" + "-".join(names))
+        dirs = {n: Path(base) if team.skills == "shared" else Path(base) / n for n in names}
+        for d in set(dirs.values()):
+            if not d.is_dir() or not any(d.glob("*.yaml")):
+                copy_store(shipped_db_path(), d)
+            _agent_types(d, names)
+        return dirs
     scripts = list(scripts)
     dirs = {}
     for key in (["team"] if team.skills == "shared" else names):
@@ -255,7 +254,7 @@ class Team:
         self.team, self.stores, self.processes, self.zenoh_file = team, stores, processes, zenoh_file
         self.agents: dict[str, Agent] = {}
         self.hub: Bus | None = None
-        self.port: int | None = None
+        self.endpoint: str | None = None
         self.hosts: dict[str, ComponentProcess | list] = {}
         self._scene = None
         self._shared: list[SharedStore] = []
@@ -268,17 +267,18 @@ class Team:
     @classmethod
     def start(cls, team: TeamConfig, stores: Mapping[str, Path], *, facts: Iterable = (),
               roles: Mapping[str, str] | None = None, processes: bool = False,
-              zenoh_config: str | os.PathLike | None = None, bodies: bool = True,
+              zenoh_config: str | os.PathLike | None = None, listen: str | None = None, bodies: bool = True,
               pace: float | None = None, ready_timeout: float = 90.0) -> "Team":
-        """Start every robot. ``zenoh_config``: a file every session opens with (else a loopback router
-        of the team's own); ``bodies=False``: the scene runs elsewhere (``minidiarc component bodies``)."""
+        """Start every robot. ``zenoh_config``: a file every session opens with; else the team's own
+        router listens on ``listen`` (a loopback endpoint; default a free port) and every session is its
+        client. ``bodies=False``: the scene runs elsewhere (``minidiarc component bodies``)."""
         zfile = str(zenoh_config) if zenoh_config is not None else None
         self = cls(team, dict(stores), processes, zfile)
         facts = list(facts)
         try:
             if zfile is None:
-                self.port = free_port()
-                self.hub = open_router(self.port, agent=TEAM_AGENT)
+                self.endpoint = listen or f"tcp/127.0.0.1:{free_port()}"
+                self.hub = open_router(self.endpoint, agent=TEAM_AGENT)
             configs = {r: _robot_config(team, r, self.stores[r], facts, roles, pace) for r in team.robots}
             for r in team.robots:
                 self.agents[r] = Agent(self._bus(r), configs[r], processes)
@@ -294,13 +294,13 @@ class Team:
         return self
 
     def _zenoh(self):
-        return config_from_file(self.zenoh_file) if self.zenoh_file else client_config(self.port)
+        return config_from_file(self.zenoh_file) if self.zenoh_file else client_config(self.endpoint)
 
     def _bus(self, robot: str) -> Bus:
         return Bus(robot, self._zenoh())
 
     def _where(self) -> dict:
-        return {"file": self.zenoh_file} if self.zenoh_file else {"connect": f"tcp/127.0.0.1:{self.port}"}
+        return {"file": self.zenoh_file} if self.zenoh_file else {"connect": self.endpoint}
 
     def _start_here(self, configs: dict, bodies: bool) -> None:
         parts = build_host_parts(self.team, {r: a.bus for r, a in self.agents.items()},

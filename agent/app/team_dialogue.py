@@ -13,16 +13,19 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 from typing import Iterable, Mapping
 
-from minidiarc.agent import codec, vocabulary as V
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.component import Component
 from minidiarc.agent.errors import MinidiarcError
+from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, parse_term
+from minidiarc.agent.terms import Compound
 from minidiarc.agent.app.addressing import address, proper
-from minidiarc.agent.app.dialogue import Reply
-from minidiarc.agent.app.team import Team, TeamConfig, as_robot, names_in, prepare_stores
+from minidiarc.agent.app.dialogue import Dialogue, Reply
+from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
 class TeamDialogue:
@@ -30,6 +33,8 @@ class TeamDialogue:
         self.team = team
         self._scratch = scratch
         self._last: dict[str, str] = {}
+        self.views = {r: Dialogue(a, Path(a.config["db"])) for r, a in team.agents.items()}
+        """Each robot's own dialogue (never closed by itself: the team stops the agents)."""
         self.answered: str = team.robots[0]
         """The robot that answered last (whose store a transcript's ``script:`` check reads)."""
 
@@ -81,14 +86,10 @@ class TeamDialogue:
         self.answered = to
         if a.greeting and not a.unknown:
             return Reply(f"{proper(to)}: Hello, {proper(speaker)}.", None, True, V.Status.SUCCEEDED.value, robot=to)
-        try:
-            out = self.team.agent(to).hear(said, speaker)
-        except MinidiarcError:
+        reply = self.views[to].say(said, speaker)
+        if reply.status == "error":    # its language component or goal manager did not answer
             return Reply(f"{proper(to)} is not responding.", None, False, "not-responding", robot=to)
-        goal = parse_term(out["goal"]) if out.get("goal") else None
-        just = parse_term(out["justification"]) if out.get("justification") else None
-        return Reply(f"{proper(to)}: {out['text']}", goal, bool(out.get("ok")), out.get("status", ""), just,
-                     robot=to)
+        return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
 
     def _understood(self, robot: str, text: str, speaker: str) -> bool:
         try:
@@ -120,11 +121,14 @@ class TeamDialogue:
         return self.team.agent(robot).believes(f)
 
     def script(self, name: str, robot: str | None = None) -> ActionScript | None:
-        found = self.team.agent(robot or self.answered).call(V.ACTIONDB, "lookup", {"name": name}).body
-        return codec.from_dict(found["script"]) if found.get("found") else None
+        return self.views[robot or self.answered].script(name)
 
-    def snapshot(self, path: Path) -> None:
-        self.team.agent(self.robots[0]).snapshot(path)
+    def __getattr__(self, name: str):
+        """The other views (scripts, versions, history, last change, beliefs, facts, snapshot) are those
+        of the robot that answered last."""
+        if name.startswith("_") or name in ("views", "answered", "team"):
+            raise AttributeError(name)
+        return getattr(self.views[self.answered], name)
 
     def close(self) -> None:
         try:
@@ -138,3 +142,25 @@ class TeamDialogue:
 
     def __exit__(self, *exc):
         self.close()
+
+
+class TeamFront(Component):
+    """A running team's door for one-off utterances (``minidiarc say``): ``say`` {``text``, ``speaker``,
+    ``robot`` (optional)} -> {``text``, ``robot``, ``ok``, ``status``, ``goal``}, with the team's addressing
+    (who each speaker last addressed is remembered here)."""
+
+    name = FRONT
+    workers = 16
+
+    def __init__(self, dialogue: TeamDialogue, name: str | None = None):
+        super().__init__(name)
+        self.dialogue = dialogue
+
+    def requests(self):
+        return {"say": self.say}
+
+    def say(self, msg: Message):
+        robot = msg.field("robot", (str, type(None)), None)
+        reply = self.dialogue.say(msg.text("text"), msg.field("speaker", str, "brad") or "brad", robot)
+        return {"text": reply.text, "robot": reply.robot, "ok": reply.ok, "status": reply.status,
+                "goal": str(reply.goal) if reply.goal is not None else None}
