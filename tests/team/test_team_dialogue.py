@@ -1,0 +1,94 @@
+"""A team of two Naos in one process: shared skills under concurrent change, undo across robots,
+a name of no robot, and a robot whose components die."""
+
+import threading
+
+import pytest
+
+from minidiarc.agent.app.team import TeamConfig
+from minidiarc.agent.app.team_dialogue import TeamDialogue
+from minidiarc.agent.terms import parse_term
+
+NAOS = TeamConfig({"dempster": "nao", "shafer": "nao"})
+LOWER = "When you do a squat make sure you lower your arms after you stand up."
+STAND_FIRST = "When you do a squat make sure you stand up before you raise your arms."
+
+
+@pytest.fixture
+def team():
+    d = TeamDialogue.open(NAOS, fresh=True, roles={"laura": "supervisor"})
+    try:
+        yield d
+    finally:
+        d.close()
+
+
+def steps(team, robot, name="squat"):
+    return [str(s) for s in team.script(name, robot).steps]
+
+
+def test_two_speakers_changing_one_script_through_two_robots_at_once_lose_no_update(team):
+    start = threading.Barrier(2)
+    replies = {}
+
+    def speak(speaker, text):
+        start.wait()
+        replies[speaker] = team.say(text, speaker)
+
+    threads = [threading.Thread(target=speak, args=("brad", f"dempster, {LOWER}")),
+               threading.Thread(target=speak, args=("laura", f"shafer, {STAND_FIRST}"))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(60)
+    assert replies["brad"].ok and replies["brad"].robot == "dempster", replies["brad"].text
+    assert replies["laura"].ok and replies["laura"].robot == "shafer", replies["laura"].text
+    for robot in ("dempster", "shafer"):        # one store: both see both changes
+        got = steps(team, robot)
+        assert sorted(got) == sorted(["standUp(?act)", "raise(?act,arms)", "crouch(?act)", "standUp(?act)",
+                                      "lower(?act,arms)"]), got
+    records = [r for r in team.history("squat") if (r.get("meta") or {}).get("speaker")]
+    assert sorted(r["meta"]["speaker"] for r in records) == ["brad", "laura"]
+
+
+def test_a_change_through_one_robot_is_undone_through_the_other(team):
+    assert team.say(f"dempster, {LOWER}", "brad").ok
+    assert "lower(?act,arms)" in steps(team, "shafer")
+    r = team.say("shafer, undo that", "brad")
+    assert r.ok and r.text.startswith("Shafer: "), r.text
+    assert steps(team, "dempster") == ["raise(?act,arms)", "crouch(?act)", "standUp(?act)"]
+
+
+def test_only_a_supervisor_changes_a_shared_skill_whichever_robot_hears_it(team):
+    r = team.say(f"shafer, {LOWER}", "tyler")
+    assert not r.ok and r.text.startswith("Shafer: ")
+    assert "lower(?act,arms)" not in steps(team, "dempster")
+
+
+def test_a_name_of_no_robot_here_changes_nothing(team):
+    before = (team.history(), sorted(map(str, team.facts())))
+    for text in (f"kasper, {LOWER}", "hello kasper", "Do a squat, kasper."):
+        r = team.say(text, "brad")
+        assert r.text == "There is no robot called Kasper here." and not r.ok
+    assert team.say(LOWER, "brad", robot="kasper").text == "There is no robot called Kasper here."
+    assert (team.history(), sorted(map(str, team.facts()))) == before
+    assert team.current("brad") == "dempster"        # nor who brad is talking to
+
+
+def test_each_speaker_keeps_talking_to_the_robot_they_last_addressed(team):
+    assert team.say("shafer, raise your arms", "brad").robot == "shafer"
+    assert team.say("crouch down", "tyler").robot == "dempster"
+    assert team.say("lower your arms", "brad").robot == "shafer"
+    assert team.holds(parse_term("crouching(dempster)")) and team.holds(parse_term("not(raised(shafer,arms))"))
+    assert team.believes(parse_term("crouching(dempster)"))
+    assert not team.believes(parse_term("crouching(shafer)"))
+
+
+def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_serving(team):
+    team.team.kill("shafer", "nl")
+    team.team.kill("shafer", "goals")
+    r = team.say("shafer, do a squat", "brad")
+    assert r.text == "Shafer is not responding." and not r.ok
+    r = team.say("dempster, do a squat", "brad")
+    assert r.ok and r.text.startswith("Dempster: "), r.text
+    assert team.holds(parse_term("raised(dempster,arms)"))

@@ -1,0 +1,57 @@
+"""Team files and the transcript's robots: key: checked, with errors that say what and where."""
+
+import pytest
+
+from minidiarc.agent.app.team import as_robot, load_team, names_in, team_config
+from minidiarc.agent.app.transcript import load_transcript
+from minidiarc.agent.errors import ScriptFileError
+from minidiarc.agent.terms import parse_term
+
+
+def test_a_team_file(tmp_path):
+    p = tmp_path / "team.yaml"
+    p.write_text("robots:\n  dempster: nao\n  arm: {kind: pr2, place: [-0.65, 0.4, 0.0]}\nskills: own\n")
+    t = load_team(p)
+    assert dict(t.robots) == {"dempster": "nao", "arm": "pr2"} and t.skills == "own"
+    assert t.places == {"arm": (-0.65, 0.4, 0.0)}
+
+
+@pytest.mark.parametrize("data, words", [
+    ({"robots": {}}, "robots: expected a mapping"),
+    ({"robots": {"shafer": "r2d2"}}, "unknown kind 'r2d2'"),
+    ({"robots": {"body": "nao"}}, "cannot name a robot"),
+    ({"robots": {"shafer": {"kind": "nao", "place": [1, 2]}}}, "place must be [x, y, yaw]"),
+    ({"robots": {"shafer": "nao"}, "skills": "mine"}, "skills: expected shared or own"),
+    ({"robots": {"shafer": "nao"}, "robot": "nao"}, "unknown key 'robot'"),
+])
+def test_bad_teams_say_what_is_wrong(data, words):
+    with pytest.raises(ScriptFileError) as e:
+        team_config(data, "team.yaml")
+    assert words in str(e.value) and str(e.value).startswith("team.yaml")
+
+
+def test_a_transcript_names_its_team(tmp_path):
+    p = tmp_path / "t.yaml"
+    p.write_text("robots: {dempster: nao, shafer: nao}\nskills: own\nturns:\n  - say: hello\n")
+    t = load_transcript(p)
+    assert dict(t.team.robots) == {"dempster": "nao", "shafer": "nao"} and t.team.skills == "own"
+
+
+@pytest.mark.parametrize("text, line, words", [
+    ("robot: nao\nrobots: {a: nao}\nturns:\n  - say: hi\n", 2, "either robot (one) or robots"),
+    ("robots: {a: dalek}\nturns:\n  - say: hi\n", 1, "unknown kind 'dalek'"),
+    ("robot: nao\nskills: own\nturns:\n  - say: hi\n", 2, "only a team"),
+])
+def test_bad_team_transcripts_name_the_line(tmp_path, text, line, words):
+    p = tmp_path / "t.yaml"
+    p.write_text(text)
+    with pytest.raises(ScriptFileError) as e:
+        load_transcript(p)
+    assert e.value.line == line and words in str(e.value)
+
+
+def test_formulas_naming_a_robot_are_put_to_it_as_self():
+    f = parse_term("holding(shafer,ball)")
+    assert str(as_robot(f, "shafer")) == "holding(self,ball)"
+    assert str(as_robot(parse_term("see(dempster,shafer)"), "shafer")) == "see(dempster,self)"
+    assert names_in(parse_term("see(dempster,shafer)"), ["shafer", "dempster"]) == ["dempster", "shafer"]
