@@ -51,7 +51,7 @@ from minidiarc.components.actiondb import ActionDB
 log = logging.getLogger(__name__)
 
 SKILLS = ("shared", "own")
-TEAM_KEYS = ("robots", "skills", "speaker", "scene", "db")
+TEAM_KEYS = ("robots", "skills", "speaker", "scene", "db", "roles")
 ROBOT_KEYS = ("kind", "place")
 PER_ROBOT = (V.MODIFIER, V.GOALS, V.SEQUENCER, V.NL)
 """The components each robot runs on its own; the bodies and the action databases run in two hosts."""
@@ -74,15 +74,18 @@ class TeamConfig:
     speaker: str = "brad"
     scene: Mapping[str, Any] = field(default_factory=dict)
     db: str | None = None
+    roles: Mapping[str, str] = field(default_factory=dict)   # speaker: role, over the robots' own
 
     def to_json(self) -> dict:
         return {"robots": dict(self.robots), "places": {k: list(v) for k, v in self.places.items()},
-                "skills": self.skills, "speaker": self.speaker, "scene": dict(self.scene), "db": self.db}
+                "skills": self.skills, "speaker": self.speaker, "scene": dict(self.scene), "db": self.db,
+                "roles": dict(self.roles)}
 
     @classmethod
     def from_json(cls, d: Mapping) -> "TeamConfig":
         return cls(dict(d["robots"]), {k: tuple(v) for k, v in (d.get("places") or {}).items()},
-                   d.get("skills", "shared"), d.get("speaker", "brad"), dict(d.get("scene") or {}), d.get("db"))
+                   d.get("skills", "shared"), d.get("speaker", "brad"), dict(d.get("scene") or {}), d.get("db"),
+                   dict(d.get("roles") or {}))
 
 
 def team_config(data: Any, where: str) -> TeamConfig:
@@ -127,7 +130,11 @@ def team_config(data: Any, where: str) -> TeamConfig:
         raise ScriptFileError(where, None, "scene: expected a mapping")
     speaker = data.get("speaker", "brad")
     db = data.get("db")
-    return TeamConfig(kinds, places, skills, str(speaker).lower(), scene, str(db) if db is not None else None)
+    roles = data.get("roles") or {}
+    if not isinstance(roles, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in roles.items()):
+        raise ScriptFileError(where, None, "roles: expected a mapping of speaker: role, such as {laura: supervisor}")
+    return TeamConfig(kinds, places, skills, str(speaker).lower(), scene, str(db) if db is not None else None,
+                      {k.lower(): v for k, v in roles.items()})
 
 
 def load_team(path: str | os.PathLike) -> TeamConfig:
@@ -201,13 +208,12 @@ class SharedActionDB(ActionDB):
 
 def _agent_types(db: Path, robots: Iterable[str]) -> None:
     """Declare the robots as agents in a store's types file, so scripts may name them."""
+    from minidiarc.agent.types import load_types
     path = db / "types.yaml"
-    src = path if path.is_file() else shipped_db_path() / "types.yaml"
-    data = yaml.safe_load(src.read_text(encoding="utf-8")) or {}
-    constants = data.setdefault("constants", {})
-    missing = [r for r in robots if r not in constants]
+    data = load_types(path if path.is_file() else shipped_db_path() / "types.yaml").to_dict()
+    missing = [r for r in robots if r not in data["constants"]]
     if missing:
-        constants.update({r: "agent" for r in missing})
+        data["constants"].update({r: "agent" for r in missing})
         path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
 
 
@@ -279,6 +285,7 @@ class Team:
             if zfile is None:
                 self.endpoint = listen or f"tcp/127.0.0.1:{free_port()}"
                 self.hub = open_router(self.endpoint, agent=TEAM_AGENT)
+            roles = {**team.roles, **(roles or {})} or None
             configs = {r: _robot_config(team, r, self.stores[r], facts, roles, pace) for r in team.robots}
             for r in team.robots:
                 self.agents[r] = Agent(self._bus(r), configs[r], processes)
