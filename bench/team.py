@@ -114,7 +114,8 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
     answered = sum(len(v) for v in lat.values())
     failed = [f for r in results for f in r["failed"]]
     span = max(r.get("last", wall) for r in results)
-    return {"lat": lat, "rate": answered / span, "answered": answered, "failed": failed,
+    due = {kind: [x for r in results for x in r["due"][kind]] for kind in ("change", "describe", "ask")}
+    return {"lat": lat, "due": due, "rate": answered / span, "answered": answered, "failed": failed,
             "sent": sum(r["sent"] for r in results), "rss": rss}
 
 

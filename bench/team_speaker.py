@@ -44,7 +44,8 @@ def main(argv=None) -> int:
     p.add_argument("--duration", type=float, required=True)
     args = p.parse_args(argv)
     robots = args.robots.split(",")
-    out = {"speaker": args.speaker, "latency": {"change": [], "describe": [], "ask": []}, "failed": [], "sent": 0}
+    out = {"speaker": args.speaker, "latency": {"change": [], "describe": [], "ask": []}, "failed": [], "sent": 0,
+           "due": {"change": [], "describe": [], "ask": []}}
     with Bus(TEAM_AGENT, client_config(args.connect, wait=30.0)) as bus:
         bus.wait_alive(FRONT, timeout=30.0)
         print("ready", flush=True)
@@ -69,6 +70,7 @@ def main(argv=None) -> int:
             done = time.perf_counter()
             if ok:
                 out["latency"][kind].append(done - due)
+                out["due"][kind].append(due - go)
             else:
                 out["failed"].append(reply.get("text", "")[:200])
             out["last"] = done - go
