@@ -189,8 +189,11 @@ def _component_host(args) -> int:
     if bool(args.connect) == bool(args.zenoh_config):
         return fail("give exactly one of --connect tcp/127.0.0.1:PORT (the team's router) or --zenoh-config FILE")
     team = load_team(args.team)
-    from minidiarc.agent.app.team import prepare_stores
-    dbs = {r: str(d) for r, d in prepare_stores(team, Path(args.db) if args.db else None, None).items()}
+    dbs = {}
+    if args.name == "store":
+        from minidiarc.agent.app.team import prepare_stores
+        base = Path(args.db) if args.db else (Path(team.db) if team.db else None)
+        dbs = {r: str(d) for r, d in prepare_stores(team, base, None).items()}
     where = {"file": args.zenoh_config} if args.zenoh_config else {"connect": args.connect}
     stop = _stop_on_signals()
     console.print(f"the {args.name} of team {', '.join(team.robots)} are up; Ctrl-C stops them", markup=False,

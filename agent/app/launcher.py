@@ -5,10 +5,11 @@
 
 - **one process** (the default): every component on one shared loopback session that listens nowhere;
 - **one process per component** (``processes=True``): the launcher opens a router session on
-  ``tcp/127.0.0.1:<free port>`` and spawns each component with
-  :func:`~minidiarc.agent.component.run_component_process` (``subprocess``, never fork) as a zenoh client
-  of it. A component's configuration (robot, store, scene, facts) reaches the child as JSON in the
-  environment variable :data:`CONFIG_ENV`, read by :func:`component_from_env`.
+  ``tcp/127.0.0.1:<free port>`` and spawns each component with :func:`spawn_component` (``subprocess``,
+  never fork) as a zenoh client of it -- or, given a zenoh config *file*, opens its own session and every
+  child's with that file (a deployment's routers). A component's configuration (robot, store, scene,
+  facts) reaches the child as JSON in the environment variable :data:`CONFIG_ENV`, read by
+  :func:`component_from_env`.
 
 Either way the launcher's own session talks to the components exactly as they talk to each other:
 :meth:`Agent.submit` is a ``submit`` request to the goal manager, :meth:`Agent.world` a ``holds`` request

@@ -133,7 +133,8 @@ def team_config(data: Any, where: str) -> TeamConfig:
     roles = data.get("roles") or {}
     if not isinstance(roles, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in roles.items()):
         raise ScriptFileError(where, None, "roles: expected a mapping of speaker: role, such as {laura: supervisor}")
-    return TeamConfig(kinds, places, skills, str(speaker).lower(), scene, str(db) if db is not None else None,
+    return TeamConfig(kinds, places, skills, str(speaker).lower(), scene,
+                      str(Path(str(db)).expanduser()) if db is not None else None,
                       {k.lower(): v for k, v in roles.items()})
 
 

@@ -1,0 +1,74 @@
+"""The team's command line as a user runs it: `up --team` and `say` in processes of their own, and
+`repl --team` at a terminal."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from minidiarc.agent.bus import free_port
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "assembly"))
+from test_repl import Terminal  # noqa: E402
+
+
+def cli(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", *args], capture_output=True, text=True,
+                          timeout=120, **kw)
+
+
+@pytest.fixture
+def team_file(tmp_path):
+    f = tmp_path / "team.yaml"
+    f.write_text(f"robots: {{dempster: nao, shafer: nao}}\ndb: {tmp_path / 'db'}\n")
+    return f
+
+
+def test_up_a_team_and_say_to_it(team_file, tmp_path):
+    ep = f"tcp/127.0.0.1:{free_port()}"
+    up = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", "--team", str(team_file),
+                           "--listen", ep], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, text=True)
+    try:
+        line = ""
+        while "is up" not in line:
+            line = up.stdout.readline()
+            assert line, "the team did not come up"
+        r = cli("say", "hello shafer", "--connect", ep)
+        assert (r.returncode, r.stdout) == (0, "Shafer: Hello, Brad.\n"), r.stderr
+        r = cli("say", "When you do a squat make sure you lower your arms after you stand up.", "--robot",
+                "dempster", "--connect", ep)
+        assert r.returncode == 0 and r.stdout.startswith("Dempster: Ok."), r.stdout + r.stderr
+        r = cli("say", "do a squat", "--connect", ep)                 # brad last addressed shafer... then dempster
+        assert r.returncode == 0 and r.stdout == "Dempster: Ok.\n", r.stdout + r.stderr
+        r = cli("say", "describe how to do a squat", "--speaker", "tyler", "--robot", "shafer", "--connect", ep)
+        assert r.returncode == 0 and "and I lower my arms." in r.stdout         # the shared store, at once
+        r = cli("say", "kasper, do a squat", "--connect", ep)
+        assert (r.returncode, r.stdout) == (1, "There is no robot called Kasper here.\n")
+        r = cli("say", "blorp", "--connect", ep)
+        assert r.returncode == 1 and r.stdout.startswith("Dempster: Sorry, I don't understand")
+    finally:
+        up.terminate()
+        assert up.wait(30) == 0
+    assert "lower(?act,arms)" in (tmp_path / "db" / "squat.yaml").read_text()      # the team's store, kept
+    r = cli("say", "hello", "--connect", ep)
+    assert r.returncode == 1 and r.stderr.startswith("error: nothing answers at"), r.stderr
+
+
+def test_the_repl_talks_to_a_team(team_file, tmp_path):
+    env = dict(os.environ, XDG_STATE_HOME=str(tmp_path / "state"), COLUMNS="200", TERM="dumb")
+    t = Terminal([sys.executable, "-m", "minidiarc.agent.app.cli", "repl", "--team", str(team_file)], env)
+    try:
+        t.read_until(r"brad> ")
+        t.type("hello shafer\n")
+        assert "Shafer: Hello, Brad." in t.read_until(r"brad> ")
+        t.type("do a squat\n")
+        assert "Shafer: Ok." in t.read_until(r"brad> ")
+        t.type("/world\n")
+        assert "standing(self)" in t.read_until(r"brad> ")
+        t.type("\x04")
+        assert t.proc.wait(timeout=30) == 0
+    finally:
+        t.close()
