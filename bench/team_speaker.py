@@ -1,6 +1,7 @@
 """One speaker of the team load benchmark, in a process of its own (``python -m minidiarc.bench.team_speaker``).
 
-It connects to a running team's router, prints ``ready``, waits for ``go`` on stdin, then says its
+It connects to a running team's router, says one untimed round of its utterances (the first of each
+kind loads what it needs once), prints ``ready``, waits for ``go`` on stdin, then says its
 utterances to the team's front at a fixed rate: a change (insert), a description, a change back (remove),
 a question, each addressed by name to the next robot in turn. Its own script ``drill_K`` is the one it
 changes, so every change it asks for changes something. Latency runs from the *scheduled* moment of
@@ -48,6 +49,9 @@ def main(argv=None) -> int:
            "due": {"change": [], "describe": [], "ask": []}}
     with Bus(TEAM_AGENT, client_config(args.connect, wait=30.0)) as bus:
         bus.wait_alive(FRONT, timeout=30.0)
+        warm = utterances(args.index, robots)
+        for _ in range(4):          # one untimed round: the first of each kind loads what it needs once
+            bus.request(rpc_key(FRONT), "say", {"text": next(warm)[1], "speaker": args.speaker}, timeout=60.0)
         print("ready", flush=True)
         if sys.stdin.readline().strip() != "go":
             return 1

@@ -163,6 +163,9 @@ def _up_team(args) -> int:
     dialogue = TeamDialogue.open(team, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
                                  listen=args.listen or "tcp/127.0.0.1:7447", bodies=not args.no_bodies)
     front_bus = None
+    import gc
+    gc.freeze()     # what startup built (lexicon, grammars, stores, scenes) lives as long as the team: no full
+    #                 collection needs to walk it again
     try:
         hub = dialogue.team.hub
         front_bus = hub if hub is not None else Bus(TEAM_AGENT, config_from_file(args.zenoh_config))
