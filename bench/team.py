@@ -57,7 +57,8 @@ def _rss_mb(pid: int) -> float:
     raise RuntimeError(f"no VmRSS for process {pid}")
 
 
-def _stop(procs) -> None:
+def stop_processes(procs) -> None:
+    """SIGTERM each, then wait (SIGKILL after 15 s)."""
     for p in procs:
         if p.poll() is None:
             p.terminate()
@@ -109,7 +110,7 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
         wall = time.perf_counter() - t0
         rss = _rss_mb(up.pid)
     finally:
-        _stop(speakers + [up])
+        stop_processes(speakers + [up])
     lat = {kind: [x for r in results for x in r["latency"][kind]] for kind in ("change", "describe", "ask")}
     answered = sum(len(v) for v in lat.values())
     failed = [f for r in results for f in r["failed"]]

@@ -61,7 +61,30 @@ class VersionInfo:
         return self.meta.get("time")
 
 
-class Dialogue:
+class Conversation:
+    """What a conversation owns: what it started (``_stop``) and a scratch directory, both ended by
+    :meth:`close`."""
+
+    _scratch: Path | None = None
+
+    def _stop(self) -> None:  # pragma: no cover - every subclass defines it
+        raise NotImplementedError
+
+    def close(self) -> None:
+        try:
+            self._stop()
+        finally:
+            if self._scratch is not None:
+                shutil.rmtree(self._scratch, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+class Dialogue(Conversation):
     def __init__(self, agent: Agent, db: Path, scratch: Path | None = None):
         self.agent = agent
         self.db = db
@@ -166,15 +189,5 @@ class Dialogue:
     def snapshot(self, path: Path) -> None:
         self.agent.snapshot(path)
 
-    def close(self) -> None:
-        try:
-            self.agent.stop()
-        finally:
-            if self._scratch is not None:
-                shutil.rmtree(self._scratch, ignore_errors=True)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
+    def _stop(self) -> None:
+        self.agent.stop()

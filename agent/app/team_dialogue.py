@@ -24,11 +24,11 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound
 from minidiarc.agent.app.addressing import address, proper
-from minidiarc.agent.app.dialogue import Dialogue, Reply
+from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
 from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
-class TeamDialogue:
+class TeamDialogue(Conversation):
     def __init__(self, team: Team, scratch: Path | None = None):
         self.team = team
         self._scratch = scratch
@@ -130,18 +130,8 @@ class TeamDialogue:
             raise AttributeError(name)
         return getattr(self.views[self.answered], name)
 
-    def close(self) -> None:
-        try:
-            self.team.stop()
-        finally:
-            if self._scratch is not None:
-                shutil.rmtree(self._scratch, ignore_errors=True)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
+    def _stop(self) -> None:
+        self.team.stop()
 
 
 class TeamFront(Component):

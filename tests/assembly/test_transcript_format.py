@@ -24,6 +24,9 @@ def test_the_four_cases_load():
     ("turns: []\n", 1, "non-empty list"),
     ("turns:\n  - say: hi\n    script: {steps: []}\n", 3, "script: missing key 'name'"),
     ("scripts:\n  - name: x\n    stepz: []\nturns:\n  - say: hi\n", 3, "unknown key 'stepz'"),
+    ("robot: nao\nrobots: {a: nao}\nturns:\n  - say: hi\n", 2, "either robot (one) or robots"),
+    ("robots: {a: dalek}\nturns:\n  - say: hi\n", 1, "unknown kind 'dalek'"),
+    ("robot: nao\nskills: own\nturns:\n  - say: hi\n", 2, "only a team"),
 ])
 def test_bad_transcripts_name_file_and_line(tmp_path, text, line, message):
     p = tmp_path / "t.yaml"

@@ -62,12 +62,10 @@ def test_the_repl_talks_to_a_team(team_file, tmp_path):
     t = Terminal([sys.executable, "-m", "minidiarc.agent.app.cli", "repl", "--team", str(team_file)], env)
     try:
         t.read_until(r"brad> ")
-        t.type("hello shafer\n")
-        assert "Shafer: Hello, Brad." in t.read_until(r"brad> ")
-        t.type("do a squat\n")
-        assert "Shafer: Ok." in t.read_until(r"brad> ")
-        t.type("/world\n")
-        assert "standing(self)" in t.read_until(r"brad> ")
+        for line, seen in (("hello shafer", "Shafer: Hello, Brad."), ("do a squat", "Shafer: Ok."),
+                           ("/world", "standing(self)")):
+            t.type(line + "\n")
+            assert seen in t.read_until(r"brad> ")
         t.type("\x04")
         assert t.proc.wait(timeout=30) == 0
     finally:

@@ -37,19 +37,6 @@ def test_a_transcript_names_its_team(tmp_path):
     assert dict(t.team.robots) == {"dempster": "nao", "shafer": "nao"} and t.team.skills == "own"
 
 
-@pytest.mark.parametrize("text, line, words", [
-    ("robot: nao\nrobots: {a: nao}\nturns:\n  - say: hi\n", 2, "either robot (one) or robots"),
-    ("robots: {a: dalek}\nturns:\n  - say: hi\n", 1, "unknown kind 'dalek'"),
-    ("robot: nao\nskills: own\nturns:\n  - say: hi\n", 2, "only a team"),
-])
-def test_bad_team_transcripts_name_the_line(tmp_path, text, line, words):
-    p = tmp_path / "t.yaml"
-    p.write_text(text)
-    with pytest.raises(ScriptFileError) as e:
-        load_transcript(p)
-    assert e.value.line == line and words in str(e.value)
-
-
 def test_formulas_naming_a_robot_are_put_to_it_as_self():
     f = parse_term("holding(shafer,ball)")
     assert str(as_robot(f, "shafer")) == "holding(self,ball)"

@@ -17,6 +17,7 @@ from minidiarc.agent.app.team_dialogue import TeamDialogue
 from minidiarc.agent.app.transcript import load_transcript
 from minidiarc.agent.bus import free_port
 from minidiarc.agent.terms import parse_term
+from minidiarc.bench.team import stop_processes
 
 ROOT = Path(__file__).resolve().parents[2]
 NAOS = TeamConfig({"dempster": "nao", "shafer": "nao"})
@@ -32,18 +33,6 @@ def router(port, *connect):
     p = cli("router", "--listen", f"tcp/127.0.0.1:{port}", *[a for c in connect for a in ("--connect", c)])
     assert "listening" in p.stdout.readline()
     return p
-
-
-def stop(*procs):
-    for p in procs:
-        if p.poll() is None:
-            p.terminate()
-    for p in procs:
-        try:
-            p.wait(15)
-        except subprocess.TimeoutExpired:
-            p.kill()
-            p.wait()
 
 
 def client_file(tmp_path, name, port):
@@ -72,7 +61,7 @@ def test_the_zenoh_config_reaches_every_spawned_component(tmp_path, db_dir):
                 assert b"--connect" not in argv
             assert agent.config.get("router") is None        # no router of the launcher's own: only the file's
     finally:
-        stop(hub)
+        stop_processes([hub])
     assert hub.returncode == 0
 
 
@@ -97,7 +86,7 @@ def test_two_routers_for_two_hosts_give_the_same_results_as_one_process(tmp_path
             zenoh_config=client_file(tmp_path, "b", pb))))
         assert bodies.poll() is None
     finally:
-        stop(bodies, host_b, host_a)
+        stop_processes([bodies, host_b, host_a])
     assert spread == alone
 
 
@@ -125,4 +114,4 @@ def test_a_router_killed_mid_dialogue(tmp_path):
         assert [str(s) for s in team.script("squat", "shafer").steps][-1] == "lower(?act,arms)"
     finally:
         team.close()
-        stop(hub)
+        stop_processes([hub])
