@@ -689,6 +689,8 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         return _no_longer(v, f)
     if r.functor == "notResponding":
         what = r.args[0] if r.args else Const("body")
+        if str(what) not in COMPONENT_WORDS and str(what) in v.lexicon.constants:   # a teammate, by name
+            return f"{v.np(what, 'subject')} is not responding"
         return f"my {COMPONENT_WORDS.get(str(what)) or ' '.join(name_words(str(what)))} is not responding"
     if r.functor == "because":
         return join([_reason(v, a, goal) for a in r.args], oxford=False)

@@ -92,3 +92,22 @@ def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_se
     r = team.say("dempster, do a squat", "brad")
     assert r.ok and r.text.startswith("Dempster: "), r.text
     assert team.holds(parse_term("raised(dempster,arms)"))
+
+
+def test_a_shared_script_whose_teammate_is_gone_fails_naming_it(tmp_path):
+    from minidiarc.agent.app.transcript import load_transcript
+    from pathlib import Path
+    dance = load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "11-team-dance.yaml").scripts
+    with TeamDialogue.open(NAOS, scripts=dance, fresh=True) as team:
+        team.team.kill("dempster", "goals")
+        r = team.say("shafer, do the dance with dempster", "brad")
+        assert not r.ok and r.text.startswith("Shafer: Sorry, ") and r.text.endswith("Dempster is not responding.")
+        assert team.holds(parse_term("standing(shafer)"))        # its own first step was done
+
+
+def test_a_robot_whose_processes_die_is_reported_by_name():
+    with TeamDialogue.open(NAOS, fresh=True, processes=True) as team:
+        team.team.kill("shafer", "nl")
+        assert team.say("shafer, do a squat", "brad").text == "Shafer is not responding."
+        r = team.say("do a squat dempster", "brad")
+        assert r.ok and r.text == "Dempster: Ok.", r.text
