@@ -128,12 +128,20 @@ def cmd_up(args) -> int:
     from minidiarc.agent.app.launcher import Agent
     if args.team:
         return _up_team(args)
-    if args.no_bodies or args.listen:
-        return fail("--no-bodies and --listen are for a team (--team FILE)")
-    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
-                        agent=args.agent)
+    if args.no_bodies:
+        return fail("--no-bodies is for a team (--team FILE)")
+    zconf = args.zenoh_config
+    if args.listen:
+        if args.processes or zconf:
+            return fail("--listen is for one process without --zenoh-config (with --processes the agent's "
+                        "router is on a port of its own)")
+        from minidiarc.agent.bus import loopback_config
+        zconf = loopback_config("router", listen=[args.listen])
+    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
     try:
-        where = f"router tcp/127.0.0.1:{agent.config['router']}" if args.processes else "one process"
+        where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
+                 else f"one process, listening on {args.listen}" if args.listen else
+                 "one process" if not args.processes else f"the network of {args.zenoh_config}")
         console.print(f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) "
                       f"is up; Ctrl-C stops it", markup=False, soft_wrap=True)
         _wait_for_interrupt()
@@ -244,12 +252,14 @@ def cmd_say(args) -> int:
     from minidiarc.agent.component import rpc_key
     from minidiarc.agent.errors import BusError, BusTimeoutError
     from minidiarc.agent.app.team import FRONT, TEAM_AGENT
-    zconf = config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
+
+    def zconf():
+        return config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
     speaker = args.speaker.lower()
+    where = args.zenoh_config or args.connect
     try:
-        bus = Bus(TEAM_AGENT, zconf)
+        bus = Bus(TEAM_AGENT, zconf())
     except BusError:
-        where = args.zenoh_config or args.connect
         return fail(f"nothing answers at {where}: is a team ('minidiarc up --team FILE') running there?")
     with bus:
         try:
@@ -257,13 +267,17 @@ def cmd_say(args) -> int:
                               timeout=args.timeout, require_alive=FRONT).body
         except BusTimeoutError:
             if not args.robot:
-                raise
+                return fail(f"no team answers at {where} (is 'minidiarc up --team FILE' running there?); "
+                            f"to talk to one agent, name it with --robot")
             out = None
-        if out is None:   # no team here: one agent, named by --robot
-            with Bus(args.robot, zconf) as agent_bus:
-                out = agent_bus.request(rpc_key(V.NL), "hear", {"text": args.text, "speaker": speaker,
-                                                                 "timeout": args.timeout},
-                                        timeout=args.timeout + 5.0, require_alive=V.NL).body
+    if out is None:   # no team here: one agent, named by --robot
+        with Bus(args.robot, zconf()) as bus:
+            try:
+                out = bus.request(rpc_key(V.NL), "hear", {"text": args.text, "speaker": speaker,
+                                                          "timeout": args.timeout},
+                                  timeout=args.timeout + 5.0, require_alive=V.NL).body
+            except BusTimeoutError:
+                return fail(f"neither a team nor an agent called {args.robot} answers at {where}")
     console.print(out["text"], markup=False, soft_wrap=True)
     return 0 if out.get("ok") else 1
 
@@ -431,7 +445,8 @@ def build_parser() -> argparse.ArgumentParser:
     u.add_argument("--zenoh-config", metavar="FILE",
                    help="a zenoh config file of your own, for every session (spawned components too)")
     u.add_argument("--team", metavar="FILE", help="a team of robots (YAML: robots, skills, speaker, scene, db)")
-    u.add_argument("--listen", metavar="EP", help="a team's router endpoint (default tcp/127.0.0.1:7447)")
+    u.add_argument("--listen", metavar="EP", help="where 'minidiarc say' finds it: a loopback endpoint (a team: "
+                                                  "its router's, default tcp/127.0.0.1:7447)")
     u.add_argument("--no-bodies", action="store_true",
                    help="a team's bodies run elsewhere ('minidiarc component bodies --team FILE')")
 

@@ -70,3 +70,26 @@ def test_the_repl_talks_to_a_team(team_file, tmp_path):
         assert t.proc.wait(timeout=30) == 0
     finally:
         t.close()
+
+
+def test_say_to_one_agent_by_its_name(tmp_path):
+    from minidiarc.agent.store import copy_store, shipped_db_path
+    db = copy_store(shipped_db_path(), tmp_path / "db")
+    ep = f"tcp/127.0.0.1:{free_port()}"
+    up = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", "--robot", "nao", "--agent", "nao1",
+                           "--db", str(db), "--listen", ep], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, text=True)
+    try:
+        line = ""
+        while "is up" not in line:
+            line = up.stdout.readline()
+            assert line, "the agent did not come up"
+        r = cli("say", "do a squat", "--robot", "nao1", "--connect", ep)
+        assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
+        r = cli("say", "do a squat", "--connect", ep)             # no team there, and no agent named
+        assert r.returncode == 1 and r.stderr.startswith("error: no team answers at"), r.stderr
+        r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
+        assert r.returncode == 1 and r.stderr.startswith("error: neither a team nor an agent called nao2"), r.stderr
+    finally:
+        up.terminate()
+        assert up.wait(30) == 0
