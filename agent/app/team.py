@@ -312,7 +312,8 @@ class Team:
 
     def _start_here(self, configs: dict, bodies: bool) -> None:
         parts = build_host_parts(self.team, {r: a.bus for r, a in self.agents.items()},
-                                 HOSTS if bodies else ("store",), {r: c["db"] for r, c in configs.items()})
+                                 HOSTS if bodies else ("store",), {r: c["db"] for r, c in configs.items()},
+                                 next(iter(configs.values()))["pace"])
         self._scene, self._shared = parts.scene, parts.shared
         for r, agent in self.agents.items():
             for name in (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL):
@@ -328,7 +329,8 @@ class Team:
         for host in HOSTS if bodies else ("store",):
             env = dict(os.environ)
             env[CONFIG_ENV] = json.dumps({"team": self.team.to_json(), "host": host, "zenoh": where,
-                                          "dbs": {r: c["db"] for r, c in configs.items()}})
+                                          "dbs": {r: c["db"] for r, c in configs.items()},
+                                          "pace": next(iter(configs.values()))["pace"]})
             popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.team", host], env=env,
                                      stdin=subprocess.DEVNULL)
             self.hosts[host] = popen
@@ -406,7 +408,7 @@ class HostParts:
 
 
 def build_host_parts(team: TeamConfig, buses: Mapping[str, Bus], hosts: Iterable[str],
-                     dbs: Mapping[str, str]) -> HostParts:
+                     dbs: Mapping[str, str], pace: float | None = None) -> HostParts:
     """The bodies (one shared scene) and the action databases (the shared store, or one each) of a team."""
     out = HostParts()
     hosts = tuple(hosts)
@@ -415,7 +417,7 @@ def build_host_parts(team: TeamConfig, buses: Mapping[str, Bus], hosts: Iterable
         from minidiarc.sim.team_body import TeamBody
         out.scene = SceneThread(dict(team.robots), team.places, team.scene)
         for r, kind in team.robots.items():
-            out.components[(r, V.BODY)] = TeamBody(r, kind, out.scene, lambda: buses)
+            out.components[(r, V.BODY)] = TeamBody(r, kind, out.scene, lambda: buses, pace=pace)
     if "store" in hosts:
         if team.skills == "shared":
             shared = SharedStore(next(iter(dbs.values())))
@@ -440,7 +442,7 @@ def serve_host(host: str, config: Mapping, stop: threading.Event) -> None:
     try:
         for r in team.robots:
             buses[r] = Bus(r, zconf())
-        parts = build_host_parts(team, buses, (host,), config.get("dbs") or {})
+        parts = build_host_parts(team, buses, (host,), config.get("dbs") or {}, config.get("pace"))
         for (r, _), component in parts.components.items():
             component.start(buses[r])
             started.append(component)

@@ -111,3 +111,11 @@ def test_a_robot_whose_processes_die_is_reported_by_name():
         assert team.say("shafer, do a squat", "brad").text == "Shafer is not responding."
         r = team.say("do a squat dempster", "brad")
         assert r.ok and r.text == "Dempster: Ok.", r.text
+
+
+def test_initial_facts_naming_a_robot_are_that_robots_beliefs():
+    with TeamDialogue.open(NAOS, fresh=True, facts=[parse_term("crouching(shafer)")]) as team:
+        assert team.believes(parse_term("crouching(shafer)"))
+        assert not team.believes(parse_term("crouching(dempster)"))
+        beliefs = {r: set(map(str, team.views[r].beliefs())) for r in team.robots}
+        assert "crouching(self)" in beliefs["shafer"] and "crouching(shafer)" in beliefs["dempster"]

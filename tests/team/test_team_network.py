@@ -5,6 +5,7 @@ mid-dialogue."""
 import json
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -96,20 +97,32 @@ def test_a_router_killed_mid_dialogue(tmp_path):
     team = TeamDialogue.open(NAOS, fresh=True, processes=True, zenoh_config=client_file(tmp_path, "c", port))
     try:
         assert team.say(f"dempster, {LOWER}", "brad").ok
+        team.team.agent("shafer").call("body", "configure", {"pace": 0.1})    # a squat of many seconds
+        running = {}
+        goal = threading.Thread(target=lambda: running.update(r=team.say("shafer, do a squat", "brad")))
+        goal.start()
+        time.sleep(0.7)
         hub.kill()
         hub.wait()
+        killed = time.monotonic()
+        goal.join(10)
+        assert time.monotonic() - killed < 1.0                 # the goal under way fails at once
+        assert running["r"].text == "Shafer is not responding." and not running["r"].ok
         t0 = time.monotonic()
-        r = team.say("shafer, do a squat", "brad")
+        r = team.say("dempster, do a squat", "brad")
         assert time.monotonic() - t0 < 1.0
-        assert r.text == "Shafer is not responding." and not r.ok
+        assert r.text == "Dempster is not responding." and not r.ok
         hub = router(port)
         deadline = time.monotonic() + 30
         while True:
-            r = team.say("shafer, do a squat", "brad")
+            r = team.say("what can you do, shafer", "brad")
             if r.ok or time.monotonic() > deadline:
                 break
             time.sleep(0.5)
         assert r.ok and r.text.startswith("Shafer: "), r.text
+        team.team.agent("shafer").call("body", "configure", {"pace": None})
+        r = team.say("shafer, do a squat", "brad")
+        assert r.ok, r.text
         assert team.holds(parse_term("not(raised(shafer,arms))"))      # the change, kept through it all
         assert [str(s) for s in team.script("squat", "shafer").steps][-1] == "lower(?act,arms)"
     finally:
