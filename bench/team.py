@@ -12,7 +12,6 @@ robot: the same 16 speakers, the same aggregate rate, all to it.
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import time
 from pathlib import Path

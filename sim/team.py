@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Any, Callable, Mapping
 
 from minidiarc.agent.errors import SimulationError
+from minidiarc.agent.terms import Compound, Const
 from minidiarc.sim.config import RobotConfig, load_robot
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.physics import Physics
@@ -40,8 +41,17 @@ def default_places(kinds: Mapping[str, str]) -> dict[str, tuple[float, float, fl
 class TeamTruth(GroundTruth):
     """A robot's ground truth in a shared scene: ``self`` is its own body, a teammate's name its body."""
 
-    def __init__(self, world: "RobotView"):
-        super().__init__(world)
+    def facts(self) -> list[Compound]:
+        """This robot's facts, and each teammate's own (``self`` in its view) by the teammate's name."""
+        out = set(super().facts())
+        me = self.world.name
+        for name, view in self.world.scene_.views.items():
+            if name == me:
+                continue
+            for f in GroundTruth.facts(view.truth):
+                if f.args and f.args[0] == Const(SELF):
+                    out.add(Compound(f.functor, (Const(name),) + f.args[1:]))
+        return sorted(out, key=str)
 
     def _mate(self, agent: str):
         return self.world.scene_.views.get(agent) if agent != self.world.name else self.world
@@ -73,8 +83,8 @@ class TeamTruth(GroundTruth):
         return super().within_reach(obj, agent) if view is None else GroundTruth.within_reach(view.truth, obj, SELF)
 
     def see(self, agent, thing):
-        if thing in self.world.scene_.views and thing != self.world.name:
-            return agent == SELF or agent in self.world.scene_.views
+        if thing in self.world.scene_.views and thing != self.world.name:   # robots see each other, people see them
+            return agent == SELF or agent in self.world.scene_.views or agent in self.world.kitchen.people
         view = self._mate(agent) if agent != SELF else None
         return super().see(agent, thing) if view is None else GroundTruth.see(view.truth, SELF, thing)
 

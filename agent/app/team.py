@@ -27,10 +27,8 @@ import json
 import logging
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -41,7 +39,7 @@ import yaml
 from minidiarc.agent import vocabulary as V
 from minidiarc.agent.bus import Bus, client_config, config_from_file, free_port, open_router
 from minidiarc.agent.component import Component, ComponentProcess
-from minidiarc.agent.errors import BusConfigError, BusError, MinidiarcError, ScriptFileError
+from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
 from minidiarc.agent.app.launcher import (CONFIG_ENV, FACTORY, Agent, build_component, initial_facts,

@@ -9,8 +9,6 @@ import threading
 import time
 from pathlib import Path
 
-import pytest
-
 from minidiarc.agent.app.launcher import Agent
 from minidiarc.agent.app.player import play
 from minidiarc.agent.app.team import TeamConfig
