@@ -263,6 +263,9 @@ def cmd_say(args) -> int:
         return fail(f"nothing answers at {where}: is a team ('minidiarc up --team FILE') running there?")
     with bus:
         try:
+            # a session just opened may not have heard of the team's front yet: give it a moment
+            if not bus.wait_alive(FRONT, timeout=3.0 if args.robot else 5.0):
+                raise BusTimeoutError(rpc_key(FRONT), 5.0)
             out = bus.request(rpc_key(FRONT), "say", {"text": args.text, "speaker": speaker, "robot": args.robot},
                               timeout=args.timeout, require_alive=FRONT).body
         except BusTimeoutError:
@@ -273,6 +276,8 @@ def cmd_say(args) -> int:
     if out is None:   # no team here: one agent, named by --robot
         with Bus(args.robot, zconf()) as bus:
             try:
+                if not bus.wait_alive(V.NL, timeout=5.0):
+                    raise BusTimeoutError(rpc_key(V.NL), 5.0)
                 out = bus.request(rpc_key(V.NL), "hear", {"text": args.text, "speaker": speaker,
                                                           "timeout": args.timeout},
                                   timeout=args.timeout + 5.0, require_alive=V.NL).body
