@@ -119,3 +119,12 @@ def test_initial_facts_naming_a_robot_are_that_robots_beliefs():
         assert not team.believes(parse_term("crouching(dempster)"))
         beliefs = {r: set(map(str, team.views[r].beliefs())) for r in team.robots}
         assert "crouching(self)" in beliefs["shafer"] and "crouching(shafer)" in beliefs["dempster"]
+
+
+def test_a_change_one_robot_retains_is_retained_for_the_other(team):
+    r = team.say("dempster, after you do a squat successfully you are standing.", "brad")
+    assert r.ok and "kept the old version" in r.text, r.text
+    live = [v for v in team.views["shafer"].versions("squat") if v.live]
+    assert len(live) == 2 and [str(p) for p in live[-1].script.post] == ["standing(?act)"]
+    assert team.say("shafer, do a squat", "brad").ok
+    assert team.believes(parse_term("standing(shafer)"))
