@@ -2,9 +2,11 @@
 
 It is a :class:`~minidiarc.sim.body.Body` whose world is the robot's view of a
 :class:`~minidiarc.sim.team.SceneThread` (the scene's owner closes it). A primitive step whose actor is a
-teammate (``crouch(dempster)`` in shafer's part of a dance) is not performed by this body: it is handed
-to that teammate's goal manager as the teammate's own goal (``crouch(self)``), so each body does its own
-part and the teammate believes what it did. The teammates' buses are given by the one who builds the team.
+teammate (``crouch(dempster)`` in shafer's part of a dance) is not performed by this body: it goes to the
+teammate's body as the teammate's own step (``crouch(self)``), so each body does its own part, and the
+teammate's goal manager is told what its body did (the primitive's effects, as its own beliefs). Not
+through the teammate's goal queue: two robots each running a script with steps for the other would wait
+on each other's queue for ever. The teammates' buses are given by the one who builds the team.
 """
 
 from __future__ import annotations
@@ -13,11 +15,11 @@ import logging
 import time
 from typing import Any, Callable, Mapping
 
-from minidiarc.agent import vocabulary as V
+from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import MessageError, MinidiarcError
 from minidiarc.agent.messages import Message
-from minidiarc.agent.terms import Compound, Const, is_ground, parse_term
+from minidiarc.agent.terms import Compound, Const, is_ground, parse_term, substitute
 from minidiarc.sim.body import CHECK_EVERY, Body, StepMonitor
 
 log = logging.getLogger(__name__)
@@ -53,21 +55,43 @@ class TeamBody(Body):
         own = Compound(step.functor, (V.SELF,) + tuple(Const(self.team_name) if a == V.SELF else a
                                                       for a in step.args[1:]))
         t0 = time.monotonic()
-        out = {"step": str(step), "violated": None, "cancelled": False, "detected_at": None,
-               "injected_at": None, "sim_steps": 0, "id": run_id, "delegated": mate}
+        bus = self.mates()[mate]
         try:
-            reply = self.mates()[mate].request(rpc_key(V.GOALS), "submit",
-                                               {"goal": str(own), "speaker": self.team_name, "wait": True,
-                                                "timeout": DELEGATE_TIMEOUT},
-                                               timeout=DELEGATE_TIMEOUT + 5.0, require_alive=V.GOALS).body
+            reply = dict(bus.request(rpc_key(V.BODY), "perform", {"step": str(own), "id": run_id},
+                                     timeout=DELEGATE_TIMEOUT, require_alive=V.BODY).body)
         except MinidiarcError as e:
             log.info("body of %s: %s did not take %s: %s", self.team_name, mate, own, e)
-            return {**out, "ok": False, "reason": str(V.not_responding(mate)),
-                    "message": f"{mate} is not responding", "wall": time.monotonic() - t0}
-        ok = reply.get("status") == V.Status.SUCCEEDED.value
-        reason = None
-        if not ok and reply.get("justification"):
-            reason = V.reason_of(parse_term(reply["justification"]))
-        return {**out, "ok": ok, "reason": str(reason) if reason is not None else None,
-                "message": f"{mate} did {own}" if ok else f"{mate} could not {own}",
-                "wall": time.monotonic() - t0}
+            return {"ok": False, "reason": str(V.not_responding(mate)), "message": f"{mate} is not responding",
+                    "step": str(step), "violated": None, "cancelled": False, "detected_at": None,
+                    "injected_at": None, "sim_steps": 0, "id": run_id, "wall": time.monotonic() - t0}
+        if reply.get("ok"):
+            self._tell(mate, bus, own)
+        if reply.get("reason"):   # said of the teammate's self: put back in this robot's words
+            reply["reason"] = str(_as_seen_by(parse_term(reply["reason"]), mate, self.team_name))
+        return {**reply, "step": str(step), "delegated": mate}
+
+    def _tell(self, mate: str, bus, own: Compound) -> None:
+        """The teammate believes what its body did: the primitive's success post-conditions, as its own."""
+        try:
+            found = bus.request(rpc_key(V.ACTIONDB), "lookup", {"goal": str(own)}, timeout=5.0,
+                                require_alive=V.ACTIONDB).body
+            if not found.get("found"):
+                return
+            script = codec.from_dict(found["script"])
+            formulas = [str(substitute(f, script.binding(own))) for f in script.post]
+            if formulas:
+                bus.request(rpc_key(V.GOALS), "believe", {"formulas": formulas}, timeout=5.0,
+                            require_alive=V.GOALS)
+        except MinidiarcError as e:
+            log.info("body of %s: could not tell %s what it did (%s): %s", self.team_name, mate, own, e)
+
+
+def _as_seen_by(term, mate: str, me: str):
+    """A term the teammate ``mate`` said (``self`` is it, ``me`` is this robot) in this robot's words."""
+    if term == V.SELF:
+        return Const(mate)
+    if term == Const(me):
+        return V.SELF
+    if type(term) is Compound:
+        return Compound(term.functor, tuple(_as_seen_by(a, mate, me) for a in term.args))
+    return term

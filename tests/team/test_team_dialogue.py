@@ -94,12 +94,33 @@ def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_se
     assert team.holds(parse_term("raised(dempster,arms)"))
 
 
-def test_a_shared_script_whose_teammate_is_gone_fails_naming_it(tmp_path):
+def dance():
     from minidiarc.agent.app.transcript import load_transcript
     from pathlib import Path
-    dance = load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "11-team-dance.yaml").scripts
-    with TeamDialogue.open(NAOS, scripts=dance, fresh=True) as team:
-        team.team.kill("dempster", "goals")
+    return load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "11-team-dance.yaml").scripts
+
+
+def test_two_robots_each_running_a_script_with_steps_for_the_other_both_finish():
+    with TeamDialogue.open(NAOS, scripts=dance(), fresh=True) as team:
+        start = threading.Barrier(2)
+        replies = {}
+
+        def speak(speaker, text):
+            start.wait()
+            replies[speaker] = team.say(text, speaker)
+        threads = [threading.Thread(target=speak, args=("brad", "shafer, do the dance with dempster")),
+                   threading.Thread(target=speak, args=("tyler", "dempster, do the dance with shafer"))]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(120)
+        assert not any(t.is_alive() for t in threads), "the two dances wait on each other"
+        assert replies["brad"].ok and replies["tyler"].ok, (replies["brad"].text, replies["tyler"].text)
+
+
+def test_a_shared_script_whose_teammate_is_gone_fails_naming_it(tmp_path):
+    with TeamDialogue.open(NAOS, scripts=dance(), fresh=True) as team:
+        team.team.kill("dempster", "body")
         r = team.say("shafer, do the dance with dempster", "brad")
         assert not r.ok and r.text.startswith("Shafer: Sorry, ") and r.text.endswith("Dempster is not responding.")
         assert team.holds(parse_term("standing(shafer)"))        # its own first step was done
