@@ -42,7 +42,7 @@ from minidiarc.agent.component import Component, ComponentProcess
 from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
-from minidiarc.agent.app.launcher import (CONFIG_ENV, FACTORY, Agent, build_component, initial_facts,
+from minidiarc.agent.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
                                           initial_roles, spawn_component)
 from minidiarc.components.actiondb import ActionDB
 
@@ -260,7 +260,8 @@ class Team:
         self.agents: dict[str, Agent] = {}
         self.hub: Bus | None = None
         self.endpoint: str | None = None
-        self.hosts: dict[str, ComponentProcess | list] = {}
+        self.hosts: dict[str, subprocess.Popen] = {}
+        self.pace: float | None = None
         self._scene = None
         self._shared: list[SharedStore] = []
         self._stopped = False
@@ -279,6 +280,7 @@ class Team:
         client. ``bodies=False``: the scene runs elsewhere (``minidiarc component bodies``)."""
         zfile = str(zenoh_config) if zenoh_config is not None else None
         self = cls(team, dict(stores), processes, zfile)
+        self.pace = pace
         facts = list(facts)
         try:
             if zfile is None:
@@ -311,10 +313,10 @@ class Team:
     def _start_here(self, configs: dict, bodies: bool) -> None:
         parts = build_host_parts(self.team, {r: a.bus for r, a in self.agents.items()},
                                  HOSTS if bodies else ("store",), {r: c["db"] for r, c in configs.items()},
-                                 next(iter(configs.values()))["pace"])
+                                 self.pace)
         self._scene, self._shared = parts.scene, parts.shared
         for r, agent in self.agents.items():
-            for name in (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL):
+            for name in ORDER:
                 component = parts.components.get((r, name)) or (build_component(name, configs[r])
                                                                 if name in PER_ROBOT else None)
                 if component is None:
@@ -328,7 +330,7 @@ class Team:
             env = dict(os.environ)
             env[CONFIG_ENV] = json.dumps({"team": self.team.to_json(), "host": host, "zenoh": where,
                                           "dbs": {r: c["db"] for r, c in configs.items()},
-                                          "pace": next(iter(configs.values()))["pace"]})
+                                          "pace": self.pace})
             popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.team", host], env=env,
                                      stdin=subprocess.DEVNULL)
             self.hosts[host] = popen
