@@ -19,6 +19,19 @@ def cli(*args, **kw):
                           timeout=120, **kw)
 
 
+def up(*args):
+    """``minidiarc up ARGS`` in a process of its own, returned once it says it is up."""
+    proc = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", *args], stdin=subprocess.DEVNULL,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    line = ""
+    while "is up" not in line:
+        line = proc.stdout.readline()
+        if not line:
+            proc.wait(10)
+            raise AssertionError(f"minidiarc up {' '.join(args)} did not come up (exit {proc.returncode})")
+    return proc
+
+
 @pytest.fixture
 def team_file(tmp_path):
     f = tmp_path / "team.yaml"
@@ -28,14 +41,8 @@ def team_file(tmp_path):
 
 def test_up_a_team_and_say_to_it(team_file, tmp_path):
     ep = f"tcp/127.0.0.1:{free_port()}"
-    up = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", "--team", str(team_file),
-                           "--listen", ep], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                          stderr=subprocess.DEVNULL, text=True)
+    team = up("--team", str(team_file), "--listen", ep)
     try:
-        line = ""
-        while "is up" not in line:
-            line = up.stdout.readline()
-            assert line, "the team did not come up"
         r = cli("say", "hello shafer", "--connect", ep)
         assert (r.returncode, r.stdout) == (0, "Shafer: Hello, Brad.\n"), r.stderr
         r = cli("say", "When you do a squat make sure you lower your arms after you stand up.", "--robot",
@@ -50,8 +57,8 @@ def test_up_a_team_and_say_to_it(team_file, tmp_path):
         r = cli("say", "blorp", "--connect", ep)
         assert r.returncode == 1 and r.stdout.startswith("Dempster: Sorry, I don't understand")
     finally:
-        up.terminate()
-        assert up.wait(30) == 0
+        team.terminate()
+        assert team.wait(30) == 0
     assert "lower(?act,arms)" in (tmp_path / "db" / "squat.yaml").read_text()      # the team's store, kept
     r = cli("say", "hello", "--connect", ep)
     assert r.returncode == 1 and r.stderr.startswith("error: nothing answers at"), r.stderr
@@ -76,14 +83,8 @@ def test_say_to_one_agent_by_its_name(tmp_path):
     from minidiarc.agent.store import copy_store, shipped_db_path
     db = copy_store(shipped_db_path(), tmp_path / "db")
     ep = f"tcp/127.0.0.1:{free_port()}"
-    up = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", "--robot", "nao", "--agent", "nao1",
-                           "--db", str(db), "--listen", ep], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                          stderr=subprocess.DEVNULL, text=True)
+    agent = up("--robot", "nao", "--agent", "nao1", "--db", str(db), "--listen", ep)
     try:
-        line = ""
-        while "is up" not in line:
-            line = up.stdout.readline()
-            assert line, "the agent did not come up"
         r = cli("say", "do a squat", "--robot", "nao1", "--connect", ep)
         assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
         r = cli("say", "do a squat", "--connect", ep)             # no team there, and no agent named
@@ -91,5 +92,5 @@ def test_say_to_one_agent_by_its_name(tmp_path):
         r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
         assert r.returncode == 1 and r.stderr.startswith("error: neither a team nor an agent called nao2"), r.stderr
     finally:
-        up.terminate()
-        assert up.wait(30) == 0
+        agent.terminate()
+        assert agent.wait(30) == 0
