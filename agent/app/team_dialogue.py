@@ -1,0 +1,156 @@
+"""A conversation with a team: who each utterance is for, and who answers.
+
+A robot's name at the start or end of an utterance addresses it ("shafer, do a squat", "do a squat
+shafer"); otherwise it goes to the robot this speaker last addressed (the team's first robot before
+that); "hello shafer" addresses and greets. A name at the end without a comma may be an argument
+("do the dance with shafer"): it addresses only when the whole utterance is not understood and the
+rest is.
+Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
+robot (``standing(shafer)``); each is put to that robot as ``self``.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.component import Component
+from minidiarc.agent.errors import MinidiarcError
+from minidiarc.agent.messages import Message
+from minidiarc.agent.script import ActionScript
+from minidiarc.agent.terms import Compound
+from minidiarc.agent.app.addressing import address, proper
+from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
+from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
+
+
+class TeamDialogue(Conversation):
+    def __init__(self, team: Team, scratch: Path | None = None):
+        self.team = team
+        self._scratch = scratch
+        self._last: dict[str, str] = {}
+        self.views = {r: Dialogue(a, Path(a.config["db"])) for r, a in team.agents.items()}
+        """Each robot's own dialogue (never closed by itself: the team stops the agents)."""
+        self.answered: str = team.robots[0]
+        """The robot that answered last (whose store a transcript's ``script:`` check reads)."""
+
+    @classmethod
+    def open(cls, team: TeamConfig, *, scripts: Iterable[ActionScript] = (), facts: Iterable = (),
+             processes: bool = False, fresh: bool = False, roles: Mapping[str, str] | None = None,
+             db: str | Path | None = None, **options) -> "TeamDialogue":
+        """Start the team. ``fresh``: scratch copies of the store (``db`` or the shipped scripts) with
+        ``scripts`` added, removed on :meth:`close`."""
+        scratch = Path(tempfile.mkdtemp(prefix="minidiarc-team-")) if fresh or scripts else None
+        base = Path(db) if db is not None else (Path(team.db) if team.db else None)
+        try:
+            stores = prepare_stores(team, base, scratch, scripts)
+            running = Team.start(team, stores, facts=facts, roles=roles, processes=processes, **options)
+        except BaseException:
+            if scratch is not None:
+                shutil.rmtree(scratch, ignore_errors=True)
+            raise
+        return cls(running, scratch)
+
+    @property
+    def robots(self) -> list[str]:
+        return self.team.robots
+
+    def current(self, speaker: str) -> str:
+        return self._last.get(speaker, self.robots[0])
+
+    # --- talking ------------------------------------------------------------------------------------
+
+    def say(self, text: str, speaker: str = "brad", robot: str | None = None) -> Reply:
+        """``robot`` addresses the utterance as a name in it would (``minidiarc say --robot``)."""
+        speaker = speaker.lower()
+        if robot is not None and robot.lower() not in self.robots:
+            return Reply(f"There is no robot called {proper(robot)} here.", None, False, "unknown-robot")
+        a = address(text, self.robots)
+        listener = self.current(speaker)
+        to, said = None, text
+        if a.unknown:
+            if a.greeting or (not self._understood(listener, text, speaker)
+                              and self._understood(listener, a.text, speaker)):
+                return Reply(f"There is no robot called {proper(a.unknown)} here.", None, False, "unknown-robot")
+        elif a.robot and a.trailing and (self._understood(listener, text, speaker)
+                                         or not self._understood(a.robot, a.text, speaker)):
+            pass   # the name is an argument: "do the dance with shafer"
+        elif a.robot or a.greeting:
+            to, said = a.robot, a.text
+        to = (robot.lower() if robot else None) or to or listener
+        self._last[speaker] = to
+        self.answered = to
+        if a.greeting and not a.unknown:
+            return Reply(f"{proper(to)}: Hello, {proper(speaker)}.", None, True, V.Status.SUCCEEDED.value, robot=to)
+        reply = self.views[to].say(said, speaker)
+        if reply.status == "error":    # its language component or goal manager did not answer
+            return Reply(f"{proper(to)} is not responding.", None, False, "not-responding", robot=to)
+        return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
+
+    def _understood(self, robot: str, text: str, speaker: str) -> bool:
+        try:
+            self.team.agent(robot).call(V.NL, "parse", {"speaker": speaker, "text": text}, timeout=5.0)
+            return True
+        except MinidiarcError:
+            return False
+
+    def cancel(self) -> None:
+        for r in self.robots:
+            try:
+                self.team.agent(r).call(V.GOALS, "cancel", {})
+            except MinidiarcError:
+                pass
+
+    # --- looking ----------------------------------------------------------------------------------------
+
+    def _who(self, formula: Compound) -> tuple[str, Compound]:
+        named = names_in(formula, self.robots)
+        robot = named[0] if named else self.answered
+        return robot, as_robot(formula, robot)
+
+    def holds(self, formula: Compound) -> bool:
+        robot, f = self._who(formula)
+        return self.team.agent(robot).world(f)
+
+    def believes(self, formula: Compound) -> bool:
+        robot, f = self._who(formula)
+        return self.team.agent(robot).believes(f)
+
+    def script(self, name: str, robot: str | None = None) -> ActionScript | None:
+        return self.views[robot or self.answered].script(name)
+
+    def __getattr__(self, name: str):
+        """The other views (scripts, versions, history, last change, beliefs, facts, snapshot) are those
+        of the robot that answered last."""
+        if name.startswith("_") or name in ("views", "answered", "team"):
+            raise AttributeError(name)
+        return getattr(self.views[self.answered], name)
+
+    def _stop(self) -> None:
+        self.team.stop()
+
+
+class TeamFront(Component):
+    """A running team's door for one-off utterances (``minidiarc say``): ``say`` {``text``, ``speaker``,
+    ``robot`` (optional)} -> {``text``, ``robot``, ``ok``, ``status``, ``goal``}, with the team's addressing
+    (who each speaker last addressed is remembered here)."""
+
+    name = FRONT
+    workers = 16
+
+    def __init__(self, dialogue: TeamDialogue, name: str | None = None):
+        super().__init__(name)
+        self.dialogue = dialogue
+
+    def requests(self):
+        return {"say": self.say}
+
+    def say(self, msg: Message):
+        robot = msg.field("robot", (str, type(None)), None)
+        reply = self.dialogue.say(msg.text("text"), msg.field("speaker", str, "brad") or "brad", robot)
+        return {"text": reply.text, "robot": reply.robot, "ok": reply.ok, "status": reply.status,
+                "goal": str(reply.goal) if reply.goal is not None else None}
