@@ -19,7 +19,7 @@ from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.physics import Physics
 from minidiarc.sim.scene import scene_spec
 from minidiarc.sim.simthread import SimThread
-from minidiarc.sim.truth import SELF, GroundTruth
+from minidiarc.sim.truth import ME, GroundTruth
 from minidiarc.sim.world import BODY_MODELS, SETTLE_STEPS, World
 
 SPACING = 0.6
@@ -49,7 +49,7 @@ class TeamTruth(GroundTruth):
             if name == me:
                 continue
             for f in GroundTruth.facts(view.truth):
-                if f.args and f.args[0] == Const(SELF):
+                if f.args and f.args[0] == Const(ME):
                     out.add(Compound(f.functor, (Const(name),) + f.args[1:]))
         return sorted(out, key=str)
 
@@ -57,10 +57,10 @@ class TeamTruth(GroundTruth):
         return self.world.scene_.views.get(agent) if agent != self.world.name else self.world
 
     def _as(self, agent: str, test: str, *args) -> bool | None:
-        view = self._mate(agent) if agent != SELF else None
+        view = self._mate(agent) if agent != ME else None
         if view is None:
             return None
-        return getattr(GroundTruth, test)(view.truth, SELF, *args)
+        return getattr(GroundTruth, test)(view.truth, ME, *args)
 
     def holding(self, agent, obj):
         got = self._as(agent, "holding", obj)
@@ -79,14 +79,14 @@ class TeamTruth(GroundTruth):
         return super().standing(agent) if got is None else got
 
     def within_reach(self, obj, agent):
-        view = self._mate(agent) if agent != SELF else None
-        return super().within_reach(obj, agent) if view is None else GroundTruth.within_reach(view.truth, obj, SELF)
+        view = self._mate(agent) if agent != ME else None
+        return super().within_reach(obj, agent) if view is None else GroundTruth.within_reach(view.truth, obj, ME)
 
     def see(self, agent, thing):
         if thing in self.world.scene_.views and thing != self.world.name:   # robots see each other, people see them
-            return agent == SELF or agent in self.world.scene_.views or agent in self.world.kitchen.people
-        view = self._mate(agent) if agent != SELF else None
-        return super().see(agent, thing) if view is None else GroundTruth.see(view.truth, SELF, thing)
+            return agent == ME or agent in self.world.scene_.views or agent in self.world.kitchen.people
+        view = self._mate(agent) if agent != ME else None
+        return super().see(agent, thing) if view is None else GroundTruth.see(view.truth, ME, thing)
 
 
 class RobotView(World):
