@@ -27,7 +27,9 @@ Requests (body fields; replies):
                                                                ``injected_at``, ``sim_steps``, ``wall``
 ``holds``      ``formula`` or ``formulas``                     ``value`` or ``values``
 ``facts``      --                                              ``facts``
-``snapshot``   ``path`` (optional), ``width``, ``height``      ``png`` (base64) or ``path``, and ``bytes``
+``snapshot``   ``path`` (optional), ``width``, ``height``      ``png`` (base64) or ``path``, ``bytes``, ``labels``
+                                                               [{``name``, ``x``, ``y``, ``pixels``}] (visible
+                                                               objects and people, in pixels)
 ``reset``      ``scene`` (optional overrides)                  ``facts``
 ``cancel``     --                                              ``cancelled`` (whether a primitive was running)
 ``inject``     ``action`` (drop|hide), ``object``,             ``scheduled``
@@ -320,15 +322,16 @@ class Body(Component):
     def snapshot(self, msg: Message):
         width = msg.field("width", int, 320)
         height = msg.field("height", int, 240)
-        png = self._run(lambda w: w.snapshot_png(width, height))
+        png, where = self._run(lambda w: w.snapshot(width, height))
         path = msg.field("path", str, None)
         if path:
             p = Path(path)
             if not p.parent.is_dir():
                 raise SimulationError(f"cannot write the snapshot to {p}: no such directory {p.parent}")
             p.write_bytes(png)
-            return {"path": str(p), "bytes": len(png)}
-        return {"png": base64.b64encode(png).decode("ascii"), "bytes": len(png)}
+            return {"path": str(p), "bytes": len(png), "labels": where}
+        return {"png": base64.b64encode(png).decode("ascii"), "bytes": len(png), "labels": where,
+                "width": width, "height": height}
 
     def reset(self, msg: Message):
         scene = msg.field("scene", dict, None)

@@ -33,10 +33,31 @@ def encode_png(width: int, height: int, rgb: bytes) -> bytes:
             + chunk(b"IEND", b""))
 
 
-def render_rgb(client, width: int, height: int) -> bytes:
-    """The camera's view as packed RGB bytes, row by row from the top."""
+def render(client, width: int, height: int) -> tuple[bytes, np.ndarray]:
+    """The camera's view: packed RGB bytes row by row from the top, and the segmentation mask (a body id
+    per pixel, -1 for the background) that comes with the same render."""
     view = client.computeViewMatrix(CAMERA_EYE, CAMERA_TARGET, (0, 0, 1))
     proj = client.computeProjectionMatrixFOV(fov=CAMERA_FOV, aspect=width / height, nearVal=0.05, farVal=10.0)
-    _, _, rgba, _, _ = client.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
+    _, _, rgba, _, seg = client.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
     pixels = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
-    return np.ascontiguousarray(pixels).tobytes()
+    mask = np.asarray(seg, dtype=np.int64).reshape(height, width)
+    return np.ascontiguousarray(pixels).tobytes(), mask
+
+
+def render_rgb(client, width: int, height: int) -> bytes:
+    """The camera's view as packed RGB bytes, row by row from the top."""
+    return render(client, width, height)[0]
+
+
+def labels(mask: np.ndarray, bodies: dict[str, int]) -> list[dict]:
+    """Where each named body shows in a picture: its visible pixels' centre (``x``, ``y``, in pixels
+    from the top left) and how many pixels it covers; a body the camera cannot see has no label.
+    The mask packs the link into its high bits (pybullet's ``objectUniqueId + (linkIndex+1) << 24``)."""
+    ids = np.where(mask >= 0, mask & ((1 << 24) - 1), -1)
+    out = []
+    for name, body in bodies.items():
+        ys, xs = np.nonzero(ids == body)
+        if len(xs):
+            out.append({"name": name, "x": int(round(float(xs.mean()))), "y": int(round(float(ys.min()))),
+                        "pixels": int(len(xs))})
+    return out

@@ -23,7 +23,7 @@ from minidiarc.sim.humanoid import HumanoidBody
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.picture import encode_png, render_rgb
+from minidiarc.sim.picture import encode_png, labels, render
 from minidiarc.sim.scene import SceneSpec, scene_spec
 from minidiarc.sim.truth import GroundTruth
 
@@ -179,6 +179,13 @@ class World:
 
     def snapshot_png(self, width: int = 320, height: int = 240) -> bytes:
         """A PNG picture of the table, the robot and the people."""
+        return self.snapshot(width, height)[0]
+
+    def snapshot(self, width: int = 320, height: int = 240) -> tuple[bytes, list[dict]]:
+        """A PNG picture and where the scene's objects and people show in it (:func:`picture.labels`)."""
         if not (isinstance(width, int) and isinstance(height, int) and 8 <= width <= 2048 and 8 <= height <= 2048):
             raise SimulationError(f"snapshot size must be whole pixels from 8 to 2048, got {width}x{height}")
-        return encode_png(width, height, render_rgb(self.physics.client, width, height))
+        rgb, mask = render(self.physics.client, width, height)
+        named = dict(self.kitchen.objects)
+        named.update({name: person.body for name, person in self.kitchen.people.items()})
+        return encode_png(width, height, rgb), labels(mask, named)

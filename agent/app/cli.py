@@ -240,6 +240,12 @@ def cmd_repl(args) -> int:
         return repl.run()
 
 
+def cmd_web(args) -> int:
+    """The web console: starts the agent (or joins a running one) and serves the page until Ctrl-C."""
+    from minidiarc.agent.app.web.command import run
+    return run(args, console)
+
+
 def cmd_bench(args) -> int:
     from minidiarc.bench.command import run
     return run(args)
@@ -248,7 +254,8 @@ def cmd_bench(args) -> int:
 # --- the table ----------------------------------------------------------------------------------------
 
 COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up": cmd_up,
-            "component": cmd_component, "parse": cmd_parse, "play": cmd_play, "repl": cmd_repl, "bench": cmd_bench}
+            "component": cmd_component, "parse": cmd_parse, "play": cmd_play, "repl": cmd_repl, "bench": cmd_bench,
+            "web": cmd_web}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -298,6 +305,10 @@ def build_parser() -> argparse.ArgumentParser:
     pa.add_argument("utterances", nargs="*", metavar="UTTERANCE")
     pa.add_argument("--speaker", default="brad")
     pa.add_argument("--from", dest="from_file", metavar="FILE", help="one utterance a line, one dialogue")
+
+    w = sub.add_parser("web", help="the web console: chat, camera, skills and goals in a browser")
+    from minidiarc.agent.app.web.command import add_arguments as add_web_arguments
+    add_web_arguments(w)
 
     b = sub.add_parser("bench", help="the benchmarks")
     from minidiarc.bench.command import add_arguments

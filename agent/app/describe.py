@@ -17,17 +17,23 @@ _ROWS = (("Pre-Conditions", "pre"), ("Operating-Conditions", "operating"),
          ("Post-Conditions", "post"), ("Failure-Conditions", "failure"))
 
 
+def script_rows(script: ActionScript) -> list[tuple[str, list[str]]]:
+    """The rows of the paper's table (Table 1): a label and its lines, in the paper's order."""
+    rows = [("Name", [script.name + ("  (primitive)" if script.primitive else "")]),
+            ("Parameters", [f"{p.type.capitalize()}: {p.name}" for p in script.params]),
+            (_ROWS[0][0], [str(c) for c in script.pre])]
+    if not script.primitive:
+        rows.append(("Steps", [str(s) for s in script.steps]))
+    rows += [(label, [str(c) for c in script.conditions(kind)]) for label, kind in _ROWS[1:]]
+    return rows
+
+
 def script_table(script: ActionScript, title: str | None = None) -> Table:
     t = Table(title=title, show_header=False, box=None, padding=(0, 2))
     t.add_column(style="bold")
     t.add_column()
-    t.add_row("Name", script.name + ("  (primitive)" if script.primitive else ""))
-    t.add_row("Parameters", "\n".join(f"{p.type.capitalize()}: {p.name}" for p in script.params) or "-")
-    t.add_row(_ROWS[0][0], "\n".join(map(str, script.pre)) or "-")
-    if not script.primitive:
-        t.add_row("Steps", "\n".join(map(str, script.steps)) or "-")
-    for label, kind in _ROWS[1:]:
-        t.add_row(label, "\n".join(map(str, script.conditions(kind))) or "-")
+    for label, lines in script_rows(script):
+        t.add_row(label, "\n".join(lines) or "-")
     return t
 
 

@@ -42,6 +42,7 @@ Requests:
 ``beliefs``   --                                                     ``facts``
 ``believes``  ``formulas``                                           ``values`` (one bool each)
 ``believe``   ``formulas`` (``not(F)`` retracts F)                   ``added``, ``retracted``
+``role``      ``speaker``                                            ``speaker``, ``role``, ``may_change``
 ============  =====================================================  =====================================
 """
 
@@ -159,7 +160,8 @@ class GoalManager(Component):
 
     def requests(self):
         return {"submit": self.submit, "result": self.result, "cancel": self.cancel_request,
-                "beliefs": self.get_beliefs, "believes": self.believes, "believe": self.believe}
+                "beliefs": self.get_beliefs, "believes": self.believes, "believe": self.believe,
+                "role": self.role_of}
 
     # --- requests -------------------------------------------------------------------------------
 
@@ -213,6 +215,11 @@ class GoalManager(Component):
     def believe(self, msg: Message):
         added, removed = self.beliefs.assert_all(msg.formulas("formulas"))
         return {"added": [str(f) for f in added], "retracted": [str(f) for f in removed]}
+
+    def role_of(self, msg: Message):
+        """A speaker's role, so a client (the web console) can offer only what the goal manager accepts."""
+        speaker = msg.field("speaker", str, "").lower()
+        return {"speaker": speaker, "role": self.roles.role(speaker), "may_change": self.roles.may_change(speaker)}
 
     # --- statuses -------------------------------------------------------------------------------
 

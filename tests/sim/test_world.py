@@ -119,6 +119,19 @@ def test_snapshot_is_a_valid_png_that_shows_something(pr2):
     assert len(pixels) > 200
 
 
+def test_snapshot_labels_say_where_the_objects_and_people_show(pr2):
+    png, where = pr2.snapshot(160, 120)
+    assert png == pr2.snapshot_png(160, 120)
+    seen = {w["name"]: w for w in where}
+    assert {"knife", "brad"} <= set(seen)
+    assert set(seen) <= set(pr2.kitchen.objects) | set(pr2.kitchen.people)
+    assert all(0 <= w["x"] < 160 and 0 <= w["y"] < 120 and w["pixels"] > 0 for w in where)
+    before = seen["knife"]
+    run(pr2, "graspObj(self,knife)", "moveObj(self,knife,up)")
+    after = {w["name"]: w for w in pr2.snapshot(160, 120)[1]}["knife"]
+    assert after["y"] < before["y"]     # lifted: higher in the picture
+
+
 def test_snapshot_changes_when_the_world_does(pr2):
     before = pr2.snapshot_png(96, 72)
     run(pr2, "graspObj(self,knife)", "moveObj(self,knife,up)", "moveObj(self,knife,left)")
