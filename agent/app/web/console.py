@@ -38,6 +38,9 @@ PICTURE_SIZE = (480, 360)
 MOVING_FRAME = 0.25
 """Seconds between two pictures while a goal runs (the body answers between primitives)."""
 
+STOPPED = "Ok, I stopped before I finished."
+"""A cancelled goal, in words (the language component words failures; a stop on request is none)."""
+
 Listener = Callable[[dict], None]
 
 
@@ -51,7 +54,7 @@ def english(goal: dict) -> str:
     if status == V.Status.SUCCEEDED.value:
         return "Done."
     if status == V.Status.CANCELLED.value:
-        return "Stopped before it finished."
+        return STOPPED
     if status == V.Status.FAILED.value and goal.get("justification"):
         try:
             return explain(parse_term(goal["justification"]), goal.get("speaker") or "someone")
@@ -107,6 +110,8 @@ class Console:
             self._said[(speaker, "")] = text
         out = self.call(V.NL, "hear", {"speaker": speaker, "text": text, "timeout": self.timeout},
                         timeout=self.timeout + 10.0)
+        if out.get("status") == V.Status.CANCELLED.value:
+            out["text"] = STOPPED
         self._attach_reply(speaker, out.get("goal"), text, out.get("text", ""))
         return {"text": out.get("text", ""), "ok": bool(out.get("ok")), "status": out.get("status", ""),
                 "goal": out.get("goal"), "changed": _changed_name(out), "forbidden": _not_permitted(out, speaker)}
