@@ -82,9 +82,11 @@ def test_the_first_case_its_history_diff_and_undo(served):
     assert [v["number"] for v in history["versions"]] == [1, 2] and history["current"] == 2
     new = history["versions"][1]
     assert new["speaker"] == "brad" and new["utterance"] == CHANGE and new["event"] == "overwrite"
-    assert f"-  - {FORWARD}" in new["diff"] and f"+  - {TOWARD}" in new["diff"]
-    assert history["versions"][0]["diff"] == []
-    assert any(r["utterance"] == CHANGE for r in history["records"])
+    loaded, changed = history["records"]
+    assert loaded["event"] == "import" and loaded["diff"] == [] and loaded["version"] == 1
+    assert changed["speaker"] == "brad" and changed["utterance"] == CHANGE and changed["version"] == 2
+    assert changed["what"] == "changed into version 2, replacing the old one"
+    assert [ln for ln in changed["diff"] if ln[:1] in "+-"] == [f"-  - {FORWARD}", f"+  - {TOWARD}"]
 
     refused = c.post("/api/undo", {"speaker": "andy", "name": "pass"})
     assert_refused(refused, 403, "only a supervisor")
@@ -97,6 +99,14 @@ def test_the_first_case_its_history_diff_and_undo(served):
 
     back = c.post("/api/use-old", {"speaker": "brad", "name": "pass"})
     assert back.status == 200 and back.json["ok"], back.body
+    assert TOWARD in steps(c)
+    records = c.get("/api/history/pass").json["records"]
+    assert [r["event"] for r in records] == ["import", "overwrite", "restore", "restore"]
+    undo, old = records[2:]
+    assert undo["what"] == "undid a change; version 1 is current again" and undo["speaker"] == "brad"
+    assert undo["utterance"] == "undo the last change to pass (web console)"
+    assert [ln for ln in undo["diff"] if ln[:1] in "+-"] == [f"-  - {TOWARD}", f"+  - {FORWARD}"]
+    assert old["what"] == "went back to version 2" and old["version"] == 2
     assert_refused(c.post("/api/use-old", {"speaker": "andy", "name": "pass"}), 403, "andy is a user")
 
 

@@ -82,7 +82,8 @@ class Console:
         self._listeners: list[Listener] = []
         self._lock = threading.Lock()
         self._goals: OrderedDict[str, dict] = OrderedDict()
-        self._said: dict[tuple[str, str], str] = {}      # (speaker, goal) -> what was said, awaiting its id
+        self._said: dict[str, str] = {}                  # speaker -> what they said, awaiting its goal's id
+        self._replies: dict[tuple[str, str], tuple[str, str]] = {}   # (speaker, goal) -> (said, reply) before its event
         self._picture: dict | None = None
         self._picture_seq = 0
         self._wake = threading.Event()
@@ -107,7 +108,7 @@ class Console:
         """What ``speaker`` says, heard by the language component; the reply in English, the goal's
         status, and whether it went well."""
         with self._lock:
-            self._said[(speaker, "")] = text
+            self._said[speaker] = text
         out = self.call(V.NL, "hear", {"speaker": speaker, "text": text, "timeout": self.timeout},
                         timeout=self.timeout + 10.0)
         if out.get("status") == V.Status.CANCELLED.value:
@@ -140,7 +141,7 @@ class Console:
             text = f"Sorry, {reply['message'].rstrip('.')}."
         else:
             text = english({**result, "speaker": speaker})
-        self._attach_reply(speaker, str(goal), None, text, result.get("id"))
+        self._attach_reply(speaker, str(goal), f"{words} (web console)", text, result.get("id"))
         return {"text": text, "ok": ok, "status": result.get("status", ""), "goal": str(goal)}
 
     def scripts(self) -> list[dict]:
@@ -182,24 +183,30 @@ class Console:
                 "steps": steps, "versions": [v["number"] for v in versions]}
 
     def history(self, name: str) -> dict:
-        """Every version of ``name``, oldest first: how it came to be, who asked, what they said, and its
-        diff against the version before it; and the journal's records (changes and undos)."""
+        """Every version of ``name`` (oldest first, with how it came to be) and the journal of what
+        happened to it, oldest first: each change, undo and return to an old version, who asked, what they
+        said, the version that was current after it, and the before/after diff of the current version."""
         body = self.versions(name)
-        out, before = [], None
-        for v in body.get("versions") or []:
-            script = codec.from_dict(v["script"])
-            meta = v.get("meta") or {}
-            out.append({"number": v["number"], "event": v.get("event", ""), "live": bool(v.get("live")),
-                        "current": v["number"] == body.get("current"), "speaker": meta.get("speaker", ""),
-                        "utterance": meta.get("utterance", ""), "time": meta.get("time"),
-                        "diff": diff(before, script) if before is not None else []})
-            before = script
-        records = self.call(V.ACTIONDB, "history", {"name": name}).get("records") or []
-        said = [{"event": r.get("event", ""), "seq": r.get("seq"),
-                 "speaker": (r.get("meta") or {}).get("speaker", ""),
-                 "utterance": (r.get("meta") or {}).get("utterance", ""),
-                 "time": (r.get("meta") or {}).get("time")} for r in records]
-        return {"name": name, "current": body.get("current"), "versions": out, "records": said}
+        versions = body.get("versions") or []
+        by_number = {v["number"]: v for v in versions}
+        by_seq = {v["seq"]: v for v in versions}
+        out = [{"number": v["number"], "event": v.get("event", ""), "live": bool(v.get("live")),
+                "current": v["number"] == body.get("current"), "speaker": (v.get("meta") or {}).get("speaker", ""),
+                "utterance": (v.get("meta") or {}).get("utterance", "")} for v in versions]
+        records, current = [], None
+        for r in self.call(V.ACTIONDB, "history", {"name": name}).get("records") or []:
+            meta = dict(r.get("meta") or {})
+            version = by_seq.get(r.get("seq"))
+            if r.get("live") is not None:          # a restore: the last live version is current after it
+                version = by_number.get(r["live"][-1][0]) if r["live"] else None
+            after = codec.from_dict(version["script"]) if version is not None else None
+            records.append({"event": r.get("event", ""), "what": _what_happened(r, version),
+                            "version": version["number"] if version is not None else None,
+                            "speaker": meta.get("speaker", ""), "utterance": meta.get("utterance", ""),
+                            "time": meta.get("time"),
+                            "diff": diff(current, after) if current is not None and after is not None else []})
+            current = after
+        return {"name": name, "current": body.get("current"), "versions": out, "records": records}
 
     def beliefs(self) -> list[str]:
         return sorted(self.call(V.GOALS, "beliefs").get("facts") or [])
@@ -247,30 +254,39 @@ class Console:
         if not gid:
             return
         with self._lock:
-            record = self._goals.setdefault(gid, {"id": gid, "utterance": "", "reply_text": ""})
+            record = self._goals.get(gid)
+            if record is None:
+                record = self._goals[gid] = {"id": gid, "utterance": "", "reply_text": ""}
+                speaker = body.get("speaker") or ""
+                said, reply = self._replies.pop((speaker, body.get("goal") or ""), (None, ""))
+                if said is None:
+                    said = self._said.pop(speaker, None)
+                record.update(utterance=said or "", reply_text=reply)
             record.update({k: body.get(k) for k in ("goal", "speaker", "status", "justification")})
-            said = self._said.pop((record.get("speaker") or "", ""), None)
-            if said is not None and not record["utterance"]:
-                record["utterance"] = said
             while len(self._goals) > KEEP_GOALS:
                 self._goals.popitem(last=False)
             event = dict(record, english=english(record))
         self._emit({"type": "goal", "goal": event})
         self._wake.set()
 
-    def _attach_reply(self, speaker: str, goal: str | None, text: str | None, reply: str,
-                      gid: str | None = None) -> None:
+    def _attach_reply(self, speaker: str, goal: str | None, said: str, reply: str, gid: str | None = None) -> None:
+        """Remember what was said and answered with the goal it became; its status event may come before
+        or after this (events and replies travel apart)."""
         with self._lock:
-            self._said.pop((speaker, ""), None)
+            if goal is None:          # not understood: no goal will come of it
+                self._said.pop(speaker, None)
+                return
             target = self._goals.get(gid) if gid else None
-            if target is None and goal:
+            if target is None:
                 target = next((g for g in reversed(self._goals.values())
                                if g.get("speaker") == speaker and g.get("goal") == goal and not g["reply_text"]), None)
             if target is None:
+                self._replies[(speaker, goal)] = (said, reply)
+                while len(self._replies) > KEEP_GOALS:
+                    self._replies.pop(next(iter(self._replies)))
                 return
             target["reply_text"] = reply
-            if text and not target["utterance"]:
-                target["utterance"] = text
+            target["utterance"] = target["utterance"] or said
             event = dict(target, english=english(target))
         self._emit({"type": "goal", "goal": event})
 
@@ -329,6 +345,22 @@ class Console:
         self._painter.join(5.0)
         if self.owns_bus:
             self.bus.close()
+
+
+def _what_happened(record: dict, version: dict | None) -> str:
+    event = record.get("event", "")
+    number = f"version {version['number']}" if version is not None else "no version"
+    if event == "import":
+        return f"loaded from {(record.get('meta') or {}).get('file') or 'a file'} ({number})"
+    if event == "restore":
+        if (record.get("meta") or {}).get("undo") is not None:
+            return f"undid a change; {number} is current again" if version else "undid the teaching; forgotten"
+        return f"went back to {number}"
+    if event in ("overwrite", "retain", "create"):
+        kept = {"overwrite": "replacing the old one", "retain": "keeping the old one too",
+                "create": "a new script"}[event]
+        return f"changed into {number}, {kept}"
+    return f"{event} ({number})"
 
 
 def _not_permitted(out: dict, speaker: str) -> bool:

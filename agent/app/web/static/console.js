@@ -98,11 +98,20 @@ function showPicture(seq, labels, width, height) {
   $("picture-seq").textContent = "picture " + seq;
   const box = $("camera-labels");
   box.replaceChildren();
-  for (const l of labels || []) {
+  // labels sit just above what they name; one that would cover another moves up until it is clear
+  const scale = box.clientWidth / width || 1, placed = [];
+  for (const l of (labels || []).slice().sort((a, b) => b.y - a.y)) {
     const span = el("span", { text: l.name });
-    span.style.left = (100 * l.x / width) + "%";
-    span.style.top = (100 * l.y / height) + "%";
     box.append(span);
+    const w = span.offsetWidth, h = span.offsetHeight;
+    let x = Math.max(0, Math.min(box.clientWidth - w, l.x * scale - w / 2)), y = l.y * scale - h - 2;
+    for (let tries = 0; tries < 12 && placed.some(p => x < p.x + p.w && p.x < x + w && y < p.y + p.h && p.y < y + h); tries++) {
+      y -= h + 1;
+    }
+    y = Math.max(0, y);
+    placed.push({ x, y, w, h });
+    span.style.left = x + "px";
+    span.style.top = y + "px";
   }
 }
 
@@ -216,14 +225,15 @@ async function openScript(name, version) {
   const history = $("history");
   history.replaceChildren();
   if (h.ok) {
-    for (const v of h.data.versions.slice().reverse()) {
-      const said = v.utterance ? el("span", { class: "said", text: "“" + v.utterance + "”" }) : "";
-      const when = v.time ? new Date(v.time * 1000).toLocaleString() : "";
-      const item = el("li", { value: v.number, "data-version": v.number },
-        el("div", { class: "meta", text: `version ${v.number} · ${v.event}` + (v.current ? " · current" :
-          v.live ? " · live" : "") + (when ? " · " + when : "") }),
-        el("div", {}, v.speaker ? el("strong", { text: v.speaker + ": " }) : "", said));
-      if (v.diff.length) item.append(diffBlock(v.diff));
+    for (const r of h.data.records.slice().reverse()) {
+      const when = r.time ? new Date(r.time * 1000).toLocaleString() : "";
+      const item = el("li", { "data-event": r.event },
+        el("div", { class: "meta", text: r.what + (when ? " · " + when : "") }));
+      if (r.speaker || r.utterance) {
+        item.append(el("div", {}, r.speaker ? el("strong", { text: r.speaker + ": " }) : "",
+          r.utterance ? el("span", { class: "said", text: "“" + r.utterance + "”" }) : ""));
+      }
+      if (r.diff.length) item.append(diffBlock(r.diff));
       history.append(item);
     }
   }
