@@ -12,6 +12,9 @@ was seen (``detected_at``, ``time.monotonic()``, a clock every process on the ma
 publishes a ``violation`` event. A ``cancel`` request aborts the running primitive the same way. At the
 default 4 steps per check the body looks every ~1 ms of wall time (headless pybullet steps ~4000/s).
 
+**Pictures while moving.** A ``snapshot`` request that comes while a primitive runs is answered between
+two chunks of its physics, not after it: a client asking a few times a second sees the motion.
+
 **Test hooks.** ``inject`` schedules a disturbance ``after_steps`` simulation steps into the next (or the
 running) primitive: ``drop`` (the object falls out of the robot's hand) or ``hide`` (the robot's vision
 loses the object). ``configure`` sets ``pace`` (simulated seconds per wall second; 1.0 is real time,
@@ -47,6 +50,7 @@ import base64
 import logging
 import threading
 import time
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -92,6 +96,7 @@ class _Job:
     cancel: threading.Event = field(default_factory=threading.Event)
     steps: int = 0
     injections: list[_Injection] = field(default_factory=list)
+    frames: list[tuple[Future, int, int]] = field(default_factory=list)
     started: float = field(default_factory=time.monotonic)
     sim_started: float = 0.0
 
@@ -128,6 +133,8 @@ class StepMonitor:
             self._after_chunk(job)
 
     def _after_chunk(self, job: _Job) -> None:
+        if job.frames:
+            take_frames(self.world, job)
         for inj in job.injections:
             if inj.done_at is None and job.steps >= inj.after_steps:
                 apply_injection(self.world, inj)
@@ -140,6 +147,17 @@ class StepMonitor:
             ahead = job.started + (self.world.sim_time - job.sim_started) / self.pace - time.monotonic()
             if ahead > 0:
                 time.sleep(ahead)
+
+
+def take_frames(world, job: _Job) -> None:
+    """Answer the snapshot requests that came while ``job`` runs (on the simulation thread, between two
+    chunks of physics: rendering only reads the simulation)."""
+    while job.frames:
+        future, width, height = job.frames.pop(0)
+        try:
+            future.set_result(world.snapshot(width, height))
+        except Exception as e:  # handed to the request that asked, not lost
+            future.set_exception(e)
 
 
 def first_false(world, formulas) -> Compound | None:
@@ -299,7 +317,9 @@ class Body(Component):
                 ok, reason, message = False, _negated(stop.formula), f"stopped: {stop.formula} no longer holds"
         finally:
             monitor.job = None
-            self._current = None
+            with self._lock:
+                self._current = None
+            take_frames(world, job)
         injected = [i.done_at for i in job.injections if i.done_at is not None]
         return {"ok": ok, "reason": str(reason) if reason is not None else None, "message": message,
                 "step": str(job.step), "violated": str(violated) if violated is not None else None,
@@ -322,7 +342,7 @@ class Body(Component):
     def snapshot(self, msg: Message):
         width = msg.field("width", int, 320)
         height = msg.field("height", int, 240)
-        png, where = self._run(lambda w: w.snapshot(width, height))
+        png, where = self._picture(width, height)
         path = msg.field("path", str, None)
         if path:
             p = Path(path)
@@ -332,6 +352,19 @@ class Body(Component):
             return {"path": str(p), "bytes": len(png), "labels": where}
         return {"png": base64.b64encode(png).decode("ascii"), "bytes": len(png), "labels": where,
                 "width": width, "height": height}
+
+    def _picture(self, width: int, height: int) -> tuple[bytes, list[dict]]:
+        """A picture now: between two chunks of the running primitive's physics if there is one (so a
+        picture of something moving shows it moving), else on the simulation thread's queue."""
+        frame: Future | None = None
+        with self._lock:
+            job = self._current
+            if job is not None:
+                frame = Future()
+                job.frames.append((frame, width, height))
+        if frame is None:
+            return self._run(lambda w: w.snapshot(width, height))
+        return frame.result(120.0)
 
     def reset(self, msg: Message):
         scene = msg.field("scene", dict, None)

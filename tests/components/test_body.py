@@ -131,3 +131,26 @@ def test_cancel_aborts_a_paced_primitive(body):
     r = box["r"]
     assert not r["ok"] and r["cancelled"] and r["wall"] < 1.0
     assert 40 < r["sim_steps"] < 120   # ~0.3 s of real-time simulation at 240 Hz
+
+
+def test_pictures_taken_while_a_primitive_runs_show_it_moving(body):
+    for s in PICK[:2]:
+        assert perform(body, s)["ok"]
+    ask(body, "body", "configure", {"pace": 1.0})        # real time: the lift takes a few seconds
+    box = {}
+    t = threading.Thread(target=lambda: box.setdefault("r", perform(body, "moveObj(self,knife,up)")))
+    t.start()
+    try:
+        heights = []
+        while t.is_alive() and len(heights) < 4:
+            shot = ask(body, "body", "snapshot", {"width": 160, "height": 120}, timeout=30).body
+            knife = [x for x in shot["labels"] if x["name"] == "knife"]
+            if t.is_alive() and knife:            # answered while the primitive still runs
+                heights.append(knife[0]["y"])
+            time.sleep(0.15)
+    finally:
+        t.join(60)
+    assert box["r"]["ok"]
+    assert len(heights) >= 3, heights
+    assert heights[-1] < heights[0]                       # higher in the picture as it rises
+    assert len(set(heights)) >= 2
