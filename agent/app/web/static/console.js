@@ -252,7 +252,10 @@ async function restore(how) {
 
 function listen() {
   const source = new EventSource("/api/events");
-  source.onopen = () => { $("connection").textContent = "live"; $("connection").className = "badge on"; };
+  source.onopen = () => {   // (again after a reconnection: catch up on what was missed)
+    $("connection").textContent = "live"; $("connection").className = "badge on";
+    loadGoals(); loadPicture(); loadBeliefs();
+  };
   source.onerror = () => { $("connection").textContent = "reconnecting"; $("connection").className = "badge off"; };
   source.addEventListener("picture", e => { const p = JSON.parse(e.data); showPicture(p.seq, p.labels, p.width, p.height); });
   source.addEventListener("goal", e => {
