@@ -71,6 +71,7 @@ VALID = [
     ("body", "reset", {"scene": {}}, False),
     ("nl", "parse", {"text": "pass me the knife", "speaker": "brad"}, True),
     ("nl", "hear", {"text": "describe how to pass me the knife", "speaker": "brad", "timeout": 10}, True),
+    ("goals", "role", {"speaker": "andy"}, True),
 ]
 
 ALSO_OK = {("goals", "submit", "timeout"): (int, float), ("nl", "hear", "timeout"): (int, float),
@@ -193,7 +194,7 @@ KINDS = {  # the kinds each component accepts (checked against ping below)
     "actiondb": ["announce", "by_effect", "catalog", "commit", "history", "list", "lookup", "ping", "primitives",
                  "undo", "use_version", "versions"],
     "modifier": ["learn", "modify", "ping"],
-    "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "submit"],
+    "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "role", "submit"],
     "sequencer": ["cancel", "ping", "run"],
     "body": ["cancel", "configure", "facts", "holds", "info", "inject", "perform", "ping", "reset", "snapshot"],
     "nl": ["hear", "parse", "ping"],

@@ -78,3 +78,11 @@ def test_a_goal_manager_built_from_a_configuration_without_roles_reads_the_robot
     assert goals.roles.may_change("brad") and not goals.roles.may_change("andy")
     goals = build_component("goals", {"robot": "nao", "roles": {"assigned": {"andy": SUPERVISOR}, "default": "user"}})
     assert goals.roles.may_change("andy") and not goals.roles.may_change("brad")
+
+
+def test_the_goal_manager_says_what_role_a_speaker_has(bus, db_dir):
+    with robot(bus, db_dir, roles=ROLES):
+        assert bus.request("goals/rpc", "role", {"speaker": "BRAD"}).body == {
+            "speaker": "brad", "role": SUPERVISOR, "may_change": True}
+        assert bus.request("goals/rpc", "role", {"speaker": "andy"}).body == {
+            "speaker": "andy", "role": "user", "may_change": False}

@@ -14,7 +14,7 @@ import pytest
 from minidiarc.agent import vocabulary as V
 from minidiarc.agent.app.web.server import MAX_BODY, WebServer, is_loopback
 
-from conftest import Client, close, serve, wait_until
+from web_helpers import Client, close, serve, wait_until
 
 CHANGE = "When you pass me the knife replace move the knife forward with move the knife toward me."
 FORWARD = "moveObj(?act1,?obj,forward)"

@@ -9,7 +9,7 @@ import tempfile
 
 import pytest
 
-from conftest import ARTIFACTS, close, serve
+from web_helpers import ARTIFACTS, close, serve
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 CHROMEDRIVER = shutil.which("chromedriver")

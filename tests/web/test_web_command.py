@@ -17,7 +17,7 @@ from minidiarc.agent.app.cli import main
 from minidiarc.agent.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
-from conftest import Client
+from web_helpers import Client
 
 MINIDIARC = [sys.executable, "-m", "minidiarc.agent.app.cli"]
 
