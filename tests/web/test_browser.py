@@ -18,6 +18,7 @@ if CHROMIUM is None or CHROMEDRIVER is None:
                 allow_module_level=True)
 
 from selenium import webdriver  # noqa: E402  (only once Chromium is known to be there)
+from selenium.common.exceptions import StaleElementReferenceException  # noqa: E402
 from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
@@ -30,7 +31,7 @@ FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 
 
 @pytest.fixture
-def browser():
+def browser(request):
     profile = tempfile.mkdtemp(prefix="minidiarc-chromium-")
     options = webdriver.ChromeOptions()
     options.binary_location = CHROMIUM
@@ -39,6 +40,11 @@ def browser():
     driver = webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=options)
     try:
         yield driver
+        report = getattr(request.node, "report_call", None)
+        if report is not None and report.failed:     # what the page showed when it went wrong
+            shot(driver, f"failed-{request.node.name}")
+            (ARTIFACTS / f"failed-{request.node.name}.txt").write_text(
+                driver.find_element(By.TAG_NAME, "body").text, encoding="utf-8")
     finally:
         driver.quit()
         shutil.rmtree(profile, ignore_errors=True)
@@ -51,6 +57,16 @@ def console(tmp_path):
         yield s
     finally:
         close(s)
+
+
+def waiting(driver) -> WebDriverWait:
+    """Waits that look again when the page replaced what they looked at (the goals table, the script's
+    table are rebuilt as events come)."""
+    return WebDriverWait(driver, 60, ignored_exceptions=(StaleElementReferenceException,))
+
+
+def text_of(driver, element_id: str) -> str:
+    return waiting(driver).until(lambda d: d.find_element(By.ID, element_id).text or " ")
 
 
 def shot(driver, name: str) -> None:
@@ -78,7 +94,7 @@ def picture_seq(driver) -> int:
 
 
 def test_the_first_case_in_a_browser(console, browser):
-    wait = WebDriverWait(browser, 60)
+    wait = waiting(browser)
     browser.get(console.server.url)
     wait.until(lambda d: d.find_element(By.ID, "role").text == "supervisor")
     wait.until(lambda d: picture_seq(d) > 0 and d.execute_script(
@@ -105,8 +121,8 @@ def test_the_first_case_in_a_browser(console, browser):
     added = browser.find_elements(By.CSS_SELECTOR, "#history .diff .add")
     assert [e.text for e in deleted] == ["-  - moveObj(?act1,?obj,forward)"]
     assert [e.text for e in added] == ["+  - moveObj(?act1,?obj,toward(?act2))"]
-    assert CHANGE in browser.find_element(By.ID, "history").text
-    assert "moveObj(?act1,?obj,toward(?act2))" in browser.find_element(By.ID, "script-table").text
+    assert CHANGE in text_of(browser, "history")
+    assert "moveObj(?act1,?obj,toward(?act2))" in text_of(browser, "script-table")
     undo = browser.find_element(By.ID, "undo")
     assert undo.is_displayed()
     shot(browser, "4-diff-of-the-change")
@@ -114,7 +130,7 @@ def test_the_first_case_in_a_browser(console, browser):
     undo.click()
     wait.until(lambda d: "undid" in d.find_elements(By.CSS_SELECTOR, "#chat li.robot")[-1].text)
     wait.until(lambda d: "moveObj(?act1,?obj,forward)" in d.find_element(By.ID, "script-table").text)
-    assert "toward" not in browser.find_element(By.ID, "script-table").text
+    assert "toward" not in text_of(browser, "script-table")
     shot(browser, "5-undone")
 
     speaker = browser.find_element(By.ID, "speaker")
@@ -130,12 +146,12 @@ def test_the_first_case_in_a_browser(console, browser):
     assert status == 403
     reply = say(browser, wait, CHANGE)
     assert reply.startswith("Sorry")
-    assert "moveObj(?act1,?obj,forward)" in browser.find_element(By.ID, "script-table").text
+    assert "moveObj(?act1,?obj,forward)" in text_of(browser, "script-table")
     shot(browser, "6-a-user-sees-no-undo")
 
 
 def test_html_in_utterances_and_names_shows_as_text(console, browser):
-    wait = WebDriverWait(browser, 60)
+    wait = waiting(browser)
     browser.get(console.server.url)
     wait.until(lambda d: d.find_element(By.ID, "role").text == "supervisor")
     text = "<img src=x onerror=\"document.title='owned'\"><b>bold</b>"

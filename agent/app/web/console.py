@@ -109,8 +109,13 @@ class Console:
         status, and whether it went well."""
         with self._lock:
             self._said[speaker] = text
-        out = self.call(V.NL, "hear", {"speaker": speaker, "text": text, "timeout": self.timeout},
-                        timeout=self.timeout + 10.0)
+        try:
+            out = self.call(V.NL, "hear", {"speaker": speaker, "text": text, "timeout": self.timeout},
+                            timeout=self.timeout + 10.0)
+        except BaseException:
+            with self._lock:
+                self._said.pop(speaker, None)
+            raise
         if out.get("status") == V.Status.CANCELLED.value:
             out["text"] = STOPPED
         self._attach_reply(speaker, out.get("goal"), text, out.get("text", ""))

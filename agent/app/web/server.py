@@ -134,6 +134,8 @@ class WebServer:
         self.speaker = speaker
         self.title = title or f"minidiarc — {console.bus.agent}"
         self._pool = ThreadPoolExecutor(max_workers=8, thread_name_prefix="web-bus")
+        self._talk = ThreadPoolExecutor(max_workers=8, thread_name_prefix="web-talk")
+        """Saying and restoring wait for a goal to finish: their own threads, so looking never waits."""
         self._loop: asyncio.AbstractEventLoop | None = None
         self._stopping: asyncio.Event | None = None
         self._thread: threading.Thread | None = None
@@ -160,6 +162,7 @@ class WebServer:
             raise BusTimeoutError(f"the web console did not start within {timeout:g} s")
         if "error" in ready:
             self._pool.shutdown(wait=False)
+            self._talk.shutdown(wait=False)
             raise ready["error"]
         return self
 
@@ -197,6 +200,7 @@ class WebServer:
             self._thread.join(10.0)
             self._thread = None
         self._pool.shutdown(wait=False, cancel_futures=True)
+        self._talk.shutdown(wait=False, cancel_futures=True)
 
     def __enter__(self) -> "WebServer":
         return self.start()
@@ -231,6 +235,9 @@ class WebServer:
 
     async def _bus(self, fn: Callable, *args) -> Any:
         return await asyncio.get_running_loop().run_in_executor(self._pool, fn, *args)
+
+    async def _wait_for_goal(self, fn: Callable, *args) -> Any:
+        return await asyncio.get_running_loop().run_in_executor(self._talk, fn, *args)
 
     # --- middlewares --------------------------------------------------------------------------
 
@@ -314,7 +321,7 @@ class WebServer:
         data = await read_json(request)
         speaker = speaker_of(data.get("speaker", self.speaker))
         text = text_field(data, "text")
-        out = await self._bus(self.console.say, speaker, text)
+        out = await self._wait_for_goal(self.console.say, speaker, text)
         forbidden = bool(out.pop("forbidden", False))
         return web.json_response(out, status=403 if forbidden else 200)
 
@@ -336,7 +343,7 @@ class WebServer:
         if not role.get("may_change"):
             raise Refused(403, f"only a supervisor may change skills; {speaker} is a {role.get('role', 'user')}",
                           role=role.get("role"))
-        return web.json_response(await self._bus(self.console.restore, speaker, name, how))
+        return web.json_response(await self._wait_for_goal(self.console.restore, speaker, name, how))
 
     # --- looking ------------------------------------------------------------------------------
 
