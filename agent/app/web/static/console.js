@@ -112,6 +112,10 @@ function showPicture(seq, labels, width, height) {
     placed.push({ x, y, w, h });
     span.style.left = x + "px";
     span.style.top = y + "px";
+    const dot = el("i", { title: l.name });      // the exact place the label names
+    dot.style.left = l.x * scale + "px";
+    dot.style.top = l.y * scale + "px";
+    box.append(dot);
   }
 }
 
@@ -121,6 +125,12 @@ async function loadPicture() {
 }
 
 // --- goals and beliefs ----------------------------------------------------------------------------
+
+function showNoGoals() {
+  if (!state.goals.size) {
+    $("goals").tBodies[0].replaceChildren(el("tr", {}, el("td", { colspan: "5", class: "hint", text: "nothing asked yet" })));
+  }
+}
 
 function showGoal(g) {
   state.goals.set(g.id, g);
@@ -137,6 +147,7 @@ function showGoal(g) {
 async function loadGoals() {
   const r = await api("GET", "/api/goals");
   if (r.ok) for (const g of r.data.goals) showGoal(g);
+  showNoGoals();
 }
 
 async function loadBeliefs() {
@@ -152,11 +163,16 @@ async function loadBeliefs() {
 async function loadScripts() {
   const r = await api("GET", "/api/scripts");
   if (!r.ok) return;
-  const list = $("scripts");
-  list.replaceChildren(...r.data.scripts.map(s => el("li", {}, el("button", {
-    type: "button", "data-name": s.name, title: s.head + (s.versions > 1 ? ` (${s.versions} versions)` : ""),
-    class: (s.primitive ? "primitive" : "") + (s.name === state.selected ? " selected" : ""),
-    text: s.name + (s.versions > 1 ? ` ·${s.versions}` : ""), onclick: () => openScript(s.name, null) }))));
+  const button = s => el("li", {}, el("button", {
+    type: "button", "data-name": s.name,
+    title: s.head + (s.versions > 1 ? ` (${s.versions} versions)` : "") +
+      (s.primitive && !s.performable ? " (this body cannot do it)" : ""),
+    class: [s.primitive ? "primitive" : "", s.primitive && !s.performable ? "unable" : "",
+            s.name === state.selected ? "selected" : ""].join(" "),
+    text: s.name + (s.versions > 1 ? ` ·${s.versions}` : ""), onclick: () => openScript(s.name, null) }));
+  const scripts = r.data.scripts.filter(s => !s.primitive), primitives = r.data.scripts.filter(s => s.primitive);
+  $("scripts").replaceChildren(...scripts.map(button),
+    el("li", { class: "divider", text: "primitives" }), ...primitives.map(button));
 }
 
 function scriptTable(script, depth) {
@@ -200,6 +216,7 @@ function diffBlock(lines) {
 }
 
 async function openScript(name, version) {
+  $("script-hint").hidden = true;
   state.selected = name;
   state.version = version;
   const query = version ? "?version=" + version : "";
