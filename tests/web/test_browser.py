@@ -165,3 +165,25 @@ def test_html_in_utterances_and_names_shows_as_text(console, browser):
     assert not browser.find_elements(By.CSS_SELECTOR, "#skills script")
     assert browser.title != "owned"
     shot(browser, "7-html-shows-as-text")
+
+
+def test_a_step_that_calls_a_script_expands_in_place(tmp_path, browser):
+    tidy = {"name": "tidy", "params": [{"act1": "agent"}, {"obj": "object"}],
+            "steps": ["pickUp(?act1,?obj)", "releaseObj(?act1,?obj)"]}
+    s = serve(tmp_path, scripts=[tidy])
+    try:
+        wait = waiting(browser)
+        browser.get(s.server.url)
+        wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, '#scripts button[data-name="tidy"]'))[0].click()
+        wait.until(lambda d: d.find_element(By.ID, "script-title").text == "tidy")
+        expand = wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, "#script-table .expand"))
+        assert len(expand) == 1                      # pickUp is a script; releaseObj a primitive
+        expand[0].click()
+        nested = wait.until(lambda d: [t for t in d.find_elements(By.CSS_SELECTOR, "#script-table .sub table")
+                                       if t.is_displayed()])
+        assert "moveObj(?act1,?obj,up)" in nested[0].text and "Pre-Conditions" in nested[0].text
+        shot(browser, "8-sub-script-expanded")
+        expand[0].click()
+        wait.until(lambda d: not d.find_element(By.CSS_SELECTOR, "#script-table .sub").is_displayed())
+    finally:
+        close(s)

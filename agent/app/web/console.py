@@ -361,9 +361,10 @@ def _what_happened(record: dict, version: dict | None) -> str:
         if (record.get("meta") or {}).get("undo") is not None:
             return f"undid a change; {number} is current again" if version else "undid the teaching; forgotten"
         return f"went back to {number}"
-    if event in ("overwrite", "retain", "create"):
-        kept = {"overwrite": "replacing the old one", "retain": "keeping the old one too",
-                "create": "a new script"}[event]
+    if event == "create":
+        return f"made as a new script ({number})"
+    if event in ("overwrite", "retain"):
+        kept = {"overwrite": "replacing the old one", "retain": "keeping the old one too"}[event]
         return f"changed into {number}, {kept}"
     return f"{event} ({number})"
 
