@@ -191,6 +191,10 @@ class WebServer:
             loop.run_until_complete(self._stopping.wait())
         finally:
             loop.run_until_complete(runner.cleanup())
+            left = asyncio.all_tasks(loop)
+            for task in left:
+                task.cancel()
+            loop.run_until_complete(asyncio.gather(*left, return_exceptions=True))
             loop.close()
 
     def stop(self) -> None:
@@ -390,20 +394,26 @@ class WebServer:
         def push(event: dict) -> None:
             loop.call_soon_threadsafe(_offer, queue, event)
         forget = self.console.listen(push)
-        stopping = self._stopping
+        stopping = asyncio.ensure_future(self._stopping.wait())    # the server stops: end the stream now
         try:
             await response.write(b"retry: 1000\n\n")
-            while stopping is None or not stopping.is_set():
-                try:
-                    event = await asyncio.wait_for(queue.get(), 10.0)
-                except asyncio.TimeoutError:
+            while True:
+                next_event = asyncio.ensure_future(queue.get())
+                done, _ = await asyncio.wait({next_event, stopping}, timeout=10.0,
+                                             return_when=asyncio.FIRST_COMPLETED)
+                if next_event not in done:
+                    next_event.cancel()
+                    if stopping in done:
+                        break
                     await response.write(b": still here\n\n")
                     continue
+                event = next_event.result()
                 data = json.dumps(event, separators=(",", ":"))
                 await response.write(f"event: {event['type']}\ndata: {data}\n\n".encode())
         except (ConnectionResetError, asyncio.CancelledError):
             pass
         finally:
+            stopping.cancel()
             forget()
         return response
 
