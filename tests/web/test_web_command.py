@@ -31,7 +31,7 @@ def test_help_names_the_safe_defaults(capsys):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["web", "--team", "team.yaml"], "error: --team:"),
+    (["web", "--team", "/nonexistent/team.yaml"], "error: "),
     (["web", "--port", "70000"], "error: --port must be from 0 to 65535"),
     (["web", "--speaker", "<b>"], "error: --speaker: the speaker must be a name"),
     (["web", "--zenoh-config", "/nonexistent/z.json5"], "no such zenoh config file"),
@@ -84,6 +84,22 @@ def test_web_starts_its_agent_serves_and_stops_on_sigterm(tmp_path):
         said = c.post("/api/say", {"speaker": "brad", "text": "Pass me the knife."}).json
         assert said["ok"] and said["goal"] == "pass(self,brad,knife)"
         assert any("store " + str(db) in line for line in web.lines)
+    finally:
+        code = web.stop()
+    assert code == 0, "".join(web.lines)
+
+
+def test_web_serves_one_robot_of_a_team_it_starts(tmp_path):
+    team = tmp_path / "team.yaml"
+    team.write_text(f"robots: {{dempster: nao, shafer: nao}}\ndb: {tmp_path / 'db'}\n")
+    assert main(["web", "--team", str(team), "--agent", "kasper"]) == 1
+    web = Running(["--team", str(team), "--agent", "shafer"], tmp_path)
+    try:
+        assert any("robot shafer of the team dempster, shafer" in line for line in web.lines)
+        c = Client(web.url)
+        said = c.post("/api/say", {"speaker": "brad", "text": "Do a squat."}).json
+        assert said["ok"] and said["goal"] == "squat(self)", said
+        assert "squat" in {s["name"] for s in c.get("/api/scripts").json["scripts"]}
     finally:
         code = web.stop()
     assert code == 0, "".join(web.lines)

@@ -10,13 +10,14 @@ from minidiarc.agent.errors import MinidiarcError
 def add_arguments(p: argparse.ArgumentParser) -> None:
     which = p.add_mutually_exclusive_group()
     which.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
-    which.add_argument("--team", metavar="FILE", help="a team of robots (needs the team launcher)")
+    which.add_argument("--team", metavar="FILE", help="a team of robots; the page talks to the robot --agent names "
+                                                      "(default the team's first)")
     p.add_argument("--port", type=int, default=8765, help="the port to serve on (0: any free one)")
     p.add_argument("--host", default="127.0.0.1",
                    help="the address to serve on (default 127.0.0.1; any other asks for the printed token)")
     p.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     p.add_argument("--processes", action="store_true", help="each component in its own OS process")
-    p.add_argument("--agent", default="robot", help="the agent's name on the bus")
+    p.add_argument("--agent", help="the agent's name on the bus (default robot; with --team, one of its robots)")
     p.add_argument("--speaker", default="brad", help="who the page talks as at first")
     p.add_argument("--zenoh-config", metavar="FILE",
                    help="join a running agent through this zenoh config instead of starting one")
@@ -37,15 +38,28 @@ def run(args, out) -> int:
         speaker = speaker_of(args.speaker)
     except Refused as e:
         raise MinidiarcError(f"--speaker: {e.reason}") from None
-    if args.team:
-        raise MinidiarcError("--team: the launcher of this version runs one robot; start the team with "
-                             "'minidiarc up --team FILE' and join one robot with --zenoh-config and --agent NAME")
-    agent = console = server = None
+    agent = team = console = server = None
     try:
-        if args.zenoh_config:
+        if args.team:
+            from minidiarc.agent.app.team import load_team
+            from minidiarc.agent.app.team_dialogue import TeamDialogue
+            if args.zenoh_config:
+                raise MinidiarcError("--team starts a team: join a running one's robot with --zenoh-config "
+                                     "and --agent NAME instead")
+            config = load_team(args.team)
+            robot = args.agent or config.robots[0]
+            if robot not in config.robots:
+                raise MinidiarcError(f"--agent: there is no robot called {robot} in {args.team} "
+                                     f"(its robots: {', '.join(config.robots)})")
+            team = TeamDialogue.open(config, db=args.db, processes=args.processes)
+            args.agent = robot
+            console = Console(team.team.agent(robot).bus)
+            where = f"robot {robot} of the team {', '.join(config.robots)}"
+        elif args.zenoh_config:
             if args.processes or args.db:
                 raise MinidiarcError("--zenoh-config joins a running agent: --processes and --db belong to "
                                      "the command that started it")
+            args.agent = args.agent or "robot"
             bus = Bus(args.agent, config_from_file(args.zenoh_config))
             console = Console(bus, owns_bus=True)
             if not bus.wait_alive(V.NL, timeout=10.0):
@@ -53,6 +67,7 @@ def run(args, out) -> int:
                                      "(its language component is not on that bus)")
             where = f"joined through {args.zenoh_config}"
         else:
+            args.agent = args.agent or "robot"
             agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
             console = Console(agent.bus)
             where = (f"{args.robot}, {'one process per component' if args.processes else 'one process'}, "
@@ -72,4 +87,6 @@ def run(args, out) -> int:
             console.close()
         if agent is not None:
             agent.stop()
+        if team is not None:
+            team.close()
     return 0
