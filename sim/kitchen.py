@@ -17,6 +17,7 @@ import pybullet
 
 from minidiarc.sim.physics import Physics
 from minidiarc.sim.scene import SceneSpec
+from minidiarc.sim.tableware import dish_shapes
 
 TABLE_TOP = 0.625
 TABLE_HALF = (0.75, 0.5)   # half extents of the table top in x and y, centred on the origin
@@ -32,8 +33,9 @@ _PERSON_COLOURS = [(0.20, 0.35, 0.80, 1), (0.80, 0.45, 0.15, 1), (0.25, 0.60, 0.
 class ObjectModel:
     """How to build one kind of object: a box, cylinder or sphere of ours, or a URDF from pybullet_data."""
 
-    shape: str                     # "box" | "cylinder" | "sphere" | "urdf"
-    size: tuple[float, ...]        # box half extents; (radius, height); (radius,); (scale,) for a URDF
+    shape: str                     # "box" | "cylinder" | "sphere" | "dish" | "urdf"
+    size: tuple[float, ...]        # box half extents; (radius, height); (radius,); (radius, rim height);
+    #                                (scale,) for a URDF
     mass: float
     colour: tuple[float, float, float, float] = (0.7, 0.7, 0.7, 1.0)
     urdf: str = ""
@@ -44,11 +46,15 @@ OBJECT_MODELS: dict[str, ObjectModel] = {
     "fork": ObjectModel("box", (0.085, 0.011, 0.012), 0.05, (0.55, 0.65, 0.85, 1)),
     "fork2": ObjectModel("box", (0.085, 0.011, 0.012), 0.05, (0.45, 0.55, 0.90, 1)),
     "spoon": ObjectModel("box", (0.080, 0.013, 0.012), 0.05, (0.85, 0.80, 0.55, 1)),
-    "plate": ObjectModel("cylinder", (0.09, 0.015), 0.20, (0.95, 0.95, 0.92, 1)),
+    "plate": ObjectModel("dish", (0.12, 0.014), 0.25, (0.95, 0.95, 0.92, 1)),
     "cup": ObjectModel("cylinder", (0.03, 0.09), 0.08, (0.20, 0.45, 0.90, 1)),
     "mug": ObjectModel("urdf", (0.75,), 0.15, urdf="objects/mug.urdf"),
     "ball": ObjectModel("sphere", (0.035,), 0.06, (0.95, 0.35, 0.10, 1)),
     "trash_bin": ObjectModel("urdf", (0.4,), 0.0, urdf="tray/traybox.urdf"),
+    # leftovers on a plate: small, flat, so they stay put on a plate carried level
+    "bread": ObjectModel("box", (0.022, 0.016, 0.008), 0.015, (0.85, 0.65, 0.35, 1)),
+    "cheese": ObjectModel("box", (0.014, 0.014, 0.008), 0.012, (0.98, 0.85, 0.30, 1)),
+    "carrot": ObjectModel("cylinder", (0.012, 0.012), 0.008, (0.95, 0.45, 0.10, 1)),
 }
 
 
@@ -95,7 +101,7 @@ class Kitchen:
     def _build_object(self, model: ObjectModel, pose: tuple[float, float, float]) -> int:
         c = self.client
         x, y, yaw = pose
-        ground = TABLE_TOP if over_table(x, y) else 0.0
+        ground = self._ground(x, y)
         orn = c.getQuaternionFromEuler([0, 0, yaw])
         if model.shape == "urdf":
             body = c.loadURDF(model.urdf, [x, y, ground + 0.5], orn, globalScaling=model.size[0],
@@ -109,6 +115,9 @@ class Kitchen:
             col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=model.size)
             vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=model.size, rgbaColor=model.colour)
             half_height = model.size[2]
+        elif model.shape == "dish":
+            col, vis = dish_shapes(c, model.size[0], model.size[1], model.colour)
+            half_height = 0.0   # the dish's origin is the bottom of its base
         elif model.shape == "cylinder":
             radius, height = model.size
             col = c.createCollisionShape(pybullet.GEOM_CYLINDER, radius=radius, height=height)
@@ -121,6 +130,17 @@ class Kitchen:
         body = c.createMultiBody(model.mass, col, vis, [x, y, ground + half_height + 0.0005], orn)
         c.changeDynamics(body, -1, lateralFriction=0.9, rollingFriction=0.002, spinningFriction=0.002)
         return body
+
+    def _ground(self, x: float, y: float) -> float:
+        """The height things stand at at (x, y): the top of what is already there (an object placed
+        over the plate rests on the plate), else the table's or the floor's."""
+        ground = TABLE_TOP if over_table(x, y) else 0.0
+        c = self.client
+        for body in self.objects.values():
+            (lx, ly, _), (hx, hy, hz) = c.getAABB(body)
+            if lx <= x <= hx and ly <= y <= hy:
+                ground = max(ground, hz)
+        return ground
 
     def _build_person(self, name: str, place: tuple[float, float], colour) -> Person:
         c = self.client

@@ -17,6 +17,10 @@ CAMERA_EYE = (-0.4, 2.0, 1.5)        # across the table from the people, above i
 CAMERA_TARGET = (-0.55, -0.2, 0.55)  # between the robot's end of the table and brad
 CAMERA_FOV = 55.0
 
+#: named views (eye, target, field of view); a robot configuration's ``camera`` key picks one
+CAMERAS = {"scene": (CAMERA_EYE, CAMERA_TARGET, CAMERA_FOV),
+           "table": ((0.35, 0.0, 1.45), (-0.2, 0.02, 0.62), 50.0)}   # the table top seen from across it
+
 
 def encode_png(width: int, height: int, rgb: bytes) -> bytes:
     """A PNG of ``height`` rows of ``width`` RGB pixels (``rgb`` holds ``3*width*height`` bytes)."""
@@ -33,10 +37,11 @@ def encode_png(width: int, height: int, rgb: bytes) -> bytes:
             + chunk(b"IEND", b""))
 
 
-def render_rgb(client, width: int, height: int) -> bytes:
-    """The camera's view as packed RGB bytes, row by row from the top."""
-    view = client.computeViewMatrix(CAMERA_EYE, CAMERA_TARGET, (0, 0, 1))
-    proj = client.computeProjectionMatrixFOV(fov=CAMERA_FOV, aspect=width / height, nearVal=0.05, farVal=10.0)
+def render_rgb(client, width: int, height: int, camera: str = "scene") -> bytes:
+    """The view of the named camera as packed RGB bytes, row by row from the top."""
+    eye, target, fov = CAMERAS[camera]
+    view = client.computeViewMatrix(eye, target, (0, 0, 1))
+    proj = client.computeProjectionMatrixFOV(fov=fov, aspect=width / height, nearVal=0.05, farVal=10.0)
     _, _, rgba, _, _ = client.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
     pixels = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
     return np.ascontiguousarray(pixels).tobytes()

@@ -38,6 +38,10 @@ OBJECT_PLACES: dict[str, tuple[float, float, float]] = {
     "mug": (0.08, -0.10, 0.0),
     "ball": (-0.10, -0.40, 0.0),
     "trash_bin": (-0.45, 0.36, 0.0),
+    # leftovers: by default on the plate's far half
+    "bread": (0.04, 0.25, 0.0),
+    "cheese": (0.07, 0.28, 0.0),
+    "carrot": (0.06, 0.22, 0.0),
 }
 
 #: the people who can be placed by name alone, with their default places (x, y)

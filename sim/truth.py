@@ -2,7 +2,8 @@
 
 Each predicate is an entry of one explicit registry (name → arity, test); :meth:`GroundTruth.holds`
 accepts ground formulas and ``not(...)``, and refuses unknown predicates with the list of known ones.
-``on`` is decided by contacts whose normal points up from the lower body, ``within_reach`` by distance
+``on`` is decided by contacts whose normal points up from the lower body, ``left_of``, ``right_of`` and
+``in`` by where the bodies' boxes are (:mod:`minidiarc.sim.relations`), ``within_reach`` by distance
 from the agent's hand (a person's hand point, the robot's shoulder) to where the object *is*, so every
 answer follows from where things came to rest, not from a flag set by a primitive.
 """
@@ -14,6 +15,7 @@ from typing import TYPE_CHECKING, Callable
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import Compound, Const, is_ground, is_negation, pred
+from minidiarc.sim.relations import beside, inside
 
 if TYPE_CHECKING:  # only for annotations: truth reads a world, it does not build one
     from minidiarc.sim.world import World
@@ -42,6 +44,9 @@ class GroundTruth:
             "crouching": (1, self.crouching),
             "standing": (1, self.standing),
             "see": (2, self.see),
+            "left_of": (2, self.left_of),
+            "right_of": (2, self.right_of),
+            "in": (2, self.inside),
         }
 
     @property
@@ -74,6 +79,7 @@ class GroundTruth:
         candidates = []
         candidates += [pred("holding", a, o) for a in agents for o in objects]
         candidates += [pred("on", o, t) for o in objects for t in objects + ("table",) if t != o]
+        candidates += [pred(r, o, t) for r in ("left_of", "right_of", "in") for o in objects for t in objects if t != o]
         candidates += [pred("within_reach", o, a) for o in objects for a in agents]
         candidates += [pred("raised", SELF, p) for p in w.body.BODYPARTS]
         candidates += [pred(p, a) for p in ("crouching", "standing") for a in agents]
@@ -96,6 +102,24 @@ class GroundTruth:
         if a is None or b is None or upper == lower:
             return False
         return resting_on(k.client, a, b)
+
+    def _pair(self, a: str, b: str) -> tuple[int, int] | None:
+        k = self.world.kitchen
+        if a == b or a not in k.objects or b not in k.objects:
+            return None
+        return k.objects[a], k.objects[b]
+
+    def left_of(self, thing: str, ref: str) -> bool:
+        pair = self._pair(thing, ref)
+        return pair is not None and beside(self.world.kitchen.client, *pair, "left", self.world.body.yaw)
+
+    def right_of(self, thing: str, ref: str) -> bool:
+        pair = self._pair(thing, ref)
+        return pair is not None and beside(self.world.kitchen.client, *pair, "right", self.world.body.yaw)
+
+    def inside(self, thing: str, container: str) -> bool:
+        pair = self._pair(thing, container)
+        return pair is not None and inside(self.world.kitchen.client, *pair)
 
     def within_reach(self, obj: str, agent: str) -> bool:
         w = self.world

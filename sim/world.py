@@ -20,15 +20,16 @@ from minidiarc.sim.arm import ArmBody
 from minidiarc.sim.config import RobotConfig, load_robot
 from minidiarc.sim.grip import attach, detach, settle
 from minidiarc.sim.humanoid import HumanoidBody
+from minidiarc.sim.kinova import KinovaBody
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.picture import encode_png, render_rgb
+from minidiarc.sim.picture import CAMERAS, encode_png, render_rgb
 from minidiarc.sim.scene import SceneSpec, scene_spec
 from minidiarc.sim.truth import GroundTruth
 
 #: body models by the name a robot configuration's ``body`` key gives
-BODY_MODELS = {ArmBody.KIND: ArmBody, HumanoidBody.KIND: HumanoidBody}
+BODY_MODELS = {ArmBody.KIND: ArmBody, HumanoidBody.KIND: HumanoidBody, KinovaBody.KIND: KinovaBody}
 
 #: what a person in the scene can do, whatever the robot's body (handOver's ``graspObj(?a2,?o1)``)
 PERSON_PRIMITIVES = {"graspObj": 2, "releaseObj": 2}
@@ -181,4 +182,7 @@ class World:
         """A PNG picture of the table, the robot and the people."""
         if not (isinstance(width, int) and isinstance(height, int) and 8 <= width <= 2048 and 8 <= height <= 2048):
             raise SimulationError(f"snapshot size must be whole pixels from 8 to 2048, got {width}x{height}")
-        return encode_png(width, height, render_rgb(self.physics.client, width, height))
+        camera = self.config.extra.get("camera", "scene")
+        if camera not in CAMERAS:
+            raise SimulationError(f"robots/{self.robot}.yaml: unknown camera {camera!r}; known: {', '.join(CAMERAS)}")
+        return encode_png(width, height, render_rgb(self.physics.client, width, height, camera))

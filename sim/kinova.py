@@ -1,0 +1,243 @@
+"""The table-setting arm ("kinova"): the Panda arm standing in for a Kinova Gen 3, with the primitives of
+the paper's user-study tasks, setting the table and clearing the plate.
+
+On top of the arm's primitives it puts a held object beside another (``placeLeftOf``, ``placeRightOf``:
+at the first free spot past the other's edge, see :mod:`minidiarc.sim.relations`), takes objects off
+another (``takeOff``, also a group such as the cutlery, each member put down on the table beside it), and
+tips a held container out over another (``tipInto``: carried level over it, turned until what is on it
+slides out, turned back and brought back over where it was taken from). A plate is grasped at its rim,
+one finger inside, one outside. Whatever lands where is the physics' doing; each primitive's outcome is
+read back from the world afterwards.
+"""
+
+from __future__ import annotations
+
+import math
+
+from minidiarc.agent.terms import Const, pred
+from minidiarc.sim.arm import EE_LINK, FINGERS, FINGERTIP_BELOW, HAND_LINK, ArmBody, _half_turn
+from minidiarc.sim.grip import attach
+from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, over_table
+from minidiarc.sim.outcome import Outcome
+from minidiarc.sim.relations import beside, free_spot, inside, members
+from minidiarc.sim.tableware import BASE_THICKNESS, rim_point
+from minidiarc.sim.truth import resting_on
+
+TIP_ANGLE = math.radians(100)   # how far a container is turned to empty it
+TIP_STEPS = 60                  # orientation waypoints while turning
+TURN_STEPS = 6                  # simulation steps per waypoint: turned slowly, nothing is flung
+TIP_HOLD = 360                  # simulation steps held turned, for what is on it to slide out and fall
+TIP_ABOVE = 0.26                # the grip is this far above the target container's top while tipping
+TIP_LEAD = 0.03                 # ... and this far short of its centre, so what slides out falls into it
+CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
+SIDE_WORDS = {"placeLeftOf": "left", "placeRightOf": "right"}
+RELATION = {"left": "left_of", "right": "right_of"}
+
+
+class KinovaBody(ArmBody):
+    """The arm with the table-setting primitives; holds at most one object, a plate by its rim."""
+
+    KIND = "kinova_arm"
+    PRIMITIVES = {**ArmBody.PRIMITIVES, "placeLeftOf": 3, "placeRightOf": 3, "takeOff": 3, "tipInto": 3}
+
+    def __init__(self, physics, kitchen, base):
+        super().__init__(physics, kitchen, base)
+        self._taken_from: tuple[float, float] | None = None   # where the held object was picked up
+        self.handlers.update({"placeLeftOf": self.place_left_of, "placeRightOf": self.place_right_of,
+                              "takeOff": self.take_off, "tipInto": self.tip_into})
+
+    def _sees(self, name: str) -> bool:
+        found = members(self.kitchen, name)
+        return bool(found) and not all(m in self.kitchen.undetectable for m in found)
+
+    # --- grasping: a plate by its rim ---------------------------------------------------------------
+
+    def grasp(self, obj: Const) -> Outcome:
+        name = obj.name
+        model = OBJECT_MODELS.get(name)
+        if name not in self.kitchen.objects:
+            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
+        self._taken_from = self.kitchen.position(name)[:2] if self.held is None else self._taken_from
+        if model is None or model.shape != "dish" or self.held is not None or not self._sees(name):
+            return super().grasp(obj)
+        return self._grasp_rim(name, model.size[0])
+
+    def _grasp_rim(self, name: str, radius: float) -> Outcome:
+        c = self.client
+        body = self.kitchen.objects[name]
+        if math.dist(self.kitchen.position(name), self.shoulder) > self.reach + radius:
+            return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
+        rx, ry, rz = rim_point(c, body, radius, self.shoulder[:2])
+        px, py, _ = self.kitchen.position(name)
+        # fingers close across the wall, along the line from the plate's centre to the rim
+        self.grip_yaw = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
+        grasp_z = rz + BASE_THICKNESS + 0.003 + FINGERTIP_BELOW
+        self._open()
+        above = (rx, ry, max(grasp_z + 0.12, self.ee_position()[2] - 0.1))
+        self._move_ee(above)
+        self._move_ee((rx, ry, grasp_z))
+        self._reach((rx, ry, grasp_z), self._orientation())
+        return self._close_on(name, body, above)
+
+    def _close_on(self, name: str, body: int, above) -> Outcome:
+        """Close the fingers; hold the object only if both touch it (the arm's rule)."""
+        c = self.client
+        self._drive_fingers(0.0)
+        self.physics.step(60)
+        touching = [bool(c.getContactPoints(self.arm, body, f, -1)) for f in FINGERS]
+        gap = sum(c.getJointState(self.arm, f)[0] for f in FINGERS)
+        if not all(touching) or gap < 0.004:
+            self._open()
+            self._move_ee(above)
+            return Outcome.failure(pred("not", pred("holding", "self", name)),
+                                   f"I closed my gripper on the {name} but could not hold it")
+        self._grip = attach(c, self.arm, HAND_LINK, body)
+        self.held = name
+        ee = self.ee_position()
+        self._move_ee((ee[0], ee[1], ee[2] + 0.03), settle_steps=60)
+        return Outcome.success(f"grasped the {name}")
+
+    # --- putting a held object beside another -------------------------------------------------------
+
+    def place_left_of(self, obj: Const, ref: Const) -> Outcome:
+        return self._place_beside(obj.name, ref.name, "left")
+
+    def place_right_of(self, obj: Const, ref: Const) -> Outcome:
+        return self._place_beside(obj.name, ref.name, "right")
+
+    def _place_beside(self, name: str, where: str, side: str) -> Outcome:
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        if where == name or where not in self.kitchen.objects or not self._sees(where):
+            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        c = self.client
+        body, ref = self.kitchen.objects[name], self.kitchen.objects[where]
+        spot = free_spot(c, self.kitchen, body, ref, side, self.yaw)
+        if spot is None or not over_table(spot[0], spot[1], 0.03):
+            return Outcome.failure(pred("not", pred(RELATION[side], name, where)),
+                                   f"there is no room {side} of the {where}")
+        self._put_down_at(name, spot, TABLE_TOP)
+        if not beside(c, body, ref, side, self.yaw):
+            return Outcome.failure(pred("not", pred(RELATION[side], name, where)),
+                                   f"the {name} did not stay {side} of the {where}")
+        return Outcome.success(f"put the {name} {side} of the {where}")
+
+    def _put_down_at(self, name: str, spot: tuple[float, float], floor: float) -> None:
+        """Carry the held object over ``spot`` at a safe height, lower it onto ``floor`` and let go."""
+        c = self.client
+        body = self.kitchen.objects[name]
+        ee = self.ee_position()
+        held = self.kitchen.position(name)
+        hold_dz = ee[2] - c.getAABB(body)[0][2]
+        dx, dy = ee[0] - held[0], ee[1] - held[1]
+        safe = max(ee[2], floor + hold_dz + 0.10)
+        self._move_ee(self._clip((ee[0], ee[1], safe), name))
+        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, safe), name))
+        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, floor + hold_dz + 0.01), name, floor=floor))
+        self._let_go()
+
+    # --- taking things off another ------------------------------------------------------------------
+
+    def take_off(self, obj: Const, source: Const) -> Outcome:
+        name, where = obj.name, source.name
+        things = members(self.kitchen, name)
+        if not things or not self._sees(name):
+            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
+        if where not in self.kitchen.objects and where != "table":
+            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        if self.held is not None:
+            return Outcome.failure(pred("holding", "self", self.held),
+                                   f"my hand is not free: I am holding the {self.held}")
+        c, src = self.client, self.kitchen.body_of(where)
+        moved = []
+        for thing in things:
+            if not resting_on(c, self.kitchen.objects[thing], src):
+                continue
+            got = super().grasp(Const(thing))
+            if not got.ok:
+                return got
+            for side in ("right", "left"):
+                spot = free_spot(c, self.kitchen, self.kitchen.objects[thing], src, side, self.yaw)
+                if spot is not None and over_table(spot[0], spot[1], 0.03):
+                    break
+            else:
+                return Outcome.failure(pred("on", thing, where), f"there is no room to put the {thing} down")
+            self._put_down_at(thing, spot, TABLE_TOP)
+            if resting_on(c, self.kitchen.objects[thing], src):
+                return Outcome.failure(pred("on", thing, where), f"the {thing} is still on the {where}")
+            moved.append(thing)
+        if not moved:
+            return Outcome.success(f"nothing of the {name} was on the {where}")
+        return Outcome.success(f"took the {' and the '.join(moved)} off the {where}")
+
+    # --- tipping a held container out over another --------------------------------------------------
+
+    def tip_into(self, obj: Const, target: Const) -> Outcome:
+        name, where = obj.name, target.name
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        if where == name or where not in self.kitchen.objects or not self._sees(where):
+            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        c = self.client
+        held, dest = self.kitchen.objects[name], self.kitchen.objects[where]
+        ee = self.ee_position()
+        cx, cy, _ = self.kitchen.position(name)
+        dx, dy = cx - ee[0], cy - ee[1]         # from the grip to the container's middle: the way it tips
+        d = math.hypot(dx, dy) or 1.0
+        ux, uy = dx / d, dy / d
+        (bx, by, _), top = c.getBasePositionAndOrientation(dest)[0], c.getAABB(dest)[1][2]
+        over = (bx - TIP_LEAD * ux, by - TIP_LEAD * uy, top + TIP_ABOVE)
+        self._carry((ee[0], ee[1], max(ee[2], over[2])))
+        self._carry(over)
+        level = self._orientation()
+        axis = (-uy, ux, 0.0)                   # horizontal, across the tipping way: the far side goes down
+        for k in range(1, TIP_STEPS + 1):
+            self._hold_pose(over, self._turned(level, axis, TIP_ANGLE * k / TIP_STEPS), TURN_STEPS)
+        self._hold_pose(over, self._turned(level, axis, TIP_ANGLE), TIP_HOLD)
+        for k in range(TIP_STEPS - 1, -1, -1):
+            self._hold_pose(over, self._turned(level, axis, TIP_ANGLE * k / TIP_STEPS), TURN_STEPS)
+        self._hold_pose(over, level, 60)
+        if self._taken_from is not None:
+            tx, ty = self._taken_from
+            self._carry((tx - dx, ty - dy, over[2]))
+        left = [n for n, b in self.kitchen.objects.items() if b not in (held, dest) and resting_on(c, b, held)]
+        fell = [n for n, b in self.kitchen.objects.items() if b not in (held, dest) and inside(c, b, dest)]
+        if left:
+            return Outcome.failure(pred("on", left[0], name), f"the {' and the '.join(left)} stayed on the {name}")
+        return Outcome.success(f"tipped the {name} out over the {where}" +
+                               (f": the {', the '.join(fell)} fell in" if fell else ""))
+
+    # --- motion with a container ----------------------------------------------------------------------
+
+    def _carry(self, target) -> None:
+        """A straight line at the gentle pace, the gripper pointing down."""
+        start = self.ee_position()
+        n = max(1, math.ceil(math.dist(start, target) / 0.01))
+        orn = self._orientation()
+        for k in range(1, n + 1):
+            t = k / n
+            self._drive(self._ik(tuple(a + (b - a) * t for a, b in zip(start, target)), orn))
+            self.physics.step(CARRY_STEPS)
+        self._hold_pose(target, orn, 90)
+
+    def _hold_pose(self, position, orientation, steps: int) -> None:
+        q = self.client.calculateInverseKinematics(
+            self.arm, EE_LINK, position, orientation, maxNumIterations=40, residualThreshold=1e-5)
+        self._drive(q)
+        self.physics.step(steps)
+
+    def _reach(self, position, orientation, tries: int = 6) -> None:
+        """Close in on a pose the null-space IK left a little short of (low, near the base)."""
+        for _ in range(tries):
+            if math.dist(self.ee_position(), position) < 0.002:
+                return
+            self._hold_pose(position, orientation, 60)
+
+    def _turned(self, orientation, axis, angle: float):
+        c = self.client
+        turn = c.getQuaternionFromAxisAngle(axis, angle)
+        return c.multiplyTransforms((0, 0, 0), turn, (0, 0, 0), orientation)[1]
+
+    def _let_go(self) -> None:
+        super()._let_go()
+        self._taken_from = None
