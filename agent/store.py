@@ -1059,11 +1059,16 @@ def shipped_db_path() -> Path:
     return Path(str(resources.files("minidiarc.scripts_db")))
 
 
-def copy_store(src: str | Path, dst: str | Path) -> Path:
-    """A fresh store at ``dst`` holding ``src``'s current scripts (and its types file)."""
+def copy_store(src: str | Path, dst: str | Path, robot: str | None = None) -> Path:
+    """A fresh store at ``dst`` holding ``src``'s current scripts (and its types file), and with ``robot``
+    the scripts of ``src/<robot>/`` too: scripts are grouped by robot where they differ, and a robot's
+    own version of a name wins over the common one."""
     import shutil
     src, dst = Path(src), Path(dst)
     dst.mkdir(parents=True, exist_ok=True)
     for p in src.glob("*.yaml"):
         shutil.copyfile(p, dst / p.name)
+    if robot is not None:
+        for p in (src / robot).glob("*.yaml"):
+            shutil.copyfile(p, dst / p.name)
     return dst

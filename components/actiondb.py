@@ -78,10 +78,11 @@ CHANGED = "changed"
 
 
 def default_db_dir(robot: str) -> Path:
-    """``~/.local/share/minidiarc/<robot>/``, seeded from the shipped scripts on first use."""
+    """``~/.local/share/minidiarc/<robot>/``, seeded from the shipped scripts (the common ones and the
+    robot's own) on first use."""
     d = Path.home() / ".local" / "share" / "minidiarc" / robot
     if not d.is_dir() or not any(d.glob("*.yaml")):
-        copy_store(shipped_db_path(), d)
+        copy_store(shipped_db_path(), d, robot)
     return d
 
 

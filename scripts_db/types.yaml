@@ -21,6 +21,10 @@ constants:
   fork2: object
   spoon: object
   trash_bin: object
+  bread: object
+  cheese: object
+  carrot: object
+  cutlery: object          # a group: the fork, the second fork, the knife and the spoon that are there
   table: object
   up: direction
   down: direction
@@ -37,6 +41,9 @@ functions:
 predicates:
   holding: [agent, object]
   on: [object, object]
+  left_of: [object, object]
+  right_of: [object, object]
+  in: [object, object]
   touching: [thing, thing]
   see: [agent, object]
   within_reach: [object, agent]

@@ -1,0 +1,10 @@
+name: placeRightOf
+primitive: true
+params:
+  - act: agent
+  - obj: object
+  - dest: object
+pre: []
+operating: []
+post: []
+failure: []
