@@ -39,7 +39,8 @@ actions:
     frames: ["pick up {object}", "pick {object} up", "lift {object}"]
   placeOn:
     params: [actor, object, destination]
-    frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}"]
+    frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}",
+             "put {object} on top of {destination}", "place {object} on top of {destination}"]
   moveObj:
     params: [actor, object, direction]
     frames: ["move {object} {direction}"]
@@ -72,6 +73,40 @@ actions:
     params: [actor]
     frames: ["do a squat", "squat"]
     bare: squat
+  setTable:
+    params: [actor]
+    frames: ["set the table", "lay the table"]
+    bare: set the table
+  clearPlate:
+    params: [actor]
+    frames: ["clear the plate", "clean the plate", "clear off the plate"]
+    bare: clear the plate
+  placeLeftOf:
+    params: [actor, object, destination]
+    frames: ["put {object} left of {destination}", "put {object} to the left of {destination}",
+             "put {object} on the left of {destination}", "place {object} left of {destination}",
+             "place {object} to the left of {destination}", "place {object} on the left of {destination}",
+             "lay {object} left of {destination}", "lay {object} to the left of {destination}"]
+  placeRightOf:
+    params: [actor, object, destination]
+    frames: ["put {object} right of {destination}", "put {object} to the right of {destination}",
+             "put {object} on the right of {destination}", "place {object} right of {destination}",
+             "place {object} to the right of {destination}", "place {object} on the right of {destination}",
+             "lay {object} right of {destination}", "lay {object} to the right of {destination}"]
+  takeOff:
+    params: [actor, object, destination]
+    frames: ["take {object} off {destination}", "take {object} off of {destination}", "take {object} from {destination}",
+             "take {object} out of {destination}", "lift {object} off {destination}", "get {object} off {destination}",
+             "move {object} off {destination}", "clear {object} off {destination}", "pick {object} off {destination}",
+             "pick up {object} from {destination}", "pick {object} up off {destination}"]
+  emptyInto:
+    params: [actor, object, destination]
+    frames: ["empty {object} into {destination}", "empty {object} in {destination}", "empty out {object} into {destination}",
+             "tip {object} into {destination}", "dump {object} into {destination}", "dump {object} in {destination}",
+             "throw out {object} into {destination}"]
+  tipInto:
+    params: [actor, object, destination]
+    frames: ["tip {object} out over {destination}", "turn {object} over above {destination}"]
 
 verbs:
   do: {s: does, ing: doing}
@@ -79,6 +114,8 @@ verbs:
   put: {ing: putting}
   let: {ing: letting}
   drop: {ing: dropping}
+  set: {ing: setting}
+  tip: {ing: tipping}
   squat: {ing: squatting}
   have: {s: has, ing: having}
   be: {s: is, ing: being}
@@ -96,9 +133,13 @@ constants:
   cup: {type: object, words: [cup]}
   plate: {type: object, words: [plate]}
   fork: {type: object, words: [fork]}
-  fork2: {type: object, words: [second fork, other fork, fork 2]}
+  fork2: {type: object, words: [second fork, other fork, fork 2, second one]}
   spoon: {type: object, words: [spoon]}
-  trash_bin: {type: object, words: [trash bin, trash can, bin]}
+  trash_bin: {type: object, words: [trash bin, trash can, bin, trash, garbage, garbage can, rubbish bin, waste bin]}
+  bread: {type: object, words: [bread, crust]}
+  cheese: {type: object, words: [cheese]}
+  carrot: {type: object, words: [carrot]}
+  cutlery: {type: object, words: [cutlery, silverware, utensils, fork and knife, knife and fork]}
   table: {type: object, words: [table]}
   up: {type: direction, words: [up, upward, upwards]}
   down: {type: direction, words: [down, downward, downwards]}
@@ -117,6 +158,9 @@ functions:
 predicates:
   holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
   on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
+  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}"]}
+  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}"]}
+  in: {args: [object, object], be: ["in {1}", "inside {1}"]}
   touching: {args: [thing, thing], be: ["touching {1}"], verb: ["touch {1}"]}
   see: {args: [agent, object], verb: ["see {1}"], be: ["seeing {1}"]}
   within_reach: {args: [object, agent], be: ["within reach of {1}", "within {1}'s reach", "in reach of {1}"]}

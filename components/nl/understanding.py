@@ -519,17 +519,28 @@ class _Reading:
         elif kind in ("rep_ellipsis", "like_ellipsis"):
             new = self.step(steps[0])
             op = Replace(new, self.ellipsis(new, [t.children[0] for t in self.trees(tree)
-                                                  if t.data == "item"]))
+                                                  if t.data == "item"], steps[0]))
         else:                                               # rep_instead_first
             op = Replace(self.step(steps[1]), self.step(steps[0]))
         location = self.location(op, loc, base or target)
         mod = Modification(target, op, location, base)
         return mod.to_term()
 
-    def ellipsis(self, new: Compound, items: list[Tok]) -> Compound:
-        """'move it toward me instead of forward': the old step is the new one with that argument."""
+    def ellipsis(self, new: Compound, items: list[Tok], step: Tree | None = None) -> Compound:
+        """'move it toward me instead of forward': the old step is the new one with that argument.
+        'put the fork left of the plate instead of on the cup': the new step's words up to where they
+        differ, then the words after 'instead of' (the longest such start that reads as a step)."""
         from .frames import _items_with_towards
         nps = _items_with_towards(items)
+        if step is not None and not (len(nps) == 1 and (nps[0].type in NP_TYPES or nps[0].type == "TOWARDX")):
+            vp = self.vp_toks(self.trees(step)[0])
+            for k in range(len(vp) - 1, 0, -1):
+                try:
+                    old = self.u.matcher.vp(vp[:k] + list(items), new.args[0], self.text, self.ctx.learned)
+                except NotUnderstoodError:
+                    continue
+                if old != new:
+                    return old
         if len(nps) != 1 or not (nps[0].type in NP_TYPES or nps[0].type == "TOWARDX"):
             raise self.fail(f"Sorry, I don't understand 'instead of {said(items, self.text)}': instead of which step?",
                             items[0])
