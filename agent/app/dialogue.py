@@ -77,7 +77,7 @@ class Dialogue:
         scratch = None
         if fresh or db is None and scripts:
             scratch = Path(tempfile.mkdtemp(prefix="minidiarc-"))
-            db = copy_store(db or shipped_db_path(), scratch / "db")
+            db = copy_store(db, scratch / "db") if db else copy_store(shipped_db_path(), scratch / "db", robot)
         if db is not None and scripts:
             with ScriptStore.open(db) as store:
                 for s in scripts:
@@ -164,6 +164,10 @@ class Dialogue:
 
     def snapshot(self, path: Path) -> None:
         self.agent.snapshot(path)
+
+    def reset_scene(self) -> None:
+        """Set the scene up again as it was at the start (the robot's skills and beliefs stay)."""
+        self.agent.call(V.BODY, "reset", {})
 
     def close(self) -> None:
         try:

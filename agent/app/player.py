@@ -35,6 +35,8 @@ class Session(Protocol):
 
     def snapshot(self, path: Path) -> None: ...
 
+    def reset_scene(self) -> None: ...
+
     def close(self) -> None: ...
 
 
@@ -101,6 +103,8 @@ def compare_script(expected: dict, actual: ActionScript | None) -> Check:
 
 
 def play_turn(session: Session, turn: Turn, speaker: str) -> TurnResult:
+    if turn.reset:
+        session.reset_scene()
     reply = session.say(turn.say, speaker)
     goal = str(reply.goal) if reply.goal is not None else None
     result = TurnResult(turn.line, speaker, turn.say, reply.text, goal)

@@ -19,7 +19,7 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, parse_formula, parse_term
 
 TOP_KEYS = ("robot", "speaker", "scene", "scripts", "facts", "roles", "turns")
-TURN_KEYS = ("say", "speaker", "goal", "reply", "script", "world", "belief")
+TURN_KEYS = ("say", "speaker", "goal", "reply", "script", "world", "belief", "reset")
 SCRIPT_EXCERPT_KEYS = ("name", "params", "steps", "pre", "operating", "post", "failure")
 
 
@@ -33,6 +33,7 @@ class Turn:
     script: dict | None = None            # expected parts of a stored current version, in file-format form
     world: tuple[Compound, ...] = ()
     belief: tuple[Compound, ...] = ()
+    reset: bool = False                   # the scene is set up again, as at the start, before this turn
 
 
 @dataclass(frozen=True)
@@ -168,7 +169,12 @@ def _turn(node, path) -> Turn:
                 script[key] = [str(parse_formula(t)) for t in script[key]]
     world = _formulas(entries["world"][1], path, "world") if "world" in entries else ()
     belief = _formulas(entries["belief"][1], path, "belief") if "belief" in entries else ()
-    return Turn(line, say, speaker, goal, reply, script, world, belief)
+    reset = False
+    if "reset" in entries:
+        reset = codec.node_to_python(entries["reset"][1])
+        if not isinstance(reset, bool):
+            raise ScriptFileError(path, _line(entries["reset"][1]), "reset: expected true or false")
+    return Turn(line, say, speaker, goal, reply, script, world, belief, reset)
 
 
 def transcript_paths(args) -> list[Path]:
