@@ -196,7 +196,7 @@ def say_outcome(outcome: dict, speaker: str, confirming: bool = True) -> str:
 
 def said_restore(reply: dict) -> str:
     """An undo or a return to an old version: "I undid the last change to pass; it is as it was before."."""
-    name = reply.get("name") or "it"
+    name = _said_name(reply.get("name"))
     if reply.get("kind") == "undo":
         if reply.get("forgotten"):
             return f"I undid teaching me {name}; I no longer know it."
@@ -208,6 +208,15 @@ def said_restore(reply: dict) -> str:
     if reply.get("unchanged"):
         return f"I was already using that version of {name}."
     return f"I went back to the earlier version of {name}."
+
+
+def _said_name(name: str | None) -> str:
+    """A script's name as words: the action named without arguments ("set the table"), not ``setTable``."""
+    if not name:
+        return "it"
+    from .lexicon import name_words, shipped_lexicon
+    action = shipped_lexicon().actions.get(name)
+    return action.bare if action is not None else " ".join(name_words(name))
 
 
 def changed_taught(result: ModResult, speaker: str) -> str:

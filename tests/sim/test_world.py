@@ -75,7 +75,7 @@ def test_bad_scenes_are_refused_naming_the_key(pr2, scene, message):
 
 
 def test_unknown_robot_lists_the_known_ones():
-    with pytest.raises(SimulationError, match=r"unknown robot 'r2d2'; known robots: nao, pr2"):
+    with pytest.raises(SimulationError, match=r"unknown robot 'r2d2'; known robots: kinova, nao, pr2"):
         World("r2d2")
 
 
