@@ -23,12 +23,11 @@ from minidiarc.sim.relations import beside, free_spot, inside, members
 from minidiarc.sim.tableware import BASE_THICKNESS, rim_point
 from minidiarc.sim.truth import resting_on
 
-TIP_ANGLE = math.radians(100)   # how far a container is turned to empty it
+TIP_ANGLE = math.radians(135)   # how far a container is turned to empty it
 TIP_STEPS = 60                  # orientation waypoints while turning
 TURN_STEPS = 6                  # simulation steps per waypoint: turned slowly, nothing is flung
 TIP_HOLD = 360                  # simulation steps held turned, for what is on it to slide out and fall
-TIP_ABOVE = 0.26                # the grip is this far above the target container's top while tipping
-TIP_LEAD = 0.03                 # ... and this far short of its centre, so what slides out falls into it
+TIP_ABOVE = 0.16                # the container's middle is this far above the target's top while tipping
 CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
 SIDE_WORDS = {"placeLeftOf": "left", "placeRightOf": "right"}
 RELATION = {"left": "left_of", "right": "right_of"}
@@ -186,16 +185,19 @@ class KinovaBody(ArmBody):
         d = math.hypot(dx, dy) or 1.0
         ux, uy = dx / d, dy / d
         (bx, by, _), top = c.getBasePositionAndOrientation(dest)[0], c.getAABB(dest)[1][2]
-        over = (bx - TIP_LEAD * ux, by - TIP_LEAD * uy, top + TIP_ABOVE)
+        # turned about its own middle held over the target's middle: what slides out falls near the middle
+        pivot = (bx, by, top + TIP_ABOVE)
+        arm = (ee[0] - cx, ee[1] - cy, ee[2] - self.kitchen.position(name)[2])   # grip from the middle
+        over = (pivot[0] + arm[0], pivot[1] + arm[1], pivot[2] + arm[2])
         self._carry((ee[0], ee[1], max(ee[2], over[2])))
         self._carry(over)
         level = self._orientation()
         axis = (-uy, ux, 0.0)                   # horizontal, across the tipping way: the far side goes down
-        for k in range(1, TIP_STEPS + 1):
-            self._hold_pose(over, self._turned(level, axis, TIP_ANGLE * k / TIP_STEPS), TURN_STEPS)
-        self._hold_pose(over, self._turned(level, axis, TIP_ANGLE), TIP_HOLD)
-        for k in range(TIP_STEPS - 1, -1, -1):
-            self._hold_pose(over, self._turned(level, axis, TIP_ANGLE * k / TIP_STEPS), TURN_STEPS)
+        angles = [TIP_ANGLE * k / TIP_STEPS for k in range(1, TIP_STEPS + 1)]
+        for a in angles + [TIP_ANGLE] * (TIP_HOLD // TURN_STEPS) + angles[::-1][1:] + [0.0]:
+            turn = c.getQuaternionFromAxisAngle(axis, a)
+            grip = c.multiplyTransforms((0, 0, 0), turn, arm, (0, 0, 0, 1))[0]
+            self._hold_pose(tuple(p + g for p, g in zip(pivot, grip)), self._turned(level, axis, a), TURN_STEPS)
         self._hold_pose(over, level, 60)
         if self._taken_from is not None:
             tx, ty = self._taken_from
