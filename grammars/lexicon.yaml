@@ -7,7 +7,9 @@
 #             says; all are understood. A frame is words and {role} slots; a role's type is given by
 #             `roles` below. `bare` is how the action is named without arguments ("I am not able to crouch").
 # verbs:      irregular verb forms (s-form, -ing form); regular ones are made by rule.
-# constants:  constant name -> its type and the words that name it (several words make one name).
+# constants:  constant name -> its type and the words that name it (several words make one name); a group
+#             lists its `members`, and objects said together ("the fork and the knife") name the smallest
+#             group that holds them all.
 # predicates: predicate name -> argument types, and how a state is said: `be` forms are said after a form
 #             of "to be" ("I am holding the knife"), `verb` forms after the subject with the verb inflected
 #             ("Andy sees the cup"); {0}, {1} are the arguments; `subject` is the argument said first.
@@ -139,7 +141,7 @@ constants:
   bread: {type: object, words: [bread, crust]}
   cheese: {type: object, words: [cheese]}
   carrot: {type: object, words: [carrot]}
-  cutlery: {type: object, words: [cutlery, silverware, utensils, fork and knife, knife and fork]}
+  cutlery: {type: object, words: [cutlery, silverware, utensils], members: [fork, fork2, knife, spoon]}
   table: {type: object, words: [table]}
   up: {type: direction, words: [up, upward, upwards]}
   down: {type: direction, words: [down, downward, downwards]}

@@ -122,8 +122,11 @@ class Lexicon:
             self.actions[name] = Action(name, params, tuple(roles[r] for r in params), tuple(frames), bare)
 
         self.constants: dict[str, tuple[str, tuple[str, ...]]] = {}     # name -> (type, word phrases)
+        self.groups: dict[str, frozenset[str]] = {}                      # group -> the constants it names
         for name, spec in (data.get("constants") or {}).items():
             self.constants[name] = (spec["type"], tuple(spec.get("words") or (name,)))
+            if spec.get("members"):
+                self.groups[name] = frozenset(spec["members"])
         self.functions = {name: tuple(spec.get("words") or (name,)) for name, spec in (data.get("functions") or {}).items()}
 
         self.predicates: dict[str, Predicate] = {}

@@ -331,6 +331,8 @@ class Tokenizer:
             else:
                 append(Tok("NEW", w, w, pos, end=end))
         toks = self._context_rules(toks, arity)
+        if self.lexicon.groups:
+            toks = self._groups(toks)
         last_object, last_agent = self._resolve(toks, text, last_object, last_agent)
         return toks, last_object, last_agent
 
@@ -405,6 +407,27 @@ class Tokenizer:
             cleaned = cleaned[:-2]
         return cleaned
 
+    def _groups(self, toks: list[Tok]) -> list[Tok]:
+        """Different objects said together ("the fork and the knife", "the knife, the fork and the spoon")
+        are one object: the smallest group of the lexicon that holds them all. A list ends with "and"; a
+        comma alone ("..., the knife must ...") ends a clause, not a list."""
+        out: list[Tok] = []
+        i, n = 0, len(toks)
+        while i < n:
+            ends = _list_end(toks, i)
+            names = [t.value.name for t in toks[i:ends + 1] if t.type == "OBJ"] if ends > i else []
+            holders = [g for g, members in self.lexicon.groups.items()
+                       if len(set(names)) == len(names) > 1 and set(names) <= members]
+            if holders:
+                group = min(holders, key=lambda g: (len(self.lexicon.groups[g]), g))
+                said = " ".join(t.text for t in toks[i:ends + 1])
+                out.append(Tok("OBJ", Const(group), said, toks[i].pos, end=toks[ends].end))
+                i = ends + 1
+                continue
+            out.append(toks[i])
+            i += 1
+        return out
+
     def _resolve(self, toks: list[Tok], text: str, last_object, last_agent):
         """Pronouns, left to right: "it" is the object mentioned last (in this utterance or before)."""
         obj, agent = last_object, last_agent
@@ -439,6 +462,22 @@ class Tokenizer:
             visit(t)
             prev_on = t.type == "WORD" and t.value in NOT_SALIENT_AFTER
         return obj, agent
+
+
+def _list_end(toks: list[Tok], i: int) -> int:
+    """The index of the last object of a list "A, B and C" starting at ``i``; ``i`` when none starts there."""
+    def named(k: int) -> bool:
+        return k < len(toks) and toks[k].type == "OBJ" and toks[k].form != "pronoun" and toks[k].value is not None
+    if not named(i):
+        return i
+    k = i
+    while named(k + 2) and toks[k + 1].type == "COMMA":
+        k += 2
+    if named(k + 2) and toks[k + 1].type == "AND":
+        return k + 2
+    if named(k + 3) and toks[k + 1].type == "COMMA" and toks[k + 2].type == "AND":
+        return k + 3
+    return i
 
 
 def _starts_np(toks: list[Tok], i: int) -> bool:
