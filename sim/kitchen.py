@@ -132,8 +132,8 @@ class Kitchen:
         return body
 
     def _ground(self, x: float, y: float) -> float:
-        """The height things stand at at (x, y): the top of what is already there (an object placed
-        over the plate rests on the plate), else the table's or the floor's."""
+        """The height things stand at at (x, y): the top of what is already there (built earlier, in the
+        scene's order: an object placed over the plate rests on the plate), else the table's or the floor's."""
         ground = TABLE_TOP if over_table(x, y) else 0.0
         c = self.client
         for body in self.objects.values():
