@@ -158,6 +158,11 @@ class ArmBody:
         above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
         self._move_ee(above)
         self._move_ee((pos[0], pos[1], grasp_z))
+        return self._close_on(name, body, above)
+
+    def _close_on(self, name: str, body: int, above) -> Outcome:
+        """Close the fingers; hold the object only if both touch it, else open and go back ``above``."""
+        c = self.client
         self._drive_fingers(0.0)
         self.physics.step(60)
         touching = [bool(c.getContactPoints(self.arm, body, f, -1)) for f in FINGERS]

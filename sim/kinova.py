@@ -15,8 +15,7 @@ from __future__ import annotations
 import math
 
 from minidiarc.agent.terms import Const, pred
-from minidiarc.sim.arm import EE_LINK, FINGERS, FINGERTIP_BELOW, HAND_LINK, ArmBody, _half_turn
-from minidiarc.sim.grip import attach
+from minidiarc.sim.arm import EE_LINK, FINGERTIP_BELOW, ArmBody, _half_turn
 from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.relations import beside, free_spot, inside, members
@@ -29,7 +28,8 @@ TURN_STEPS = 6                  # simulation steps per waypoint: turned slowly, 
 TIP_HOLD = 360                  # simulation steps held turned, for what is on it to slide out and fall
 TIP_ABOVE = 0.16                # the container's middle is this far above the target's top while tipping
 CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
-SIDE_WORDS = {"placeLeftOf": "left", "placeRightOf": "right"}
+CLEAR_SPOT = (0.30, 0.0)        # (forward, left) of the shoulder where the empty hand waits
+CLEAR_BELOW_SHOULDER = 0.05     # ... this far below the shoulder
 RELATION = {"left": "left_of", "right": "right_of"}
 
 
@@ -45,20 +45,16 @@ class KinovaBody(ArmBody):
         self.handlers.update({"placeLeftOf": self.place_left_of, "placeRightOf": self.place_right_of,
                               "takeOff": self.take_off, "tipInto": self.tip_into})
 
-    def _sees(self, name: str) -> bool:
-        found = members(self.kitchen, name)
-        return bool(found) and not all(m in self.kitchen.undetectable for m in found)
-
     # --- grasping: a plate by its rim ---------------------------------------------------------------
 
     def grasp(self, obj: Const) -> Outcome:
         name = obj.name
+        if self.held is None and name in self.kitchen.objects:
+            self._taken_from = self.kitchen.position(name)[:2]
         model = OBJECT_MODELS.get(name)
-        if name not in self.kitchen.objects:
-            return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
-        self._taken_from = self.kitchen.position(name)[:2] if self.held is None else self._taken_from
-        if model is None or model.shape != "dish" or self.held is not None or not self._sees(name):
-            return super().grasp(obj)
+        if (model is None or model.shape != "dish" or self.held is not None or not self._sees(name)
+                or self.kitchen.person_holding(name) is not None):
+            return super().grasp(obj)      # the arm's grasp, and its reasons when it cannot
         return self._grasp_rim(name, model.size[0])
 
     def _grasp_rim(self, name: str, radius: float) -> Outcome:
@@ -78,24 +74,6 @@ class KinovaBody(ArmBody):
         self._reach((rx, ry, grasp_z), self._orientation())
         return self._close_on(name, body, above)
 
-    def _close_on(self, name: str, body: int, above) -> Outcome:
-        """Close the fingers; hold the object only if both touch it (the arm's rule)."""
-        c = self.client
-        self._drive_fingers(0.0)
-        self.physics.step(60)
-        touching = [bool(c.getContactPoints(self.arm, body, f, -1)) for f in FINGERS]
-        gap = sum(c.getJointState(self.arm, f)[0] for f in FINGERS)
-        if not all(touching) or gap < 0.004:
-            self._open()
-            self._move_ee(above)
-            return Outcome.failure(pred("not", pred("holding", "self", name)),
-                                   f"I closed my gripper on the {name} but could not hold it")
-        self._grip = attach(c, self.arm, HAND_LINK, body)
-        self.held = name
-        ee = self.ee_position()
-        self._move_ee((ee[0], ee[1], ee[2] + 0.03), settle_steps=60)
-        return Outcome.success(f"grasped the {name}")
-
     # --- putting a held object beside another -------------------------------------------------------
 
     def place_left_of(self, obj: Const, ref: Const) -> Outcome:
@@ -105,10 +83,9 @@ class KinovaBody(ArmBody):
         return self._place_beside(obj.name, ref.name, "right")
 
     def _place_beside(self, name: str, where: str, side: str) -> Outcome:
-        if self.held != name:
-            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
-        if where == name or where not in self.kitchen.objects or not self._sees(where):
-            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        cannot = self._holding_and_seeing(name, where)
+        if cannot is not None:
+            return cannot
         c = self.client
         body, ref = self.kitchen.objects[name], self.kitchen.objects[where]
         spot = free_spot(c, self.kitchen, body, ref, side, self.yaw)
@@ -120,6 +97,14 @@ class KinovaBody(ArmBody):
             return Outcome.failure(pred("not", pred(RELATION[side], name, where)),
                                    f"the {name} did not stay {side} of the {where}")
         return Outcome.success(f"put the {name} {side} of the {where}")
+
+    def _holding_and_seeing(self, name: str, where: str) -> Outcome | None:
+        """Why a step on the held ``name`` toward ``where`` cannot start, or None when it can."""
+        if self.held != name:
+            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
+        if where == name or where not in self.kitchen.objects or not self._sees(where):
+            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        return None
 
     def _put_down_at(self, name: str, spot: tuple[float, float], floor: float) -> None:
         """Carry the held object over ``spot`` at a safe height, lower it onto ``floor`` and let go."""
@@ -134,13 +119,24 @@ class KinovaBody(ArmBody):
         self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, safe), name))
         self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, floor + hold_dz + 0.01), name, floor=floor))
         self._let_go()
+        self._stand_clear()
+
+    def _stand_clear(self) -> None:
+        """Lift the empty hand up and back, over the near edge of the table: out of the way of what was
+        set down (and of the camera), and the same start for the next grasp."""
+        ee = self.ee_position()
+        self._move_ee((ee[0], ee[1], max(ee[2], self.shoulder[2] - CLEAR_BELOW_SHOULDER)))
+        f, l = CLEAR_SPOT
+        cy, sy = math.cos(self.yaw), math.sin(self.yaw)
+        sx, sy0, sz = self.shoulder
+        self._move_ee(self._clip((sx + f * cy - l * sy, sy0 + f * sy + l * cy, sz - CLEAR_BELOW_SHOULDER)))
 
     # --- taking things off another ------------------------------------------------------------------
 
     def take_off(self, obj: Const, source: Const) -> Outcome:
         name, where = obj.name, source.name
-        things = members(self.kitchen, name)
-        if not things or not self._sees(name):
+        things = [m for m in members(self.kitchen, name) if self._sees(m)]
+        if not things:
             return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
         if where not in self.kitchen.objects and where != "table":
             return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
@@ -173,10 +169,9 @@ class KinovaBody(ArmBody):
 
     def tip_into(self, obj: Const, target: Const) -> Outcome:
         name, where = obj.name, target.name
-        if self.held != name:
-            return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
-        if where == name or where not in self.kitchen.objects or not self._sees(where):
-            return Outcome.failure(pred("not", pred("see", "self", where)), f"I cannot see the {where}")
+        cannot = self._holding_and_seeing(name, where)
+        if cannot is not None:
+            return cannot
         c = self.client
         held, dest = self.kitchen.objects[name], self.kitchen.objects[where]
         ee = self.ee_position()

@@ -17,6 +17,8 @@ ALIGN_SLACK = 0.10     # ... and at most this far in front of or behind the plat
 LEVEL_SLACK = 0.06     # ... and on about the same level (a fork on a fork beside it still counts)
 SEARCH_STEP = 0.01
 CLEARANCE = 0.008      # a free spot keeps this much air around the footprint
+WIDER = 1.5            # a container's footprint is at least this many times what is in it
+WITHIN = 0.003         # ... and what is in it reaches this far below its top
 
 #: names of several objects at once, as people say them ("take the cutlery off the plate")
 GROUPS: dict[str, tuple[str, ...]] = {"cutlery": ("fork", "fork2", "knife", "spoon")}
@@ -64,10 +66,13 @@ def beside(client, thing: int, ref: int, side: str, yaw: float) -> bool:
 
 
 def inside(client, thing: int, container: int) -> bool:
-    """``thing``'s centre is within ``container``'s box, no higher than a little over its top."""
-    (x, y, z), _ = client.getBasePositionAndOrientation(thing)
+    """``thing`` is within ``container``: its centre over the container's box, its bottom below the
+    container's top (within the walls, not lying on top), and the container the wider of the two."""
+    (x, y, _), _ = client.getBasePositionAndOrientation(thing)
+    (tlx, tly, tlz), (thx, thy, _) = client.getAABB(thing)
     (lx, ly, lz), (hx, hy, hz) = client.getAABB(container)
-    return lx <= x <= hx and ly <= y <= hy and lz - 0.01 <= z <= hz + 0.03
+    wider = (hx - lx) * (hy - ly) > WIDER * (thx - tlx) * (thy - tly)
+    return wider and lx <= x <= hx and ly <= y <= hy and lz - 0.01 <= tlz < hz - WITHIN
 
 
 def free_spot(client, kitchen, held: int, ref: int, side: str, yaw: float, ground_z: float | None = None):

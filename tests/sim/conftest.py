@@ -29,3 +29,16 @@ def nao_world():
 def nao(nao_world):
     nao_world.reset(scene={})
     return nao_world
+
+
+@pytest.fixture(scope="module")
+def kinova_world():
+    world = World("kinova")
+    yield world
+    world.close()
+
+
+@pytest.fixture
+def kinova(kinova_world):
+    kinova_world.reset(scene={})
+    return kinova_world

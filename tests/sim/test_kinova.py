@@ -5,7 +5,6 @@ import math
 import pytest
 
 from minidiarc.agent.terms import parse_formula
-from minidiarc.sim import World
 from sim_steps import holds, run
 
 P = parse_formula
@@ -15,19 +14,6 @@ ON_THE_PLATE = {"objects": {"plate": [-0.15, 0.0], "fork": [-0.15, 0.06], "knife
                             "bread": [-0.09, 0.0], "cheese": [-0.06, 0.032], "carrot": [-0.065, -0.03],
                             "trash_bin": [-0.30, 0.36]}}
 LEFTOVERS = ("bread", "cheese", "carrot")
-
-
-@pytest.fixture(scope="module")
-def kinova_world():
-    world = World("kinova")
-    yield world
-    world.close()
-
-
-@pytest.fixture
-def kinova(kinova_world):
-    kinova_world.reset(scene={})
-    return kinova_world
 
 
 @pytest.fixture

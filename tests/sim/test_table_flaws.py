@@ -7,7 +7,6 @@ import pytest
 from minidiarc.agent import codec
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Var, parse_formula, substitute
-from minidiarc.sim import World
 from sim_steps import holds, run
 
 RUNS = 10
@@ -35,20 +34,14 @@ def primitives_of(store, goal):
     return out
 
 
-@pytest.fixture(scope="module")
-def world():
-    w = World("kinova")
-    yield w
-    w.close()
-
-
 def test_the_shipped_scripts_are_the_robots_own(store):
     assert store.lookup("setTable") is not None and store.lookup("clearPlate") is not None
     with ScriptStore.open(shipped_db_path(), writable=False) as common:
         assert common.lookup("setTable") is None        # only a kinova store has them
 
 
-def test_setting_the_table_stacks_the_forks_every_time_alike(store, world):
+def test_setting_the_table_stacks_the_forks_every_time_alike(store, kinova_world):
+    world = kinova_world
     steps = primitives_of(store, parse_formula("setTable(self)"))
     assert "placeOn(self,fork2,fork)" in steps
     finals = []
@@ -61,7 +54,8 @@ def test_setting_the_table_stacks_the_forks_every_time_alike(store, world):
     assert all(f == finals[0] for f in finals[1:])
 
 
-def test_clearing_the_plate_throws_the_cutlery_away_every_time_alike(store, world):
+def test_clearing_the_plate_throws_the_cutlery_away_every_time_alike(store, kinova_world):
+    world = kinova_world
     steps = primitives_of(store, parse_formula("clearPlate(self)"))
     assert steps[1:] == ["graspObj(self,plate)", "tipInto(self,plate,trash_bin)", "placeOn(self,plate,table)"]
     finals = []
@@ -75,7 +69,8 @@ def test_clearing_the_plate_throws_the_cutlery_away_every_time_alike(store, worl
     assert all(f == finals[0] for f in finals[1:])
 
 
-def test_the_corrected_steps_keep_the_forks_apart_and_the_cutlery_out_of_the_bin(store, world):
+def test_the_corrected_steps_keep_the_forks_apart_and_the_cutlery_out_of_the_bin(store, kinova_world):
+    world = kinova_world
     fixed_table = [s.replace("placeOn(self,fork2,fork)", "placeLeftOf(self,fork2,plate)")
                    for s in primitives_of(store, parse_formula("setTable(self)"))]
     world.reset(scene={})
