@@ -89,26 +89,31 @@ actions:
              "put {object} on the left of {destination}", "place {object} left of {destination}",
              "place {object} to the left of {destination}", "place {object} on the left of {destination}",
              "lay {object} left of {destination}", "lay {object} to the left of {destination}"]
+    bare: put things left of others
   placeRightOf:
     params: [actor, object, destination]
     frames: ["put {object} right of {destination}", "put {object} to the right of {destination}",
              "put {object} on the right of {destination}", "place {object} right of {destination}",
              "place {object} to the right of {destination}", "place {object} on the right of {destination}",
              "lay {object} right of {destination}", "lay {object} to the right of {destination}"]
+    bare: put things right of others
   takeOff:
     params: [actor, object, destination]
     frames: ["take {object} off {destination}", "take {object} off of {destination}", "take {object} from {destination}",
              "take {object} out of {destination}", "lift {object} off {destination}", "get {object} off {destination}",
              "move {object} off {destination}", "clear {object} off {destination}", "pick {object} off {destination}",
              "pick up {object} from {destination}", "pick {object} up off {destination}"]
+    bare: take things off others
   emptyInto:
     params: [actor, object, destination]
     frames: ["empty {object} into {destination}", "empty {object} in {destination}", "empty out {object} into {destination}",
              "tip {object} into {destination}", "dump {object} into {destination}", "dump {object} in {destination}",
              "throw out {object} into {destination}"]
+    bare: empty things into others
   tipInto:
     params: [actor, object, destination]
     frames: ["tip {object} out over {destination}", "turn {object} over above {destination}"]
+    bare: tip things out over others
 
 verbs:
   do: {s: does, ing: doing}
