@@ -27,7 +27,10 @@ TIP_STEPS = 60                  # orientation waypoints while turning
 TURN_STEPS = 6                  # simulation steps per waypoint: turned slowly, nothing is flung
 TIP_HOLD = 360                  # simulation steps held turned, for what is on it to slide out and fall
 TIP_ABOVE = 0.16                # the container's middle is this far above the target's top while tipping
+TIP_LEAD = 0.045                # ... and this far uphill of the target's middle
 CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
+REACH_TOLERANCE = 0.003         # metres from a target the hand is taken to be there
+REACH_TRIES = 20                # ... closing in for at most this many 60-step holds
 CLEAR_SPOT = (0.30, 0.0)        # (forward, left) of the shoulder where the empty hand waits
 CLEAR_BELOW_SHOULDER = 0.05     # ... this far below the shoulder
 RELATION = {"left": "left_of", "right": "right_of"}
@@ -66,12 +69,11 @@ class KinovaBody(ArmBody):
         px, py, _ = self.kitchen.position(name)
         # fingers close across the wall, along the line from the plate's centre to the rim
         self.grip_yaw = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
-        grasp_z = rz + BASE_THICKNESS + 0.003 + FINGERTIP_BELOW
+        grasp_z = rz + BASE_THICKNESS + 0.002 + FINGERTIP_BELOW   # fingertips just over the base
         self._open()
         above = (rx, ry, max(grasp_z + 0.12, self.ee_position()[2] - 0.1))
         self._move_ee(above)
         self._move_ee((rx, ry, grasp_z))
-        self._reach((rx, ry, grasp_z), self._orientation())
         return self._close_on(name, body, above)
 
     # --- putting a held object beside another -------------------------------------------------------
@@ -180,14 +182,17 @@ class KinovaBody(ArmBody):
         d = math.hypot(dx, dy) or 1.0
         ux, uy = dx / d, dy / d
         (bx, by, _), top = c.getBasePositionAndOrientation(dest)[0], c.getAABB(dest)[1][2]
-        # turned about its own middle held over the target's middle: what slides out falls near the middle
-        pivot = (bx, by, top + TIP_ABOVE)
+        # rolled over sideways about its own middle (things lying along the arm slide off across, and
+        # fit the target as they lay), held a little uphill of the target's middle: what slides out
+        # leaves over the low rim, which moves from downhill of the middle to under it as it turns
+        downhill = (uy, -ux)
+        pivot = (bx - TIP_LEAD * downhill[0], by - TIP_LEAD * downhill[1], top + TIP_ABOVE)
         arm = (ee[0] - cx, ee[1] - cy, ee[2] - self.kitchen.position(name)[2])   # grip from the middle
         over = (pivot[0] + arm[0], pivot[1] + arm[1], pivot[2] + arm[2])
         self._carry((ee[0], ee[1], max(ee[2], over[2])))
         self._carry(over)
         level = self._orientation()
-        axis = (-uy, ux, 0.0)                   # horizontal, across the tipping way: the far side goes down
+        axis = (ux, uy, 0.0)                    # turning about it by a positive angle lowers the downhill side
         angles = [TIP_ANGLE * k / TIP_STEPS for k in range(1, TIP_STEPS + 1)]
         for a in angles + [TIP_ANGLE] * (TIP_HOLD // TURN_STEPS) + angles[::-1][1:] + [0.0]:
             turn = c.getQuaternionFromAxisAngle(axis, a)
@@ -223,12 +228,18 @@ class KinovaBody(ArmBody):
         self._drive(q)
         self.physics.step(steps)
 
-    def _reach(self, position, orientation, tries: int = 6) -> None:
-        """Close in on a pose the null-space IK left a little short of (low, near the base)."""
-        for _ in range(tries):
-            if math.dist(self.ee_position(), position) < 0.002:
-                return
-            self._hold_pose(position, orientation, 60)
+    def _move_ee(self, target, settle_steps: int = 150) -> float:
+        """The arm's straight line, then closing in on the target where the null-space IK fell short
+        (low and near the base, where a grasp at the rim or of a fork close by needs the last centimetre)."""
+        error = super()._move_ee(target, settle_steps)
+        if error > REACH_TOLERANCE:
+            orientation = self._orientation()
+            for _ in range(REACH_TRIES):
+                self._hold_pose(target, orientation, 60)
+                error = math.dist(self.ee_position(), target)
+                if error < REACH_TOLERANCE:
+                    break
+        return error
 
     def _turned(self, orientation, axis, angle: float):
         c = self.client

@@ -46,7 +46,7 @@ OBJECT_MODELS: dict[str, ObjectModel] = {
     "fork": ObjectModel("box", (0.085, 0.011, 0.012), 0.05, (0.55, 0.65, 0.85, 1)),
     "fork2": ObjectModel("box", (0.085, 0.011, 0.012), 0.05, (0.45, 0.55, 0.90, 1)),
     "spoon": ObjectModel("box", (0.080, 0.013, 0.012), 0.05, (0.85, 0.80, 0.55, 1)),
-    "plate": ObjectModel("dish", (0.12, 0.014), 0.25, (0.95, 0.95, 0.92, 1)),
+    "plate": ObjectModel("dish", (0.12, 0.022), 0.25, (0.95, 0.95, 0.92, 1)),
     "cup": ObjectModel("cylinder", (0.03, 0.09), 0.08, (0.20, 0.45, 0.90, 1)),
     "mug": ObjectModel("urdf", (0.75,), 0.15, urdf="objects/mug.urdf"),
     "ball": ObjectModel("sphere", (0.035,), 0.06, (0.95, 0.35, 0.10, 1)),
