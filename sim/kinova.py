@@ -4,8 +4,8 @@ the paper's user-study tasks, setting the table and clearing the plate.
 On top of the arm's primitives it puts a held object beside another (``placeLeftOf``, ``placeRightOf``:
 at the first free spot past the other's edge, see :mod:`minidiarc.sim.relations`), takes objects off
 another (``takeOff``, also a group such as the cutlery, each member put down on the table beside it), and
-tips a held container out over another (``tipInto``: carried level over it, turned until what is on it
-slides out, turned back and brought back over where it was taken from). A plate is grasped at its rim,
+tips a held container out over another (``tipInto``: carried level over it, rolled over sideways until
+what is on it slides out, turned back and brought back over where it was taken from). A plate is grasped at its rim,
 one finger inside, one outside. Whatever lands where is the physics' doing; each primitive's outcome is
 read back from the world afterwards.
 """
@@ -178,7 +178,7 @@ class KinovaBody(ArmBody):
         held, dest = self.kitchen.objects[name], self.kitchen.objects[where]
         ee = self.ee_position()
         cx, cy, _ = self.kitchen.position(name)
-        dx, dy = cx - ee[0], cy - ee[1]         # from the grip to the container's middle: the way it tips
+        dx, dy = cx - ee[0], cy - ee[1]         # from the grip to the container's middle: it rolls about this line
         d = math.hypot(dx, dy) or 1.0
         ux, uy = dx / d, dy / d
         (bx, by, _), top = c.getBasePositionAndOrientation(dest)[0], c.getAABB(dest)[1][2]
@@ -196,8 +196,9 @@ class KinovaBody(ArmBody):
         angles = [TIP_ANGLE * k / TIP_STEPS for k in range(1, TIP_STEPS + 1)]
         for a in angles + [TIP_ANGLE] * (TIP_HOLD // TURN_STEPS) + angles[::-1][1:] + [0.0]:
             turn = c.getQuaternionFromAxisAngle(axis, a)
-            grip = c.multiplyTransforms((0, 0, 0), turn, arm, (0, 0, 0, 1))[0]
-            self._hold_pose(tuple(p + g for p, g in zip(pivot, grip)), self._turned(level, axis, a), TURN_STEPS)
+            grip, _ = c.multiplyTransforms((0, 0, 0), turn, arm, (0, 0, 0, 1))
+            _, orientation = c.multiplyTransforms((0, 0, 0), turn, (0, 0, 0), level)
+            self._hold_pose(tuple(p + g for p, g in zip(pivot, grip)), orientation, TURN_STEPS)
         self._hold_pose(over, level, 60)
         if self._taken_from is not None:
             tx, ty = self._taken_from
@@ -223,6 +224,8 @@ class KinovaBody(ArmBody):
         self._hold_pose(target, orn, 90)
 
     def _hold_pose(self, position, orientation, steps: int) -> None:
+        """Drive toward one pose, solved from where the arm is (no null space: any elbow will do), for
+        ``steps`` steps; called again, it closes in further."""
         q = self.client.calculateInverseKinematics(
             self.arm, EE_LINK, position, orientation, maxNumIterations=40, residualThreshold=1e-5)
         self._drive(q)
@@ -240,11 +243,6 @@ class KinovaBody(ArmBody):
                 if error < REACH_TOLERANCE:
                     break
         return error
-
-    def _turned(self, orientation, axis, angle: float):
-        c = self.client
-        turn = c.getQuaternionFromAxisAngle(axis, angle)
-        return c.multiplyTransforms((0, 0, 0), turn, (0, 0, 0), orientation)[1]
 
     def _let_go(self) -> None:
         super()._let_go()

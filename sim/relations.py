@@ -75,23 +75,21 @@ def inside(client, thing: int, container: int) -> bool:
     return wider and lx <= x <= hx and ly <= y <= hy and lz - 0.01 <= tlz < hz - WITHIN
 
 
-def free_spot(client, kitchen, held: int, ref: int, side: str, yaw: float, ground_z: float | None = None):
+def free_spot(client, kitchen, held: int, ref: int, side: str, yaw: float) -> tuple[float, float] | None:
     """Where to put ``held``'s centre (x, y) so that it lies on ``side`` of ``ref`` touching nothing.
 
     The search starts just past ``ref``'s edge, level with ``ref``'s middle, and goes outward until the
     footprint (``held``'s box as it is held now, plus a clearance) overlaps no other object's box; None
     when the spot would be farther than :data:`SIDE_REACH` beyond the edge.
     """
-    to_robot, to_world = _frame(yaw)
-    (_, _), (hl0, hl1), _ = extent(client, held, yaw)
-    (hf0, hf1), _, _ = extent(client, held, yaw)
+    _, to_world = _frame(yaw)
+    (hf0, hf1), (hl0, hl1), _ = extent(client, held, yaw)
     half_f, half_l = (hf1 - hf0) / 2, (hl1 - hl0) / 2
     (rf0, rf1), (rl0, rl1), _ = extent(client, ref, yaw)
     f = (rf0 + rf1) / 2
     sign = 1.0 if side == "left" else -1.0
     edge = rl1 if side == "left" else rl0
-    others = [b for b in kitchen.objects.values() if b not in (held,)]
-    boxes = [extent(client, b, yaw) for b in others]
+    boxes = [extent(client, b, yaw) for b in kitchen.objects.values() if b != held]
     d = SIDE_GAP + half_l
     while d <= SIDE_REACH - half_l + 1e-9:
         l = edge + sign * d

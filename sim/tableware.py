@@ -13,8 +13,9 @@ import math
 
 import pybullet
 
-RIM_SEGMENTS = 14      # even, so a segment faces each way along an axis; with the base 15 shapes (pybullet's visual shape arrays crash beyond 16)
-RIM_THICKNESS = 0.008   # metres: the wall's thickness, what the fingers close across
+RIM_SEGMENTS = 14      # even, so a segment faces each way along an axis; with the base, 15 shapes
+#                        (pybullet 3.2.7's createVisualShapeArray crashes the process beyond 16)
+RIM_THICKNESS = 0.008  # metres: the wall's thickness, what the fingers close across
 BASE_THICKNESS = 0.006
 
 
@@ -23,11 +24,12 @@ def dish_shapes(client, radius: float, rim_height: float, colour):
 
     The body's origin is at the centre of the base disc's bottom face, so ``z`` of the body is where it stands.
     """
-    kinds, sizes, positions, orientations = [pybullet.GEOM_CYLINDER], [None], [[0, 0, BASE_THICKNESS / 2]], [[0, 0, 0, 1]]
-    seg = 2 * math.pi * (radius - RIM_THICKNESS / 2) / RIM_SEGMENTS * 0.55  # half length, with a little overlap
+    kinds, sizes = [pybullet.GEOM_CYLINDER], [[0, 0, 0]]
+    positions, orientations = [[0, 0, BASE_THICKNESS / 2]], [[0, 0, 0, 1]]
+    r = radius - RIM_THICKNESS / 2
+    seg = 2 * math.pi * r / RIM_SEGMENTS * 0.55  # a segment's half length, with a little overlap
     for k in range(RIM_SEGMENTS):
         a = 2 * math.pi * k / RIM_SEGMENTS
-        r = radius - RIM_THICKNESS / 2
         kinds.append(pybullet.GEOM_BOX)
         sizes.append([RIM_THICKNESS / 2, seg, rim_height / 2])
         positions.append([r * math.cos(a), r * math.sin(a), rim_height / 2])
@@ -35,11 +37,11 @@ def dish_shapes(client, radius: float, rim_height: float, colour):
     n = len(kinds)
     col = client.createCollisionShapeArray(
         shapeTypes=kinds, radii=[radius - RIM_THICKNESS] + [0] * (n - 1),
-        halfExtents=[[0, 0, 0]] + sizes[1:], lengths=[BASE_THICKNESS] + [0] * (n - 1),
+        halfExtents=sizes, lengths=[BASE_THICKNESS] + [0] * (n - 1),
         collisionFramePositions=positions, collisionFrameOrientations=orientations)
     vis = client.createVisualShapeArray(
         shapeTypes=kinds, radii=[radius - RIM_THICKNESS] + [0] * (n - 1),
-        halfExtents=[[0, 0, 0]] + sizes[1:], lengths=[BASE_THICKNESS] + [0] * (n - 1),
+        halfExtents=sizes, lengths=[BASE_THICKNESS] + [0] * (n - 1),
         fileNames=[""] * n, meshScales=[[1, 1, 1]] * n,
         rgbaColors=[colour] * n, visualFramePositions=positions, visualFrameOrientations=orientations)
     return col, vis
