@@ -16,26 +16,28 @@ def u():
     return Understander()
 
 
-@pytest.mark.parametrize("text", [
+SET_WORDINGS = [
     "When you set the table put the second fork left of the plate instead of on the fork.",
-    "When you set the table, replace put the second fork on the fork with put the second fork to the left of the plate.",
+    "When you set the table, replace put the second fork on the fork with put the second fork to the left of "
+    "the plate.",
     "When you set the table place the second fork to the left of the plate rather than on top of the fork.",
     "Instead of putting the second fork on the fork, put it to the left of the plate when you set the table.",
-    "When you lay the table put the other fork on the left of the plate instead of putting the other fork on top of the fork.",
-])
-def test_setting_the_table_corrections(u, text):
-    assert str(u.understand(text, "brad")) == SET_CHANGE
-
-
-@pytest.mark.parametrize("text", [
+    "When you lay the table put the other fork on the left of the plate instead of putting the other fork "
+    "on top of the fork.",
+]
+CLEAR_WORDINGS = [
     "When you clear the plate take the fork and the knife off the plate before you empty it into the trash.",
     "When you clear the plate make sure you take the silverware off the plate before you tip it into the trash can.",
     "Take the cutlery off the plate before you dump the plate in the garbage when you clear the plate.",
     "When you clear the plate, before you empty the plate into the bin, take the knife and fork off the plate.",
     "When you clean the plate you should take the fork and knife off of the plate before you empty it in the trash.",
-])
-def test_clearing_the_plate_corrections(u, text):
-    assert str(u.understand(text, "brad")) == CLEAR_CHANGE
+]
+
+
+@pytest.mark.parametrize("text, change", [(t, SET_CHANGE) for t in SET_WORDINGS]
+                         + [(t, CLEAR_CHANGE) for t in CLEAR_WORDINGS])
+def test_each_wording_of_a_correction_is_the_same_change(u, text, change):
+    assert str(u.understand(text, "brad")) == change
 
 
 @pytest.mark.parametrize("text, goal", [

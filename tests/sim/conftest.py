@@ -5,40 +5,24 @@ import pytest
 from minidiarc.sim import World
 
 
-@pytest.fixture(scope="module")
-def pr2_world():
-    world = World("pr2")
-    yield world
-    world.close()
+def _robot_fixtures(robot: str):
+    """``<robot>_world`` (built once per module) and ``<robot>`` (that world, its scene rebuilt)."""
+
+    @pytest.fixture(scope="module", name=f"{robot}_world")
+    def world():
+        w = World(robot)
+        yield w
+        w.close()
+
+    @pytest.fixture(name=robot)
+    def fresh(request):
+        w = request.getfixturevalue(f"{robot}_world")
+        w.reset(scene={})
+        return w
+
+    return world, fresh
 
 
-@pytest.fixture
-def pr2(pr2_world):
-    pr2_world.reset(scene={})
-    return pr2_world
-
-
-@pytest.fixture(scope="module")
-def nao_world():
-    world = World("nao")
-    yield world
-    world.close()
-
-
-@pytest.fixture
-def nao(nao_world):
-    nao_world.reset(scene={})
-    return nao_world
-
-
-@pytest.fixture(scope="module")
-def kinova_world():
-    world = World("kinova")
-    yield world
-    world.close()
-
-
-@pytest.fixture
-def kinova(kinova_world):
-    kinova_world.reset(scene={})
-    return kinova_world
+pr2_world, pr2 = _robot_fixtures("pr2")
+nao_world, nao = _robot_fixtures("nao")
+kinova_world, kinova = _robot_fixtures("kinova")
