@@ -7,7 +7,9 @@
 #             says; all are understood. A frame is words and {role} slots; a role's type is given by
 #             `roles` below. `bare` is how the action is named without arguments ("I am not able to crouch").
 # verbs:      irregular verb forms (s-form, -ing form); regular ones are made by rule.
-# constants:  constant name -> its type and the words that name it (several words make one name).
+# constants:  constant name -> its type and the words that name it (several words make one name); a group
+#             lists its `members`, and objects said together ("the fork and the knife") name the smallest
+#             group that holds them all.
 # predicates: predicate name -> argument types, and how a state is said: `be` forms are said after a form
 #             of "to be" ("I am holding the knife"), `verb` forms after the subject with the verb inflected
 #             ("Andy sees the cup"); {0}, {1} are the arguments; `subject` is the argument said first.
@@ -39,7 +41,8 @@ actions:
     frames: ["pick up {object}", "pick {object} up", "lift {object}"]
   placeOn:
     params: [actor, object, destination]
-    frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}"]
+    frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}",
+             "put {object} on top of {destination}", "place {object} on top of {destination}"]
   moveObj:
     params: [actor, object, direction]
     frames: ["move {object} {direction}"]
@@ -72,6 +75,45 @@ actions:
     params: [actor]
     frames: ["do a squat", "squat"]
     bare: squat
+  setTable:
+    params: [actor]
+    frames: ["set the table", "lay the table"]
+    bare: set the table
+  clearPlate:
+    params: [actor]
+    frames: ["clear the plate", "clean the plate", "clear off the plate"]
+    bare: clear the plate
+  placeLeftOf:
+    params: [actor, object, destination]
+    frames: ["put {object} left of {destination}", "put {object} to the left of {destination}",
+             "put {object} on the left of {destination}", "place {object} left of {destination}",
+             "place {object} to the left of {destination}", "place {object} on the left of {destination}",
+             "lay {object} left of {destination}", "lay {object} to the left of {destination}"]
+    bare: put things left of others
+  placeRightOf:
+    params: [actor, object, destination]
+    frames: ["put {object} right of {destination}", "put {object} to the right of {destination}",
+             "put {object} on the right of {destination}", "place {object} right of {destination}",
+             "place {object} to the right of {destination}", "place {object} on the right of {destination}",
+             "lay {object} right of {destination}", "lay {object} to the right of {destination}"]
+    bare: put things right of others
+  takeOff:
+    params: [actor, object, destination]
+    frames: ["take {object} off {destination}", "take {object} off of {destination}", "take {object} from {destination}",
+             "take {object} out of {destination}", "lift {object} off {destination}", "get {object} off {destination}",
+             "move {object} off {destination}", "clear {object} off {destination}", "pick {object} off {destination}",
+             "pick up {object} from {destination}", "pick {object} up off {destination}"]
+    bare: take things off others
+  emptyInto:
+    params: [actor, object, destination]
+    frames: ["empty {object} into {destination}", "empty {object} in {destination}", "empty out {object} into {destination}",
+             "tip {object} into {destination}", "dump {object} into {destination}", "dump {object} in {destination}",
+             "throw out {object} into {destination}"]
+    bare: empty things into others
+  tipInto:
+    params: [actor, object, destination]
+    frames: ["tip {object} out over {destination}", "turn {object} over above {destination}"]
+    bare: tip things out over others
 
 verbs:
   do: {s: does, ing: doing}
@@ -79,6 +121,8 @@ verbs:
   put: {ing: putting}
   let: {ing: letting}
   drop: {ing: dropping}
+  set: {ing: setting}
+  tip: {ing: tipping}
   squat: {ing: squatting}
   have: {s: has, ing: having}
   be: {s: is, ing: being}
@@ -97,9 +141,13 @@ constants:
   cup: {type: object, words: [cup]}
   plate: {type: object, words: [plate]}
   fork: {type: object, words: [fork]}
-  fork2: {type: object, words: [second fork, other fork, fork 2]}
+  fork2: {type: object, words: [second fork, other fork, fork 2, second one]}
   spoon: {type: object, words: [spoon]}
-  trash_bin: {type: object, words: [trash bin, trash can, bin]}
+  trash_bin: {type: object, words: [trash bin, trash can, bin, trash, garbage, garbage can, rubbish bin, waste bin]}
+  bread: {type: object, words: [bread, crust]}
+  cheese: {type: object, words: [cheese]}
+  carrot: {type: object, words: [carrot]}
+  cutlery: {type: object, words: [cutlery, silverware, utensils], members: [fork, fork2, knife, spoon]}
   table: {type: object, words: [table]}
   up: {type: direction, words: [up, upward, upwards]}
   down: {type: direction, words: [down, downward, downwards]}
@@ -118,6 +166,9 @@ functions:
 predicates:
   holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
   on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
+  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}"]}
+  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}"]}
+  in: {args: [object, object], be: ["in {1}", "inside {1}"]}
   touching: {args: [thing, thing], be: ["touching {1}"], verb: ["touch {1}"]}
   see: {args: [agent, object], verb: ["see {1}"], be: ["seeing {1}"]}
   within_reach: {args: [object, agent], be: ["within reach of {1}", "within {1}'s reach", "in reach of {1}"]}

@@ -21,15 +21,16 @@ from minidiarc.sim.arm import ArmBody
 from minidiarc.sim.config import RobotConfig, load_robot
 from minidiarc.sim.grip import attach, detach, settle
 from minidiarc.sim.humanoid import HumanoidBody
+from minidiarc.sim.kinova import KinovaBody
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.picture import encode_png, labels, render
+from minidiarc.sim.picture import CAMERAS, encode_png, labels, render
 from minidiarc.sim.scene import SceneSpec, scene_spec
 from minidiarc.sim.truth import GroundTruth
 
 #: body models by the name a robot configuration's ``body`` key gives
-BODY_MODELS = {ArmBody.KIND: ArmBody, HumanoidBody.KIND: HumanoidBody}
+BODY_MODELS = {ArmBody.KIND: ArmBody, HumanoidBody.KIND: HumanoidBody, KinovaBody.KIND: KinovaBody}
 
 #: what a person in the scene can do, whatever the robot's body (handOver's ``graspObj(?a2,?o1)``)
 PERSON_PRIMITIVES = {"graspObj": 2, "releaseObj": 2}
@@ -185,7 +186,10 @@ class World:
         """A PNG picture and where the scene's objects and people show in it (:func:`picture.labels`)."""
         if not (isinstance(width, int) and isinstance(height, int) and 8 <= width <= 2048 and 8 <= height <= 2048):
             raise SimulationError(f"snapshot size must be whole pixels from 8 to 2048, got {width}x{height}")
-        rgb, mask = render(self.physics.client, width, height)
+        camera = self.config.extra.get("camera", "scene")
+        if camera not in CAMERAS:
+            raise SimulationError(f"robots/{self.robot}.yaml: unknown camera {camera!r}; known: {', '.join(CAMERAS)}")
+        rgb, mask = render(self.physics.client, width, height, camera)
         named = dict(self.kitchen.objects)
         named.update({name: person.body for name, person in self.kitchen.people.items()})
         return encode_png(width, height, rgb), labels(mask, named)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from rich.console import Console
 
+from minidiarc.agent.app.interrupt import wait_for_interrupt
 from minidiarc.agent.errors import MinidiarcError
 
 console = Console(highlight=False)
@@ -110,20 +111,6 @@ def cmd_eval(args) -> int:
 
 # --- up / component -----------------------------------------------------------------------------------
 
-def _wait_for_interrupt() -> None:
-    import signal
-    import threading
-    stop = threading.Event()
-    previous = signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    try:
-        while not stop.wait(0.2):
-            pass
-    except KeyboardInterrupt:
-        pass
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-
-
 def cmd_up(args) -> int:
     from minidiarc.agent.app.launcher import Agent
     if args.team:
@@ -144,7 +131,7 @@ def cmd_up(args) -> int:
                  "one process" if not args.processes else f"the network of {args.zenoh_config}")
         console.print(f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) "
                       f"is up; Ctrl-C stops it", markup=False, soft_wrap=True)
-        _wait_for_interrupt()
+        wait_for_interrupt()
     finally:
         agent.stop()
     return 0
@@ -183,7 +170,7 @@ def _up_team(args) -> int:
         console.print(f"minidiarc team {', '.join(dialogue.robots)} ({'processes' if args.processes else 'one process'}, "
                       f"skills {team.skills}) is up on {where}; Ctrl-C stops it", markup=False, soft_wrap=True)
         try:
-            _wait_for_interrupt()
+            wait_for_interrupt()
         finally:
             front.stop()
     finally:

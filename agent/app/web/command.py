@@ -25,7 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args, out) -> int:
     """Serve until interrupted; ``out`` is the rich console the command line prints on."""
-    from minidiarc.agent.app.cli import _wait_for_interrupt
+    from minidiarc.agent.app.interrupt import wait_for_interrupt
     from minidiarc.agent.app.launcher import Agent
     from minidiarc.agent.bus import Bus, config_from_file
     from minidiarc.agent import vocabulary as V
@@ -79,7 +79,7 @@ def run(args, out) -> int:
             out.print(f"token: {server.token} (send it as the X-Minidiarc-Token header to use the API)",
                       markup=False, soft_wrap=True)
         out.print("Ctrl-C stops it", markup=False)
-        _wait_for_interrupt()
+        wait_for_interrupt()
     finally:
         if server is not None:
             server.stop()
