@@ -311,7 +311,7 @@ def test_a_journal_that_cannot_be_written_changes_nothing(db_dir, monkeypatch):
 
 
 def test_a_writer_stopped_by_a_base_exception_says_why(db_dir, monkeypatch):
-    import minidiarc.agent.store as store_module
+    import minidiarc.agent.store.writer as writer_module
 
     def gremlin(path, text, durable=True):
         raise SystemExit("disk gremlin")
@@ -319,7 +319,7 @@ def test_a_writer_stopped_by_a_base_exception_says_why(db_dir, monkeypatch):
         with ScriptStore.open(db_dir):
             pass
     s = ScriptStore.open(db_dir)
-    monkeypatch.setattr(store_module, "atomic_write", gremlin)
+    monkeypatch.setattr(writer_module, "atomic_write", gremlin)
     s.modify(parse_modification(PAPER_MODS["squat"]))
     with pytest.raises(StoreError, match=r"squat\.yaml: SystemExit: disk gremlin"):
         s.flush()

@@ -19,7 +19,8 @@ from hypothesis import given, settings, strategies as st
 
 from minidiarc.agent import codec
 from minidiarc.agent.errors import FormulaSyntaxError, MinidiarcError
-from minidiarc.agent.store import CLEAN, ScriptStore, _effect_key, _text_effect_key
+from minidiarc.agent.store import CLEAN, ScriptStore
+from minidiarc.agent.store.effects import formula_key as _effect_key, text_key as _text_effect_key
 from minidiarc.agent.terms import Compound, Const, Var, parse_formula, parse_term, unify
 
 CONSTS = ["a", "b", "self"]
