@@ -66,7 +66,7 @@ from minidiarc.agent.decision import Decision, decide
 from minidiarc.agent.errors import MessageError, MinidiarcError, NotFoundError, StoreError, TypeCheckError
 from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript, Param
-from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path
+from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path, with_new_version
 from minidiarc.agent.terms import Compound, Term, Var
 from minidiarc.agent.types import TypeSystem
 from minidiarc.agent.vocabulary import ACTIONDB, BODY
@@ -129,22 +129,17 @@ def partial_binding(types: TypeSystem, script: ActionScript, goal: Compound) -> 
 
 
 def live_entries(records: list[dict]) -> list[tuple[int, int]]:
-    """The live versions ``[(number, since)]`` after a name's journal records, replayed the way the store
-    applies them (versions are numbered 1, 2, ... in record order; an overwrite keeps the since-seq of
-    the version it replaces; a restore sets the list)."""
-    live: list[tuple[int, int]] = []
+    """The live versions ``[(number, since)]`` after a name's journal records, replayed by the store's
+    rule (versions are numbered 1, 2, ... in record order; a restore sets the list)."""
+    live: tuple = ()
     number = 0
     for rec in records:
         if rec["event"] == "restore":
-            live = [tuple(x) for x in rec["live"]]
-            continue
-        number += 1
-        if rec["event"] == "overwrite" and live:
-            _, since = live.pop()
-            live.append((number, since))
+            live = tuple(tuple(x) for x in rec["live"])
         else:
-            live.append((number, rec["seq"]))
-    return live
+            number += 1
+            live = with_new_version(live, number, rec["event"], rec["seq"])
+    return list(live)
 
 
 def _name(msg: Message, field: str = "name") -> str:
@@ -288,11 +283,8 @@ class ActionDB(Component):
                 if why:
                     return {"found": False, "known": True, "name": name, "why": why}
                 return self._found(announced, None, 0, name, goal)
-            candidates = [(store.version(name, n), since) for n, since in reversed(self._live(name))]
-            if as_of is not None:  # a script written at as_of calls the versions no newer than it, first
-                candidates = ([c for c in candidates if c[1] <= as_of] + [c for c in candidates if c[1] > as_of])
             whys = []
-            for version, since in candidates:
+            for version, since in store.preferred(name, as_of):
                 why = fits(store.types, version.script, goal) if goal is not None else None
                 if why is None:
                     return self._found(version.script, version, since, name, goal)

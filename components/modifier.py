@@ -55,7 +55,7 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import Modification, parse_modification
 from minidiarc.agent.operators import Change, ModResult, apply_modification
 from minidiarc.agent.script import ActionScript, Param, check_script
-from minidiarc.agent.store import MemoryCatalog
+from minidiarc.agent.store import Catalog, Version, resolve
 from minidiarc.agent.terms import Compound, Const, Var, substitute, unify, walk
 from minidiarc.agent.types import types_from_dict
 from minidiarc.agent.vocabulary import ACTIONDB, LEARN, MODIFIER
@@ -66,23 +66,20 @@ MAX_ATTEMPTS = 8
 """Fresh snapshots tried before a change that keeps meeting concurrent changes gives up."""
 
 
-class Snapshot(MemoryCatalog):
-    """A copy of the action database's current scripts: the catalog the operators work on."""
+class Snapshot(Catalog):
+    """A copy of the action database's current scripts, under their version numbers and with their live
+    versions, at one store seq: the catalog the operators work on."""
 
     def __init__(self, reply: Message):
         body = reply.body
-        super().__init__(_types(body.get("types"), body.get("types_digest")),
-                         [codec.from_dict(d, "a catalog script") for d in body["scripts"]])
-        self.seq = body["seq"]
+        super().__init__(_types(body.get("types"), body.get("types_digest")))
         self.types_digest = body.get("types_digest")
-        self.versions: dict[str, int] = dict(body["versions"])
-        self.live: dict[str, list[tuple[int, int]]] = {n: [tuple(x) for x in v]
-                                                       for n, v in (body.get("live") or {}).items()}
-
-    def since(self, name: str) -> int | None:
-        """The seq the current version of ``name`` counts as written at (None: not known)."""
-        live = self.live.get(name)
-        return live[-1][1] if live else None
+        versions, live = body["versions"], body.get("live") or {}
+        for d in body["scripts"]:
+            script = codec.from_dict(d, "a catalog script")
+            number = versions[script.name]
+            self.place(Version(script.name, number, 0, "copy", script=script), live.get(script.name) or [(number, 0)])
+        self.seq = body["seq"]
 
 
 _LAST_TYPES: list = [None, None]
@@ -110,18 +107,6 @@ def _types(data, digest=None):
             _BY_DIGEST.pop(next(iter(_BY_DIGEST)))
         _BY_DIGEST[digest] = types
     return types
-
-
-def resolve(live: list[tuple[int, int]], as_of: int | None) -> int | None:
-    """The version number a script written at ``as_of`` calls, by the store's rule (the newest live version
-    no newer than it, else the newest); the argument types are not looked at."""
-    if not live:
-        return None
-    if as_of is not None:
-        for number, since in reversed(live):
-            if since <= as_of:
-                return number
-    return live[-1][0]
 
 
 def change_dict(c: Change) -> dict:
@@ -175,7 +160,7 @@ class Modifier(Component):
             catalog = self.fetch(around)                             # fetch (and copy)
             result = apply_modification(mod, catalog)                # apply
             decision = decide(result.original, result.script)        # compare
-            base = catalog.versions.get(result.script.name) if result.original is not None else None
+            base = catalog.current(result.script.name).number if result.original is not None else None
             if decision is Decision.UNCHANGED:
                 return _outcome(result, decision, base, base, catalog, catalog.seq, dry_run=dry_run)
             problems, checked = consistency(result, decision, catalog)   # check
@@ -207,7 +192,7 @@ class Modifier(Component):
                 raise ModificationError(f"{script.name} is a primitive of the body; a script cannot replace it")
             check_script(script, catalog.types, catalog.lookup, catalog.names())
             decision = decide(original, script)
-            base = catalog.versions.get(script.name) if original is not None else None
+            base = catalog.current(script.name).number if original is not None else None
             result = ModResult(None, original, script, _step_changes(script), (script.name,),
                                dict(zip(script.variables, goal.args[1].args)))
             if decision is Decision.UNCHANGED:
@@ -240,7 +225,7 @@ def _meta(msg: Message, predicate: str) -> dict:
     return {**meta, "predicate": predicate}
 
 
-def learned_script(goal: Compound, catalog: MemoryCatalog) -> ActionScript:
+def learned_script(goal: Compound, catalog: Catalog) -> ActionScript:
     """The script ``learnAction(self,GOAL,steps(S1,...,Sn))`` teaches: one parameter per argument of GOAL
     (named after its type: ``obj``, ``obj2`` ...; typed by the type system), the steps lifted onto them."""
     if goal.functor != LEARN or len(goal.args) != 3:
@@ -275,26 +260,6 @@ def _step_changes(script: ActionScript) -> tuple[Change, ...]:
     return tuple(Change("insert", "steps", script.name, i, None, s) for i, s in enumerate(script.steps))
 
 
-def users_of(name: str, catalog: MemoryCatalog) -> list[str]:
-    """The scripts with a step calling ``name``, sorted."""
-    return sorted(n for n in catalog.names()
-                  if n != name and any(s.functor == name for s in catalog.lookup(n).steps))
-
-
-def affected_by(name: str, catalog: MemoryCatalog) -> list[str]:
-    """Every script that reaches ``name`` through its steps (users, their users, ...), nearest first."""
-    out, frontier = [], [name]
-    while frontier:
-        nxt = []
-        for n in frontier:
-            for u in users_of(n, catalog):
-                if u != name and u not in out:
-                    out.append(u)
-                    nxt.append(u)
-        frontier = nxt
-    return out
-
-
 NEW = -1
 """The number the not yet stored version stands under while its reach is worked out."""
 
@@ -309,10 +274,10 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
     name = result.script.name
     if result.original is None:
         return [], []
-    live = list(catalog.live.get(name) or [(catalog.versions.get(name, 0), 0)])
-    after = live[:-1] + [(NEW, live[-1][1])] if decision is Decision.OVERWRITE else live + [(NEW, (catalog.seq or 0) + 1)]
+    live = tuple(catalog.live_entries(name))
+    after = live[:-1] + ((NEW, live[-1][1]),) if decision is Decision.OVERWRITE else live + ((NEW, (catalog.seq or 0) + 1),)
     reached, kept = [], []
-    for user in users_of(name, catalog):
+    for user in catalog.users_of(name):
         as_of = catalog.since(user)
         if resolve(after, as_of) == NEW:
             reached.append(user)
@@ -322,8 +287,8 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
     while frontier:
         nxt = []
         for n in frontier:
-            n_live = catalog.live.get(n) or [(catalog.versions.get(n, 0), 0)]
-            for user in users_of(n, catalog):
+            n_live = tuple(catalog.live_entries(n))
+            for user in catalog.users_of(n):
                 if user == name or user in reached:
                     continue
                 if resolve(n_live, catalog.since(user)) == n_live[-1][0]:
@@ -333,7 +298,7 @@ def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[lis
     return reached, kept
 
 
-def user_bindings(result: ModResult, affected: list[str], catalog: MemoryCatalog) -> dict[str, dict]:
+def user_bindings(result: ModResult, affected: list[str], catalog: Catalog) -> dict[str, dict]:
     """How each script is spoken of: the changed one by the person's target; a user by unifying its call of
     an already grounded script with that script's grounded head (``exercise`` calls ``squat(?act)``, the
     person said ``squat(self)``: ``?act`` is ``self``). Parameters nothing grounds stay variables."""
@@ -377,7 +342,7 @@ def _outcome(result: ModResult, decision: Decision, version: int | None, replace
              catalog: Snapshot, seq: int | None, dry_run: bool = False, problems: list[Problem] = (),
              checked: list[str] = (), pending: bool = False) -> dict[str, Any]:
     name = result.script.name
-    users = users_of(name, catalog) if result.original is not None else []
+    users = catalog.users_of(name) if result.original is not None else []
     reached, kept = reach(result, decision, catalog) if decision is not Decision.UNCHANGED else ([], [])
     return {"decision": decision.value, "name": name, "version": version, "replaced": replaced,
             "changed": decision is not Decision.UNCHANGED, "dry_run": dry_run, "pending": pending,
