@@ -409,7 +409,7 @@ class ActionDB(Component):
         name = _name(msg) if "name" in msg.body else None
         with self._lock:
             store = self.store
-            last = last_undoable(store.history(name))
+            last = last_undoable(store.history(name, imports=False))     # an import is never undone
             if last is None:
                 if name is not None and not store.known(name):
                     raise NotFoundError(f"no script named {name!r}")

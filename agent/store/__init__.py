@@ -40,7 +40,7 @@ from ..script import CONDITION_KINDS, ActionScript, check_script, check_step
 from ..terms import Compound, is_ground, parse_formula
 from ..types import TypeSystem, check_formula, load_types, shipped_types_path
 from .catalog import Catalog, MemoryCatalog, Version, resolve, with_new_version
-from .effects import EffectIndex, constant_names, first_unifier, formula_key
+from .effects import EffectIndex, first_unifier
 from .journal import CLEAN, JOURNAL, Journal, Replay, cut_torn_tail, encode, replay
 from .writer import FileWriter, atomic_write, fsync_dir, remove_stale_temporaries, sync_files
 
@@ -208,9 +208,11 @@ class ScriptStore(Catalog):
 
     # --- reading ----------------------------------------------------------------------------------
 
-    def history(self, name: str | None = None) -> list[dict]:
-        """The journal records (of one name, or all), oldest first."""
-        return [e.record for e in self._history if name is None or e.name == name]
+    def history(self, name: str | None = None, *, imports: bool = True) -> list[dict]:
+        """The journal records (of one name, or all), oldest first; without ``imports``, the records of
+        scripts taken from files are left out (only they are unpacked in a store that was imported)."""
+        return [e.record for e in self._history
+                if (name is None or e.name == name) and (imports or e.event != "import")]
 
     def by_effect(self, goal: Compound, limit: int | None = None) -> list[tuple[ActionScript, dict]]:
         """Current scripts whose success post-conditions unify with ``goal``, newest change first,
@@ -221,14 +223,18 @@ class ScriptStore(Catalog):
         if limit is not None and limit <= 0:
             return out
         seen = set()
-        ground = constant_names(goal.args[0] if formula_key(goal)[1] else goal) is not None or is_ground(goal)
+        ground = None                   # whether the goal is without variables, once it matters
         for name, sure in self._effects.candidates(goal):
             if name in seen:
                 continue
             seen.add(name)
             version = self._live[name][-1][0]
-            if not sure and first_unifier(self._posts(version), goal, ground) is None:
-                continue
+            if sure:                    # a flat post-condition unifies with the goal of constants
+                ground = True
+            else:
+                ground = is_ground(goal) if ground is None else ground
+                if first_unifier(self._posts(version), goal, ground) is None:
+                    continue
             script = version.script
             theta = first_unifier(script.post, goal, ground)
             if theta is not None:
@@ -244,7 +250,7 @@ class ScriptStore(Catalog):
         if version.decoded:
             return list(version.script.post)
         try:
-            return [parse_formula(t) for t in version.texts("post")]
+            return [parse_formula(t) for t in version.post_texts]
         except (FormulaSyntaxError, TypeError):
             version.script
             raise
@@ -338,17 +344,12 @@ class ScriptStore(Catalog):
         self.add_version(version)
         self._history.append(version)
 
-    def _before_change(self, name: str) -> None:
-        super()._before_change(name)
-        current = self.current_or_none(name)
-        if current is not None:
-            self._effects.remove(name, current.texts("post"))
-
-    def _after_change(self, name: str) -> None:
-        super()._after_change(name)
-        current = self.current_or_none(name)
-        if current is not None:
-            self._effects.add(name, current.texts("post"), self.seq)
+    def _current_changed(self, name: str, old: Version | None, new: Version | None) -> None:
+        super()._current_changed(name, old, new)
+        if old is not None:
+            self._effects.remove(name, old.post_texts)
+        if new is not None:
+            self._effects.add(name, new.post_texts, self.seq)
 
     def _import_new_files(self, check: bool) -> list[dict]:
         """Scripts in files the journal does not know yet (a plain directory, or a file added by hand)."""
@@ -356,10 +357,8 @@ class ScriptStore(Catalog):
         # names only, no Path per file. A file of a name the journal changed since its last clean close
         # is the journal's to repair, not a new script: a script forgotten just before a crash may still
         # have its file, which must not come back as an import.
-        with os.scandir(self.directory) as entries:
-            fresh = sorted(e.name for e in entries if e.name.endswith(".yaml") and e.name != "types.yaml"
-                           and e.name[:-5] not in live
-                           and not (e.name[:-5] in unsettled and e.name[:-5] in versions))
+        fresh = sorted(f for f in os.listdir(self.directory) if f.endswith(".yaml") and f != "types.yaml"
+                       and f[:-5] not in live and not (f[:-5] in unsettled and f[:-5] in versions))
         loaded = [codec.load_with_map(self.directory / fname) for fname in fresh]
         records = []
         for script, _ in loaded:

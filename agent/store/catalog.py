@@ -15,6 +15,7 @@ tests (:class:`MemoryCatalog`), and the modifier's snapshot of the action databa
 from __future__ import annotations
 
 import marshal
+import sys
 from typing import Iterable
 
 from .. import codec
@@ -51,16 +52,19 @@ class Version:
 
     A version the store read from its journal keeps its record packed (``marshal``: a few hundred bytes,
     a microsecond to unpack) and decodes the script on first use, so opening a store of 100,000 scripts
-    keeps neither a parsed record nor a script per version.
+    keeps neither a parsed record nor a script per version. Its success post-conditions' texts are kept
+    apart too (interned: a store repeats them), for the index by effect.
     """
 
-    __slots__ = ("name", "number", "seq", "event", "_packed", "_script")
+    __slots__ = ("name", "number", "seq", "event", "post_texts", "_packed", "_script")
 
     def __init__(self, name: str, number: int, seq: int, event: str, *, record: dict | None = None,
-                 packed: bytes | None = None, script: ActionScript | None = None):
+                 script: ActionScript | None = None):
         self.name, self.number, self.seq, self.event = name, number, seq, event
-        self._packed = marshal.dumps(record) if record is not None else packed
+        self._packed = marshal.dumps(record) if record is not None else None
         self._script = script
+        self.post_texts: tuple = _post_texts(record.get("script")) if record is not None else \
+            tuple(str(f) for f in script.post) if script is not None else ()
 
     @property
     def record(self) -> dict:
@@ -88,24 +92,25 @@ class Version:
             self._script = script
         return script
 
-    def texts(self, kind: str) -> list:
-        """The texts of one part of the script (``post``, ``steps`` ...) as its record has them (only
-        decoding checks them), or as the script prints them when it has no record. The index by effect
-        files a version under these texts and takes it out again under the same ones, decoded or not."""
-        if self._packed is None:
-            return [str(x) for x in (self._script.steps if kind == "steps" else self._script.conditions(kind))]
-        data = self.record.get("script")
-        texts = data.get(kind) if type(data) is dict else None
-        return texts if type(texts) is list else []
-
     def step_names(self) -> set[str]:
-        """The names the steps call."""
+        """The names the steps call (read off the record's texts when there is one)."""
         if self._packed is None:
             return {st.functor for st in self._script.steps}
-        return {t.partition("(")[0].strip() for t in self.texts("steps") if type(t) is str}
+        data = self.record.get("script")
+        steps = data.get("steps") if type(data) is dict else None
+        return {t.partition("(")[0].strip() for t in steps if type(t) is str} if type(steps) is list else set()
 
     def __repr__(self) -> str:
         return f"Version({self.name!r}, {self.number}, seq={self.seq}, {self.event})"
+
+
+def _post_texts(data) -> tuple:
+    """The success post-conditions of a script record as it has them, whatever they are (only
+    decoding checks them)."""
+    texts = data.get("post") if type(data) is dict else None
+    if type(texts) is not list:
+        return ()
+    return tuple(sys.intern(t) if type(t) is str else t for t in texts)
 
 
 class Catalog:
@@ -252,33 +257,22 @@ class Catalog:
     def add_version(self, version: Version) -> None:
         """Store a new version (numbered next for its name) by its event's rule, at its seq."""
         name = version.name
-        old = self._live.get(name, ())
-        self._before_change(name)
         versions = self._versions.setdefault(name, [])
         if version.number != (versions[-1].number + 1 if versions else 1):
             raise ValueError(f"version {version.number} of {name} follows version {len(versions)}")
         versions.append(version)
-        self._live[name] = with_new_version(old, version, version.event, version.seq)
-        self.seq = version.seq
-        self._after_change(name)
+        self._set(name, with_new_version(self._live.get(name, ()), version, version.event, version.seq),
+                  version.seq)
 
     def set_live(self, name: str, live: Iterable[tuple[int, int]], seq: int) -> None:
         """Make ``live`` the name's live versions (empty: nothing under the name is live any more)."""
-        live = tuple((self.version(name, int(n)), int(s)) for n, s in live)
-        self._before_change(name)
-        if live:
-            self._live[name] = live
-        else:
-            self._live.pop(name, None)
-        self.seq = seq
-        self._after_change(name)
+        self._set(name, tuple((self.version(name, int(n)), int(s)) for n, s in live), seq)
 
     def place(self, version: Version, live: Iterable[tuple[int, int]]) -> None:
         """Make ``version`` current with the live versions ``live`` (numbers and since-seqs), as another
         catalog has them: the modifier's snapshot holds only the current versions, under their own
         numbers; the other live ones stand in it by number alone."""
         name = version.name
-        self._before_change(name)
         versions = self._versions.setdefault(name, [])
         versions.append(version)
         entries = []
@@ -286,19 +280,25 @@ class Catalog:
             if number != version.number:
                 versions.append(Version(name, number, 0, "elsewhere"))
             entries.append((self.version(name, number), since))
-        self._live[name] = tuple(entries) or ((version, version.seq),)
-        self._after_change(name)
+        self._set(name, tuple(entries) or ((version, version.seq),), self.seq)
 
-    def _before_change(self, name: str) -> None:
-        """The current version of ``name`` is about to change: unindex it."""
-        current = self.current_or_none(name)
-        if current is not None and self._callers is not None:
-            self._drop_callers(name, current)
+    def _set(self, name: str, live: Live, seq: int) -> None:
+        old = self._live.get(name)
+        if live:
+            self._live[name] = live
+        else:
+            self._live.pop(name, None)
+        self.seq = seq
+        self._current_changed(name, old[-1][0] if old else None, live[-1][0] if live else None)
 
-    def _after_change(self, name: str) -> None:
-        current = self.current_or_none(name)
-        if current is not None and self._callers is not None:
-            self._add_callers(name, current)
+    def _current_changed(self, name: str, old: Version | None, new: Version | None) -> None:
+        """The current version of ``name`` went from ``old`` to ``new`` (either may be None, or the
+        two the same: a restore that changes only which versions are live): keep the indexes."""
+        if self._callers is not None:
+            if old is not None:
+                self._drop_callers(name, old)
+            if new is not None:
+                self._add_callers(name, new)
 
 
 class MemoryCatalog(Catalog):

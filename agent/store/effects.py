@@ -27,6 +27,8 @@ from ..errors import FormulaSyntaxError
 from ..terms import Compound, Const, Term, Var, is_ground, is_negation, parse_formula, unify
 
 Key = tuple[str, bool]
+READ_KEPT = 1 << 14
+"""How many texts an index remembers having read (a store repeats a vocabulary of a few hundred)."""
 Shape = tuple          # per argument: a constant's name (str), or a variable's first position (int)
 
 _NAME = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
@@ -68,12 +70,12 @@ def text_key(text: str) -> Key:
     return read_text(text)[0]
 
 
-def ground_shapes(names: tuple[str, ...]) -> list[Shape]:
+def ground_shapes(names: tuple[str, ...]) -> Iterable[Shape]:
     """Every shape of a flat post-condition that unifies with a flat goal of the constants ``names``:
     at each position the goal's constant, a variable first seen there, or a variable seen before at a
     position holding the same constant."""
     if len(set(names)) == len(names):         # no constant twice: no variable can stand twice
-        return list(product(*((c, i) for i, c in enumerate(names))))
+        return product(*((c, i) for i, c in enumerate(names)))
     shapes: list[Shape] = [()]
     for i, c in enumerate(names):
         shapes = [s + (x,) for s in shapes
@@ -121,10 +123,12 @@ def first_unifier(posts: Iterable[Compound], goal: Compound, ground: bool | None
     """The unifier of ``goal`` with the first of ``posts`` that unifies with it (``ground``: whether the
     goal is without variables, if the caller knows)."""
     match = unify_ground if (is_ground(goal) if ground is None else ground) else unify
+    functor = goal.functor
     for f in posts:
-        theta = match(f, goal)
-        if theta is not None:
-            return theta
+        if f.functor == functor:        # two formulas of different predicates never unify
+            theta = match(f, goal)
+            if theta is not None:
+                return theta
     return None
 
 
@@ -137,22 +141,47 @@ class EffectIndex:
     def __init__(self):
         self._flat: dict[Key, dict[Shape, dict[str, int]]] = {}   # key -> shape -> name -> stamp
         self._other: dict[Key, dict[str, int]] = {}               # key -> name -> stamp (not flat)
+        self._read: dict[str, tuple[Key, Shape | None, bool]] = {}   # read_text of the texts seen
 
-    def add(self, name: str, texts: list, stamp: int) -> None:
-        for key, shape in _entries(texts):
+    def add(self, name: str, texts: tuple, stamp: int) -> None:
+        for key, shape in self._entries(texts):
             if shape is None:
                 self._other.setdefault(key, {})[name] = stamp
             else:
                 self._flat.setdefault(key, {}).setdefault(shape, {})[name] = stamp
 
-    def remove(self, name: str, texts: list) -> None:
-        for key, shape in _entries(texts):
+    def remove(self, name: str, texts: tuple) -> None:
+        for key, shape in self._entries(texts):
             if shape is None:
                 _discard(self._other, key, name)
             elif key in self._flat:
                 _discard(self._flat[key], shape, name)
                 if not self._flat[key]:
                     del self._flat[key]
+
+    def _entries(self, texts: tuple) -> Iterator[tuple[Key, Shape | None]]:
+        """Where a version with these post-condition texts is filed: under each text's key, by its
+        shape when it is flat, except where the shape does not tell. A list holding something that is
+        not a well-formed text is filed by keys alone (a lookup that meets it must say it cannot be
+        decoded); and beside ``not(?x)``, which unifies with every negation, the negated texts are
+        filed by key alone, so that a negated goal of their key finds them and is unified with
+        ``not(?x)`` too. A store repeats its texts, so each is read once."""
+        if not texts:
+            return
+        seen = self._read
+        read = []
+        for t in texts:
+            if type(t) is str:
+                r = seen.get(t)
+                if r is None:
+                    if len(seen) >= READ_KEPT:
+                        seen.clear()
+                    r = seen[t] = read_text(t)
+                read.append(r)
+        odd = len(read) < len(texts) or not all(ok for _, _, ok in read)
+        negates_a_variable = any(key == ("not", False) and shape == (0,) for key, shape, _ in read)
+        for key, shape, _ in read:
+            yield key, None if odd or (negates_a_variable and key[1]) else shape
 
     def candidates(self, goal: Compound) -> Iterator[tuple[str, bool]]:
         """``(name, sure)`` for every name that may have a post-condition unifying with ``goal``, newest
@@ -176,19 +205,6 @@ def constant_names(f: Compound) -> tuple[str, ...] | None:
     """The names of the arguments of ``f`` when they are all constants (None otherwise)."""
     names = tuple(a.name if type(a) is Const else None for a in f.args)
     return None if None in names else names
-
-
-def _entries(texts: list) -> Iterator[tuple[Key, Shape | None]]:
-    """Where a version with these post-condition texts is filed: under each text's key, by its shape
-    when it is flat, except where the shape does not tell. A list holding something that is not a
-    well-formed text is filed by keys alone (a lookup that meets it must say it cannot be decoded);
-    and beside ``not(?x)``, which unifies with every negation, the negated texts are filed by key
-    alone, so that a negated goal of their key finds them and is unified with ``not(?x)`` too."""
-    read = [read_text(t) for t in texts if type(t) is str]
-    odd = len(read) < len(texts) or not all(ok for _, _, ok in read)
-    negates_a_variable = any(key == ("not", False) and shape == (0,) for key, shape, _ in read)
-    for key, shape, _ in read:
-        yield key, None if odd or (negates_a_variable and key[1]) else shape
 
 
 def _discard(buckets: dict, key, name: str) -> None:

@@ -38,7 +38,7 @@ def replay(path: Path, replayed: Replay) -> Iterator[tuple[int, bytes, dict]]:
     """Every record of the journal at ``path`` as ``(line number, raw line, record)``, oldest first,
     clean markers left out (they only settle ``replayed.unsettled``). A line that is not a JSON object
     is a StoreError naming the file and the line; a torn last line is noted and skipped."""
-    loads = json.loads
+    decode = json.JSONDecoder().decode
     offset = 0
     with open(path, "rb") as f:
         for n, raw in enumerate(f, 1):
@@ -47,8 +47,8 @@ def replay(path: Path, replayed: Replay) -> Iterator[tuple[int, bytes, dict]]:
                 return
             offset += len(raw)
             try:
-                rec = loads(raw)
-            except ValueError as e:
+                rec = decode(raw.decode("utf-8"))
+            except ValueError as e:        # UnicodeDecodeError is one
                 raise StoreError(f"{path}:{n}: corrupt journal record ({e})") from None
             if type(rec) is not dict:
                 raise StoreError(f"{path}:{n}: corrupt journal record (not an object)")

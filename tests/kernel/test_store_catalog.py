@@ -104,7 +104,7 @@ def test_a_version_keeps_its_record_packed_and_decodes_on_first_use():
            "script": codec.to_dict(script("pick", "grasp(?act)", post="holding(?act,knife)"))}
     v = Version("pick", 1, 7, "import", record=rec)
     assert v.record == rec and v.meta == {"file": "pick.yaml"} and not v.decoded
-    assert v.texts("post") == ["holding(?act,knife)"] and v.step_names() == {"grasp"} and not v.decoded
+    assert v.post_texts == ("holding(?act,knife)",) and v.step_names() == {"grasp"} and not v.decoded
     assert v.script == script("pick", "grasp(?act)", post="holding(?act,knife)") and v.decoded
     bad = Version("pick", 2, 8, "retain", record={**rec, "script": {**rec["script"], "steps": ["grasp((x"]}})
     with pytest.raises(ScriptFileError, match=r"version 2 of pick \(journal seq 8\)"):
