@@ -252,7 +252,7 @@ class ScriptStore(Catalog):
         try:
             return [parse_formula(t) for t in version.post_texts]
         except (FormulaSyntaxError, TypeError):
-            version.script
+            version.script      # raises the error that names the version and the text
             raise
 
     # --- changing ---------------------------------------------------------------------------------

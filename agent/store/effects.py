@@ -27,8 +27,6 @@ from ..errors import FormulaSyntaxError
 from ..terms import Compound, Const, Term, Var, is_ground, is_negation, parse_formula, unify
 
 Key = tuple[str, bool]
-READ_KEPT = 1 << 14
-"""How many texts an index remembers having read (a store repeats a vocabulary of a few hundred)."""
 Shape = tuple          # per argument: a constant's name (str), or a variable's first position (int)
 
 _NAME = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
@@ -38,6 +36,9 @@ arguments. ``not(a)`` is the flat compound ``not`` of ``a``, as the parser reads
 
 MAX_ENUMERATED = 6
 """The largest arity whose shapes a ground goal lists (2**arity look-ups); longer ones scan the shapes."""
+
+READ_KEPT = 1 << 14
+"""How many texts an index remembers having read (a store repeats a vocabulary of a few hundred)."""
 
 
 def formula_key(f: Compound) -> Key:

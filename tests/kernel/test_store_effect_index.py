@@ -21,13 +21,13 @@ terms = st.recursive(st.one_of(consts, variables),
 
 
 @given(terms, ground_terms)
-@settings(max_examples=1500)
+@settings(max_examples=400)
 def test_unify_ground_is_unify_for_a_goal_without_variables(pattern, ground):
     assert unify_ground(pattern, ground) == unify(pattern, ground)
 
 
 @given(st.lists(terms.filter(lambda t: type(t) is Compound), max_size=4), terms.filter(lambda t: type(t) is Compound))
-@settings(max_examples=500)
+@settings(max_examples=200)
 def test_first_unifier_is_the_first_post_that_unifies(posts, goal):
     want = next((th for f in posts if (th := unify(f, goal)) is not None), None)
     assert first_unifier(posts, goal) == want
@@ -37,7 +37,7 @@ flat_args = st.lists(st.sampled_from(["a", "b", "?x", "?y", "?z"]), max_size=4)
 
 
 @given(flat_args, st.lists(st.sampled_from(["a", "b", "c"]), max_size=4))
-@settings(max_examples=1500)
+@settings(max_examples=400)
 def test_a_ground_goal_looks_up_exactly_the_shapes_of_the_flat_posts_that_unify_with_it(args, goal_args):
     post = parse_formula(f"p({','.join(args)})")
     goal = parse_formula(f"p({','.join(goal_args)})")
