@@ -385,7 +385,10 @@ class ScriptStore(Catalog):
                     raise ScriptFileError(smap.path, smap.line(kind, i), str(e)) from None
         for i, step in enumerate(script.steps):
             try:
-                check_step(step, script, self.types, self.lookup, self.names())
+                try:      # the known names only serve the "did you mean" of an unknown one
+                    check_step(step, script, self.types, self.lookup, ())
+                except UnknownNameError:
+                    check_step(step, script, self.types, self.lookup, self.names())
             except TypeCheckError as e:
                 raise ScriptFileError(smap.path, smap.line("steps", i), str(e)) from None
 
