@@ -46,7 +46,7 @@ from .stats import Summary
 
 SPECS = (
     Spec("store.open.s", "s", "ScriptStore.open(dir, writable=False) of the large store (100,000 scripts; "
-         "--quick: 20,000)", "json.loads of the same journal", (at_most(3.0),)),
+         "--quick: 20,000)", "json.loads of the same journal", (at_most(2.0),)),
     Spec("store.lookup.cold.us", "µs", "lookup(name), first time for that name (decodes the version)",
          "the same on a 100-script store", (at_most(20.0),)),
     Spec("store.lookup.warm.us", "µs", "lookup(name) again", "the same on a 100-script store", (at_most(20.0),)),
@@ -61,7 +61,7 @@ SPECS = (
     Spec("store.modify.memory.us", "µs", "the same modification not written (dry run: operators + "
          "retain-or-overwrite decision)", "the same on a 100-script store", (ratio_at_most(1.5),)),
     Spec("store.memory.MiB", "MiB", "peak memory (peak RSS, VmHWM) the loaded large store adds to its process",
-         "the journal's size on disk"),
+         "the journal's size on disk", (ratio_at_most(3.0),)),
 )
 
 SMALL = 100
