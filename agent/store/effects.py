@@ -67,10 +67,6 @@ def read_text(text: str) -> tuple[Key, Shape | None, bool]:
         return ((head, False) if head != "not" else (rest.partition("(")[0].strip(), True)), None, False
 
 
-def text_key(text: str) -> Key:
-    return read_text(text)[0]
-
-
 def ground_shapes(names: tuple[str, ...]) -> Iterable[Shape]:
     """Every shape of a flat post-condition that unifies with a flat goal of the constants ``names``:
     at each position the goal's constant, a variable first seen there, or a variable seen before at a

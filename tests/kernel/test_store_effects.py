@@ -20,8 +20,14 @@ from hypothesis import given, settings, strategies as st
 from minidiarc.agent import codec
 from minidiarc.agent.errors import FormulaSyntaxError, MinidiarcError
 from minidiarc.agent.store import CLEAN, ScriptStore
-from minidiarc.agent.store.effects import formula_key as _effect_key, text_key as _text_effect_key
+from minidiarc.agent.store.effects import formula_key as _effect_key, read_text
 from minidiarc.agent.terms import Compound, Const, Var, parse_formula, parse_term, unify
+
+
+def _text_effect_key(text: str):
+    """The key the index files a text under, read off the text."""
+    return read_text(text)[0]
+
 
 CONSTS = ["a", "b", "self"]
 VARS = ["?x", "?y", "?z"]
