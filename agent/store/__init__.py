@@ -45,15 +45,15 @@ from .effects import EffectIndex, first_unifier
 from .journal import CLEAN, JOURNAL, Journal, Replay, cut_torn_tail, encode, replay
 from .writer import FileWriter, atomic_write, fsync_dir, remove_stale_temporaries, sync_files
 
-__all__ = ["CLEAN", "JOURNAL", "META_DIR", "Catalog", "MemoryCatalog", "Outcome", "ScriptStore", "Version",
+__all__ = ["CLEAN", "JOURNAL", "META_DIR", "Catalog", "MemoryCatalog", "StoredChange", "ScriptStore", "Version",
            "atomic_write", "copy_store", "fsync_dir", "resolve", "shipped_db_path", "with_new_version"]
 
 META_DIR = ".minidiarc"
 
 
 @dataclass(frozen=True)
-class Outcome:
-    """What one modification did to the store."""
+class StoredChange:
+    """What one modification did to the store (a body's result is :class:`minidiarc.sim.Outcome`)."""
     result: ModResult
     decision: Decision
     version: Version | None          # the version stored (None when nothing changed)
@@ -258,17 +258,17 @@ class ScriptStore(Catalog):
 
     # --- changing ---------------------------------------------------------------------------------
 
-    def modify(self, mod: Modification, meta: dict | None = None, *, dry_run: bool = False) -> Outcome:
+    def modify(self, mod: Modification, meta: dict | None = None, *, dry_run: bool = False) -> StoredChange:
         """Apply a modification and store the result by the retain-or-overwrite rule (DESIGN.md)."""
         result = apply_modification(mod, self)
         decision = decide(result.original, result.script)
         replaced = self.current(result.script.name) if result.original is not None else None
         if decision is Decision.UNCHANGED or dry_run:
-            return Outcome(result, decision, None, replaced)
+            return StoredChange(result, decision, None, replaced)
         meta = dict(meta or {})
         meta.setdefault("predicate", str(mod))
         version = self._commit(result.script, decision.value, meta)
-        return Outcome(result, decision, version, replaced)
+        return StoredChange(result, decision, version, replaced)
 
     def add(self, script: ActionScript, meta: dict | None = None, *, check: bool = True) -> Version:
         """Teach a new script (or replace one wholesale): retain-or-overwrite against the current one."""
