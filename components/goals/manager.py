@@ -9,22 +9,14 @@ Every goal gets an id (``g1``, ``g2`` ...) and a status published on ``goals/eve
   effect (a script whose success post-conditions unify with it); its pre-conditions are checked
   against the beliefs (grounded with the binding); the sequencer runs it; on success its success
   post-conditions are asserted (``not(F)`` retracts F), on failure its failure post-conditions.
-- **Conversational goals** (the vocabulary of :mod:`minidiarc.agent.vocabulary`: describe, modify,
-  learn, list, query, explain, what changed, undo, use an old version, answer, cancel) are answered at
-  once on a request thread, also while an action goal runs.
+- **Conversational goals** (describe, modify, learn, list, query, explain, what changed, undo, use an
+  old version, answer, cancel) are answered at once on a request thread, also while an action goal
+  runs, by the manager's :class:`~.conversation.Conversation` (roles and questions are described there).
 
-Trust (who may change skills, and asking before a change breaks something):
-
-- **Roles**: the admin goals (modify, teach, undo, use an old version) are refused unless the speaker is
-  a supervisor (:class:`~.roles.Roles`); the justification is ``cannot(G,because(not(hasRole(S,supervisor))))``
-  and nothing changes anywhere.
-- **Questions**: a modification the modifier's consistency check flags is not stored; the goal is
-  answered ``asked(keepChange(NAME))`` with the problems, and the question is kept for that speaker:
-  ``answer(yes)`` stores the change (``confirmed``), ``answer(no)`` drops it. A goal that fails on a
-  pre-condition some action's effect would establish is answered with an *offer* (``reply.offer``, the
-  plan: one action per missing condition, planned backwards over the actions' effects and
-  pre-conditions, on a copy of the beliefs); ``answer(yes)`` carries out the plan and then the goal,
-  ``answer(no)`` drops it. A new question replaces an unanswered one.
+A goal that fails on a pre-condition some action's effect would establish is answered with an *offer*
+(``reply.offer``, the plan: one action per missing condition, planned backwards over the actions'
+effects and pre-conditions, on a copy of the beliefs), kept as the speaker's question: ``answer(yes)``
+carries out the plan and then the goal, ``answer(no)`` drops it. A new question replaces an unanswered one.
 
 Every result is ``{id, goal, speaker, status, justification, reply}``: the justification is a
 predicate (``succeeded(G)``, ``cancelled(G)`` or ``cannot(G,because(REASON))``), the reply the payload
@@ -54,19 +46,17 @@ import threading
 import time
 from concurrent.futures import Future, TimeoutError as FutureTimeout
 from dataclasses import dataclass, field
-from typing import Any, Iterable
+from typing import Iterable
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.component import Component
-from minidiarc.agent.errors import BusTimeoutError, MessageError, MinidiarcError, RemoteError
+from minidiarc.agent.errors import MessageError, MinidiarcError
 from minidiarc.agent.messages import Message
-from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, substitute, unify
+from minidiarc.agent.terms import Compound, Var, is_ground, parse_term, substitute
 from minidiarc.components.goals.beliefs import Beliefs
+from minidiarc.components.goals.conversation import Conversation, Question, is_conversational
 from minidiarc.components.goals.justification import error_reply, from_error
 from minidiarc.components.goals.roles import Roles
-
-KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST)
-"""Goals that leave a question asked of the speaker open (asking about things before answering)."""
 
 PLAN_DEPTH = 3
 """How many actions deep a repair plan may chain (an action to make another's pre-condition true ...)."""
@@ -107,16 +97,6 @@ class Goal:
                 "reply": self.reply}
 
 
-@dataclass(frozen=True)
-class Question:
-    """A question the robot asked a speaker and waits to have answered (yes / no)."""
-    kind: str                          # "keep": store a flagged change; "repair": do the plan, then the goal
-    goal: Compound                     # the goal that asked it
-    meta: dict
-    outcome: dict | None = None        # keep: the modifier's pending outcome
-    plan: tuple[Compound, ...] = ()    # repair: the actions to carry out first
-
-
 class GoalManager(Component):
     name = V.GOALS
     workers = 32
@@ -126,7 +106,7 @@ class GoalManager(Component):
     def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None, roles: Roles | None = None):
         super().__init__(name)
         self.roles = roles if roles is not None else Roles.open()
-        self._questions: dict[str, Question] = {}
+        self.conversation = Conversation(self)
         self.initial = [parse_term(f) if isinstance(f, str) else f for f in facts]
         self.beliefs = Beliefs(self.initial)
         self._ids = itertools.count(1)
@@ -136,7 +116,6 @@ class GoalManager(Component):
         self._runner: threading.Thread | None = None
         self._running: Goal | None = None
         self.last_failure: dict | None = None
-        self.last_change: dict | None = None
 
     # --- lifecycle ------------------------------------------------------------------------------
 
@@ -170,15 +149,14 @@ class GoalManager(Component):
         timeout = msg.field("timeout", (int, float), 600.0)
         utterance = msg.field("utterance", str, "")
         rec = Goal(f"g{next(self._ids)}", goal, speaker, utterance=utterance)
-        if goal.functor not in KEEPS_QUESTION:   # moving on: an unanswered question lapses
-            self._take_question(speaker)
+        self.conversation.moving_on(goal, speaker)
         with self._lock:
             self._goals[rec.id] = rec
             while len(self._goals) > KEEP:
                 self._goals.pop(next(iter(self._goals)))
         self._status(rec)
-        if self._is_conversational(goal):
-            self._finish(rec, *self._converse(rec))
+        if is_conversational(goal):
+            self._finish(rec, *self.conversation.answer(rec))
         else:
             self._queue.put(rec)
         if not wait:
@@ -202,7 +180,7 @@ class GoalManager(Component):
         return rec.result()
 
     def cancel_request(self, msg: Message):
-        return {"cancelled": self._cancel(msg.field("id", str, None))}
+        return {"cancelled": self.cancel_goals(msg.field("id", str, None))}
 
     def get_beliefs(self, msg: Message):
         return {"facts": [str(f) for f in self.beliefs.facts()]}
@@ -230,11 +208,12 @@ class GoalManager(Component):
         if not rec.done.done():
             rec.done.set_result(rec.result())
 
-    def _cancel(self, gid: str | None) -> list[str]:
+    def cancel_goals(self, gid: str | None) -> list[str]:
+        """Cancel the goal ``gid`` (None: the running goal and every waiting one); the ids cancelled."""
         with self._lock:
             waiting = [g for g in self._goals.values()
                        if g.status is V.Status.ACCEPTED and not V.Status(g.status).final
-                       and (gid is None or g.id == gid) and not self._is_conversational(g.goal)]
+                       and (gid is None or g.id == gid) and not is_conversational(g.goal)]
             running = self._running
         out = []
         for g in waiting:
@@ -313,7 +292,7 @@ class GoalManager(Component):
                 plan = self._repair_plan(missing, exclude=goal)
                 if plan:
                     info["offer"] = [str(a) for a in plan]
-                    self._ask(rec.speaker, Question("repair", goal, rec.meta(), plan=tuple(plan)))
+                    self.conversation.ask(rec.speaker, Question("repair", goal, rec.meta(), plan=tuple(plan)))
             return V.Status.FAILED, V.cannot(top, V.not_believed(missing[0])), info
         if rec.cancel.is_set():
             return V.Status.CANCELLED, V.cancelled(top), info
@@ -422,194 +401,9 @@ class GoalManager(Component):
                 return steps + [action], frozenset(state.facts())
         return None
 
-    # --- questions ------------------------------------------------------------------------------
-
-    def _ask(self, speaker: str, question: Question) -> None:
-        with self._lock:
-            self._questions[speaker] = question
-
-    def _take_question(self, speaker: str) -> Question | None:
-        with self._lock:
-            return self._questions.pop(speaker, None)
-
-    def pending_question(self, speaker: str) -> Question | None:
-        with self._lock:
-            return self._questions.get(speaker)
-
-    # --- conversational goals (answered at once) -------------------------------------------------
-
-    @staticmethod
-    def _is_conversational(goal: Compound) -> bool:
-        return goal.functor in V.SPECIAL_GOALS
-
-    def _converse(self, rec: Goal):
-        goal = rec.goal
-        handler = {V.DESCRIBE: self._describe, V.MODIFY: self._modify, V.LEARN: self._learn,
-                   V.LIST: self._list, V.QUERY: self._query, V.EXPLAIN: self._explain,
-                   V.WHAT_CHANGED: self._what_changed, V.UNDO: self._undo, V.USE_OLD: self._use_old,
-                   V.ANSWER: self._answer, V.CANCEL: self._cancel_goal}[goal.functor]
-        if goal.functor in V.ADMIN_GOALS and not self.roles.may_change(rec.speaker):
-            return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
-                    {"error": "NotPermitted", "speaker": rec.speaker, "role": self.roles.role(rec.speaker),
-                     "message": f"only a supervisor may change skills; {rec.speaker or 'this speaker'} is "
-                                f"a {self.roles.role(rec.speaker)}"})
-        try:
-            return handler(goal, rec)
-        except MinidiarcError as e:
-            return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), error_reply(e)
-
-    def _ok(self, goal: Compound, reply: dict):
-        return V.Status.SUCCEEDED, V.succeeded(goal), reply
-
-    def _fail(self, goal: Compound, e: MinidiarcError, component: str, name: str | None = None):
-        return V.Status.FAILED, from_error(goal, e, component, name), error_reply(e)
-
-    @staticmethod
-    def _args(goal: Compound, n: tuple[int, ...]) -> tuple:
-        if len(goal.args) not in n:
-            raise MessageError(f"{goal.functor} takes {' or '.join(map(str, n))} argument(s), {goal} has "
-                               f"{len(goal.args)}")
-        return goal.args
-
-    def _describe(self, goal: Compound, rec: Goal):
-        _, what = self._args(goal, (2,))
-        if type(what) is Var:
-            raise MessageError(f"describeAction needs the action to describe, found {what}")
-        name = what.name if type(what) is Const else what.functor
-        body: dict[str, Any] = {"name": name}
-        if type(what) is Compound and what.args:
-            body = {"goal": str(what), "partial": True}
-        try:
-            found = self.call(V.ACTIONDB, "lookup", body).body
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.ACTIONDB, name)
-        if not found.get("found"):
-            return V.Status.FAILED, V.cannot(goal, V.not_know_how(name)), {"why": found.get("why", "")}
-        return self._ok(goal, {"script": found["script"], "goal": str(what), "binding": found.get("binding", {}),
-                               "version": found.get("version"), "primitive": found.get("primitive")})
-
-    def _modify(self, goal: Compound, rec: Goal):
-        return self._change(goal, rec, "modify", goal.args[0].functor
-                            if goal.args and type(goal.args[0]) is Compound else None)
-
-    def _learn(self, goal: Compound, rec: Goal):
-        return self._change(goal, rec, "learn", None)
-
-    def _change(self, goal: Compound, rec: Goal, kind: str, target: str | None):
-        name = target
-        if kind == "modify" and len(goal.args) == 4 and type(goal.args[1]) is Compound:
-            name = goal.args[1].functor  # "like": the base must be known
-        try:
-            out = dict(self.call(V.MODIFIER, kind, {"predicate": str(goal), "meta": rec.meta()},
-                                 timeout=30.0).body)
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.MODIFIER, name)
-        if out.get("pending"):        # the check found problems: nothing stored, ask first
-            self._ask(rec.speaker, Question("keep", goal, rec.meta(), outcome=out))
-            return V.Status.SUCCEEDED, V.asked(V.keep_change(out["name"])), out
-        if out.get("changed"):
-            self.last_change = {"goal": str(goal), "outcome": out}
-        return self._ok(goal, out)
-
-    def _list(self, goal: Compound, rec: Goal):
-        try:
-            return self._ok(goal, dict(self.call(V.ACTIONDB, "list").body))
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.ACTIONDB)
-
-    def _query(self, goal: Compound, rec: Goal):
-        _, f = self._args(goal, (2,))
-        if type(f) is not Compound:
-            raise MessageError(f"queryState needs a formula such as holding(self,?x), found {f}")
-        inner = f.args[0] if is_negation(f) else f
-        reply: dict[str, Any] = {"formula": str(f)}
-        world_known = None
-        try:
-            world_known = inner.functor in self.call(V.BODY, "info", timeout=2.0).body.get("predicates", ())
-        except MinidiarcError as e:
-            reply["world_error"] = str(V.not_responding(V.BODY)) if isinstance(e, BusTimeoutError) else str(e)
-        reply["world_known"] = bool(world_known)
-        if is_ground(f):
-            reply["believed"] = self.beliefs.holds(f)
-            reply["world"] = None
-            if world_known:
-                try:
-                    reply["world"] = self.call(V.BODY, "holds", {"formula": str(f)}, timeout=5.0).body["value"]
-                except MinidiarcError as e:
-                    reply["world_error"] = str(e)
-            return self._ok(goal, reply)
-        if is_negation(f):
-            raise MessageError(f"a query with variables must be positive, found {f}")
-        reply["believed"] = [str(b) for b in self.beliefs.query(f)]
-        reply["world"] = None
-        if world_known:
-            try:
-                facts = self.call(V.BODY, "facts", timeout=5.0).body["facts"]
-                reply["world"] = [t for t in facts if unify(f, parse_term(t)) is not None]
-            except MinidiarcError as e:
-                reply["world_error"] = str(e)
-        return self._ok(goal, reply)
-
-    def _explain(self, goal: Compound, rec: Goal):
-        last = self.last_failure
-        if last is None:
-            return self._ok(goal, {"failure": None})
-        return V.Status.SUCCEEDED, parse_term(last["justification"]), {"failure": last}
-
-    def _what_changed(self, goal: Compound, rec: Goal):
-        return self._ok(goal, {"change": self.last_change})
-
-    def _undo(self, goal: Compound, rec: Goal):
-        args = self._args(goal, (1, 2))
-        body = {"meta": rec.meta()}
-        name = None
-        if len(args) == 2:
-            name = args[1].name if type(args[1]) is Const else getattr(args[1], "functor", None)
-            if name is None:
-                raise MessageError(f"undo needs the name of an action, found {args[1]}")
-            body["name"] = name
-        try:
-            out = dict(self.call(V.ACTIONDB, "undo", body).body)
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.ACTIONDB, name)
-        self.last_change = {"goal": str(goal), "outcome": out}
-        return self._ok(goal, out)
-
-    def _use_old(self, goal: Compound, rec: Goal):
-        _, what = self._args(goal, (2,))
-        name = what.name if type(what) is Const else getattr(what, "functor", None)
-        if name is None:
-            raise MessageError(f"useOldVersion needs the name of an action, found {what}")
-        try:
-            out = dict(self.call(V.ACTIONDB, "use_version", {"name": name, "meta": rec.meta()}).body)
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.ACTIONDB, name)
-        if not out.get("unchanged"):
-            self.last_change = {"goal": str(goal), "outcome": out}
-        return self._ok(goal, out)
-
-    def _answer(self, goal: Compound, rec: Goal):
-        (what,) = self._args(goal, (1,))
-        question = self._take_question(rec.speaker)
-        if question is None:
-            return (V.Status.FAILED, V.cannot(goal, V.NOTHING_TO_CONFIRM), {"message": "nothing to confirm"})
-        if what != V.YES:
-            dropped = {"answered": question.kind, "dropped": True, "goal": str(question.goal)}
-            if question.outcome is not None:
-                dropped["name"] = question.outcome.get("name")
-            return self._ok(goal, dropped)
-        if question.kind == "keep":
-            meta = {**question.meta, "confirmed_by": rec.speaker, "answer": rec.id}
-            try:
-                out = dict(self.call(V.MODIFIER, "modify", {"predicate": str(question.goal), "meta": meta,
-                                                             "confirmed": True}, timeout=30.0).body)
-            except MinidiarcError as e:
-                return self._fail(goal, e, V.MODIFIER, question.outcome.get("name") if question.outcome else None)
-            if out.get("changed"):
-                self.last_change = {"goal": str(question.goal), "outcome": out}
-            return self._ok(goal, {"answered": "keep", "goal": str(question.goal), "outcome": out})
-        # a repair: the plan, then the goal, on the runner like any action goal
-        run = Goal(f"g{next(self._ids)}", question.goal, rec.speaker, utterance=rec.utterance, plan=question.plan)
+    def run_and_wait(self, goal: Compound, speaker: str, utterance: str, plan: tuple[Compound, ...]) -> Goal:
+        """Queue ``goal`` (after ``plan``) for the runner like any action goal, and wait for it to finish."""
+        run = Goal(f"g{next(self._ids)}", goal, speaker, utterance=utterance, plan=plan)
         with self._lock:
             self._goals[run.id] = run
         self._status(run)
@@ -618,9 +412,4 @@ class GoalManager(Component):
             run.done.result(RUN_TIMEOUT)
         except FutureTimeout:
             pass
-        reply = {"answered": "repair", "goal": str(question.goal), "plan": [str(a) for a in question.plan],
-                 "run": run.id, **(run.reply or {})}
-        return run.status, run.justification, reply
-
-    def _cancel_goal(self, goal: Compound, rec: Goal):
-        return self._ok(goal, {"cancelled": self._cancel(None)})
+        return run
