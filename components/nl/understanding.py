@@ -83,13 +83,8 @@ class _SyntaxError(Exception):
         self.index, self.expected = index, expected
 
 
-def _expected(row: dict) -> set:
-    return {s for s in row if s.isupper()}         # as lark's UnexpectedToken.expected
-
-
 def _lark_parse(toks: list[Tok]) -> Tree:
-    """lark's own parse of ``toks``, with the :class:`Tok` as the tree's leaves. The reference that
-    tests compare :func:`_lalr_parse` with, and its stand-in should lark's tables not be readable."""
+    """lark's LALR parse of ``toks`` (its public API), with the :class:`Tok` as the tree's leaves."""
     stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
     try:
         tree = _PARSER.parse(stream)
@@ -100,71 +95,6 @@ def _lark_parse(toks: list[Tok]) -> Tree:
     for t in tree.iter_subtrees():
         t.children = [toks[c.start_pos] if isinstance(c, Token) else c for c in t.children]
     return tree
-
-
-def _tables(parser: lark.Lark):
-    """lark's LALR table for the utterance grammar, flattened for :func:`_lalr_parse`: state -> {symbol:
-    next state (an int: shift or goto) | (rule length, lark's tree-building callback, rule's name)
-    (reduce)}, and the start and end states. None if this lark keeps them elsewhere."""
-    try:
-        from lark.parsers.lalr_analysis import Shift
-        inner = parser.parser.parser.parser
-        table, callbacks = inner.parse_table, inner.callbacks
-        rows = {state: {str(sym): int(arg) if action is Shift else
-                        (len(arg.expansion), callbacks[arg], str(arg.origin.name))
-                        for sym, (action, arg) in row.items()}
-                for state, row in table.states.items()}
-        return rows, table.start_states["start"], table.end_states["start"]
-    except (AttributeError, ImportError, KeyError, TypeError, ValueError):
-        return None
-
-
-_TABLES = _tables(_PARSER)
-
-
-def _lalr_parse(toks: list[Tok]) -> Tree:
-    """The tree of ``toks`` (its leaves the :class:`Tok` themselves), by lark's LALR loop
-    (``ParserState.feed_token``) run here over lark's own table and callbacks: the same trees and the
-    same errors as ``_PARSER.parse``, without a lark ``Token`` per word, a lexer thread, or lark's
-    per-token overhead (a third of understanding a paper instruction, in a profile)."""
-    if _TABLES is None:
-        return _lark_parse(toks)
-    rows, state, end = _TABLES
-    states, values = [state], []
-    for i, tok in enumerate(toks):
-        typ = tok.type
-        while True:
-            act = rows[state].get(typ)
-            if act is None:
-                raise _SyntaxError(i, _expected(rows[state]))
-            if act.__class__ is int:               # shift
-                state = act
-                states.append(state)
-                values.append(tok)
-                break
-            state = _reduce(act, rows, states, values)
-    while True:                                    # the end: reduce until the start symbol is complete
-        act = rows[state].get("$END")
-        if act is None:
-            raise _SyntaxError(None, _expected(rows[state]))
-        state = _reduce(act, rows, states, values)  # never a shift (lark asserts as much)
-        if state == end:
-            return values[-1]
-
-
-def _reduce(act: tuple, rows: dict, states: list, values: list) -> int:
-    """One reduction of the LALR loop: the rule's children become its tree, then go to the rule's state."""
-    size, build, origin = act
-    if size:
-        children = values[-size:]
-        del states[-size:]
-        del values[-size:]
-    else:
-        children = []
-    values.append(build(children))
-    state = rows[states[-1]][origin]
-    states.append(state)
-    return state
 
 
 class Understander:
@@ -216,7 +146,7 @@ class Understander:
 
     def _parse(self, text: str, toks: list[Tok]) -> Tree:
         try:
-            return _lalr_parse(toks)
+            return _lark_parse(toks)
         except _SyntaxError as e:
             raise self._syntax_error(text, toks, e.index, e.expected) from None
 

@@ -96,72 +96,33 @@ def test_the_phrase_lookup_skipped_for_long_utterances_finds_what_the_full_looku
     assert U._phrase(spans_of(text)) == full
 
 
-# --- the LALR loop run over lark's table: the same trees and errors as lark's own parse ------------------
+# --- lark's parse over the tokenizer's categories ---------------------------------------------------------
 
-import importlib  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import yaml  # noqa: E402
 
+from minidiarc.components.nl.understanding import _lark_parse, _SyntaxError  # noqa: E402
 from minidiarc.components.nl.tokens import Tok  # noqa: E402
-from minidiarc.components.nl.understanding import _TABLES, _SyntaxError, _lalr_parse, _lark_parse  # noqa: E402
 
 TRANSCRIPTS = Path(__file__).resolve().parents[2] / "transcripts"
-_TABLE_ROWS = [row for rows in vars(importlib.import_module("test_understanding")).values() if isinstance(rows, list)
-               for row in rows if isinstance(row, tuple) and len(row) == 3 and isinstance(row[1], str)]
 SAID = sorted({t["say"] for p in TRANSCRIPTS.glob("*.yaml") for t in yaml.safe_load(p.read_text())["turns"]
-               if isinstance(t, dict) and isinstance(t.get("say"), str)}
-              | {text for before, said, _ in _TABLE_ROWS for text in (*before, said)})
-TERMINALS = sorted({s for row in _TABLES[0].values() for s in row if s.isupper() and s != "$END"})
+               if isinstance(t, dict) and isinstance(t.get("say"), str)})
 
 
-def token_types_of(text: str) -> list[str]:
-    try:
-        return [t.type for t in TOKENIZER.tokenize(text, "brad", last_object=Const("cup"),
-                                                   last_agent=Const("andy"))[0]]
-    except NotUnderstoodError:
-        return []
-
-
-SAID_TYPES = [ts for ts in map(token_types_of, SAID) if ts]
-
-
-def outcome(parse, types: list[str]):
-    toks = [Tok(typ, typ.lower(), typ.lower(), i) for i, typ in enumerate(types)]
-    try:
-        return "tree", parse(toks)
-    except _SyntaxError as e:
-        return "error", e.index, set(e.expected)
-
-
-def test_the_tables_were_read_and_the_said_utterances_parse():
-    assert _TABLES is not None and len(SAID_TYPES) > 100
-    assert sum(outcome(_lalr_parse, ts)[0] == "tree" for ts in SAID_TYPES) > 100
-
-
-def test_the_loop_agrees_with_lark_on_every_transcript_utterance():
-    for types in SAID_TYPES:
-        assert outcome(_lalr_parse, types) == outcome(_lark_parse, types), types
-
-
-@settings(**SETTINGS)
-@given(st.sampled_from(SAID_TYPES or [["VERB"]]), st.lists(st.tuples(st.integers(0, 40), st.sampled_from(TERMINALS),
-                                                                    st.sampled_from(["insert", "drop", "swap"])),
-                                                          max_size=4))
-def test_the_loop_agrees_with_lark_on_mutated_utterances(types, edits):
-    types = list(types)
-    for at, typ, how in edits:
-        at = at % (len(types) + 1)
-        if how == "insert":
-            types.insert(at, typ)
-        elif types and how == "drop":
-            del types[at % len(types)]
-        elif types:
-            types[at % len(types)] = typ
-    assert outcome(_lalr_parse, types) == outcome(_lark_parse, types)
-
-
-@settings(**SETTINGS)
-@given(st.lists(st.sampled_from(TERMINALS), max_size=12))
-def test_the_loop_agrees_with_lark_on_any_sequence(types):
-    assert outcome(_lalr_parse, types) == outcome(_lark_parse, types)
+def test_every_transcript_utterance_that_tokenizes_parses_or_fails_with_a_place():
+    parsed = 0
+    for text in SAID:
+        try:
+            toks = TOKENIZER.tokenize(text, "brad", last_object=Const("cup"), last_agent=Const("andy"))[0]
+        except NotUnderstoodError:
+            continue
+        try:
+            tree = _lark_parse(toks)
+        except _SyntaxError as e:
+            assert e.index is None or 0 <= e.index < len(toks)
+            assert e.expected, text
+            continue
+        parsed += 1
+        assert all(isinstance(leaf, Tok) for leaf in tree.scan_values(lambda v: True)), text
+    assert parsed > 15
