@@ -211,7 +211,7 @@ def said_restore(reply: dict) -> str:
 
 
 def changed_taught(result: ModResult, speaker: str) -> str:
-    from .generation import robot_voice
+    from .voice import robot_voice
     v = robot_voice(speaker)
     head = result.script.head
     from minidiarc.agent.terms import substitute

@@ -18,7 +18,7 @@ from typing import Iterable
 
 import yaml
 
-from minidiarc.agent.terms import Compound, Const, Term, parse_term
+from minidiarc.agent.terms import Compound, parse_term
 
 ROLE_TYPES_DEFAULT = {"actor": "agent"}
 CATEGORY_OF_TYPE = {"agent": "AGENT", "object": "OBJ", "direction": "DIR", "bodypart": "BODY"}
@@ -250,7 +250,3 @@ class Learned:
 
     def words(self) -> set[str]:
         return {w for a in self.actions.values() for f in a.frames for w in f.literals}
-
-
-def constant_term(name: str) -> Term:
-    return Const(name)

@@ -11,7 +11,7 @@ from minidiarc.agent.terms import parse_term, substitute
 from minidiarc.agent.types import load_types, shipped_types_path
 from minidiarc.components.nl import (DialogueContext, Understander, acknowledge, answer_query, changed, confirm,
                                      describe, explain, list_actions)
-from minidiarc.components.nl.generation import person_voice
+from minidiarc.components.nl.voice import person_voice
 
 P = parse_term
 
