@@ -28,6 +28,7 @@ from minidiarc.agent.modification import (ConditionLocation, Insert, Modificatio
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, load_grammar, substitute
 
+from . import hints
 from .frames import SELF, Matcher, said
 from .lexicon import Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon
 from .tokens import NP_TYPES, Tok, Tokenizer, np_term, spans_of
@@ -77,21 +78,24 @@ _PARSER = lark.Lark(load_grammar("utterance.lark"), parser="lalr", lexer=_ListLe
 
 class _SyntaxError(Exception):
     """Where the parse stopped: the index of the token not expected (None: the utterance ended too
-    early) and the terminals the parser expected there."""
+    early), the terminals the parser expected there, and lark's error (for its ``match_examples``)."""
 
-    def __init__(self, index: int | None, expected):
-        self.index, self.expected = index, expected
+    def __init__(self, index: int | None, expected, error: lark.exceptions.UnexpectedInput):
+        self.index, self.expected, self.error = index, expected, error
+
+
+def _stream(toks: list[Tok]) -> list[Token]:
+    return [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
 
 
 def _lark_parse(toks: list[Tok]) -> Tree:
     """lark's LALR parse of ``toks`` (its public API), with the :class:`Tok` as the tree's leaves."""
-    stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
     try:
-        tree = _PARSER.parse(stream)
+        tree = _PARSER.parse(_stream(toks))
     except lark.exceptions.UnexpectedToken as e:
-        raise _SyntaxError(None if e.token.type == "$END" else e.token.start_pos, e.expected) from None
+        raise _SyntaxError(None if e.token.type == "$END" else e.token.start_pos, e.expected, e) from None
     except lark.exceptions.UnexpectedEOF as e:
-        raise _SyntaxError(None, e.expected) from None
+        raise _SyntaxError(None, e.expected, e) from None
     for t in tree.iter_subtrees():
         t.children = [toks[c.start_pos] if isinstance(c, Token) else c for c in t.children]
     return tree
@@ -148,31 +152,30 @@ class Understander:
         try:
             return _lark_parse(toks)
         except _SyntaxError as e:
-            raise self._syntax_error(text, toks, e.index, e.expected) from None
+            raise self._syntax_error(text, toks, e) from None
 
-    def _syntax_error(self, text: str, toks: list[Tok], index: int | None, expected) -> NotUnderstoodError:
-        """``index``: the token the parser did not expect; None when the utterance ended too early."""
+    def _syntax_error(self, text: str, toks: list[Tok], e: _SyntaxError) -> NotUnderstoodError:
+        """Where the parse stopped (``e.index`` None: the utterance ended too early), with the hint of the
+        labelled examples that stop the parser the same way."""
         new = next((t for t in toks if t.type == "NEW"), None)
-        at_end = index is None
-        if at_end:
-            index = len(toks)
+        index = len(toks) if e.index is None else e.index
         if new is not None and toks.index(new) <= index:
             return NotUnderstoodError(text, f"Sorry, I don't understand the word '{new.text}'.", new.text, new.pos,
                                       self.matcher.suggest(new.text))
+        found = hints.hint(e.error.match_examples(self._parse_example, hints.examples()))
+        advice = f"; {found.advice}" if found is not None else ""
+        if e.index is None:
+            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks, text)}' stops too early"
+                                            f"{advice}.", None, len(text))
         before = said(toks[max(0, index - 4):index], text)
-        expected = set(expected or ())
-        if at_end:
-            hint = _hint(expected)
-            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks, text)}' stops too early{hint}.",
-                                      None, len(text))
         bad = toks[index]
         where = f" after '{before}'" if before else " at the start"
-        hint = _hint(expected) if bad.type in ("COMMA",) else ""
-        if toks[0].type == "WHEN" and bad.type == "WORD" and bad.value in ("is", "are", "am", "be"):
-            hint = "; to add a condition, say 'before you ...', 'while you ...' or 'after you ...'"
-        elif toks[0].type in ("AFTER", "BEFORE", "WHILE") and bad.type in ("VERB", "CAUSE", "GENERIC"):
-            hint = "; to add a step, say which action it belongs to: 'when you ..., ...'"
-        return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{hint}.", bad.text, bad.pos)
+        return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{advice}.", bad.text, bad.pos)
+
+    def _parse_example(self, text: str) -> Tree:
+        """A hint's example parsed the way an utterance is (for lark's ``match_examples``)."""
+        toks = self.tokenizer.tokenize(text, "brad", last_object=Const("knife"), last_agent=Const("andy"))[0]
+        return _PARSER.parse(_stream(toks))
 
 
 MAX_REASON = 400
@@ -189,20 +192,6 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     if len(reason) > MAX_REASON:
         reason = reason[:MAX_REASON - 4] + " ..."
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
-
-
-def _hint(expected: set) -> str:
-    if expected & {"WITHOUT", "BUT"} and not expected & {"VERB"}:
-        return "; how is it different? Say 'without ...' or 'but ... instead of ...'"
-    if "WHEN" in expected and len(expected) <= 4:
-        return "; which action do you mean? Say 'when you ...'"
-    if "WITH" in expected:
-        return "; replace it with what? Say 'replace ... with ...'"
-    if expected & {"VERB", "GENERIC"}:
-        return "; I expected an action such as 'pick up the knife'"
-    if expected & {"WORD", "MODAL"}:
-        return "; I expected a state such as 'you are holding the knife'"
-    return ""
 
 
 # --- reading the parse tree -------------------------------------------------------------------------
