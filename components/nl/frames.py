@@ -15,12 +15,12 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from minidiarc.agent.errors import NotUnderstoodError
-from minidiarc.agent.terms import Compound, Const, Term, Var
+from minidiarc.agent.terms import Compound, Term, Var
+from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import Action, Frame, Learned, Lexicon, Slot, Template
 from .tokens import NP_TYPES, Tok, np_term
 
-SELF = Const("self")
 
 _SLOT_TOKENS = {"agent": ("AGENT",), "object": ("OBJ",), "direction": ("DIR",), "bodypart": ("BODY",),
                 "thing": ("AGENT", "OBJ")}
@@ -46,7 +46,7 @@ def _fits(tok: Tok, slot_type: str) -> bool:
     return tok.type in _SLOT_TOKENS.get(slot_type, ())
 
 
-def _items_with_towards(items: list[Tok]) -> list[Tok]:
+def items_with_towards(items: list[Tok]) -> list[Tok]:
     """'toward' + agent is one direction: toward(brad)."""
     out, i = [], 0
     while i < len(items):
@@ -118,7 +118,7 @@ class Matcher:
         head = toks[0]
         if head.type in ("GENERIC", "GENERICING"):
             return self.generic(head, actor, text, learned)
-        items = _items_with_towards(toks[1:])
+        items = items_with_towards(toks[1:])
         best = (-1, None)
         for action, frame in self.frames_of(head.value, learned):
             binding, depth = _match_frame(frame, items, missing_ok)
@@ -199,7 +199,7 @@ class Matcher:
             i += 1
             while i < n and toks[i].type == "WORD" and toks[i].value in _AUX:
                 i += 1
-        rest = _items_with_towards(toks[i:])
+        rest = items_with_towards(toks[i:])
         if subject is None:
             subject = Var("x")
         best = (-1, None)

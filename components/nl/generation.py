@@ -19,7 +19,9 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, substitute
 
 from .lexicon import Lexicon, name_words, shipped_lexicon
-from .voice import SELF, Voice, cap, join, person_voice, robot_voice
+from minidiarc.agent.vocabulary import SELF
+
+from .voice import Voice, cap, join, person_voice, robot_voice
 
 
 COMPONENT_WORDS = {"actiondb": "action database", "goals": "goal manager", "nl": "language system",

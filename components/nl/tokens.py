@@ -18,6 +18,7 @@ from typing import Callable
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.terms import Compound, Const, Term
+from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import CATEGORY_OF_TYPE, Learned, Lexicon, words_name
 
@@ -185,7 +186,7 @@ def spans_of(text: str) -> list[tuple[str, int, int]]:
 
 
 @dataclass
-class Vocabulary:
+class WordTables:
     """The tables the tokenizer matches against, built once per lexicon."""
     lexicon: Lexicon
     phrases: dict = field(default_factory=dict)        # first word -> [(tuple of words, [(type, value)])]
@@ -194,7 +195,7 @@ class Vocabulary:
     constant_first: frozenset = frozenset()            # the first words of the constants' phrases
 
     @classmethod
-    def build(cls, lexicon: Lexicon) -> "Vocabulary":
+    def build(cls, lexicon: Lexicon) -> "WordTables":
         v = cls(lexicon)
         table: dict[tuple, list] = {}
         for p, toks in _KEYWORDS.items():
@@ -232,7 +233,6 @@ def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
         return typ, value, True
 
 
-_SELF = Const("self")
 _DROPPED = _DETERMINERS - {"that"}
 """Determiners the tokenizer drops always ("that" only when the utterance is more than that word)."""
 
@@ -240,7 +240,7 @@ _DROPPED = _DETERMINERS - {"that"}
 class Tokenizer:
     def __init__(self, lexicon: Lexicon):
         self.lexicon = lexicon
-        self.vocab = Vocabulary.build(lexicon)
+        self.vocab = WordTables.build(lexicon)
         self._start_fillers = sorted((tuple(f.split()) for f in _START_FILLERS), key=lambda t: -len(t))
         self._fillers_by_first: dict[str, list[tuple[str, ...]]] = {}
         for f in self._start_fillers:                 # longest first within each first word, as above
@@ -350,7 +350,7 @@ class Tokenizer:
                 t = Tok("QAUX", t.value, t.text, t.pos, end=t.end)
             # "toward you": the robot
             if t.type == "YOU" and out and out[-1].type == "TOWARD":
-                t = Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
+                t = Tok("AGENT", SELF, t.text, t.pos, end=t.end)
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
@@ -426,7 +426,7 @@ class Tokenizer:
                         raise NotUnderstoodError(
                             text, f"Sorry, I don't understand: I don't know who '{t.text}' is.", t.text, t.pos)
                     t.value = agent
-                elif t.value != _SELF and t.form != "speaker":
+                elif t.value != SELF and t.form != "speaker":
                     agent = t.value
             elif t.type == "TOWARDX":
                 for a in t.args:
@@ -450,10 +450,10 @@ def _np(toks: list[Tok], i: int) -> tuple[int, Tok]:
     if t.type == "TOWARD" and i + 1 < len(toks) and toks[i + 1].type in ("AGENT", "YOU"):
         who = toks[i + 1]
         if who.type == "YOU":
-            who = Tok("AGENT", _SELF, who.text, who.pos, end=who.end)
+            who = Tok("AGENT", SELF, who.text, who.pos, end=who.end)
         return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,), who.end)
     if t.type == "YOU":
-        return i + 1, Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
+        return i + 1, Tok("AGENT", SELF, t.text, t.pos, end=t.end)
     return i + 1, t
 
 

@@ -27,10 +27,12 @@ from minidiarc.agent.modification import (ConditionLocation, Insert, Modificatio
                                           StepLocation)
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, load_grammar, substitute
+from minidiarc.agent.vocabulary import SELF
 
 from . import hints
-from .frames import SELF, Matcher, said
-from .lexicon import Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon
+from .frames import Matcher, items_with_towards, said
+from .lexicon import (Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon,
+                      words_name)
 from .tokens import NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
@@ -386,7 +388,6 @@ class _Reading:
                 elif t.type != "TOWARD":
                     words.append(t.text)
                     items.append(t.text)
-            from .lexicon import words_name
             name = words_name(words) if head.data != "head_generic" else toks[0].value
         frame = Frame(name, tuple(items), 0)
         types = tuple(s.type if isinstance(s, Slot) else "agent" for s in
@@ -447,8 +448,7 @@ class _Reading:
 
     def ellipsis(self, new: Compound, items: list[Tok]) -> Compound:
         """'move it toward me instead of forward': the old step is the new one with that argument."""
-        from .frames import _items_with_towards
-        nps = _items_with_towards(items)
+        nps = items_with_towards(items)
         if len(nps) != 1 or not (nps[0].type in NP_TYPES or nps[0].type == "TOWARDX"):
             raise self.fail(f"Sorry, I don't understand 'instead of {said(items, self.text)}': instead of which step?",
                             items[0])

@@ -13,11 +13,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation
+from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import Action, Lexicon, Slot, Template, name_words, shipped_lexicon
 from .tokens import NOT_SALIENT_AFTER
-
-SELF = Const("self")
 
 
 @dataclass
