@@ -33,7 +33,7 @@ for _first in "tTfF":
     _Loader.yaml_implicit_resolvers.setdefault(_first, []).insert(
         0, ("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")))
 
-KEYS = ("name", "description", "primitive", "params") + CONDITION_KINDS + ("steps",)
+KEYS = ("name", "description", "say", "primitive", "params") + CONDITION_KINDS + ("steps",)
 _KEY_SET = frozenset(KEYS)
 
 
@@ -157,6 +157,12 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
         if not (isinstance(dnode, yaml.ScalarNode) and dnode.tag == "tag:yaml.org,2002:null"):
             description = _scalar(dnode, path, "description")
 
+    say = []
+    if "say" in fields:
+        for i, item in enumerate(_seq(fields["say"][0], path, "say")):
+            smap.lines[("say", i)] = _line(item)
+            say.append(_scalar(item, path, "say"))
+
     params = []
     if "params" in fields:
         pnode = fields["params"][0]
@@ -189,7 +195,7 @@ def script_from_node(node, path: str) -> tuple[ActionScript, SourceMap]:
             steps.append(_formula(item, path, "steps"))
     try:
         script = ActionScript(name=name, params=tuple(params), steps=tuple(steps), primitive=primitive,
-                              description=description, **conds)
+                              description=description, say=tuple(say), **conds)
     except ScriptError as e:
         raise ScriptFileError(path, _line(name_node), str(e)) from None
     return script, smap
@@ -240,6 +246,8 @@ def to_dict(script: ActionScript) -> dict:
     out: dict[str, Any] = {"name": script.name}
     if script.description:
         out["description"] = script.description
+    if script.say:
+        out["say"] = list(script.say)
     if script.primitive:
         out["primitive"] = True
     out["params"] = [{p.name: p.type} for p in script.params]
@@ -267,7 +275,7 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
                                      CondSet.of_formulas(_parse_list(get("post"), "post")),
                                      CondSet.of_formulas(_parse_list(get("failure"), "failure")),
                                      _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
-                                     get("description"))
+                                     get("description"), tuple(get("say") or ()))
     except KeyError:
         raise ScriptFileError(where, None, "missing key 'name'") from None
     except (ScriptError, FormulaSyntaxError) as e:
@@ -318,6 +326,9 @@ def dumps(script: ActionScript) -> str:
     if script.description:
         lines.append("description: " + yaml.safe_dump(script.description, default_style=None,
                                                        width=1 << 16).strip().removesuffix("...").strip())
+    if script.say:
+        lines.append("say:")
+        lines += [f"  - {frame}" for frame in script.say]
     if script.primitive:
         lines.append("primitive: true")
     if script.params:

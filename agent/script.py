@@ -12,6 +12,7 @@ actions its steps call, raising an error that names the step, the argument, the 
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Iterator, Mapping
 
@@ -119,6 +120,32 @@ class Param:
 Signature = tuple  # (name, (type, ...))
 
 
+_FRAME_WORD = re.compile(r"[a-z][a-z']*\Z|\{([A-Za-z][A-Za-z0-9_]*)\}\Z")
+
+
+def check_phrasing(name: str, params, say) -> tuple[str, ...]:
+    """``say`` as a tuple of frames, each words and ``{param}`` slots naming parameters of ``name``."""
+    if isinstance(say, str) or not isinstance(say, (tuple, list)):
+        raise ScriptError(f"action {name}: say must be a list of phrases such as 'offer {{act2}} {{obj}}', "
+                          f"found {say!r}")
+    frames = []
+    for frame in say:
+        if not isinstance(frame, str) or not frame.split():
+            raise ScriptError(f"action {name}: a phrase in say must be words, found {frame!r}")
+        for word in frame.split():
+            m = _FRAME_WORD.match(word)
+            if m is None:
+                raise ScriptError(f"action {name}: say {frame!r}: {word!r} is neither a lower-case word nor "
+                                  f"a {{parameter}}")
+            if m.group(1) is not None and m.group(1) not in params:
+                raise ScriptError(f"action {name}: say {frame!r} names {{{m.group(1)}}}, which is not a "
+                                  f"parameter ({', '.join(params) or 'none'})")
+        if _FRAME_WORD.match(frame.split()[0]).group(1) is not None:
+            raise ScriptError(f"action {name}: say {frame!r} must start with a word, not a parameter")
+        frames.append(" ".join(frame.split()))
+    return tuple(frames)
+
+
 @dataclass(frozen=True)
 class ActionScript:
     """An action script (``primitive=False``) or a primitive's declaration (``primitive=True``)."""
@@ -131,6 +158,9 @@ class ActionScript:
     steps: tuple[Compound, ...] = ()
     primitive: bool = False
     description: str | None = None
+    say: tuple[str, ...] = ()
+    """How the action is said: frames of words and ``{param}`` slots (``offer {act2} {obj}``), the first the
+    one the robot says; none: the language's own lexicon, or the name split into words."""
 
     def __post_init__(self):
         if not isinstance(self.name, str) or not NAME_RE.match(self.name) or "-" in self.name:
@@ -152,10 +182,11 @@ class ActionScript:
         if self.primitive and steps:
             raise ScriptError(f"primitive {self.name} cannot have steps")
         object.__setattr__(self, "steps", steps)
+        object.__setattr__(self, "say", check_phrasing(self.name, names, self.say))
 
     @classmethod
     def _decoded(cls, name, params: tuple, pre: CondSet, operating: CondSet, post: CondSet, failure: CondSet,
-                 steps: tuple, primitive: bool, description) -> "ActionScript":
+                 steps: tuple, primitive: bool, description, say: tuple = ()) -> "ActionScript":
         """The constructor for the codec, whose parts are already of the right kinds (a tuple of Params,
         CondSets, a tuple of the parser's compounds): the same checks as ``__post_init__`` on the rest."""
         if type(name) is not str or not NAME_RE.match(name) or "-" in name:
@@ -177,6 +208,7 @@ class ActionScript:
         put(self, "steps", steps)
         put(self, "primitive", primitive)
         put(self, "description", description)
+        put(self, "say", check_phrasing(name, [p.name for p in params], say) if say else ())
         return self
 
     # --- derived views ----------------------------------------------------------------------------
