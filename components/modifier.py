@@ -44,13 +44,15 @@ unchanged.
 from __future__ import annotations
 
 import logging
+from dataclasses import replace
 from typing import Any
 
 from minidiarc.agent import codec
 from minidiarc.agent.component import Component
 from minidiarc.agent.consistency import Problem, check_change, ground_problem
 from minidiarc.agent.decision import Decision, decide
-from minidiarc.agent.errors import (MalformedModificationError, MessageError, ModificationError, StoreError)
+from minidiarc.agent.errors import (MalformedModificationError, MessageError, ModificationError, StoreError,
+                                    UnknownActionError)
 from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import Modification, parse_modification
 from minidiarc.agent.operators import Change, ModResult, apply_modification
@@ -148,7 +150,7 @@ class Modifier(Component):
         bus.wait_alive(self.name, timeout=2.0)
 
     def requests(self):
-        return {"modify": self.modify, "learn": self.learn}
+        return {"modify": self.modify, "like": self.like, "learn": self.learn}
 
     # --- the flow -------------------------------------------------------------------------------
 
@@ -168,12 +170,33 @@ class Modifier(Component):
     def modify(self, msg: Message):
         mod = parse_modification(msg.formula("predicate"))
         meta = _meta(msg, str(mod))
-        dry_run = msg.field("dry_run", bool, False)
-        confirmed = msg.field("confirmed", bool, False)
-        around = touched_names(mod)
+        return self._change(lambda catalog: apply_modification(mod, catalog), touched_names(mod), meta,
+                            msg.field("dry_run", bool, False), msg.field("confirmed", bool, False),
+                            mod.target.functor)
+
+    def like(self, msg: Message):
+        """A new script like a known one with a list of changes, stored once ("X is like Y" and the
+        differences said one by one): BASE's current version under TARGET's name, each change applied to
+        it in order; nothing is stored unless every change applies."""
+        target, base = msg.formula("target"), msg.formula("base")
+        changes = [parse_modification(p) for p in msg.field("changes", list, [])]
+        for c in changes:
+            if c.is_like or c.target.functor != target.functor:
+                raise MalformedModificationError(f"a change of the new script {target.functor} must name it, "
+                                                 f"found {c}")
+        first = Modification(target, changes[0].op, changes[0].location, base) if changes else None
+        meta = _meta(msg, str(first) if first is not None else f"likeAction(self,{target},{base})")
+        around = {target.functor, base.functor}.union(*(touched_names(c) for c in changes))
+        return self._change(lambda catalog: like_result(target, base, first, changes[1:], catalog), around, meta,
+                            msg.field("dry_run", bool, False), msg.field("confirmed", bool, False),
+                            target.functor)
+
+    def _change(self, apply, around: set[str], meta: dict, dry_run: bool, confirmed: bool, name: str):
+        """Fetch, apply, compare, check and store, again from a fresh snapshot when the script changed
+        meanwhile (the paper's flow, steps 1-6)."""
         for _ in range(MAX_ATTEMPTS):
             catalog = self.fetch(around)                             # fetch (and copy)
-            result = apply_modification(mod, catalog)                # apply
+            result = with_phrasing(apply(catalog), meta)             # apply
             decision = decide(result.original, result.script)        # compare
             base = catalog.versions.get(result.script.name) if result.original is not None else None
             if decision is Decision.UNCHANGED:
@@ -192,7 +215,7 @@ class Modifier(Component):
                 continue
             return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
                             catalog, reply.body.get("seq"), problems=problems, checked=checked)
-        raise StoreError(f"{mod.target.functor} kept changing while the modification was made; "
+        raise StoreError(f"{name} kept changing while the modification was made; "
                          f"gave up after {MAX_ATTEMPTS} attempts")
 
     def learn(self, msg: Message):
@@ -201,7 +224,7 @@ class Modifier(Component):
         around = {t.functor for t in walk(goal) if type(t) is Compound}
         for _ in range(MAX_ATTEMPTS):
             catalog = self.fetch(around)
-            script = learned_script(goal, catalog)
+            script = with_phrasing(learned_script(goal, catalog), meta)
             original = catalog.lookup(script.name)
             if original is not None and original.primitive:
                 raise ModificationError(f"{script.name} is a primitive of the body; a script cannot replace it")
@@ -218,6 +241,62 @@ class Modifier(Component):
             return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
                             catalog, reply.body.get("seq"))
         raise StoreError(f"{goal.args[1].functor} kept changing while it was taught; gave up")
+
+
+def like_result(target: Compound, base: Compound, first: Modification | None, rest: list[Modification],
+                catalog: MemoryCatalog) -> ModResult:
+    """TARGET made like BASE with ``first`` (a like-modification; None: an exact copy), then each of
+    ``rest`` applied to the new script in turn; one result with every change."""
+    if first is None:
+        based_on = catalog.lookup(base.functor)
+        if based_on is None:
+            raise UnknownActionError(base.functor, tuple(catalog.names()))
+        existing = catalog.lookup(target.functor)
+        if existing is not None and existing.primitive:
+            raise ModificationError(f"{target.functor} is a primitive; a script cannot replace it")
+        if len(target.args) != len(based_on.params) or target.functor == base.functor:
+            raise MalformedModificationError(f"{target} cannot be made like {base}")
+        copy = ActionScript(name=target.functor, params=based_on.params, pre=based_on.pre,
+                            operating=based_on.operating, post=based_on.post, failure=based_on.failure,
+                            steps=based_on.steps)
+        result = ModResult(None, existing, copy, (), (copy.name,), dict(zip(copy.variables, base.args)),
+                           based_on=based_on)
+    else:
+        result = apply_modification(first, catalog)
+    scratch = MemoryCatalog(catalog.types, [catalog.lookup(n) for n in catalog.names()])
+    changes = list(result.changes)
+    for mod in rest:
+        scratch.put(result.script)
+        step = apply_modification(mod, scratch)
+        if step.script.name != target.functor:
+            raise MalformedModificationError(f"{mod} changes {step.script.name}, not the new script {target.functor}")
+        changes += step.changes
+        result = ModResult(result.modification, result.original, step.script, tuple(changes), result.path,
+                           result.binding, based_on=result.based_on)
+    return result
+
+
+def with_phrasing(result, meta: dict):
+    """The script (or a result's script) with the phrasing a person gave a new word (``meta.say``: frames
+    with argument positions, ``offer {1} {2}``) in its parameters' names; a new script made like another
+    never keeps the other's words."""
+    say = meta.get("say")
+    script = result.script if isinstance(result, ModResult) else result
+    if say:
+        names = [p.name for p in script.params]
+        frames = []
+        for frame in say:
+            words = []
+            for w in str(frame).split():
+                if w.startswith("{") and w.endswith("}") and w[1:-1].isdigit() and int(w[1:-1]) < len(names):
+                    words.append("{" + names[int(w[1:-1])] + "}")
+                else:
+                    words.append(w)
+            frames.append(" ".join(words))
+        script = replace(script, say=tuple(frames))
+    if isinstance(result, ModResult):
+        return replace(result, script=script) if script is not result.script else result
+    return script
 
 
 def touched_names(mod: Modification) -> set[str]:
