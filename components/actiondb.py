@@ -37,6 +37,7 @@ Requests (body fields; replies):
 ``undo``       ``name`` (optional: else the last change of any name)   ``kind``, ``name``, ``undone`` (the record),
                                                                        ``version`` (null: forgotten), ``forgotten``,
                                                                        ``script``, ``before``
+``forget``     ``name``                                                 ``kind``, ``name``, ``forgotten``, ``before``
 ``use_version````name``, ``number`` (optional: the one before)         ``kind``, ``name``, ``version``, ``script``,
                                                                        ``before``
 ``primitives`` --                                                      ``declared``, ``announced``, ``performable``
@@ -198,7 +199,7 @@ class ActionDB(Component):
     def requests(self):
         return {"lookup": self.lookup, "by_effect": self.by_effect, "list": self.list,
                 "versions": self.versions, "history": self.history, "catalog": self.catalog,
-                "commit": self.commit, "undo": self.undo, "use_version": self.use_version,
+                "commit": self.commit, "undo": self.undo, "forget": self.forget, "use_version": self.use_version,
                 "primitives": self.primitives, "announce": self.announce}
 
     def subscriptions(self):
@@ -432,6 +433,22 @@ class ActionDB(Component):
         return {"kind": "undo", "name": target, "undone": _jsonable(last), "version": number,
                 "forgotten": version is None, "script": codec.to_dict(version.script) if version else None,
                 "before": codec.to_dict(previous.script) if previous is not None else None}
+
+    def forget(self, msg: Message):
+        """Forget a script ("forget how to nod"): lookups find it no more; its history stays, and an undo
+        brings it back."""
+        name = _name(msg)
+        with self._lock:
+            store = self.store
+            if name not in store:
+                raise NotFoundError(f"no script named {name!r}")
+            previous = store.current(name)
+            if previous.script.primitive:
+                raise StoreError(f"{name} is one of the body's basic actions; it cannot be forgotten")
+            store.restore(name, [], {"forget": True, **_caller_meta(msg)})
+        self._changed(name, 0, "restore", {"forget": True})
+        return {"kind": "forget", "name": name, "version": None, "forgotten": True, "script": None,
+                "before": codec.to_dict(previous.script)}
 
     def use_version(self, msg: Message):
         name = _name(msg)
