@@ -61,8 +61,25 @@ UNDO = "undo"
 USE_OLD = "useOldVersion"
 ANSWER = "answer"
 CANCEL = "cancel"
-SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL)
-ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD)
+BEGIN_LEARNING = "beginLearning"
+"""``beginLearning(self,GOAL)``: "I will teach you how to nod" — the following instructions are its steps."""
+END_LEARNING = "endLearning"
+"""``endLearning(self,GOAL)``: "that is how you nod" — the lesson's steps are taught as GOAL."""
+STOP_LEARNING = "stopLearning"
+"""``stopLearning(self)``: "never mind", "stop teaching" — the open lesson or list of differences is dropped."""
+LIKE = "likeAction"
+"""``likeAction(self,NEW,BASE)``: "X is like Y" said without a difference: the differences are asked for."""
+DONE = "done"
+"""``done(self)``: "that is all" — the differences (or the lesson) are complete."""
+KNOWS_HOW = "knowsHow"
+"""``knowsHow(self,GOAL)``: "do you know how to X", "can you X"."""
+FORGET = "forgetAction"
+"""``forgetAction(self,NAME)``: "forget how to X"."""
+GREET = "greet"
+THANK = "thank"
+SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,
+                 BEGIN_LEARNING, END_LEARNING, STOP_LEARNING, LIKE, DONE, KNOWS_HOW, FORGET, GREET, THANK)
+ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD, BEGIN_LEARNING, END_LEARNING, LIKE, FORGET)
 """Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
 YES = Const("yes")
 NO = Const("no")
@@ -157,6 +174,19 @@ def keep_change(name: str) -> Compound:
 _NAME = re.compile(r"[a-z][A-Za-z0-9_]*\Z")
 
 NOTHING_TO_CONFIRM = Const("nothingToConfirm")
+NOT_LEARNING = Const("notLearning")
+"""The reason "that is how you nod" fails when no lesson is open."""
+
+
+def still_learning(goal: Compound) -> Compound:
+    """``stillLearning(G)``: a lesson ended by another name while G's is open."""
+    return Compound("stillLearning", (goal,))
+
+
+def no_steps(goal: Compound) -> Compound:
+    """``noSteps(G)``: a lesson ended before any step was shown."""
+    return Compound("noSteps", (goal,))
+
 CANCELLED_REASON = Const("cancelled")
 """The reason a step carries when it was stopped by a cancel (the goal's justification is ``cancelled(G)``)."""
 
