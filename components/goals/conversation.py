@@ -15,6 +15,7 @@ modifier's consistency check flags is not stored but asked about (``asked(keepCh
 from __future__ import annotations
 
 import threading
+import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -22,12 +23,17 @@ from minidiarc.agent import vocabulary as V
 from minidiarc.agent.errors import BusTimeoutError, MessageError, MinidiarcError
 from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, unify
 from minidiarc.components.goals.justification import error_reply, from_error
+from minidiarc.components.goals.lessons import Differences, Lesson, Sessions
 
 if TYPE_CHECKING:
     from minidiarc.components.goals.manager import Goal, GoalManager
 
-KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST)
+KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST, V.KNOWS_HOW, V.GREET,
+                  V.THANK)
 """Goals that leave a question asked of the speaker open (asking about things before answering)."""
+
+KEEPS_DIFFERENCES = KEEPS_QUESTION + (V.DONE, V.STOP_LEARNING)
+"""Goals that leave the differences being asked for open (besides the differences themselves)."""
 
 
 @dataclass(frozen=True)
@@ -38,6 +44,7 @@ class Question:
     meta: dict
     outcome: dict | None = None        # keep: the modifier's pending outcome
     plan: tuple[Compound, ...] = ()    # repair: the actions to carry out first
+    request: tuple[str, dict] | None = None   # keep: the modifier request to send again, confirmed
 
 
 def is_conversational(goal: Compound) -> bool:
@@ -50,6 +57,7 @@ class Conversation:
         self._questions: dict[str, Question] = {}
         self._lock = threading.Lock()
         self.last_change: dict | None = None
+        self.sessions = Sessions()
 
     # --- questions ------------------------------------------------------------------------------
 
@@ -67,9 +75,47 @@ class Conversation:
             return self._questions.get(speaker)
 
     def moving_on(self, goal: Compound, speaker: str) -> None:
-        """A new goal from ``speaker``: an unanswered question lapses unless the goal only asks about things."""
+        """A new goal from ``speaker``: an unanswered question lapses unless the goal only asks about things;
+        a lesson left too long lapses; the differences being asked for lapse unless the goal is one of them;
+        another speaker's order interrupts everyone else's lessons."""
         if goal.functor not in KEEPS_QUESTION:
             self.take_question(speaker)
+        if self.sessions.idle(speaker):
+            self.sessions.drop(speaker, "idle")
+        diffs = self.sessions.current_differences(speaker)
+        if diffs is not None and goal.functor not in KEEPS_DIFFERENCES and not self._is_difference(goal, diffs):
+            self.sessions.drop(speaker, "interrupted", lessons=False)
+        if not is_conversational(goal):
+            for other in self.sessions.speakers() - {speaker}:
+                self.sessions.drop(other, f"speaker:{speaker}")
+
+    def interrupted(self, why: str) -> None:
+        """Every open lesson and list of differences lapses (the running goals were cancelled)."""
+        for speaker in self.sessions.speakers():
+            self.sessions.drop(speaker, why)
+
+    @staticmethod
+    def _is_difference(goal: Compound, diffs: Differences) -> bool:
+        return (goal.functor == V.MODIFY and len(goal.args) == 3 and type(goal.args[0]) is Compound
+                and goal.args[0].functor == diffs.new.functor)
+
+    def finished(self, rec: "Goal") -> None:
+        """Every goal, as it finishes: an order performed in a lesson becomes its next step; the reply says
+        what lapsed since the speaker's last turn, and what is open (for reading the next utterance)."""
+        lesson = self.sessions.lesson(rec.speaker)
+        if lesson is not None and not is_conversational(rec.goal) and rec.plan is None:
+            if rec.status is V.Status.SUCCEEDED:
+                lesson.steps.append(rec.goal)
+                lesson.touched = time.monotonic()
+                rec.reply = {**rec.reply, "lesson": {"goal": str(lesson.goal), "recorded": len(lesson.steps)}}
+            else:
+                rec.reply = {**rec.reply, "lesson": {"goal": str(lesson.goal), "recorded": None}}
+        lapsed = self.sessions.take_lapsed(rec.speaker)
+        if lapsed:
+            rec.reply = {**rec.reply, "lapsed": [l.to_dict() for l in lapsed]}
+        state = self.sessions.state(rec.speaker)
+        if state:
+            rec.reply = {**rec.reply, "session": state}
 
     # --- answering ------------------------------------------------------------------------------
 
@@ -79,7 +125,11 @@ class Conversation:
         handler = {V.DESCRIBE: self._describe, V.MODIFY: self._modify, V.LEARN: self._learn,
                    V.LIST: self._list, V.QUERY: self._query, V.EXPLAIN: self._explain,
                    V.WHAT_CHANGED: self._what_changed, V.UNDO: self._undo, V.USE_OLD: self._use_old,
-                   V.ANSWER: self._answer, V.CANCEL: self._cancel_goal}[goal.functor]
+                   V.ANSWER: self._answer, V.CANCEL: self._cancel_goal,
+                   V.BEGIN_LEARNING: self._begin_learning, V.END_LEARNING: self._end_learning,
+                   V.STOP_LEARNING: self._stop_learning, V.LIKE: self._like, V.DONE: self._done,
+                   V.KNOWS_HOW: self._knows_how, V.FORGET: self._forget, V.GREET: self._greet,
+                   V.THANK: self._thank}[goal.functor]
         roles = self.manager.roles
         if goal.functor in V.ADMIN_GOALS and not roles.may_change(rec.speaker):
             return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
@@ -125,26 +175,151 @@ class Conversation:
                                "version": found.get("version"), "primitive": found.get("primitive")})
 
     def _modify(self, goal: Compound, rec: "Goal"):
-        return self._change(goal, rec, "modify", goal.args[0].functor
+        diffs = self.sessions.current_differences(rec.speaker)
+        if diffs is not None and self._is_difference(goal, diffs):
+            return self._difference(goal, rec, diffs)
+        return self._change(goal, rec, "modify", {"predicate": str(goal)}, goal.args[0].functor
                             if goal.args and type(goal.args[0]) is Compound else None)
 
     def _learn(self, goal: Compound, rec: "Goal"):
-        return self._change(goal, rec, "learn", None)
+        return self._change(goal, rec, "learn", {"predicate": str(goal)}, None)
 
-    def _change(self, goal: Compound, rec: "Goal", kind: str, target: str | None):
+    def _change(self, goal: Compound, rec: "Goal", kind: str, body: dict, target: str | None,
+                meta: dict | None = None):
+        """Send a change to the modifier: stored, or (the check found problems) asked about first."""
         name = target
         if kind == "modify" and len(goal.args) == 4 and type(goal.args[1]) is Compound:
             name = goal.args[1].functor  # "like": the base must be known
+        body = {**body, "meta": meta if meta is not None else rec.meta()}
         try:
-            out = dict(self._call(V.MODIFIER, kind, {"predicate": str(goal), "meta": rec.meta()}, timeout=30.0))
+            out = dict(self._call(V.MODIFIER, kind, body, timeout=30.0))
         except MinidiarcError as e:
             return self._fail(goal, e, V.MODIFIER, name)
         if out.get("pending"):        # the check found problems: nothing stored, ask first
-            self.ask(rec.speaker, Question("keep", goal, rec.meta(), outcome=out))
+            self.ask(rec.speaker, Question("keep", goal, body["meta"], outcome=out, request=(kind, body)))
             return V.Status.SUCCEEDED, V.asked(V.keep_change(out["name"])), out
         if out.get("changed"):
             self.last_change = {"goal": str(goal), "outcome": out}
         return self._ok(goal, out)
+
+    # --- teaching over several turns ------------------------------------------------------------
+
+    def _begin_learning(self, goal: Compound, rec: "Goal"):
+        _, head = self._args(goal, (2,))
+        if type(head) is not Compound:
+            raise MessageError(f"beginLearning needs the action to learn, found {head}")
+        depth = self.sessions.open_lesson(rec.speaker, Lesson(head, rec.meta()))
+        outer = self.sessions.outer(rec.speaker)
+        return self._ok(goal, {"lesson": {"goal": str(head), "begun": True, "depth": depth,
+                                          "outer": str(outer.goal) if outer is not None else None}})
+
+    def _end_learning(self, goal: Compound, rec: "Goal"):
+        lesson = self.sessions.lesson(rec.speaker)
+        said = goal.args[1] if len(goal.args) > 1 else None
+        if lesson is None:
+            return V.Status.FAILED, V.cannot(goal, V.NOT_LEARNING), {}
+        if type(said) is Compound and said.functor != lesson.goal.functor:
+            return V.Status.FAILED, V.cannot(goal, V.still_learning(lesson.goal)), {}
+        if not lesson.steps:
+            return V.Status.FAILED, V.cannot(goal, V.no_steps(lesson.goal)), {}
+        learn = Compound(V.LEARN, (V.SELF, lesson.goal, Compound("steps", tuple(lesson.steps))))
+        status, just, out = self._change(learn, rec, "learn", {"predicate": str(learn)}, None,
+                                         meta={**lesson.meta, "utterance": rec.utterance or lesson.meta.get(
+                                             "utterance", ""), "lesson": True})
+        if status is not V.Status.SUCCEEDED:
+            return status, just, out
+        self.sessions.close_lesson(rec.speaker)
+        outer = self.sessions.lesson(rec.speaker)
+        if outer is not None:                       # the inner skill is one step of the outer one
+            outer.steps.append(lesson.goal)
+            outer.touched = time.monotonic()
+        out = {**out, "lesson": {"goal": str(lesson.goal), "ended": True,
+                                 "outer": str(outer.goal) if outer is not None else None}}
+        return status, just if just.functor == "asked" else V.succeeded(goal), out
+
+    def _stop_learning(self, goal: Compound, rec: "Goal"):
+        lesson = self.sessions.close_lesson(rec.speaker)
+        if lesson is not None:
+            outer = self.sessions.lesson(rec.speaker)
+            return self._ok(goal, {"dropped": "lesson", "goal": str(lesson.goal),
+                                   "outer": str(outer.goal) if outer is not None else None})
+        diffs = self.sessions.close_differences(rec.speaker)
+        if diffs is not None:
+            return self._ok(goal, {"dropped": "differences", "goal": str(diffs.new)})
+        if self.pending_question(rec.speaker) is not None:
+            return self._answer(Compound(V.ANSWER, (V.NO,)), rec)
+        return self._ok(goal, {"dropped": None})
+
+    # --- "X is like Y", and the differences asked for -------------------------------------------
+
+    def _like(self, goal: Compound, rec: "Goal"):
+        _, new, base = self._args(goal, (3,))
+        if type(new) is not Compound or type(base) is not Compound:
+            raise MessageError(f"likeAction needs two actions, found {goal}")
+        try:                                    # the base must be known, and the new side fit it
+            self._call(V.MODIFIER, "like", {"target": str(new), "base": str(base), "dry_run": True}, timeout=30.0)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.MODIFIER, base.functor)
+        self.sessions.open_differences(rec.speaker, Differences(new, base, rec.meta()))
+        return V.Status.SUCCEEDED, V.asked(Compound("differences", (new,))), {"differences": "asked",
+                                                                              "goal": str(new)}
+
+    def _difference(self, goal: Compound, rec: "Goal", diffs: Differences):
+        changes = [str(c) for c in diffs.changes + [goal]]
+        try:
+            out = self._call(V.MODIFIER, "like", {"target": str(diffs.new), "base": str(diffs.base),
+                                                  "changes": changes, "dry_run": True}, timeout=30.0)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.MODIFIER, diffs.new.functor)
+        diffs.changes.append(goal)
+        diffs.touched = time.monotonic()
+        return self._ok(goal, {"difference": str(goal), "count": len(diffs.changes),
+                               "changes": out.get("changes", [])})
+
+    def _done(self, goal: Compound, rec: "Goal"):
+        diffs = self.sessions.current_differences(rec.speaker)
+        if diffs is not None:
+            self.sessions.close_differences(rec.speaker)
+            like = Compound(V.LIKE, (V.SELF, diffs.new, diffs.base))
+            body = {"target": str(diffs.new), "base": str(diffs.base), "changes": [str(c) for c in diffs.changes]}
+            meta = {**diffs.meta, "differences": [str(c) for c in diffs.changes]}
+            status, just, out = self._change(like, rec, "like", body, diffs.base.functor, meta=meta)
+            return status, just if just.functor == "asked" else V.succeeded(goal), out
+        if self.sessions.lesson(rec.speaker) is not None:
+            return self._end_learning(Compound(V.END_LEARNING, (V.SELF,)), rec)
+        return self._ok(goal, {})
+
+    # --- what the robot knows -------------------------------------------------------------------
+
+    def _knows_how(self, goal: Compound, rec: "Goal"):
+        _, what = self._args(goal, (2,))
+        if type(what) is not Compound:
+            raise MessageError(f"knowsHow needs an action, found {what}")
+        try:
+            found = self._call(V.ACTIONDB, "lookup", {"goal": str(what)})
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB, what.functor)
+        knows = bool(found.get("found")) and (not found.get("primitive") or bool(found.get("performable")))
+        return self._ok(goal, {"knows": knows, "goal": str(what), "known": bool(found.get("known")),
+                               "primitive": bool(found.get("primitive")), "why": found.get("why", "")})
+
+    def _forget(self, goal: Compound, rec: "Goal"):
+        _, what = self._args(goal, (2,))
+        name = what.name if type(what) is Const else getattr(what, "functor", None)
+        if name is None:
+            raise MessageError(f"forgetAction needs the name of an action, found {what}")
+        try:
+            out = dict(self._call(V.ACTIONDB, "forget", {"name": name, "meta": rec.meta()}))
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.ACTIONDB, name)
+        self.last_change = {"goal": str(goal), "outcome": out}
+        return self._ok(goal, out)
+
+    def _greet(self, goal: Compound, rec: "Goal"):
+        return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name()})
+
+    def _thank(self, goal: Compound, rec: "Goal"):
+        return self._ok(goal, {"thanked": True})
 
     def _list(self, goal: Compound, rec: "Goal"):
         try:
@@ -227,6 +402,10 @@ class Conversation:
     def _answer(self, goal: Compound, rec: "Goal"):
         (what,) = self._args(goal, (1,))
         question = self.take_question(rec.speaker)
+        if question is None and self.sessions.current_differences(rec.speaker) is not None:
+            if what == V.YES:            # "Any other differences?" "Yes."
+                return self._ok(goal, {"differences": "asked"})
+            return self._done(Compound(V.DONE, (V.SELF,)), rec)
         if question is None:
             return (V.Status.FAILED, V.cannot(goal, V.NOTHING_TO_CONFIRM), {"message": "nothing to confirm"})
         if what != V.YES:
@@ -236,9 +415,9 @@ class Conversation:
             return self._ok(goal, dropped)
         if question.kind == "keep":
             meta = {**question.meta, "confirmed_by": rec.speaker, "answer": rec.id}
+            kind, body = question.request or ("modify", {"predicate": str(question.goal)})
             try:
-                out = dict(self._call(V.MODIFIER, "modify", {"predicate": str(question.goal), "meta": meta,
-                                                             "confirmed": True}, timeout=30.0))
+                out = dict(self._call(V.MODIFIER, kind, {**body, "meta": meta, "confirmed": True}, timeout=30.0))
             except MinidiarcError as e:
                 return self._fail(goal, e, V.MODIFIER, question.outcome.get("name") if question.outcome else None)
             if out.get("changed"):
@@ -251,4 +430,5 @@ class Conversation:
         return run.status, run.justification, reply
 
     def _cancel_goal(self, goal: Compound, rec: "Goal"):
+        self.interrupted("cancelled")
         return self._ok(goal, {"cancelled": self.manager.cancel_goals(None)})

@@ -83,12 +83,15 @@ class Goal:
     created: float = field(default_factory=time.time)
     utterance: str = ""
     plan: tuple[Compound, ...] | None = None     # actions to carry out first (an accepted repair offer)
+    say: tuple[str, ...] = ()                    # how a word the utterance defined is said (by position)
 
     def meta(self) -> dict:
         """What the history records about who asked, and how."""
         out = {"speaker": self.speaker, "goal": self.id}
         if self.utterance:
             out["utterance"] = self.utterance
+        if self.say:
+            out["say"] = list(self.say)
         return out
 
     def result(self) -> dict:
@@ -148,7 +151,10 @@ class GoalManager(Component):
         wait = msg.field("wait", bool, True)
         timeout = msg.field("timeout", (int, float), 600.0)
         utterance = msg.field("utterance", str, "")
-        rec = Goal(f"g{next(self._ids)}", goal, speaker, utterance=utterance)
+        say = msg.field("say", list, [])
+        if not all(isinstance(f, str) for f in say):
+            raise MessageError(f"say must be a list of phrases, found {say!r}")
+        rec = Goal(f"g{next(self._ids)}", goal, speaker, utterance=utterance, say=tuple(say))
         self.conversation.moving_on(goal, speaker)
         with self._lock:
             self._goals[rec.id] = rec
@@ -180,7 +186,10 @@ class GoalManager(Component):
         return rec.result()
 
     def cancel_request(self, msg: Message):
-        return {"cancelled": self.cancel_goals(msg.field("id", str, None))}
+        gid = msg.field("id", str, None)
+        if gid is None:
+            self.conversation.interrupted("cancelled")
+        return {"cancelled": self.cancel_goals(gid)}
 
     def get_beliefs(self, msg: Message):
         return {"facts": [str(f) for f in self.beliefs.facts()]}
@@ -202,6 +211,7 @@ class GoalManager(Component):
 
     def _finish(self, rec: Goal, status: V.Status, justification: Compound, reply: dict) -> None:
         rec.status, rec.justification, rec.reply = status, justification, reply
+        self.conversation.finished(rec)
         if status is V.Status.FAILED and rec.goal.functor not in (V.EXPLAIN, V.ANSWER):
             self.last_failure = rec.result()
         self._status(rec)
@@ -400,6 +410,10 @@ class GoalManager(Component):
             if state.holds(f):
                 return steps + [action], frozenset(state.facts())
         return None
+
+    def agent_name(self) -> str:
+        """The robot's name on the bus (how it is greeted)."""
+        return getattr(self.bus, "agent", "") or ""
 
     def run_and_wait(self, goal: Compound, speaker: str, utterance: str, plan: tuple[Compound, ...]) -> Goal:
         """Queue ``goal`` (after ``plan``) for the runner like any action goal, and wait for it to finish."""
