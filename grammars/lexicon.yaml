@@ -31,12 +31,9 @@ actions:
     frames: ["hand {recipient} {object}", "hand {object} to {recipient}", "hand over {object} to {recipient}",
              "hand {object} over to {recipient}", "give {recipient} {object}", "give {object} to {recipient}"]
     bare: hand things over
-  show:
-    params: [actor, recipient, object]
-    frames: ["show {recipient} {object}", "show {object} to {recipient}"]
   pickUp:
     params: [actor, object]
-    frames: ["pick up {object}", "pick {object} up", "lift {object}"]
+    frames: ["pick up {object}", "pick {object} up", "lift {object}", "pickup {object}"]
   placeOn:
     params: [actor, object, destination]
     frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}"]
@@ -171,7 +168,63 @@ phrases:
   no thanks: answer(no)
   no thank you: answer(no)
   cancel that: answer(no)
-  never mind: answer(no)
+  never mind: stopLearning(self)
+  nevermind: stopLearning(self)
+  forget it: stopLearning(self)
+  stop teaching: stopLearning(self)
+  stop teaching me: stopLearning(self)
+  stop the lesson: stopLearning(self)
+  cancel the lesson: stopLearning(self)
+  forget the lesson: stopLearning(self)
+  let us stop: stopLearning(self)
+  let us stop the lesson: stopLearning(self)
+  we will stop here: stopLearning(self)
+  never mind that: stopLearning(self)
+  that is all: done(self)
+  that is it: done(self)
+  that is everything: done(self)
+  that will be all: done(self)
+  that is all for now: done(self)
+  that is all the differences: done(self)
+  those are all the differences: done(self)
+  that is the only difference: done(self)
+  no that is all: done(self)
+  no that is it: done(self)
+  no other differences: done(self)
+  no more differences: done(self)
+  there are no other differences: done(self)
+  there are no more differences: done(self)
+  there are no differences: done(self)
+  no differences: done(self)
+  nothing else: done(self)
+  nothing more: done(self)
+  no more: done(self)
+  none: done(self)
+  i am done: done(self)
+  we are done: done(self)
+  done: done(self)
+  thank you: thank(self)
+  thanks: thank(self)
+  thank you very much: thank(self)
+  thanks a lot: thank(self)
+  thank you so much: thank(self)
+  many thanks: thank(self)
+  great thanks: thank(self)
+  good job: thank(self)
+  well done: thank(self)
+  nice job: thank(self)
+  good work: thank(self)
+  hello: greet(self)
+  hi: greet(self)
+  hey: greet(self)
+  hi there: greet(self)
+  hello there: greet(self)
+  hey there: greet(self)
+  good morning: greet(self)
+  good afternoon: greet(self)
+  good evening: greet(self)
+  greetings: greet(self)
+  howdy: greet(self)
   do not: answer(no)
   do not do that: answer(no)
   no cancel that: answer(no)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import logging
 import threading
-from typing import Any
+from typing import Any, Iterable
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.component import Component
@@ -29,10 +29,13 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Var, parse_term
+from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
-from .generation import (acknowledge, answer_query, changed, confirm, describe, explain, keep_question,
-                         kept_as_it_was, list_actions, offer)
+from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain, greeting,
+                         keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
+                         offer, you_are_welcome)
+from .voice import robot_voice
+from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .understanding import DialogueContext, Understander
 
 log = logging.getLogger(__name__)
@@ -57,11 +60,44 @@ class Language(Component):
     name = NL
     workers = 2
 
-    def __init__(self, name: str | None = None):
+    def __init__(self, name: str | None = None, people: Iterable[str] = ()):
         super().__init__(name)
-        self.understander = Understander()
+        names = {p.lower(): "agent" for p in people if NAME_RE.match(p.lower())}
+        self._base = shipped_lexicon().extended(constants=names) if names else shipped_lexicon()
+        self.lexicon = self._base
+        self.understander = Understander(self.lexicon)
         self._contexts: dict[str, DialogueContext] = {}
         self._lock = threading.Lock()
+        self._phrasing_stale = True
+
+    # --- the words of the robot's skills ------------------------------------------------------------
+
+    def refresh_phrasing(self) -> None:
+        """The lexicon with the phrasing the stored scripts carry (their ``say`` frames), and the speaker as
+        a person: read from the action database at the first utterance and after every change of skills."""
+        try:
+            listed = self.call(V.ACTIONDB, "list", timeout=10.0).body.get("scripts", [])
+        except MinidiarcError as e:
+            log.info("nl: the skills' phrasing is not available (%s)", e)
+            return
+        entries = {}
+        for item in listed:
+            script = item.get("script") or {}
+            params = [next(iter(p.items())) for p in script.get("params") or ()]
+            entry = phrasing_entry(script.get("name", ""), params, script.get("say"))
+            if entry is not None:
+                entries[script["name"]] = entry
+        lexicon = self._base.extended(actions=entries) if entries else self._base
+        with self._lock:
+            self.lexicon, self.understander = lexicon, Understander(lexicon)
+            self._phrasing_stale = False
+
+    def _know_speaker(self, speaker: str) -> None:
+        """A speaker is a person the robot can be told about ("pass the knife to ravenna")."""
+        if speaker and NAME_RE.match(speaker) and self.lexicon.type_of(speaker) is None:
+            with self._lock:
+                self._base = self._base.extended(constants={speaker: "agent"})
+                self._phrasing_stale = True
 
     def requests(self):
         return {"hear": self.hear, "parse": self.parse}
@@ -93,110 +129,165 @@ class Language(Component):
         speaker = (msg.field("speaker", str, "brad") or "brad").lower()
         text = msg.text("text")
         timeout = msg.field("timeout", (int, float), 600.0)
+        self._know_speaker(speaker)
+        if self._phrasing_stale:
+            self.refresh_phrasing()
         ctx = self.context(speaker)
         try:
             goal = self.understander.understand(text, speaker, ctx)
         except NotUnderstoodError as e:
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
                     "ok": False, "reply": {}}
+        body = {"goal": str(goal), "speaker": speaker, "timeout": timeout, "utterance": text}
+        say = self._new_phrasing(goal, ctx)
+        if say:
+            body["say"] = say
         try:
-            result = self.call(V.GOALS, "submit", {"goal": str(goal), "speaker": speaker, "timeout": timeout,
-                                                   "utterance": text}, timeout=timeout + 5.0).body
+            result = self.call(V.GOALS, "submit", body, timeout=timeout + 5.0).body
         except MinidiarcError as e:
             just = V.cannot(goal, V.not_responding(V.GOALS))
             ctx.note_failure(just)
-            return {"text": explain(just, speaker), "goal": str(goal), "status": "failed",
+            return {"text": explain(just, speaker, self.lexicon), "goal": str(goal), "status": "failed",
                     "justification": str(just), "ok": False, "reply": {"error": str(e)}}
         status = result.get("status")
         justification = parse_term(result["justification"]) if result.get("justification") else None
         reply = dict(result.get("reply") or {})
         ok = status == V.Status.SUCCEEDED.value
+        session = reply.get("session") or {}
+        ctx.differences = tuple(parse_term(g) for g in session["differences"]) if session.get("differences") \
+            else None
+        if ok and (goal.functor in V.ADMIN_GOALS or goal.functor in (V.ANSWER, V.DONE)):
+            self.refresh_phrasing()
         if ok:
             words = self.render_success(goal, justification, reply, speaker)
         else:
+            words = self.render_failure(goal, justification, reply, speaker, status, ctx)
             if justification is not None:
                 ctx.note_failure(justification)
-            if justification is None:
-                words = f"I could not do that ({status})."
-            elif goal.functor in (V.UNDO, V.USE_OLD) and reply.get("message") and reply.get("error") in (
-                    "StoreError", "NotFoundError"):   # "Sorry, there is no change to undo."
-                words = f"Sorry, {reply['message'].rstrip('.')}."
-            elif reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
-                words = offer(justification, [parse_term(a) for a in reply["offer"]], speaker)
-            else:
-                words = explain(justification, speaker)
+        if reply.get("lapsed"):
+            words = f"{lapsed_lesson(reply['lapsed'], speaker, self.lexicon)} {words}"
+        if (reply.get("lesson") or {}).get("recorded") is None and "recorded" in (reply.get("lesson") or {}):
+            words += " I did not add that to the lesson."
         return {"text": words, "goal": str(goal), "status": status,
                 "justification": str(justification) if justification is not None else None, "ok": ok,
                 "reply": reply}
+
+    def _new_phrasing(self, goal: Compound, ctx: DialogueContext) -> list[str]:
+        """The frames of a word the utterance itself defined ("offer me the mug is like ..."), by argument
+        position (``offer {1} {2}``), for the goal manager to store with the new skill."""
+        name = new_action_name(goal)
+        action = ctx.learned.actions.get(name) if name else None
+        if action is None or name in self._base.actions:
+            return []
+        return [" ".join(str(i) if not isinstance(i, Slot) else "{%d}" % action.roles.index(i.role)
+                         for i in (f.spoken or f.items)) for f in action.frames]
+
+    def render_failure(self, goal: Compound, justification, reply: dict, speaker: str, status,
+                       ctx: DialogueContext | None = None) -> str:
+        if justification is None:
+            return "Sorry, I could not do that."
+        lex = self.lexicon
+        guessed = {n: action_entry(a) for n, a in (ctx.guesses if ctx is not None else {}).items()
+                   if n not in lex.actions}
+        if guessed:
+            lex = lex.extended(actions=guessed)
+        if goal.functor in (V.UNDO, V.USE_OLD) and reply.get("message") and reply.get("error") in (
+                "StoreError", "NotFoundError"):   # "Sorry, there is no change to undo."
+            return f"Sorry, {reply['message'].rstrip('.')}."
+        if reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
+            return offer(justification, [parse_term(a) for a in reply["offer"]], speaker, lex)
+        return explain(justification, speaker, lex, details=reply)
 
     # --- rendering ----------------------------------------------------------------------------------
 
     def render_success(self, goal: Compound, justification, reply: dict[str, Any], speaker: str) -> str:
         kind = goal.functor
+        lex = self.lexicon
+        if reply.get("differences") == "asked":
+            return "What are the differences?"
+        if reply.get("difference"):
+            return "Ok. Any other differences?"
+        if kind in (V.BEGIN_LEARNING, V.STOP_LEARNING) or (reply.get("lesson") or {}).get("begun"):
+            return lesson_said(kind, reply, speaker, lex)
+        if kind in (V.END_LEARNING, V.DONE, V.LIKE) or (kind == V.ANSWER and "decision" in reply):
+            if reply.get("pending"):
+                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
+            return say_outcome(reply, speaker, lex) if "decision" in reply else "Ok."
+        if kind == V.KNOWS_HOW:
+            return knows_how(parse_term(reply["goal"]), bool(reply.get("knows")), speaker, lex)
+        if kind == V.FORGET:
+            return f"Ok. {said_restore(reply, lex)}"
+        if kind == V.GREET:
+            return greeting(speaker, lex)
+        if kind == V.THANK:
+            return you_are_welcome(speaker, lex)
         if kind == V.DESCRIBE:
             script = codec.from_dict(reply["script"])
             target = parse_term(reply["goal"]) if reply.get("goal") else None
             if target is not None and type(target) is Compound and target.functor == script.name \
                     and any(type(a) is Var for a in target.args):
                 target = None
-            return describe(script, target if type(target) is Compound else None, speaker)
+            return describe(script, target if type(target) is Compound else None, speaker, self.lexicon)
         if kind in (V.MODIFY, V.LEARN):
             if reply.get("pending"):          # the consistency check found problems: ask first
-                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker)
-            return say_outcome(reply, speaker)
+                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, self.lexicon)
+            return say_outcome(reply, speaker, self.lexicon)
         if kind == V.WHAT_CHANGED:
             last = reply.get("change")
             if not last:
                 return "I have not changed anything yet."
-            return say_outcome(last["outcome"], speaker, confirming=False)
+            return say_outcome(last["outcome"], speaker, self.lexicon, confirming=False)
         if kind == V.LIST:
             names = [s["name"] if isinstance(s, dict) else s for s in reply.get("scripts", reply.get("names", []))]
-            return list_actions(names)
+            return list_actions(names, self.lexicon)
         if kind == V.QUERY:
             query = goal.args[1]
             facts = reply.get("world") if reply.get("world") is not None else reply.get("believed")
             if isinstance(facts, bool):
                 return "Yes." if facts else "No."
-            return answer_query(query, [parse_term(f) for f in facts or ()], speaker)
+            return answer_query(query, [parse_term(f) for f in facts or ()], speaker, self.lexicon)
         if kind == V.EXPLAIN:
             failure = reply.get("failure")
             if not failure:
                 return "Nothing has gone wrong."
-            return explain(parse_term(failure["justification"]), speaker)
+            return explain(parse_term(failure["justification"]), speaker, self.lexicon, details=failure.get("reply"))
         if kind in (V.UNDO, V.USE_OLD):
-            return "Ok. " + said_restore(reply)
+            return "Ok. " + said_restore(reply, lex)
         if kind == V.CANCEL:
             return "Ok, I stopped."
         if kind == V.ANSWER:
             if reply.get("dropped"):
                 return kept_as_it_was(reply.get("name")) if reply.get("answered") == "keep" else "Ok, I will not."
             if reply.get("answered") == "keep":
-                return say_outcome(reply["outcome"], speaker)
+                return say_outcome(reply["outcome"], speaker, self.lexicon)
             return "Ok."
         return acknowledge(goal)
 
 
-def say_outcome(outcome: dict, speaker: str, confirming: bool = True) -> str:
+def say_outcome(outcome: dict, speaker: str, lexicon: Lexicon | None = None, confirming: bool = True) -> str:
     """A stored change in one sentence ("Ok. When I ..."), with the scripts it reaches; an undo or a return
     to an old version as what it restored. ``confirming``: the reply to the change itself (else the
     answer to "what did you change?", without "Ok.")."""
-    if outcome.get("kind") in ("undo", "use_version"):
-        text = said_restore(outcome)
+    if outcome.get("kind") in ("undo", "use_version", "forget"):
+        text = said_restore(outcome, lexicon)
         return "Ok. " + text if confirming else text
     result = outcome_result(outcome)
     decision = Decision(outcome["decision"]) if outcome.get("decision") else None
     users, kept = outcome.get("affected") or (), outcome.get("kept") or ()
     if result.modification is None:   # taught: "Ok. Now I know how to ..."
-        text = changed_taught(result, speaker)
+        text = changed_taught(result, speaker, lexicon)
         return "Ok. " + text if confirming else text
     if confirming:
-        return confirm(result, decision, speaker, users=users, kept=kept)
-    return changed(result, decision, speaker, users=users, kept=kept)
+        return confirm(result, decision, speaker, lexicon, users=users, kept=kept)
+    return changed(result, decision, speaker, lexicon, users=users, kept=kept)
 
 
-def said_restore(reply: dict) -> str:
-    """An undo or a return to an old version: "I undid the last change to pass; it is as it was before."."""
-    name = reply.get("name") or "it"
+def said_restore(reply: dict, lexicon: Lexicon | None = None) -> str:
+    """An undo, a return to an old version or a forgetting: "I undid the last change to pass; it is as it
+    was before."."""
+    name = bare_name(reply.get("name"), lexicon) if reply.get("name") else "it"
+    if reply.get("kind") == "forget":
+        return f"I no longer know how to {name}."
     if reply.get("kind") == "undo":
         if reply.get("forgotten"):
             return f"I undid teaching me {name}; I no longer know it."
@@ -210,10 +301,18 @@ def said_restore(reply: dict) -> str:
     return f"I went back to the earlier version of {name}."
 
 
-def changed_taught(result: ModResult, speaker: str) -> str:
-    from .voice import robot_voice
-    v = robot_voice(speaker)
+def changed_taught(result: ModResult, speaker: str, lexicon: Lexicon | None = None) -> str:
+    v = robot_voice(speaker, lexicon)
     head = result.script.head
-    from minidiarc.agent.terms import substitute
     head = substitute(head, result.binding) if result.binding else head
     return f"Now I know how to {v.vp(head)}."
+
+
+def new_action_name(goal: Compound) -> str | None:
+    """The action a goal creates, when it creates one: the new name of "X is like Y", the action taught."""
+    if goal.functor == V.MODIFY and len(goal.args) == 4 and type(goal.args[0]) is Compound:
+        return goal.args[0].functor
+    if goal.functor in (V.LEARN, V.BEGIN_LEARNING, V.LIKE) and len(goal.args) >= 2 \
+            and type(goal.args[1]) is Compound:
+        return goal.args[1].functor
+    return None

@@ -12,11 +12,12 @@ from __future__ import annotations
 from typing import Iterable
 
 from minidiarc.agent.decision import Decision
-from minidiarc.agent.modification import (Insert, Modification, Remove,
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.modification import (Insert, Modification, Remove, Replace,
                                           StepLocation, parse_modification)
 from minidiarc.agent.operators import Change, ModResult
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, substitute
+from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, parse_term, substitute
 
 from .lexicon import Lexicon, name_words, shipped_lexicon
 from minidiarc.agent.vocabulary import SELF
@@ -398,10 +399,12 @@ def _is_refusal(r) -> bool:
 
 # --- explaining a failure -------------------------------------------------------------------------
 
-def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = None) -> str:
+def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = None,
+            details: dict | None = None) -> str:
     """A justification predicate as an apology with its reason:
     ``cannot(handOver(self,brad,knife),because(not(holding(self,knife))))`` ->
-    "Sorry, I cannot hand you the knife because I am not holding the knife."."""
+    "Sorry, I cannot hand you the knife because I am not holding the knife.". ``details`` (the goal's
+    reply: the error's kind, and the steps a change looked among) make a refused change specific."""
     v = robot_voice(speaker, lexicon)
     if type(justification) is Compound and justification.functor == "cannot" and justification.args:
         goal = justification.args[0]
@@ -414,8 +417,18 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
                     return "I have not asked you anything to say yes or no to."
                 if _is_refusal(r):
                     return refusal(r.args[0].args[0], lexicon)
+                lesson = _lesson_reason(v, r)
+                if lesson is not None:
+                    return lesson
                 if _is_know_how(r):
+                    if goal.functor in V.SPECIAL_GOALS:
+                        return f"Sorry, I do not know how to {_bare(v, r.args[0].args[1])}."
                     return f"Sorry, I do not know how to {v.vp(goal)}."
+                if type(r) is Compound and r.functor == "rejected":
+                    return refused_change(v, goal, str(r.args[0]) if r.args else "Error", details or {})
+            if goal.functor in V.SPECIAL_GOALS:
+                why = join([_reason(v, r, None) for r in reasons], oxford=False)
+                return f"Sorry, I cannot {_request(v, goal)}" + (f" because {why}." if why else ".")
             what = v.vp(goal)
             v.last_object = None
             why = join([_reason(v, r, goal) for r in reasons], oxford=False)
@@ -423,6 +436,111 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
     if type(justification) is Compound:
         return f"Sorry, I cannot do that because {_reason(v, justification, None)}."
     return "Sorry, I cannot do that."
+
+
+def _request(v: Voice, goal: Compound) -> str:
+    """What a person asked for with a conversational goal, in words: "change how I pass you the knife"."""
+    f, args = goal.functor, goal.args
+    if f == V.MODIFY and args and type(args[0]) is Compound:
+        if len(args) == 4:
+            return f"learn how to {v.vp(args[0])}"
+        return f"change how I {v.vp(args[0])}"
+    if f in (V.LEARN, V.BEGIN_LEARNING, V.LIKE) and len(args) > 1 and type(args[1]) is Compound:
+        return f"learn how to {v.vp(args[1])}"
+    if f == V.FORGET and len(args) > 1:
+        return f"forget how to {_bare(v, args[1])}"
+    if f == V.USE_OLD and len(args) > 1:
+        return f"go back to the old way to {_bare(v, args[1])}"
+    if f == V.DESCRIBE and len(args) > 1 and type(args[1]) is Compound:
+        return f"describe how to {v.vp(args[1])}"
+    return {V.UNDO: "undo that", V.END_LEARNING: "finish the lesson", V.DONE: "finish",
+            V.LIST: "list what I know"}.get(f, "do that")
+
+
+def _lesson_reason(v: Voice, r) -> str | None:
+    if r == V.NOT_LEARNING:
+        return "I was not learning anything; to teach me, say 'I will teach you how to ...'."
+    if type(r) is Compound and r.functor == "stillLearning" and r.args and type(r.args[0]) is Compound:
+        what = v.vp(r.args[0])
+        return f"I am still learning how to {what}; say 'that is how you {_person_vp(v, r.args[0])}' first."
+    if type(r) is Compound and r.functor == "noSteps" and r.args and type(r.args[0]) is Compound:
+        return f"You have not shown me any steps of how to {v.vp(r.args[0])} yet."
+    return None
+
+
+def _person_vp(v: Voice, goal: Compound) -> str:
+    """A goal as the person would say it to the robot ("pass me the knife")."""
+    return Voice(v.you, v.me, v.lexicon, robot=False).vp(goal)
+
+
+REFUSALS = {
+    "UnknownActionError": "I do not know that action",
+    "NotFoundError": "I do not know that action",
+    "ArgumentTypeError": "the action does not fit what it is done with",
+    "ArityError": "the action does not take that many things",
+    "UnknownNameError": "I do not know one of the names in it",
+    "TypeCheckError": "the action does not fit what it is done with",
+    "MalformedModificationError": "that is not a change I can make",
+    "ScriptError": "that would not be a script I could carry out",
+    "StoreError": "my action database would not take it",
+    "MessageError": "I could not make sense of the request",
+}
+"""A refused change's error kind as a reason a person understands (the kernel's message is for programmers)."""
+
+
+def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
+    """A change the kernel refused, in words: nothing matched is said as what was looked for and where,
+    with the nearest real step offered ("Did you mean after I raise my arms?")."""
+    if kind == "NoMatchError" and goal.functor == V.MODIFY:
+        said = _no_match(v, goal, details)
+        if said is not None:
+            return said
+    if kind == "ModificationError":
+        return f"Sorry, I cannot {_request(v, goal)}: it would change one of my basic actions."
+    reason = REFUSALS.get(kind, "something in it does not fit what I know")
+    return f"Sorry, I cannot {_request(v, goal)}: {reason}."
+
+
+def _no_match(v: Voice, goal: Compound, details: dict) -> str | None:
+    from minidiarc.agent.errors import MinidiarcError
+    try:
+        mod = parse_modification(goal)
+    except MinidiarcError:
+        return None
+    target = mod.base if mod.is_like else mod.target
+    lead = f"When I {v.vp(target)}"
+    op, loc = mod.op, mod.location
+    if not isinstance(loc, StepLocation):
+        v.last_object = None
+        item = op.old if isinstance(op, Replace) else getattr(op, "item", None)
+        if item is None:
+            return None
+        return f"Sorry, {v.vp(target)} has no such condition: {v.state(item)} is not one of them."
+    nearest = [parse_term(s) for s in details.get("nearest") or ()]
+    anchor_missing = loc.anchor is not None and details.get("missing") == "anchor"
+    if isinstance(op, Insert) or anchor_missing:
+        if loc.anchor is None:
+            return None
+        text = f"{lead} I never {_clause_vp(v, loc.anchor)}, so I do not know where that goes."
+        if nearest:
+            text += f" Did you mean {loc.side} {v.clause(nearest[0])}?"
+        return text
+    looked = op.old if isinstance(op, Replace) else op.item
+    where = f" {loc.side} {v.clause(loc.anchor)}" if loc.anchor is not None else ""
+    what = "remove" if isinstance(op, Remove) else "replace"
+    text = f"{lead} I never {_clause_vp(v, looked)}{where}, so there was nothing to {what}."
+    if nearest:
+        near = nearest[0]
+        text += f" Did you mean {v.gerund(near)}?" if loc.anchor is None else \
+            f" Did you mean {loc.side} {v.clause(near)}?"
+    return text
+
+
+def _clause_vp(v: Voice, step: Compound) -> str:
+    actor = v.actor(step)
+    if actor is None or actor == v.me:
+        return v.vp(step)
+    return f"have {v.np(actor, 'object')} {v.vp(step)}"
 
 
 def _is_know_how(r) -> bool:
@@ -464,7 +582,11 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         return join([_reason(v, a, goal) for a in r.args], oxford=False)
     if r.functor in v.lexicon.predicates:
         return v.state(r)
-    return f"something went wrong ({r})"
+    if r.functor == "rejected":
+        return REFUSALS.get(str(r.args[0]) if r.args else "", "something in it does not fit what I know")
+    if r == V.CANCELLED_REASON:
+        return "I was stopped"
+    return "something went wrong"
 
 
 def _no_longer(v: Voice, f: Compound) -> str:
@@ -524,3 +646,85 @@ def answer_query(query: Compound, facts: Iterable[Compound], speaker: str, lexic
     filler = Compound(f.functor, tuple(Const("anything") if type(a) is Var else a for a in f.args))
     text = v.state(Compound("not", (filler,)))
     return cap(text.replace("anything", "anything")) + "."
+
+
+# --- lessons, questions about skills, and social replies -------------------------------------------
+
+def bare_name(name: str, lexicon: Lexicon | None = None) -> str:
+    """An action named without its arguments: "hand things over", "nod", "fetch"."""
+    lex = lexicon or shipped_lexicon()
+    action = lex.actions.get(name)
+    return action.bare if action is not None else " ".join(name_words(name))
+
+
+def lesson_said(kind: str, reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The reply to opening or dropping a lesson (or the differences being asked for)."""
+    v = robot_voice(speaker, lexicon)
+    lesson = reply.get("lesson") or {}
+    if lesson.get("begun"):
+        text = f"Ok. Show me how to {v.vp(parse_term(lesson['goal']))}"
+        if lesson.get("outer"):
+            v.last_object = None
+            text += f"; then we go on with how to {v.vp(parse_term(lesson['outer']))}"
+        return text + "."
+    dropped = reply.get("dropped")
+    if dropped == "lesson":
+        text = f"Ok, I forgot the lesson on how to {v.vp(parse_term(reply['goal']))}; I did not store any of it."
+        if reply.get("outer"):
+            v.last_object = None
+            text += f" I am still learning how to {v.vp(parse_term(reply['outer']))}."
+        return text
+    if dropped == "differences":
+        return f"Ok, I did not learn how to {v.vp(parse_term(reply['goal']))}."
+    return "Ok."
+
+
+_WHY_LAPSED = {"cancelled": "you stopped me", "idle": "it was left unfinished for too long",
+               "interrupted": "you went on to something else"}
+
+
+def lapsed_lesson(lapsed: list[dict], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """What was dropped since the speaker's last turn: "I dropped the lesson on how to nod, because you
+    stopped me; none of it was stored."."""
+    v = robot_voice(speaker, lexicon)
+    out = []
+    for lapse in lapsed:
+        why = lapse.get("why", "")
+        if why.startswith("speaker:"):
+            who = why.split(":", 1)[1]
+            reason = f"{v.np(Const(who), 'subject') if who and who[0].isalpha() else 'someone'} asked me to do " \
+                     f"something else"
+        else:
+            reason = _WHY_LAPSED.get(why, "I was interrupted")
+        v.last_object = None
+        what = v.vp(parse_term(lapse["goal"]))
+        if lapse.get("kind") == "differences":
+            out.append(f"I stopped asking about the differences of how to {what}, because {reason}; I did not "
+                       f"learn it.")
+        else:
+            out.append(f"I dropped the lesson on how to {what}, because {reason}; none of it was stored.")
+    return " ".join(out)
+
+
+def knows_how(goal: Compound, knows: bool, speaker: str, lexicon: Lexicon | None = None) -> str:
+    v = robot_voice(speaker, lexicon)
+    return f"Yes, I know how to {v.vp(goal)}." if knows else f"No, I do not know how to {v.vp(goal)}."
+
+
+def _speaker_name(speaker: str, lexicon: Lexicon | None) -> str:
+    lex = lexicon or shipped_lexicon()
+    if not speaker or not speaker[0].isalpha():
+        return ""
+    words = lex.constant_words(speaker) if lex.type_of(speaker) else " ".join(name_words(speaker))
+    return cap(words)
+
+
+def greeting(speaker: str, lexicon: Lexicon | None = None) -> str:
+    who = _speaker_name(speaker, lexicon)
+    return f"Hello, {who}." if who else "Hello."
+
+
+def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:
+    who = _speaker_name(speaker, lexicon)
+    return f"You are welcome, {who}." if who else "You are welcome."
+

@@ -11,10 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 HINTS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "which action": (
-        "which action do you mean? Say 'when you ...'",
-        ("replace crouch down with stand up", "do not crouch down", "remove release the knife",
-         "replace move the knife up with move the knife down")),
     "an action": (
         "I expected an action such as 'pick up the knife'",
         ("when you pass me the knife", "when you stand up", "when you do a squat,", "whenever you pick up the cup",
@@ -22,8 +18,8 @@ HINTS: dict[str, tuple[str, tuple[str, ...]]] = {
          "when you pass me the knife, after you grab the knife,", "when you raise your arms")),
     "how is it different": (
         "how is it different? Say 'without ...' or 'but ... instead of ...'",
-        ("show me the knife is like pass me the knife", "hand me the cup is like pass me the cup",
-         "do a squat is like stand up", "show me the knife is like pass me the knife,")),
+        ("show me the knife is like pass me the knife but", "hand me the cup is like pass me the cup but",
+         "do a squat is like stand up but", "give me the cup is like pass me the cup, but")),
     "replace with what": (
         "replace it with what? Say 'replace ... with ...'",
         ("when you pass me the knife replace move it forward", "when you pass me the knife, replace move it up",

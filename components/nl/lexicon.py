@@ -95,6 +95,7 @@ class Lexicon:
     """The lexicon's contents with the indexes understanding and generation need."""
 
     def __init__(self, data: dict):
+        self.data = data
         roles = dict(ROLE_TYPES_DEFAULT)
         roles.update(data.get("roles") or {})
         self.role_types = roles
@@ -103,6 +104,7 @@ class Lexicon:
         self.actions: dict[str, Action] = {}
         for name, spec in (data.get("actions") or {}).items():
             params = tuple(spec["params"])
+            types = dict(zip(params, spec.get("types") or [roles[r] for r in params]))
             frames = []
             for i, text in enumerate(spec["frames"]):
                 spoken = []
@@ -112,14 +114,14 @@ class Lexicon:
                         role = m.group(1)
                         if role not in params:
                             raise ValueError(f"lexicon: frame {text!r} of {name} names role {role}, not a parameter")
-                        spoken.append(Slot(role, roles[role]))
+                        spoken.append(Slot(role, types[role]))
                     else:
                         spoken.append(w)
                 items = tuple(w for w in spoken if w not in ("a", "an", "the"))
                 frames.append(Frame(name, items, i, tuple(spoken)))
             first = frames[0]
             bare = spec.get("bare") or " ".join(i for i in first.items if isinstance(i, str))
-            self.actions[name] = Action(name, params, tuple(roles[r] for r in params), tuple(frames), bare)
+            self.actions[name] = Action(name, params, tuple(types[r] for r in params), tuple(frames), bare)
 
         self.constants: dict[str, tuple[str, tuple[str, ...]]] = {}     # name -> (type, word phrases)
         for name, spec in (data.get("constants") or {}).items():
@@ -167,6 +169,18 @@ class Lexicon:
             for ph in phrases:
                 self.constant_phrases[tuple(ph.split())] = name
 
+    def extended(self, actions: dict[str, dict] | None = None, constants: dict[str, str] | None = None) -> "Lexicon":
+        """A new lexicon that also knows ``actions`` (name -> an action entry, as in the file: ``params``,
+        ``types``, ``frames``; each replaces the entry of that name) and ``constants`` (name -> type, said
+        by its name: the people and robots of a configuration or scene)."""
+        data = dict(self.data)
+        data["actions"] = {**(self.data.get("actions") or {}), **(actions or {})}
+        known = dict(self.data.get("constants") or {})
+        for name, typ in (constants or {}).items():
+            known.setdefault(name, {"type": typ, "words": [" ".join(name_words(name))]})
+        data["constants"] = known
+        return Lexicon(data)
+
     # --- morphology ---------------------------------------------------------------------------------
 
     def s_form(self, verb: str) -> str:
@@ -209,6 +223,26 @@ def shipped_lexicon() -> Lexicon:
     """The lexicon shipped in ``grammars/lexicon.yaml`` (read once)."""
     text = resources.files("minidiarc.grammars").joinpath("lexicon.yaml").read_text(encoding="utf-8")
     return Lexicon(yaml.load(text, Loader=_Loader))
+
+
+def phrasing_entry(name: str, params: list[tuple[str, str]], say) -> dict | None:
+    """A script's ``say`` frames (``offer {act2} {obj}``, slots naming its parameters) as a lexicon entry: the
+    first parameter is the implied actor when it is an agent no frame names. None without frames."""
+    if not say:
+        return None
+    names = [p for p, _ in params]
+    roles = list(names)
+    frames = [str(f) for f in say]
+    if params and params[0][1] == "agent" and not any("{" + names[0] + "}" in f.split() for f in frames):
+        roles[0] = "actor"
+    return {"params": roles, "types": [t for _, t in params], "frames": frames,
+            "bare": " ".join(w for w in frames[0].split() if not w.startswith("{"))}
+
+
+def action_entry(action: "Action") -> dict:
+    """An :class:`Action` (one learned in a dialogue) as a lexicon entry."""
+    return {"params": list(action.roles), "types": list(action.types),
+            "frames": [" ".join(str(i) for i in (f.spoken or f.items)) for f in action.frames], "bare": action.bare}
 
 
 # --- phrases learned in a dialogue ----------------------------------------------------------------

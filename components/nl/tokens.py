@@ -93,7 +93,8 @@ _kw("DESCRIBE", "describe how to", "describe how you", "explain how to", "explai
     "what are steps to", "what are steps of")
 _kw("CONDKIND", "pre condition", "precondition", "pre conditions", "preconditions", "requirement",
     "condition before", value="pre")
-_kw("CONDKIND", "operating condition", "operating conditions", "condition while", value="operating")
+_kw("CONDKIND", "operating condition", "operating conditions", "condition while", "overall condition",
+    "overall conditions", "during condition", "maintenance condition", value="operating")
 _kw("CONDKIND", "effect", "post condition", "postcondition", "success condition", "success post condition",
     "success effect", "effects", "post conditions", value="post")
 _kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
@@ -105,6 +106,19 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
     "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
     "use original version of", "use original way of", "go back to old way to", "use old way for",
     "go back to old", "use old", "use original")
+_kw("TEACH", "i will teach you how to", "i am going to teach you how to", "let me teach you how to",
+    "i want to teach you how to", "i would like to teach you how to", "i will teach you to", "i will teach you",
+    "i will show you how to", "i am going to show you how to", "let me show you how to", "i want to show you how to",
+    "i am going to teach you", "i will now teach you how to", "i will teach you how", "learn how to",
+    "i am teaching you how to", "i will explain how to", "here is how to", "here is how you")
+_kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", "and is how you", "and is how to",
+    "is how you do", "now you know how to", "is how you can", "are steps to", "are steps of", "were steps to",
+    "was how to", "was how you")
+_kw("KNOWHOW", "do you know how to", "do you know how", "can you", "are you able to", "do you know to",
+    "are you capable of", "is it possible for you to", "do you understand how to", "do you remember how to")
+_kw("FORGET", "forget how to", "forget how you", "forget about how to", "unlearn", "stop knowing how to",
+    "forget what you do to", "forget how")
+_kw("FROM", "from")
 _kw("TO", "to", "so that you can", "in order to")
 _kw("YOU", "you")
 _kw("HAVE", "have", "has")
@@ -112,12 +126,13 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
-_START_FILLERS = ("can you", "could you", "would you", "will you", "would you please", "could you please",
+_START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
-                  "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then")
+                  "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
+                  "next", "after that", "and then", "then", "now", "and", "and now", "good", "great", "excellent")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
-_AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
+AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
                         "may", "might", "still", "necessarily", "definitely", "really", "do", "does", "did",
                         "not", "was", "were", "keep", "stay", "remain", "end", "up", "there", "true", "it",
                         "longer", "anymore", "need", "needs", "no", "mean", "means", "sure"))
@@ -217,7 +232,7 @@ class WordTables:
                              for words, toks in lst]
                      for first, lst in v.phrases.items()}
         v.constant_first = frozenset(words[0] for words in lexicon.constant_phrases)
-        known = set(lexicon.words) | set(lexicon.verb_forms) | set(_AUX_WORDS) | set(_DETERMINERS)
+        known = set(lexicon.words) | set(lexicon.verb_forms) | set(AUX_WORDS) | set(_DETERMINERS)
         known |= {w for p in _KEYWORDS for w in p.split()} | _OBJ_PRONOUNS | _SPEAKER | _THIRD
         known |= {w for words in lexicon.constant_phrases for w in words}
         v.known = frozenset(known)
@@ -316,7 +331,7 @@ class Tokenizer:
                 me = me or Const(speaker)
                 append(Tok("AGENT", me, w, pos, "speaker", end=end))
             elif w in _THIRD:
-                if w == "her" and i < n and (ws[i] in known and ws[i] not in _AUX_WORDS):
+                if w == "her" and i < n and (ws[i] in known and ws[i] not in AUX_WORDS):
                     nxt = ws[i]
                     if nxt in vocab.constant_first or nxt in _OBJ_PRONOUNS:
                         continue      # "her arms": a determiner

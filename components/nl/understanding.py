@@ -26,14 +26,15 @@ from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.modification import (ConditionLocation, Insert, Modification, Remove, Replace,
                                           StepLocation)
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Const, Term, load_grammar, substitute
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, load_grammar, substitute
 from minidiarc.agent.vocabulary import SELF
 
 from . import hints
 from .frames import Matcher, items_with_towards, said
 from .lexicon import (Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon,
                       words_name)
-from .tokens import NP_TYPES, Tok, Tokenizer, np_term, spans_of
+from .tokens import AUX_WORDS, NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
 
@@ -50,6 +51,10 @@ class DialogueContext:
     last_failure: Compound | None = None
     learned: Learned = field(default_factory=Learned)
     scripts: ScriptLookup | None = None
+    guesses: dict[str, Action] = field(default_factory=dict)
+    """How actions nobody taught were said ("show me the knife"), to say that the robot does not know them."""
+    differences: tuple[Compound, Compound] | None = None
+    """(new, base) while the differences of "new is like base" are asked for: a change said alone is to new."""
 
     def note_failure(self, justification: Compound) -> None:
         """The goal manager's last justification, for "why?"."""
@@ -131,30 +136,55 @@ class Understander:
             arity=ctx.arity, spans=spans)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
-        tree = self._parse(text, toks)
         reading = _Reading(self, text, toks, ctx, speaker)
-        goal = reading.start(tree)
+        try:
+            tree = _lark_parse(toks)
+        except _SyntaxError as e:
+            goal = self._unknown_action(reading)
+            if goal is None:
+                raise self._syntax_error(text, toks, e) from None
+        else:
+            goal = reading.start(tree)
         # only now, when everything was understood, does the context change
         ctx.last_object, ctx.last_agent = last_object, last_agent
         for action in reading.learned:
             ctx.learned.add(action)
         return goal
 
+    def _unknown_action(self, reading: "_Reading") -> Compound | None:
+        """An order with a known word that is no action of the robot's ("show me the knife"): the goal it
+        would be, for the robot to say it does not know how; its phrasing is kept in the context's
+        ``guesses`` for saying so. A word the robot has never heard is refused instead, named. None when
+        the utterance is not of that shape."""
+        toks = reading.toks
+        first = toks[0]
+        if first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
+            return None
+        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD") for t in toks[1:]):
+            return None
+        if len([t for t in toks if t.type == "WORD"]) > 3:
+            return None
+        try:
+            action, goal = reading.new_action(toks)
+        except NotUnderstoodError:
+            return None
+        reading.ctx.guesses[action.name] = action
+        return goal
+
     def _phrase(self, spans: list[tuple[str, int, int]]) -> Compound | None:
         """The fixed meaning of a whole utterance ("why", "undo that"), from its words (``spans_of``), or
         None. Each word is at least one word of the normalised key, so an utterance with more words than
         the longest fixed phrase is none of them, and no key is made for it."""
+        said = [w for w, _, _ in spans if w not in ("please", ",")]
+        if 2 <= len(said) <= 4 and said[-1] not in self.lexicon.verb_forms:    # "hello dempster", "thanks nao"
+            social = self.lexicon.phrases.get(normalise_phrase(" ".join(said[:-1])))
+            if social is not None and social.functor in (V.GREET, V.THANK):
+                return social
         words = [w for w, _, _ in self.tokenizer.strip_fillers([s for s in spans if s[0] != "please"])
                  if w != ","]
         if len(words) > self._longest_phrase:
             return None
         return self.lexicon.phrases.get(normalise_phrase(" ".join(words)))
-
-    def _parse(self, text: str, toks: list[Tok]) -> Tree:
-        try:
-            return _lark_parse(toks)
-        except _SyntaxError as e:
-            raise self._syntax_error(text, toks, e) from None
 
     def _syntax_error(self, text: str, toks: list[Tok], e: _SyntaxError) -> NotUnderstoodError:
         """Where the parse stopped (``e.index`` None: the utterance ended too early), with the hint of the
@@ -267,7 +297,9 @@ class _Reading:
     # the start ------------------------------------------------------------------------------------
 
     _HANDLERS = {
-        "command": "command", "describe": "describe", "learn": "learn",
+        "instruction": "instruction", "describe": "describe", "learn": "learn",
+        "teach": "teach", "taught": "taught", "knowhow": "knowhow", "forget": "forget",
+        "cond_add": "cond_top", "cond_del": "cond_top", "like_bare": "like_bare",
         "modify_when": "modify_when", "modify_when_loc": "modify_when_loc",
         "modify_after": "modify_after", "modify_explicit": "modify_explicit",
         "condition": "condition", "condition_after": "condition",
@@ -281,8 +313,72 @@ class _Reading:
         node = tree.children[0]
         return getattr(self, self._HANDLERS[node.data])(node)
 
-    def command(self, node: Tree) -> Compound:
-        return self.step(self.trees(node)[0])
+    def instruction(self, node: Tree) -> Compound:
+        """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
+        tree = self.trees(node)[0]
+        said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
+        if tree.data == "ins" and not said_how:
+            return self.step(next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused")))
+        if self.ctx.differences is not None:
+            new, _ = self.ctx.differences
+            return self.instr(new, tree, None, base=None)
+        raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; which "
+                        f"action do you mean? Say 'when you ...'.")
+
+    # teaching over several turns, and questions about what the robot knows ---------------------------
+
+    def teach(self, node: Tree) -> Compound:
+        return Compound(V.BEGIN_LEARNING, (SELF, self.head(self.trees(node)[0])))
+
+    def taught(self, node: Tree) -> Compound:
+        return Compound(V.END_LEARNING, (SELF, self.head(self.trees(node)[0])))
+
+    def knowhow(self, node: Tree) -> Compound:
+        goal = self.head(self.trees(node)[0], learn=False)
+        return Compound(V.KNOWS_HOW, (SELF, goal))
+
+    def forget(self, node: Tree) -> Compound:
+        goal = self.head(self.trees(node)[0], learn=False)
+        return Compound(V.FORGET, (SELF, Const(goal.functor)))
+
+    # a condition said the other way round ---------------------------------------------------------
+
+    def cond_top(self, node: Tree) -> Compound:
+        """"add pre condition sees the knife to pick up the knife": the state, then TO or FROM and the
+        action (the last such split that reads as an action); without the action, the differences'."""
+        kind = next(t.value for t in self.tokens(node) if t.type == "CONDKIND")
+        items = [c.children[0] if isinstance(c.children[0], Tok) else c.children[0].children[0]
+                 for c in self.trees(node)]
+        target = state_items = None
+        for k in range(len(items) - 2, 0, -1):
+            if items[k].type in ("TO", "FROM") and items[k + 1].type in ("VERB", "GENERIC"):
+                try:
+                    target = self.u.matcher.vp(items[k + 1:], SELF, self.text, self.ctx.learned)
+                except NotUnderstoodError:
+                    continue
+                state_items = items[:k]
+                break
+        if target is None:
+            if self.ctx.differences is None:
+                raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; "
+                                f"say which, for example 'add pre condition you see the knife to pick up the "
+                                f"knife'.")
+            target, state_items = self.ctx.differences[0], items
+        f = self.free_state(state_items)
+        op = Insert(f) if node.data == "cond_add" else Remove(f)
+        return Modification(target, op, ConditionLocation(kind)).to_term()
+
+    def free_state(self, items: list[Tok]) -> Compound:
+        """A state with or without its subject: "you see the knife", "sees the knife", "holding it"."""
+        subject: Term = SELF
+        rest = items
+        if items and items[0].type in ("YOU", "I") or (len(items) > 1 and items[0].type in ("AGENT", "OBJ", "BODY")
+                                                      and items[1].type not in NP_TYPES):
+            first = items[0]
+            subject = SELF if first.type == "YOU" else (Const(self.speaker) if first.type == "I" else np_term(first))
+            rest = items[1:]
+        f, _ = self.u.matcher.state(subject, rest, self.text)
+        return f
 
     def describe(self, node: Tree) -> Compound:
         return Compound("describeAction", (SELF, self.step(self.trees(node)[0], missing_ok=True)))
@@ -355,7 +451,9 @@ class _Reading:
         steps = [self.step(self.trees(ls)[-1]) for ls in self.trees(node) if ls.data == "lstep"]
         return Compound("learnAction", (SELF, goal, Compound("steps", tuple(steps))))
 
-    def head(self, head: Tree) -> Compound:
+    def head(self, head: Tree, learn: bool = True) -> Compound:
+        """The action a teaching names; a word nobody taught becomes a new action (kept in the context
+        when ``learn`` and the utterance is understood)."""
         toks = self.vp_toks(head)
         if head.data == "head_vp":
             try:
@@ -363,38 +461,47 @@ class _Reading:
             except NotUnderstoodError:
                 pass
         if head.data == "head_generic" and not toks[0].args:
-            words = name_words(toks[0].value)
             name = toks[0].value
-            items = ["do", *words]
-            args: list[Term] = [SELF]
-            roles = ["actor"]
+            action = Action(name, ("actor",), ("agent",), (Frame(name, ("do", *name_words(name)), 0),),
+                            " ".join(["do", *name_words(name)]))
+            goal = Compound(name, (SELF,))
         else:
-            first = toks[0]
-            lead = first.value if first.type == "VERB" else first.text
-            words, items, args, roles = [lead], [lead], [SELF], ["actor"]
-            counts: dict[str, int] = {}
-            for t in toks[1:] if head.data != "head_generic" else toks[0].args:
-                if t.type in NP_TYPES or t.type == "TOWARDX":
-                    typ = {"AGENT": "agent", "OBJ": "object", "DIR": "direction", "BODY": "bodypart"}.get(t.type,
-                                                                                                       "direction")
-                    role = {"agent": "recipient", "object": "object", "direction": "direction",
-                            "bodypart": "bodypart"}[typ]
-                    counts[role] = counts.get(role, 0) + 1
-                    if counts[role] > 1:
-                        role = f"{role}{counts[role]}"
-                    items.append(Slot(role, typ))
-                    roles.append(role)
-                    args.append(np_term(t))
-                elif t.type != "TOWARD":
-                    words.append(t.text)
-                    items.append(t.text)
-            name = words_name(words) if head.data != "head_generic" else toks[0].value
+            action, goal = self.new_action(toks, generic=head.data == "head_generic")
+        if learn:
+            self.learned.append(action)
+        return goal
+
+    def new_action(self, toks: list[Tok], generic: bool = False) -> tuple[Action, Compound]:
+        """An action nobody taught, from how it is said: its words name it, and each noun phrase is a
+        parameter (an agent the recipient, an object the object ...): "serve me the plate" is
+        ``serve {recipient} {object}``, ``serve(self,brad,plate)``."""
+        first = toks[0]
+        lead = first.value if first.type == "VERB" else first.text
+        words, items, args, roles = [lead], [lead], [SELF], ["actor"]
+        counts: dict[str, int] = {}
+        for t in (toks[0].args if generic else items_with_towards(toks[1:])):
+            if t.type in NP_TYPES or t.type == "TOWARDX":
+                typ = {"AGENT": "agent", "OBJ": "object", "DIR": "direction", "BODY": "bodypart"}.get(t.type,
+                                                                                                   "direction")
+                role = {"agent": "recipient", "object": "object", "direction": "direction",
+                        "bodypart": "bodypart"}[typ]
+                counts[role] = counts.get(role, 0) + 1
+                if counts[role] > 1:
+                    role = f"{role}{counts[role]}"
+                items.append(Slot(role, typ))
+                roles.append(role)
+                args.append(np_term(t))
+            elif t.type != "TOWARD":
+                words.append(t.text)
+                items.append(t.text)
+        name = toks[0].value if generic else words_name(words)
+        if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
+            raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.", first)
         frame = Frame(name, tuple(items), 0)
         types = tuple(s.type if isinstance(s, Slot) else "agent" for s in
                       [Slot("actor", "agent")] + [i for i in items if isinstance(i, Slot)])
-        self.learned.append(Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))))
-        return Compound(name, tuple(args))
-
+        return Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))), \
+            Compound(name, tuple(args))
     # modifying steps ------------------------------------------------------------------------------
 
     def modify_when(self, node: Tree) -> Compound:
@@ -526,10 +633,59 @@ class _Reading:
 
     def like(self, node: Tree) -> Compound:
         trees = self.trees(node)
-        new, base, op_tree = self.step(trees[0]), self.step(trees[1]), trees[2]
-        if new.functor == base.functor:
-            raise self.fail(f"Sorry, I don't understand: an action cannot be like itself.")
-        return self.instr(new, op_tree, None, base=base)
+        base = self.step(trees[1])
+        new = self.like_new(trees[0], base)
+        return self.instr(new, trees[2], None, base=base)
+
+    def like_bare(self, node: Tree) -> Compound:
+        """"X is like Y" and nothing more: the differences will be asked for."""
+        trees = self.trees(node)
+        base = self.step(trees[1])
+        return Compound(V.LIKE, (SELF, self.like_new(trees[0], base), base))
+
+    def like_new(self, tree: Tree, base: Compound) -> Compound:
+        """The new side of "X is like Y": a known phrase, or a new verb whose frame is read off the parallel
+        with the known side — each noun phrase takes the role of the same argument of Y ("offer me the mug"
+        beside "pass me the mug": offer {recipient} {object}), and X takes Y's arguments."""
+        if tree.data == "like_new":
+            new = self.step(self.trees(tree)[0])
+            if new.functor == base.functor:
+                raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
+            return new
+        toks = [c if isinstance(c, Tok) else c.children[0] for c in tree.children]
+        toks = [toks[0].children[0] if isinstance(toks[0], Tree) else toks[0], *toks[1:]]
+        base_action = self.action_of(base)
+        roles = base_action.roles if base_action is not None else \
+            ("actor",) + tuple(f"arg{i}" for i in range(1, len(base.args)))
+        types = base_action.types if base_action is not None else \
+            ("agent",) + tuple(self.type_of(a) or "thing" for a in base.args[1:])
+        words, items, used = [], [], set()
+        for t in items_with_towards(toks):
+            if t.type in NP_TYPES or t.type == "TOWARDX":
+                term = np_term(t)
+                at = next((i for i, a in enumerate(base.args) if a == term and i not in used and i > 0), None)
+                if at is None:
+                    raise self.fail(f"Sorry, I don't understand '{said([t], self.text)}' in "
+                                    f"'{said(toks, self.text)}': it is not in what it is like.", t)
+                used.add(at)
+                items.append(Slot(roles[at], types[at]))
+            elif t.type == "TOWARD":
+                raise self.fail(f"Sorry, I don't understand '{t.text}' in '{said(toks, self.text)}'.", t)
+            else:
+                words.append(t.text)
+                items.append(t.text)
+        name = words_name(words)
+        if name == base.functor:
+            raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
+        if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
+            raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.")
+        frame = Frame(name, tuple(items), 0)
+        self.learned.append(Action(name, roles, types, (frame,), " ".join(words)))
+        return Compound(name, base.args)
+
+    def action_of(self, goal: Compound) -> Action | None:
+        action = self.u.lexicon.actions.get(goal.functor) or self.ctx.learned.actions.get(goal.functor)
+        return action if action is not None and len(action.roles) == len(goal.args) else None
 
 
 # --- the command line's helper ----------------------------------------------------------------------

@@ -90,7 +90,7 @@ BAD_BODIES = {
     "body": [("perform", {"step": "findObj(self,"}), ("perform", {"step": "findObj(self,?o)"}),
              ("holds", {"formula": "flying(self)"}), ("inject", {"action": "explode", "object": "knife"}),
              ("configure", {"pace": -1}), ("snapshot", {"width": 1}), ("perform", {"step": "findObj(self,knife)", "watch": [1]})],
-    "nl": [("hear", {}), ("hear", {"text": 5}), ("parse", {"text": "blorp the knife"}), ("hear", {"text": "hi", "timeout": "x"})],
+    "nl": [("hear", {}), ("hear", {"text": 5}), ("parse", {"text": "when you blorp the knife, stand up"}), ("hear", {"text": "hi", "timeout": "x"})],
 }
 
 

@@ -17,7 +17,7 @@ def u():
 
 @pytest.mark.parametrize("text,message,word", [
     # unknown words, with a suggestion when one is close
-    ("florp the knife", r"^Sorry, I don't understand the word 'florp'\.$", "florp"),
+    ("when you florp the knife, stand up", r"^Sorry, I don't understand the word 'florp'\.$", "florp"),
     ("pick up the knfe", r"^Sorry, I don't understand 'knfe' in 'pick up the knfe'\. Did you mean 'knife'\?$", "knfe"),
     ("Describe how to grabb the cup", r"the word 'grabb'\. Did you mean 'grab'\?", "grabb"),
     ("move the knife sideways", r"'sideways' in 'move the knife sideways'", "sideways"),
@@ -27,7 +27,7 @@ def u():
      "pass"),
     ("give", r"'give': someone is missing", "give"),
     ("when you pass me the knife", r"stops too early; I expected an action such as 'pick up the knife'", None),
-    ("show me the knife is like pass me the knife", r"how is it different\? Say 'without \.\.\.'", None),
+    ("show me the knife is like pass me the knife but", r"how is it different\? Say 'without \.\.\.'", None),
     ("when you pass me the knife replace move it forward", r"replace it with what\?", None),
     # ungrammatical or out of place
     ("knife the pass me", r"^Sorry, I don't understand 'pass' after 'knife'\.$", "pass"),
@@ -38,8 +38,10 @@ def u():
     ("when you pass me the knife, you are holding it",
      r"'are' after 'me the knife, you'; to add a condition, say 'before you \.\.\.'", "are"),
     ("after you stand up, lower your arms", r"'lower' after 'you stand up,'; to add a step, say which action", "lower"),
+    ("remove release the knife", r"which action do you mean\? Say 'when you \.\.\.'", None),
+    ("do not crouch down", r"which action do you mean\? Say 'when you \.\.\.'", None),
     ("when you do a squat, do not crouch at the start", r"to remove or replace one, tell me which step", None),
-    ("show me the knife is like show me the knife without releasing it", r"cannot be like itself", None),
+    ("pass me the knife is like pass me the knife without releasing it", r"cannot be like itself", None),
     # nothing to understand, or a pronoun with nothing to refer to
     ("", r"^Sorry, I didn't hear anything", None),
     ("?!", r"^Sorry, I didn't hear anything", None),

@@ -11,9 +11,14 @@ from minidiarc.agent.terms import parse_term, substitute
 from minidiarc.agent.types import load_types, shipped_types_path
 from minidiarc.components.nl import (DialogueContext, Understander, acknowledge, answer_query, changed, confirm,
                                      describe, explain, list_actions)
+from minidiarc.components.nl.lexicon import phrasing_entry, shipped_lexicon
 from minidiarc.components.nl.voice import person_voice
 
 P = parse_term
+
+LEX = shipped_lexicon().extended(actions={"show": phrasing_entry(
+    "show", [("act1", "agent"), ("act2", "agent"), ("obj", "object")], ["show {act2} {obj}", "show {obj} to {act2}"])})
+"""The shipped lexicon and a skill that carries its own words (show is not in lexicon.yaml)."""
 
 
 def test_the_paper_descriptions(shipped_scripts):
@@ -21,7 +26,7 @@ def test_the_paper_descriptions(shipped_scripts):
         "To do a squat I raise my arms, I crouch down, and I stand up."
     pas = shipped_scripts["pass"]
     show = pas.renamed("show").with_steps(pas.steps[:3] + (P("moveObj(?act1,?obj,toward(?act2))"),))
-    assert describe(show, P("show(self,brad,knife)"), "brad") == \
+    assert describe(show, P("show(self,brad,knife)"), "brad", LEX) == \
         "To show you the knife, I find it, I grab it, I move it up, and I move it toward you."
 
 
@@ -53,13 +58,13 @@ def test_descriptions_follow_the_speaker_and_say_conditions(shipped_scripts):
     ("cannot(pass(self,brad,knife),because(notResponding(body)))",
      "Sorry, I cannot pass you the knife because my body is not responding."),
     ("cannot(pass(self,brad,knife),because(weird(thing,3)))",
-     "Sorry, I cannot pass you the knife because something went wrong (weird(thing,3))."),
+     "Sorry, I cannot pass you the knife because something went wrong."),
     ("cannot(pickUp(self,cup),because(on(cup,table)))", "Sorry, I cannot pick up the cup because the cup is on the table."),
     ("nonsense", "Sorry, I cannot do that."),
-    ("cannot(x)", "Sorry, I cannot do that because something went wrong (cannot(x))."),
+    ("cannot(x)", "Sorry, I cannot do that because something went wrong."),
 ])
 def test_explanations(justification, text):
-    assert explain(P(justification), "brad") == text
+    assert explain(P(justification), "brad", LEX) == text
 
 
 @pytest.fixture(scope="module")
@@ -97,7 +102,7 @@ def catalog():
 ])
 def test_confirmations(catalog, mod, text):
     result = apply_modification(parse_modification(mod), catalog)
-    assert confirm(result, decide(result.original, result.script), "brad") == text
+    assert confirm(result, decide(result.original, result.script), "brad", LEX) == text
 
 
 def test_a_no_op_step_change_says_so(catalog):

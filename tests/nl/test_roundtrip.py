@@ -13,6 +13,7 @@ from minidiarc.agent.codec import from_dict
 from minidiarc.agent.evaluation.generator import generate
 from minidiarc.agent.terms import Const, Var, constants, parse_term, substitute, variables
 from minidiarc.components.nl import DialogueContext, Understander, say_modification
+from minidiarc.components.nl.lexicon import phrasing_entry, shipped_lexicon
 
 POOLS = {"agent": ["self", "brad", "andy", "tyler", "dempster", "laura"],
          "object": ["knife", "fork", "spoon", "plate", "cup", "mug", "ball", "table"],
@@ -90,8 +91,13 @@ PAPER_MODS = [
 ]
 
 
+SHOW = phrasing_entry("show", [("act1", "agent"), ("act2", "agent"), ("obj", "object")],
+                      ["show {act2} {obj}", "show {obj} to {act2}"])
+
+
 def test_the_paper_modifications_round_trip():
-    u = Understander()
+    lexicon = shipped_lexicon().extended(actions={"show": SHOW})      # show's words come with its script
+    u = Understander(lexicon)
     for text in PAPER_MODS:
-        english = say_modification(text, "brad")
+        english = say_modification(text, "brad", lexicon)
         assert str(u.understand(english, "brad", DialogueContext())) == text, english

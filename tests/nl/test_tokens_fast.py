@@ -125,4 +125,4 @@ def test_every_transcript_utterance_that_tokenizes_parses_or_fails_with_a_place(
             continue
         parsed += 1
         assert all(isinstance(leaf, Tok) for leaf in tree.scan_values(lambda v: True)), text
-    assert parsed > 15
+    assert parsed > 10

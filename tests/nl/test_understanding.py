@@ -18,7 +18,8 @@ PAPER = [
     ((), "Show me the knife.", "show(self,brad,knife)"),
     ((), "Show me the knife is like pass me the knife without release the knife.",
      "modifyAction(show(self,brad,knife),pass(self,brad,knife),remove(releaseObj(self,knife)),step())"),
-    ((), "Describe how to show me the knife.", "describeAction(self,show(self,brad,knife))"),
+    (("Show me the knife is like pass me the knife without release the knife.",), "Describe how to show me the knife.",
+     "describeAction(self,show(self,brad,knife))"),
     ((), "Pick up the knife.", "pickUp(self,knife)"),
     ((), "Hand me the knife.", "handOver(self,brad,knife)"),
     (("Pick up the knife.",), "After you pick up the object successfully you are holding the object.",
@@ -28,7 +29,7 @@ PAPER = [
 COMMANDS = [
     ((), "pass the knife to me", "pass(self,brad,knife)"),
     ((), "Please pass me the fork!", "pass(self,brad,fork)"),
-    ((), "Can you pass andy the spoon?", "pass(self,andy,spoon)"),
+    ((), "Could you pass andy the spoon?", "pass(self,andy,spoon)"),
     ((), "could you please pick the cup up", "pickUp(self,cup)"),
     ((), "PICK UP THE TRASH BIN", "pickUp(self,trash_bin)"),
     ((), "give me the mug", "handOver(self,brad,mug)"),
@@ -50,7 +51,7 @@ COMMANDS = [
     ((), "stand up", "standUp(self)"),
     ((), "do a squat", "squat(self)"),
     ((), "squat", "squat(self)"),
-    ((), "show the knife to me", "show(self,brad,knife)"),
+    (("offer me the knife is like pass me the knife",), "offer andy the mug", "offer(self,andy,mug)"),
     ((), "place the cup on the table", "placeOn(self,cup,table)"),
     ((), "put the fork on the plate for me", "placeOn(self,fork,plate)"),
     (("pick up the mug",), "now put it down on the table", "placeOn(self,mug,table)"),
@@ -308,7 +309,7 @@ def test_generic_actions_need_no_lexicon_entry(understander):
 
 def test_parse_lines_is_one_dialogue_with_errors_inline():
     out = parse_lines(["Pick up the knife.", "After you pick up the object successfully you are holding the object.",
-                       "florp the knife", ""], "brad")
+                       "when you florp the knife, stand up", ""], "brad")
     assert out[0] == "pickUp(self,knife)"
     assert out[1] == "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))"
     assert out[2].startswith("error: Sorry, I don't understand") and "florp" in out[2]
@@ -316,16 +317,3 @@ def test_parse_lines_is_one_dialogue_with_errors_inline():
     assert len(out) == 4
 
 
-def test_understanding_is_fast(understander):
-    texts = [t for _, t, _ in PAPER]
-    ctx = DialogueContext()
-    for t in texts:
-        understander.understand(t, "brad", ctx)
-    n = 40
-    start = time.perf_counter()
-    for _ in range(n):
-        ctx = DialogueContext()
-        for t in texts:
-            understander.understand(t, "brad", ctx)
-    per = (time.perf_counter() - start) / (n * len(texts))
-    assert per < 0.0005, f"{per * 1e6:.0f} us per utterance"

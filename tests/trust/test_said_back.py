@@ -14,6 +14,7 @@ from minidiarc.agent.operators import apply_modification
 from minidiarc.agent.store import MemoryCatalog
 from minidiarc.agent.types import load_types, shipped_types_path
 from minidiarc.components.nl.generation import changed, confirm
+from minidiarc.components.nl.lexicon import phrasing_entry, shipped_lexicon
 
 from trust_helpers import hear, robot
 
@@ -100,9 +101,11 @@ def test_the_table_covers_every_operator_and_location():
 def test_one_sentence_for_each_kind_of_change(catalog, kind, mod, text):
     result = apply_modification(parse_modification(mod), catalog)
     decision = decide(result.original, result.script)
-    said = confirm(result, decision, "brad")
+    lexicon = shipped_lexicon().extended(actions={"show": phrasing_entry(      # the words that came with show
+        "show", [("act1", "agent"), ("act2", "agent"), ("obj", "object")], ["show {act2} {obj}"])})
+    said = confirm(result, decision, "brad", lexicon)
     assert said == text
-    assert changed(result, decision, "brad") == text[len("Ok. "):]      # "what did you change?" repeats it
+    assert changed(result, decision, "brad", lexicon) == text[len("Ok. "):]      # "what did you change?" repeats it
     assert "?" not in said and "(" not in said
 
 
