@@ -15,6 +15,8 @@ import pybullet
 import pybullet_data
 from pybullet_utils.bullet_client import BulletClient
 
+from minidiarc.sim.quiet import silenced_output
+
 from minidiarc.agent.errors import SimulationError
 
 MAX_BEHIND = 0.05
@@ -30,7 +32,8 @@ class Physics:
     def __init__(self, gui: bool = False):
         self.gui = bool(gui)
         try:
-            self.client = BulletClient(connection_mode=pybullet.GUI if self.gui else pybullet.DIRECT)
+            with silenced_output():     # connecting prints "argv[0]=" from C
+                self.client = BulletClient(connection_mode=pybullet.GUI if self.gui else pybullet.DIRECT)
         except pybullet.error as e:  # no display for the GUI, most often
             raise SimulationError(f"cannot open a pybullet {'GUI' if gui else 'DIRECT'} client: {e}") from None
         self.steps = 0
