@@ -159,13 +159,13 @@ class Language(Component):
         if ok and (goal.functor in V.ADMIN_GOALS or goal.functor in (V.ANSWER, V.DONE)):
             self.refresh_phrasing()
         if ok:
-            words = self.render_success(goal, justification, reply, speaker)
+            words = self.render_success(goal, justification, reply, speaker, ctx)
         else:
             words = self.render_failure(goal, justification, reply, speaker, status, ctx)
             if justification is not None:
                 ctx.note_failure(justification)
         if reply.get("lapsed"):
-            words = f"{lapsed_lesson(reply['lapsed'], speaker, self.lexicon)} {words}"
+            words = f"{lapsed_lesson(reply['lapsed'], speaker, self.lexicon_for(ctx))} {words}"
         if (reply.get("lesson") or {}).get("recorded") is None and "recorded" in (reply.get("lesson") or {}):
             words += " I did not add that to the lesson."
         return {"text": words, "goal": str(goal), "status": status,
@@ -186,11 +186,7 @@ class Language(Component):
                        ctx: DialogueContext | None = None) -> str:
         if justification is None:
             return "Sorry, I could not do that."
-        lex = self.lexicon
-        guessed = {n: action_entry(a) for n, a in (ctx.guesses if ctx is not None else {}).items()
-                   if n not in lex.actions}
-        if guessed:
-            lex = lex.extended(actions=guessed)
+        lex = self.lexicon_for(ctx)
         if goal.functor in (V.UNDO, V.USE_OLD) and reply.get("message") and reply.get("error") in (
                 "StoreError", "NotFoundError"):   # "Sorry, there is no change to undo."
             return f"Sorry, {reply['message'].rstrip('.')}."
@@ -200,9 +196,20 @@ class Language(Component):
 
     # --- rendering ----------------------------------------------------------------------------------
 
-    def render_success(self, goal: Compound, justification, reply: dict[str, Any], speaker: str) -> str:
-        kind = goal.functor
+    def lexicon_for(self, ctx: DialogueContext | None) -> Lexicon:
+        """The lexicon to speak with: the skills' words, and those the dialogue used for actions not (or no
+        longer) stored ("do you know how to juggle?")."""
         lex = self.lexicon
+        if ctx is None:
+            return lex
+        extra = {n: action_entry(a) for n, a in {**ctx.guesses, **ctx.learned.actions}.items()
+                 if n not in lex.actions}
+        return lex.extended(actions=extra) if extra else lex
+
+    def render_success(self, goal: Compound, justification, reply: dict[str, Any], speaker: str,
+                       ctx: DialogueContext | None = None) -> str:
+        kind = goal.functor
+        lex = self.lexicon_for(ctx)
         if reply.get("differences") == "asked":
             return "What are the differences?"
         if reply.get("difference"):
@@ -227,30 +234,30 @@ class Language(Component):
             if target is not None and type(target) is Compound and target.functor == script.name \
                     and any(type(a) is Var for a in target.args):
                 target = None
-            return describe(script, target if type(target) is Compound else None, speaker, self.lexicon)
+            return describe(script, target if type(target) is Compound else None, speaker, lex)
         if kind in (V.MODIFY, V.LEARN):
             if reply.get("pending"):          # the consistency check found problems: ask first
-                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, self.lexicon)
-            return say_outcome(reply, speaker, self.lexicon)
+                return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
+            return say_outcome(reply, speaker, lex)
         if kind == V.WHAT_CHANGED:
             last = reply.get("change")
             if not last:
                 return "I have not changed anything yet."
-            return say_outcome(last["outcome"], speaker, self.lexicon, confirming=False)
+            return say_outcome(last["outcome"], speaker, lex, confirming=False)
         if kind == V.LIST:
             names = [s["name"] if isinstance(s, dict) else s for s in reply.get("scripts", reply.get("names", []))]
-            return list_actions(names, self.lexicon)
+            return list_actions(names, lex)
         if kind == V.QUERY:
             query = goal.args[1]
             facts = reply.get("world") if reply.get("world") is not None else reply.get("believed")
             if isinstance(facts, bool):
                 return "Yes." if facts else "No."
-            return answer_query(query, [parse_term(f) for f in facts or ()], speaker, self.lexicon)
+            return answer_query(query, [parse_term(f) for f in facts or ()], speaker, lex)
         if kind == V.EXPLAIN:
             failure = reply.get("failure")
             if not failure:
                 return "Nothing has gone wrong."
-            return explain(parse_term(failure["justification"]), speaker, self.lexicon, details=failure.get("reply"))
+            return explain(parse_term(failure["justification"]), speaker, lex, details=failure.get("reply"))
         if kind in (V.UNDO, V.USE_OLD):
             return "Ok. " + said_restore(reply, lex)
         if kind == V.CANCEL:
@@ -259,7 +266,7 @@ class Language(Component):
             if reply.get("dropped"):
                 return kept_as_it_was(reply.get("name")) if reply.get("answered") == "keep" else "Ok, I will not."
             if reply.get("answered") == "keep":
-                return say_outcome(reply["outcome"], speaker, self.lexicon)
+                return say_outcome(reply["outcome"], speaker, lex)
             return "Ok."
         return acknowledge(goal)
 

@@ -149,6 +149,8 @@ class Understander:
         ctx.last_object, ctx.last_agent = last_object, last_agent
         for action in reading.learned:
             ctx.learned.add(action)
+        for action in reading.guessed:
+            ctx.guesses.setdefault(action.name, action)
         return goal
 
     def _unknown_action(self, reading: "_Reading") -> Compound | None:
@@ -243,6 +245,7 @@ class _Reading:
     def __init__(self, u: Understander, text: str, toks: list[Tok], ctx: DialogueContext, speaker: str):
         self.u, self.text, self.toks, self.ctx, self.speaker = u, text, toks, ctx, speaker
         self.learned: list[Action] = []
+        self.guessed: list[Action] = []
 
     # helpers --------------------------------------------------------------------------------------
 
@@ -467,8 +470,7 @@ class _Reading:
             goal = Compound(name, (SELF,))
         else:
             action, goal = self.new_action(toks, generic=head.data == "head_generic")
-        if learn:
-            self.learned.append(action)
+        (self.learned if learn else self.guessed).append(action)
         return goal
 
     def new_action(self, toks: list[Tok], generic: bool = False) -> tuple[Action, Compound]:
