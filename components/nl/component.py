@@ -17,6 +17,7 @@ Requests:
 
 from __future__ import annotations
 
+import difflib
 import logging
 import threading
 from typing import Any, Iterable
@@ -26,7 +27,7 @@ from minidiarc.agent.component import Component
 from minidiarc.agent.decision import Decision
 from minidiarc.agent.errors import MinidiarcError, NotUnderstoodError
 from minidiarc.agent.messages import Message
-from minidiarc.agent.modification import parse_modification
+from minidiarc.agent.modification import Insert, parse_modification
 from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
@@ -192,7 +193,35 @@ class Language(Component):
             return f"Sorry, {reply['message'].rstrip('.')}."
         if reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
             return offer(justification, [parse_term(a) for a in reply["offer"]], speaker, lex)
+        if reply.get("error") == "NoMatchError" and goal.functor == V.MODIFY:
+            reply = {**reply, **self.nearest_step(goal, ctx)}
         return explain(justification, speaker, lex, details=reply)
+
+    def nearest_step(self, goal: Compound, ctx: DialogueContext | None) -> dict:
+        """For a change whose step was not there: whether the anchor or the step itself was missing, and
+        the real step nearest to the one looked for (to offer it: "Did you mean after I raise my arms?")."""
+        try:
+            mod = parse_modification(goal)
+        except MinidiarcError:
+            return {}
+        where = mod.base if mod.is_like else mod.target
+        if ctx is not None and ctx.differences is not None and where.functor == ctx.differences[0].functor:
+            where = ctx.differences[1]                 # the new script is not stored yet: its base is
+        script = self._lookup(where.functor)
+        loc = mod.location
+        if script is None or len(script.params) != len(where.args) or not hasattr(loc, "anchor"):
+            return {}
+        steps = [substitute(s, script.binding(where)) for s in script.steps]
+        op = mod.op
+        looked = getattr(op, "old", None) or getattr(op, "item", None)
+        if loc.anchor is not None and (loc.anchor not in steps or isinstance(op, Insert)):
+            missing, wanted = "anchor", loc.anchor
+        else:
+            missing, wanted = "item", looked
+        if wanted is None or wanted in steps:
+            return {"missing": missing}
+        near = nearest(wanted, steps)
+        return {"missing": missing, "nearest": [str(near)] if near is not None else []}
 
     # --- rendering ----------------------------------------------------------------------------------
 
@@ -313,6 +342,17 @@ def changed_taught(result: ModResult, speaker: str, lexicon: Lexicon | None = No
     head = result.script.head
     head = substitute(head, result.binding) if result.binding else head
     return f"Now I know how to {v.vp(head)}."
+
+
+def nearest(wanted: Compound, steps: list[Compound]) -> Compound | None:
+    """The step most like ``wanted``: the same action with the most arguments in common, else the closest
+    in words; None when none is close."""
+    same = [s for s in steps if type(s) is Compound and s.functor == wanted.functor and len(s.args) == len(wanted.args)]
+    if same:
+        return max(same, key=lambda s: sum(a == b for a, b in zip(s.args, wanted.args)))
+    scored = [(difflib.SequenceMatcher(None, str(s), str(wanted)).ratio(), i) for i, s in enumerate(steps)]
+    best = max(scored, default=None)
+    return steps[best[1]] if best is not None and best[0] >= 0.6 else None
 
 
 def new_action_name(goal: Compound) -> str | None:
