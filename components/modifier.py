@@ -219,28 +219,25 @@ class Modifier(Component):
                          f"gave up after {MAX_ATTEMPTS} attempts")
 
     def learn(self, msg: Message):
+        """Teach ``learnAction(self,GOAL,steps(...))``: compared, checked and stored like any change."""
         goal = msg.formula("predicate")
         meta = _meta(msg, str(goal))
         around = {t.functor for t in walk(goal) if type(t) is Compound}
-        for _ in range(MAX_ATTEMPTS):
-            catalog = self.fetch(around)
-            script = with_phrasing(learned_script(goal, catalog), meta)
-            original = catalog.lookup(script.name)
-            if original is not None and original.primitive:
-                raise ModificationError(f"{script.name} is a primitive of the body; a script cannot replace it")
-            check_script(script, catalog.types, catalog.lookup, catalog.names())
-            decision = decide(original, script)
-            base = catalog.versions.get(script.name) if original is not None else None
-            result = ModResult(None, original, script, _step_changes(script), (script.name,),
-                               dict(zip(script.variables, goal.args[1].args)))
-            if decision is Decision.UNCHANGED:
-                return _outcome(result, decision, base, base, catalog, catalog.seq)
-            reply = self.store(script, base, meta)
-            if reply.body.get("conflict"):
-                continue
-            return _outcome(result, Decision(reply.body["decision"]), reply.body.get("version"), base,
-                            catalog, reply.body.get("seq"))
-        raise StoreError(f"{goal.args[1].functor} kept changing while it was taught; gave up")
+        return self._change(lambda catalog: learned_result(goal, catalog), around, meta,
+                            msg.field("dry_run", bool, False), msg.field("confirmed", bool, False),
+                            goal.args[1].functor if len(goal.args) > 1 and type(goal.args[1]) is Compound
+                            else LEARN)
+
+
+def learned_result(goal: Compound, catalog: MemoryCatalog) -> ModResult:
+    """The result of teaching ``goal`` (a ``learnAction``) against ``catalog``: the new script, type-checked."""
+    script = learned_script(goal, catalog)
+    original = catalog.lookup(script.name)
+    if original is not None and original.primitive:
+        raise ModificationError(f"{script.name} is a primitive of the body; a script cannot replace it")
+    check_script(script, catalog.types, catalog.lookup, catalog.names())
+    return ModResult(None, original, script, _step_changes(script), (script.name,),
+                     dict(zip(script.variables, goal.args[1].args)))
 
 
 def like_result(target: Compound, base: Compound, first: Modification | None, rest: list[Modification],
