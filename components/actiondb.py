@@ -444,7 +444,7 @@ class ActionDB(Component):
                 raise NotFoundError(f"no script named {name!r}")
             previous = store.current(name)
             if previous.script.primitive:
-                raise StoreError(f"{name} is one of the body's basic actions; it cannot be forgotten")
+                raise StoreError(f"{name} is a basic action of the body; it cannot be forgotten")
             store.restore(name, [], {"forget": True, **_caller_meta(msg)})
         self._changed(name, 0, "restore", {"forget": True})
         return {"kind": "forget", "name": name, "version": None, "forgotten": True, "script": None,

@@ -34,7 +34,7 @@ from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
 from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain, greeting,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, you_are_welcome)
+                         offer, plain_message, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .understanding import DialogueContext, Understander
@@ -188,9 +188,9 @@ class Language(Component):
         if justification is None:
             return "Sorry, I could not do that."
         lex = self.lexicon_for(ctx)
-        if goal.functor in (V.UNDO, V.USE_OLD) and reply.get("message") and reply.get("error") in (
-                "StoreError", "NotFoundError"):   # "Sorry, there is no change to undo."
-            return f"Sorry, {reply['message'].rstrip('.')}."
+        said = plain_message(reply.get("message", ""), self.lexicon)
+        if goal.functor in (V.UNDO, V.USE_OLD) and said and reply.get("error") in ("StoreError", "NotFoundError"):
+            return f"Sorry, {said}."          # "Sorry, there is no change to undo."
         if reply.get("offer"):          # a repair the robot could make: "Shall I pick it up first?"
             return offer(justification, [parse_term(a) for a in reply["offer"]], speaker, lex)
         if reply.get("error") == "NoMatchError" and goal.functor == V.MODIFY:
@@ -218,6 +218,8 @@ class Language(Component):
             missing, wanted = "anchor", loc.anchor
         else:
             missing, wanted = "item", looked
+        if missing == "item" and wanted in steps and loc.anchor is not None:      # there, on the other side
+            return {"missing": "place", "side": "before" if loc.side == "after" else "after"}
         if wanted is None or wanted in steps:
             return {"missing": missing}
         near = nearest(wanted, steps)

@@ -143,7 +143,7 @@ class Matcher:
                              for i in frame.items)
             what = (f"{_SLOT_WORDS.get(wanted.type, 'something')}" if isinstance(wanted, Slot) else f"'{wanted}'")
             raise NotUnderstoodError(
-                text, f"Sorry, I don't understand '{phrase}': {what} is missing (I know '{words}').",
+                text, f"Sorry, I don't understand '{phrase}': {what} is missing; I know '{words}'.",
                 head.text, head.pos)
         bad = items[depth]
         suggestion = self.suggest(bad.text) if bad.type == "NEW" else None

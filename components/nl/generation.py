@@ -9,6 +9,7 @@ reason: it is said as well as it can be.
 
 from __future__ import annotations
 
+import re
 from typing import Iterable
 
 from minidiarc.agent.decision import Decision
@@ -453,6 +454,8 @@ def _request(v: Voice, goal: Compound) -> str:
         return f"go back to the old way to {_bare(v, args[1])}"
     if f == V.DESCRIBE and len(args) > 1 and type(args[1]) is Compound:
         return f"describe how to {v.vp(args[1])}"
+    if f not in V.SPECIAL_GOALS:
+        return v.vp(goal)
     return {V.UNDO: "undo that", V.END_LEARNING: "finish the lesson", V.DONE: "finish",
             V.LIST: "list what I know"}.get(f, "do that")
 
@@ -488,6 +491,16 @@ REFUSALS = {
 """A refused change's error kind as a reason a person understands (the kernel's message is for programmers)."""
 
 
+def plain_message(message: str, lexicon: Lexicon | None = None) -> str | None:
+    """A store's message ("pickUp is as it was first stored; there is nothing to undo") with its names in
+    words; None when it is not plain English (it quotes a formula or a variable)."""
+    if not message or "(" in message or "?" in message or "{" in message or "'" in message:
+        return None
+    lex = lexicon or shipped_lexicon()
+    words = [bare_name(w, lex) if re.fullmatch(r"[a-z]+(?:[A-Z0-9_]\w*)+", w) else w for w in message.split()]
+    return " ".join(words).rstrip(".")
+
+
 def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
     """A change the kernel refused, in words: nothing matched is said as what was looked for and where,
     with the nearest real step offered ("Did you mean after I raise my arms?")."""
@@ -497,6 +510,10 @@ def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
             return said
     if kind == "ModificationError":
         return f"Sorry, I cannot {_request(v, goal)}: it would change one of my basic actions."
+    if kind in ("StoreError", "NotFoundError"):
+        said = plain_message(details.get("message", ""), v.lexicon)
+        if said:
+            return f"Sorry, I cannot {_request(v, goal)}: {said}."
     reason = REFUSALS.get(kind, "something in it does not fit what I know")
     return f"Sorry, I cannot {_request(v, goal)}: {reason}."
 
@@ -529,7 +546,10 @@ def _no_match(v: Voice, goal: Compound, details: dict) -> str | None:
     where = f" {loc.side} {v.clause(loc.anchor)}" if loc.anchor is not None else ""
     what = "remove" if isinstance(op, Remove) else "replace"
     text = f"{lead} I never {_clause_vp(v, looked)}{where}, so there was nothing to {what}."
-    if nearest:
+    if details.get("side") in ("before", "after") and loc.anchor is not None:
+        v.last_object = None
+        text += f" Did you mean {details['side']} {v.clause(loc.anchor)}?"
+    elif nearest:
         near = nearest[0]
         text += f" Did you mean {v.gerund(near)}?" if loc.anchor is None else \
             f" Did you mean {loc.side} {v.clause(near)}?"
@@ -549,7 +569,7 @@ def _is_know_how(r) -> bool:
 
 def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
     if type(r) is not Compound:
-        return f"of {r}"
+        return f"of {' '.join(name_words(str(getattr(r, 'name', r))))}" if type(r) is Const else "something went wrong"
     if r.functor == "failed" and len(r.args) >= 1 and type(r.args[0]) is Compound:
         step = r.args[0]
         if goal is not None:

@@ -23,7 +23,7 @@ def u():
     ("move the knife sideways", r"'sideways' in 'move the knife sideways'", "sideways"),
     ("before you hand me the knife, you must be flying", r"'flying' in 'must be flying'", "flying"),
     # missing parts
-    ("pass me", r"^Sorry, I don't understand 'pass me': something is missing \(I know 'pass someone something'\)\.$",
+    ("pass me", r"^Sorry, I don't understand 'pass me': something is missing; I know 'pass someone something'\.$",
      "pass"),
     ("give", r"'give': someone is missing", "give"),
     ("when you pass me the knife", r"stops too early; I expected an action such as 'pick up the knife'", None),
