@@ -222,6 +222,18 @@ def _play(args, json_out) -> int:
     return 0 if passed == len(results) else 1
 
 
+def seed_store(db: Path) -> int:
+    """A missing or empty store directory is created and given the shipped scripts (a first run); the
+    number of scripts given, 0 when it already held a store."""
+    from minidiarc.agent.store import copy_store, shipped_db_path
+    if db.exists() and not db.is_dir():
+        raise MinidiarcError(f"{db} is a file, not a store directory")
+    if db.is_dir() and (any(db.glob("*.yaml")) or (db / ".minidiarc").exists()):
+        return 0
+    copy_store(shipped_db_path(), db)
+    return len([p for p in db.glob("*.yaml") if p.stem != "types"])
+
+
 def cmd_repl(args) -> int:
     import signal
     from minidiarc.agent.app.dialogue import Dialogue
@@ -229,6 +241,10 @@ def cmd_repl(args) -> int:
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
+    if args.db is not None:
+        seeded = seed_store(Path(args.db))
+        if seeded:
+            print(f"{args.db} had no scripts: it now holds the robot's {seeded} shipped scripts.")
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         dialogue = Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
