@@ -161,9 +161,11 @@ class ActionDB(Component):
     name = ACTIONDB
     workers = 4
 
-    def __init__(self, db: str | Path, name: str | None = None, body: str = BODY):
+    def __init__(self, db: str | Path, name: str | None = None, body: str = BODY, people=()):
         super().__init__(name)
         self.db = Path(db)
+        self.people = tuple(people)
+        """Names of persons the robot meets (its scene, roles, speakers): agents, besides the store's types."""
         self.body_name = body
         self.store: ScriptStore | None = None
         self._lock = threading.RLock()          # one writer at a time; readers see whole changes
@@ -175,6 +177,9 @@ class ActionDB(Component):
 
     def setup(self) -> None:
         self.store = ScriptStore.open(self.db)
+        new = {p: "agent" for p in self.people if p not in self.store.types.constants}
+        if new:
+            self.store.types = self.store.types.with_constants(new)
 
     def teardown(self) -> None:
         if self.store is not None:

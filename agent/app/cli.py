@@ -203,8 +203,10 @@ def _play(args, json_out) -> int:
     results = []
     for t in transcripts:
         def open_session(t=t):
+            speakers = {t.speaker} | {turn.speaker for turn in t.turns if turn.speaker}
             return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
-                                 processes=args.processes, fresh=True, roles=t.roles or None)
+                                 processes=args.processes, fresh=True, roles=t.roles or None,
+                                 people=sorted(s for s in speakers if s))
         snapshots = Path(args.snapshots) if args.snapshots else None
         result = play(t, open_session, snapshots)
         results.append(result)

@@ -34,7 +34,7 @@ from minidiarc.agent.bus import Bus, free_port, loopback_config, open_router
 from minidiarc.agent.component import Component, ComponentProcess, rpc_key, run_component_process
 from minidiarc.agent.errors import BusError, MinidiarcError
 from minidiarc.agent.messages import Message
-from minidiarc.agent.terms import Compound, parse_term
+from minidiarc.agent.terms import NAME_RE, Compound, parse_term
 
 log = logging.getLogger(__name__)
 
@@ -51,7 +51,7 @@ ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL)
 
 def _actiondb(config):
     from minidiarc.components.actiondb import ActionDB
-    return ActionDB(config["db"])
+    return ActionDB(config["db"], people=config.get("people", ()))
 
 
 def _modifier(config):
@@ -81,7 +81,7 @@ def _body(config):
 
 def _nl(config):
     from minidiarc.components.nl.component import Language
-    return Language()
+    return Language(people=config.get("people", ()))
 
 
 BUILDERS = {V.ACTIONDB: _actiondb, V.MODIFIER: _modifier, V.GOALS: _goals, V.SEQUENCER: _sequencer,
@@ -114,6 +114,18 @@ def initial_facts(robot: str, facts: Iterable[Compound | str] = ()) -> list[str]
     out = [str(parse_term(f)) for f in load_robot(robot).extra.get("facts", []) or []]
     out += [str(parse_term(f) if isinstance(f, str) else f) for f in facts]
     return out
+
+
+def known_people(robot: str, scene: Mapping | None, roles: Mapping | None, extra: Iterable[str] = ()) -> list[str]:
+    """The people the robot knows by name: its scene's (the configuration's and the overrides'), those its
+    roles name, and ``extra``; lower case, sorted."""
+    from minidiarc.sim.config import load_robot
+    names = set(extra)
+    for sc in (load_robot(robot).scene, scene or {}):
+        people = sc.get("people") if isinstance(sc, Mapping) else None
+        names |= set(people or ())
+    names |= set(((roles or {}).get("assigned") or {}))
+    return sorted({n.lower() for n in names if isinstance(n, str) and NAME_RE.match(n.lower())})
 
 
 def initial_roles(robot: str, overrides: Mapping[str, str] | None = None) -> dict | None:
@@ -175,7 +187,8 @@ class Agent:
     def start(cls, robot: str = "pr2", db: str | os.PathLike | None = None, scene: Mapping | None = None,
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
               agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
-              gui: bool = False, roles: Mapping[str, str] | None = None) -> "Agent":
+              gui: bool = False, roles: Mapping[str, str] | None = None,
+              people: Iterable[str] = ()) -> "Agent":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
@@ -183,13 +196,15 @@ class Agent:
         (after the robot configuration's own); ``zenoh_config`` replaces the in-process session's
         loopback config (one process only); ``pace`` slows the body to simulated seconds per wall second;
         ``gui`` opens the pybullet window and runs the body at real time; ``roles`` (speaker: role)
-        override the robot configuration's roles (only a ``supervisor`` may change skills).
+        override the robot configuration's roles (only a ``supervisor`` may change skills); ``people``
+        are names the robot knows as persons besides those of its scene and roles (a transcript's speakers).
         """
         from minidiarc.components.actiondb import default_db_dir
         db_dir = Path(db) if db is not None else default_db_dir(robot)
         config = {"robot": robot, "db": str(db_dir), "scene": dict(scene or {}),
                   "facts": initial_facts(robot, facts), "pace": pace if pace is not None or not gui else 1.0,
                   "gui": gui, "roles": initial_roles(robot, roles)}
+        config["people"] = known_people(robot, config["scene"], config["roles"], people)
         if processes:
             port = free_port()
             bus = open_router(port, agent=agent)
