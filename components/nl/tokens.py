@@ -129,7 +129,7 @@ _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
-                  "next", "after that", "and then", "then", "now", "and", "and now", "good", "great", "excellent")
+                  "next", "after that", "and then", "then", "now", "and", "and now")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
 AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",

@@ -228,6 +228,17 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
 
 
+def _name_words(items: list) -> list[str]:
+    """The words that name a new action: the verb and the words before its first noun phrase ("present
+    the ball to andy" is present, "hand over the cup to me" handOver)."""
+    out = []
+    for i in items:
+        if isinstance(i, Slot):
+            break
+        out.append(i)
+    return out
+
+
 # --- reading the parse tree -------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -496,7 +507,7 @@ class _Reading:
             elif t.type != "TOWARD":
                 words.append(t.text)
                 items.append(t.text)
-        name = toks[0].value if generic else words_name(words)
+        name = toks[0].value if generic else words_name(_name_words(items))
         if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
             raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.", first)
         frame = Frame(name, tuple(items), 0)
@@ -676,7 +687,7 @@ class _Reading:
             else:
                 words.append(t.text)
                 items.append(t.text)
-        name = words_name(words)
+        name = words_name(_name_words(items))
         if name == base.functor:
             raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
         if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:

@@ -269,7 +269,76 @@ QUESTIONS = [
     ((), "cancel!", "cancel(self)"),
 ]
 
-ROWS = PAPER + COMMANDS + DESCRIBE + LEARN + STEPS + CONDITIONS + LIKE + QUESTIONS
+TEACHING = [
+    ((), "i will teach you how to nod", "beginLearning(self,nod(self))"),
+    ((), "Okay, I will teach you how to pass me the plate.", "beginLearning(self,pass(self,brad,plate))"),
+    ((), "let me show you how to serve andy the cup", "beginLearning(self,serve(self,andy,cup))"),
+    ((), "I am going to teach you how to fetch the spoon", "beginLearning(self,fetch(self,spoon))"),
+    (("i will teach you how to nod",), "that is how you nod", "endLearning(self,nod(self))"),
+    (("i will teach you how to nod",), "and that's how you nod", "endLearning(self,nod(self))"),
+    (("i will teach you how to serve me the cup",), "this is how you serve me the cup",
+     "endLearning(self,serve(self,brad,cup))"),
+    ((), "first, raise your arms", "raise(self,arms)"),
+    ((), "then lower your left arm", "lower(self,left_arm)"),
+    ((), "next, crouch", "crouch(self)"),
+    ((), "after that stand up", "standUp(self)"),
+    ((), "finally, put the cup on the table please", "placeOn(self,cup,table)"),
+    ((), "now pick up the knife", "pickUp(self,knife)"),
+    ((), "never mind", "stopLearning(self)"),
+    ((), "stop teaching", "stopLearning(self)"),
+    ((), "that is all", "done(self)"),
+    ((), "No, that's it.", "done(self)"),
+    ((), "none", "done(self)"),
+]
+
+KNOWING = [
+    ((), "do you know how to pass me the knife?", "knowsHow(self,pass(self,brad,knife))"),
+    ((), "can you do a squat?", "knowsHow(self,squat(self))"),
+    ((), "are you able to pick up the cup?", "knowsHow(self,pickUp(self,cup))"),
+    ((), "do you know how to juggle", "knowsHow(self,juggle(self))"),
+    ((), "forget how to do a squat", "forgetAction(self,squat)"),
+    ((), "please forget how to hand me the knife", "forgetAction(self,handOver)"),
+    ((), "hello", "greet(self)"),
+    ((), "Hi Nao!", "greet(self)"),
+    ((), "good morning", "greet(self)"),
+    ((), "thank you", "thank(self)"),
+    ((), "thanks a lot, robot", "thank(self)"),
+    ((), "Show me the knife.", "show(self,brad,knife)"),
+    ((), "hold the cup", "hold(self,cup)"),
+]
+
+DIFFERENCES = [
+    ((), "offer me the mug is like pass me the mug", "likeAction(self,offer(self,brad,mug),pass(self,brad,mug))"),
+    ((), "Bring Andy the cup is just like passing Andy the cup.",
+     "likeAction(self,bring(self,andy,cup),pass(self,andy,cup))"),
+    ((), "offer me the mug is like pass me the mug without release the mug",
+     "modifyAction(offer(self,brad,mug),pass(self,brad,mug),remove(releaseObj(self,mug)),step())"),
+    ((), "hand over the cup to me is like pass me the cup but move the cup down instead of up",
+     "modifyAction(handOver(self,brad,cup),pass(self,brad,cup),replace(moveObj(self,cup,down),moveObj(self,cup,up)),step())"),
+    ((), "present the ball to andy is like pass andy the ball without releasing it",
+     "modifyAction(present(self,andy,ball),pass(self,andy,ball),remove(releaseObj(self,ball)),step())"),
+    (("offer me the mug is like pass me the mug",), "offer andy the knife", "offer(self,andy,knife)"),
+]
+
+DIARC_CONDITIONS = [
+    ((), "add pre condition sees the knife to pickup the knife",
+     "modifyAction(pickUp(self,knife),insert(see(self,knife)),pre-condition())"),
+    ((), "add pre-condition you see the knife to pick up the knife",
+     "modifyAction(pickUp(self,knife),insert(see(self,knife)),pre-condition())"),
+    ((), "add overall condition holding the knife to pass me the knife",
+     "modifyAction(pass(self,brad,knife),insert(holding(self,knife)),operating-condition())"),
+    ((), "add success effect you are holding the cup to pick up the cup",
+     "modifyAction(pickUp(self,cup),insert(holding(self,cup)),post-condition(success))"),
+    ((), "add failure effect the cup is on the table to pick up the cup",
+     "modifyAction(pickUp(self,cup),insert(on(cup,table)),post-condition(failure))"),
+    ((), "remove success effect holding the knife from pick up the knife",
+     "modifyAction(pickUp(self,knife),remove(holding(self,knife)),post-condition(success))"),
+    ((), "remove pre condition sees the knife to pickup the knife",
+     "modifyAction(pickUp(self,knife),remove(see(self,knife)),pre-condition())"),
+]
+
+ROWS = (PAPER + COMMANDS + DESCRIBE + LEARN + STEPS + CONDITIONS + LIKE + QUESTIONS + TEACHING + KNOWING
+        + DIFFERENCES + DIARC_CONDITIONS)
 
 
 @pytest.mark.parametrize("before,text,expected", ROWS, ids=[r[1][:60] for r in ROWS])
