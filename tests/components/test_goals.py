@@ -178,3 +178,41 @@ def test_goal_manager_without_a_sequencer_says_so(bus, db_dir):
     with started(bus, ActionDB(db_dir), GoalManager()):
         r = submit(bus, "pass(self,brad,knife)")
         assert r.justification == P("cannot(pass(self,brad,knife),because(notResponding(sequencer)))")
+
+
+def test_a_lesson_records_the_orders_that_succeed_and_teaches_them_at_its_end(bus, parts, body):
+    assert submit(bus, "beginLearning(self,fetch(self,knife))").ok
+    assert submit(bus, "findObj(self,knife)").reply["lesson"] == {"goal": "fetch(self,knife)", "recorded": 1}
+    failed = submit(bus, "findObj(self,fork)")                       # the body cannot see the fork
+    assert not failed.ok and failed.reply["lesson"]["recorded"] is None
+    assert submit(bus, "graspObj(self,knife)").reply["lesson"]["recorded"] == 2
+    assert submit(bus, "describeAction(self,fetch(self,knife))").status == "failed"    # nothing stored yet
+    done = submit(bus, "endLearning(self,fetch(self,knife))")
+    assert done.ok and done.reply["name"] == "fetch" and done.reply["decision"] == "create"
+    steps = ask(bus, "actiondb", "lookup", {"name": "fetch"}).body["script"]["steps"]
+    assert steps == ["findObj(?act,?obj)", "graspObj(?act,?obj)"]
+    assert submit(bus, "endLearning(self,fetch(self,knife))").reason == P("notLearning")
+
+
+def test_the_differences_are_checked_one_by_one_and_stored_at_once(bus, parts):
+    asked = submit(bus, "likeAction(self,offer(self,brad,mug),pass(self,brad,mug))")
+    assert asked.ok and asked.justification == P("asked(differences(offer(self,brad,mug)))")
+    assert asked.reply["session"] == {"differences": ["offer(self,brad,mug)", "pass(self,brad,mug)"]}
+    assert submit(bus, "modifyAction(offer(self,brad,mug),remove(releaseObj(self,mug)),step())").ok
+    wrong = submit(bus, "modifyAction(offer(self,brad,mug),remove(crouch(self)),step())")
+    assert wrong.status == "failed" and wrong.reply["error"] == "NoMatchError"
+    assert not ask(bus, "actiondb", "lookup", {"name": "offer"}).body.get("found")       # nothing half-stored
+    done = submit(bus, "done(self)")
+    assert done.ok and done.reply["name"] == "offer" and "session" not in done.reply
+    steps = ask(bus, "actiondb", "lookup", {"name": "offer"}).body["script"]["steps"]
+    assert steps == ["findObj(?act1,?obj)", "graspObj(?act1,?obj)", "moveObj(?act1,?obj,up)",
+                     "moveObj(?act1,?obj,forward)"]
+
+
+def test_another_speakers_order_drops_a_lesson_and_the_teacher_is_told(bus, parts):
+    assert submit(bus, "beginLearning(self,nod(self))").ok
+    assert submit(bus, "findObj(self,knife)").ok
+    ask(bus, "goals", "submit", {"goal": "findObj(self,knife)", "speaker": "andy"}, timeout=30)
+    told = submit(bus, "listActions(self)")
+    assert told.reply["lapsed"] == [{"kind": "lesson", "goal": "nod(self)", "why": "speaker:andy"}]
+    assert "lapsed" not in submit(bus, "listActions(self)").reply
