@@ -304,16 +304,7 @@ class Conversation:
                                "primitive": bool(found.get("primitive")), "why": found.get("why", "")})
 
     def _forget(self, goal: Compound, rec: "Goal"):
-        _, what = self._args(goal, (2,))
-        name = what.name if type(what) is Const else getattr(what, "functor", None)
-        if name is None:
-            raise MessageError(f"forgetAction needs the name of an action, found {what}")
-        try:
-            out = dict(self._call(V.ACTIONDB, "forget", {"name": name, "meta": rec.meta()}))
-        except MinidiarcError as e:
-            return self._fail(goal, e, V.ACTIONDB, name)
-        self.last_change = {"goal": str(goal), "outcome": out}
-        return self._ok(goal, out)
+        return self._named_change(goal, rec, "forget")
 
     def _greet(self, goal: Compound, rec: "Goal"):
         return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name()})
@@ -387,12 +378,17 @@ class Conversation:
         return self._ok(goal, out)
 
     def _use_old(self, goal: Compound, rec: "Goal"):
+        return self._named_change(goal, rec, "use_version")
+
+    def _named_change(self, goal: Compound, rec: "Goal", request: str):
+        """A change of the action database's versions of one name (``GOAL(self,NAME)``): forget it, go
+        back to an old version."""
         _, what = self._args(goal, (2,))
         name = what.name if type(what) is Const else getattr(what, "functor", None)
         if name is None:
-            raise MessageError(f"useOldVersion needs the name of an action, found {what}")
+            raise MessageError(f"{goal.functor} needs the name of an action, found {what}")
         try:
-            out = dict(self._call(V.ACTIONDB, "use_version", {"name": name, "meta": rec.meta()}))
+            out = dict(self._call(V.ACTIONDB, request, {"name": name, "meta": rec.meta()}))
         except MinidiarcError as e:
             return self._fail(goal, e, V.ACTIONDB, name)
         if not out.get("unchanged"):
