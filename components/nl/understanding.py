@@ -21,6 +21,7 @@ from typing import Callable, Iterable
 import lark
 from lark import Token, Tree
 from lark.lexer import Lexer
+from lark.visitors import Interpreter
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.modification import (ConditionLocation, Insert, Modification, Remove, Replace,
@@ -250,8 +251,9 @@ class _Loc:
 _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "failure": "failure"}
 
 
-class _Reading:
-    """One utterance's parse tree turned into its goal predicate (explicit table of rules, no magic)."""
+class _Reading(Interpreter):
+    """One utterance's parse tree turned into its goal predicate: a method per alternative of the start
+    rule, visited top-down (the context decides how a clause reads, so no bottom-up transformer)."""
 
     def __init__(self, u: Understander, text: str, toks: list[Tok], ctx: DialogueContext, speaker: str):
         self.u, self.text, self.toks, self.ctx, self.speaker = u, text, toks, ctx, speaker
@@ -310,22 +312,18 @@ class _Reading:
 
     # the start ------------------------------------------------------------------------------------
 
-    _HANDLERS = {
-        "instruction": "instruction", "describe": "describe", "learn": "learn",
-        "teach": "teach", "taught": "taught", "knowhow": "knowhow", "forget": "forget",
-        "cond_add": "cond_top", "cond_del": "cond_top", "like_bare": "like_bare",
-        "modify_when": "modify_when", "modify_when_loc": "modify_when_loc",
-        "modify_after": "modify_after", "modify_explicit": "modify_explicit",
-        "condition": "condition", "condition_after": "condition",
-        "like": "like", "query_wh": "query_wh", "query_yn": "query_yn",
-        "undo_to": "undo_to", "use_old": "use_old",
-    }
-    """The start rule's alternatives -> the method reading each (names, so no bound methods are made
-    per utterance)."""
-
     def start(self, tree: Tree) -> Compound:
-        node = tree.children[0]
-        return getattr(self, self._HANDLERS[node.data])(node)
+        """The start rule's alternative, read by the method of its name (lark's ``Interpreter.visit``)."""
+        return self.visit(tree.children[0])
+
+    def condition_after(self, node: Tree) -> Compound:
+        return self.condition(node)               # the state said first reads the same
+
+    def cond_add(self, node: Tree) -> Compound:
+        return self.cond_top(node)
+
+    def cond_del(self, node: Tree) -> Compound:
+        return self.cond_top(node)
 
     def instruction(self, node: Tree) -> Compound:
         """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
