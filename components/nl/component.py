@@ -70,6 +70,8 @@ class Language(Component):
         self._contexts: dict[str, DialogueContext] = {}
         self._lock = threading.Lock()
         self._phrasing_stale = True
+        self._speech: dict[tuple, Lexicon] = {}
+        """Lexicons extended with a dialogue's own words, by (lexicon, words): made once, not per reply."""
 
     # --- the words of the robot's skills ------------------------------------------------------------
 
@@ -233,9 +235,19 @@ class Language(Component):
         lex = self.lexicon
         if ctx is None:
             return lex
-        extra = {n: action_entry(a) for n, a in {**ctx.guesses, **ctx.learned.actions}.items()
-                 if n not in lex.actions}
-        return lex.extended(actions=extra) if extra else lex
+        extra = {n: a for n, a in {**ctx.guesses, **ctx.learned.actions}.items() if n not in lex.actions}
+        if not extra:
+            return lex
+        key = (lex, tuple(sorted(extra.items(), key=lambda item: item[0])))
+        with self._lock:
+            hit = self._speech.get(key)
+        if hit is None:
+            hit = lex.extended(actions={n: action_entry(a) for n, a in extra.items()})
+            with self._lock:
+                if len(self._speech) >= 32:
+                    self._speech.clear()
+                self._speech[key] = hit
+        return hit
 
     def render_success(self, goal: Compound, justification, reply: dict[str, Any], speaker: str,
                        ctx: DialogueContext | None = None) -> str:

@@ -190,9 +190,9 @@ def garbage_request(draw):
 
 
 KINDS = {  # the kinds each component accepts (checked against ping below)
-    "actiondb": ["announce", "by_effect", "catalog", "commit", "history", "list", "lookup", "ping", "primitives",
-                 "undo", "use_version", "versions"],
-    "modifier": ["learn", "modify", "ping"],
+    "actiondb": ["announce", "by_effect", "catalog", "commit", "forget", "history", "list", "lookup", "ping",
+                 "primitives", "undo", "use_version", "versions"],
+    "modifier": ["learn", "like", "modify", "ping"],
     "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "submit"],
     "sequencer": ["cancel", "ping", "run"],
     "body": ["cancel", "configure", "facts", "holds", "info", "inject", "perform", "ping", "reset", "snapshot"],
