@@ -157,6 +157,8 @@ class Language(Component):
         reply = dict(result.get("reply") or {})
         ok = status == V.Status.SUCCEEDED.value
         session = reply.get("session") or {}
+        lost = lost_sessions(ctx.session, session, goal, reply)
+        ctx.session = session
         ctx.differences = tuple(parse_term(g) for g in session["differences"]) if session.get("differences") \
             else None
         if ok and (goal.functor in V.ADMIN_GOALS or goal.functor in (V.ANSWER, V.DONE)):
@@ -167,6 +169,8 @@ class Language(Component):
             words = self.render_failure(goal, justification, reply, speaker, status, ctx)
             if justification is not None:
                 ctx.note_failure(justification)
+        if lost:                      # the goal manager no longer has them (it was restarted)
+            reply = {**reply, "lapsed": [*(reply.get("lapsed") or ()), *lost]}
         if reply.get("lapsed"):
             words = f"{lapsed_lesson(reply['lapsed'], speaker, self.lexicon_for(ctx))} {words}"
         if (reply.get("lesson") or {}).get("recorded") is None and "recorded" in (reply.get("lesson") or {}):
@@ -367,6 +371,20 @@ def nearest(wanted: Compound, steps: list[Compound]) -> Compound | None:
     scored = [(difflib.SequenceMatcher(None, str(s), str(wanted)).ratio(), i) for i, s in enumerate(steps)]
     best = max(scored, default=None)
     return steps[best[1]] if best is not None and best[0] >= 0.6 else None
+
+
+def lost_sessions(before: dict, now: dict, goal: Compound, reply: dict) -> list[dict]:
+    """Lessons and differences the goal manager had for the speaker at their last turn and has no more,
+    though nothing closed or dropped them (a goal manager that crashed and came back): to be said."""
+    if goal.functor in (V.END_LEARNING, V.STOP_LEARNING, V.DONE, V.ANSWER) or not before:
+        return []
+    told = {lapse.get("goal") for lapse in reply.get("lapsed") or ()}
+    lost = [{"kind": "lesson", "goal": g, "why": "lost"} for g in before.get("learning", ())
+            if g not in now.get("learning", ()) and g not in told]
+    if before.get("differences") and before["differences"] != now.get("differences") \
+            and before["differences"][0] not in told:
+        lost.append({"kind": "differences", "goal": before["differences"][0], "why": "lost"})
+    return lost
 
 
 def new_action_name(goal: Compound) -> str | None:

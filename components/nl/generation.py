@@ -700,7 +700,7 @@ def lesson_said(kind: str, reply: dict, speaker: str, lexicon: Lexicon | None = 
 
 
 _WHY_LAPSED = {"cancelled": "you stopped me", "idle": "it was left unfinished for too long",
-               "interrupted": "you went on to something else"}
+               "interrupted": "you went on to something else", "lost": "my goal manager was restarted"}
 
 
 def lapsed_lesson(lapsed: list[dict], speaker: str, lexicon: Lexicon | None = None) -> str:

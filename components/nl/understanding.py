@@ -54,6 +54,8 @@ class DialogueContext:
     scripts: ScriptLookup | None = None
     guesses: dict[str, Action] = field(default_factory=dict)
     """How actions nobody taught were said ("show me the knife"), to say that the robot does not know them."""
+    session: dict = field(default_factory=dict)
+    """What the goal manager said was open for this speaker at the last turn (lessons, differences)."""
     differences: tuple[Compound, Compound] | None = None
     """(new, base) while the differences of "new is like base" are asked for: a change said alone is to new."""
 
