@@ -139,6 +139,10 @@ class Understander:
             arity=ctx.arity, spans=spans)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
+        if len(toks) > MAX_TOKENS:
+            raise NotUnderstoodError(text, f"Sorry, I don't understand: what begins '{said(toks[:6], text)}' is too "
+                                           f"long for one instruction; say it in shorter sentences.",
+                                     toks[MAX_TOKENS].text, toks[MAX_TOKENS].pos)
         reading = _Reading(self, text, toks, ctx, speaker)
         try:
             tree = _lark_parse(toks)
@@ -214,6 +218,10 @@ class Understander:
         toks = self.tokenizer.tokenize(text, "brad", last_object=Const("knife"), last_agent=Const("andy"))[0]
         return _PARSER.parse(_stream(toks))
 
+
+MAX_TOKENS = 200
+"""The most words (after fillers and names are read) one utterance is parsed with: a person's instruction is
+far shorter, and refusing a longer one at once keeps understanding fast whatever is pasted in."""
 
 MAX_REASON = 400
 """The longest reply to an utterance not understood: the words quoted from a very long utterance are
