@@ -31,14 +31,18 @@ turns:
   - say: "Finally release the knife."
     goal: "releaseObj(self,knife)"
     reply: "^Ok\\.$"
+  - say: "Then I will grab it."                     # the teacher's own step: recorded, not performed
+    goal: "graspObj(brad,knife)"
+    reply: "^Ok\\.$"
   - say: "That's how you serve me the knife."
     goal: "endLearning(self,serve(self,brad,knife))"
     reply: "^Ok\\. Now I know how to serve you the knife\\.$"
     script:
       name: serve
       params: [{act: agent}, {act2: agent}, {obj: object}]
-      steps: ["fetch(?act,?obj)", "moveObj(?act,?obj,toward(?act2))", "releaseObj(?act,?obj)"]
+      steps: ["fetch(?act,?obj)", "moveObj(?act,?obj,toward(?act2))", "releaseObj(?act,?obj)",
+              "graspObj(?act2,?obj)"]
   - say: "Describe how to serve me the knife."
-    reply: "^To serve you the knife, I fetch it, I move it toward you, and I release it\\.$"
+    reply: "^To serve you the knife, I fetch it, I move it toward you, I release it, and you grab it\\.$"
   - say: "That is how you serve me the knife."
     reply: "^I was not learning anything"

@@ -89,6 +89,17 @@ class Conversation:
             for other in self.sessions.speakers() - {speaker}:
                 self.sessions.drop(other, f"speaker:{speaker}")
 
+    def observed(self, rec: "Goal") -> dict | None:
+        """A step someone else does, said in a lesson ("I will grab it"): recorded as a step of the skill
+        taught, not performed by the robot; the reply, or None when this is no such step."""
+        lesson = self.sessions.lesson(rec.speaker)
+        goal = rec.goal
+        if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF:
+            return None
+        lesson.steps.append(goal)
+        lesson.touched = time.monotonic()
+        return {"lesson": {"goal": str(lesson.goal), "recorded": len(lesson.steps), "observed": True}}
+
     def interrupted(self, why: str) -> None:
         """Every open lesson and list of differences lapses (the running goals were cancelled)."""
         for speaker in self.sessions.speakers():
@@ -103,7 +114,7 @@ class Conversation:
         """Every goal, as it finishes: an order performed in a lesson becomes its next step; the reply says
         what lapsed since the speaker's last turn, and what is open (for reading the next utterance)."""
         lesson = self.sessions.lesson(rec.speaker)
-        if lesson is not None and not is_conversational(rec.goal) and rec.plan is None:
+        if lesson is not None and not is_conversational(rec.goal) and rec.plan is None and "lesson" not in rec.reply:
             if rec.status is V.Status.SUCCEEDED:
                 lesson.steps.append(rec.goal)
                 lesson.touched = time.monotonic()

@@ -161,8 +161,11 @@ class GoalManager(Component):
             while len(self._goals) > KEEP:
                 self._goals.pop(next(iter(self._goals)))
         self._status(rec)
+        observed = None if is_conversational(goal) else self.conversation.observed(rec)
         if is_conversational(goal):
             self._finish(rec, *self.conversation.answer(rec))
+        elif observed is not None:           # someone else's step in a lesson: recorded, not performed
+            self._finish(rec, V.Status.SUCCEEDED, V.succeeded(goal), observed)
         else:
             self._queue.put(rec)
         if not wait:

@@ -326,6 +326,13 @@ class _Reading(Interpreter):
         """The start rule's alternative, read by the method of its name (lark's ``Interpreter.visit``)."""
         return self.visit(tree.children[0])
 
+    def person_step(self, node: Tree) -> Compound:
+        """"I will grab it": a step the speaker does (in a lesson, a step of the skill taught)."""
+        words = [t for t in self.tokens(node) if t.type == "WORD"]
+        if words and words[0].value not in ("will", "can", "shall", "then", "now", "also", "must", "should"):
+            raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
+        return self.goal(self.trees(node)[0], Const(self.speaker))
+
     def condition_after(self, node: Tree) -> Compound:
         return self.condition(node)               # the state said first reads the same
 
