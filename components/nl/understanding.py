@@ -346,11 +346,15 @@ class _Reading(Interpreter):
         """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
         tree = self.trees(node)[0]
         said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
-        if tree.data == "ins" and not said_how:
+        if tree.data == "ins" and not said_how and (self.ctx.differences is None or self.sub(tree, "seq") is None):
             return self.step(next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused")))
         if self.ctx.differences is not None:
-            new, _ = self.ctx.differences
-            return self.instr(new, tree, None, base=None)
+            new, base = self.ctx.differences
+            seq = self.sub(tree, "seq")
+            loc = None
+            if seq is not None:                # "first, locate me": at the start of the new script
+                loc = _Loc("start" if self.tokens(seq)[0].type == "START_LOC" else "end")
+            return self.instr(new, tree, loc, base=None, where=base)
         raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; which "
                         f"action do you mean? Say 'when you ...'.")
 
@@ -556,8 +560,10 @@ class _Reading(Interpreter):
             return _Loc("before", self.clause(self.trees(tree)[0]))
         return _Loc("start" if tree.data == "loc_start" else "end")
 
-    def instr(self, target: Compound, tree: Tree, loc: _Loc | None, base: Compound | None) -> Compound:
-        """ins / rem / rep_with / rep_instead / rep_instead_first under ``target``."""
+    def instr(self, target: Compound, tree: Tree, loc: _Loc | None, base: Compound | None,
+              where: Compound | None = None) -> Compound:
+        """ins / rem / rep_with / rep_instead / rep_instead_first under ``target``; ``where`` is the stored
+        script whose first step "at the start" means, when not the target's (a new one not stored yet)."""
         steps = [t for t in self.trees(tree) if t.data in ("step_self", "step_caused", "step_ing")]
         locs = [t for t in self.trees(tree) if t.data.startswith("loc_")]
         if locs:
@@ -577,7 +583,7 @@ class _Reading(Interpreter):
                                                   if t.data == "item"]))
         else:                                               # rep_instead_first
             op = Replace(self.step(steps[1]), self.step(steps[0]))
-        location = self.location(op, loc, base or target)
+        location = self.location(op, loc, where or base or target)
         mod = Modification(target, op, location, base)
         return mod.to_term()
 
