@@ -268,7 +268,8 @@ class Language(Component):
                 return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
             return say_outcome(reply, speaker, lex) if "decision" in reply else "Ok."
         if kind == V.KNOWS_HOW:
-            return knows_how(parse_term(reply["goal"]), bool(reply.get("knows")), speaker, lex)
+            return knows_how(parse_term(reply["goal"]), bool(reply.get("knows")), speaker, lex,
+                             primitive=bool(reply.get("primitive")), known=bool(reply.get("known")))
         if kind == V.FORGET:
             return f"Ok. {said_restore(reply, lex)}"
         if kind == V.GREET:

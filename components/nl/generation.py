@@ -726,9 +726,17 @@ def lapsed_lesson(lapsed: list[dict], speaker: str, lexicon: Lexicon | None = No
     return " ".join(out)
 
 
-def knows_how(goal: Compound, knows: bool, speaker: str, lexicon: Lexicon | None = None) -> str:
+def knows_how(goal: Compound, knows: bool, speaker: str, lexicon: Lexicon | None = None, *,
+              primitive: bool = False, known: bool = False) -> str:
+    """The answer to "do you know how to X" / "can you X": yes, or no and why."""
     v = robot_voice(speaker, lexicon)
-    return f"Yes, I know how to {v.vp(goal)}." if knows else f"No, I do not know how to {v.vp(goal)}."
+    if knows:
+        return f"Yes, I know how to {v.vp(goal)}."
+    if primitive:
+        return f"No, I cannot {v.vp(goal)}: my body has no way to {bare_name(goal.functor, v.lexicon)}."
+    if known:
+        return f"No, I know how to {bare_name(goal.functor, v.lexicon)}, but not with those things."
+    return f"No, I do not know how to {v.vp(goal)}."
 
 
 def _speaker_name(speaker: str, lexicon: Lexicon | None) -> str:
