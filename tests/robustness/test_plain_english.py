@@ -132,4 +132,5 @@ def test_lessons_and_questions_are_said_plainly():
                                     {"kind": "differences", "goal": "offer(self,brad,mug)", "why": why}], "brad"))
     for goal in GOALS[:5]:
         for knows in (True, False):
-            assert_plain(knows_how(P(goal), knows, "brad"))
+            for primitive, known in ((False, False), (True, False), (False, True)):
+                assert_plain(knows_how(P(goal), knows, "brad", primitive=primitive, known=known))
