@@ -47,3 +47,12 @@ def test_a_taught_verb_is_said_back_in_its_words_not_as_a_generic_action(bus, db
     with robot(bus, db_dir, roles=Roles({"brad": "supervisor"}, "user")):
         assert hear(bus, "Nod.")["goal"] == "nod(self)"
         assert hear(bus, "Describe how to nod.")["text"] == "To nod I raise my head and I lower my head."
+
+
+def test_a_verb_taught_in_one_sentence_is_stored_with_its_words(bus, db_dir):
+    with robot(bus, db_dir):
+        reply = hear(bus, "To wiggle the cup, pick it up and put it on the plate.")
+        assert reply["ok"] and reply["text"] == "Ok. Now I know how to wiggle the cup.", reply["text"]
+    with robot(bus, db_dir):
+        assert hear(bus, "Wiggle the fork.")["goal"] == "wiggle(self,fork)"
+        assert current(bus, "wiggle").say == ("wiggle {obj}",)
