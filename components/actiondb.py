@@ -37,6 +37,7 @@ Requests (body fields; replies):
 ``undo``       ``name`` (optional: else the last change of any name)   ``kind``, ``name``, ``undone`` (the record),
                                                                        ``version`` (null: forgotten), ``forgotten``,
                                                                        ``script``, ``before``
+``meet``       ``names`` (people met: agents from now on)                ``added``
 ``forget``     ``name``                                                 ``kind``, ``name``, ``forgotten``, ``before``
 ``use_version````name``, ``number`` (optional: the one before)         ``kind``, ``name``, ``version``, ``script``,
                                                                        ``before``
@@ -68,7 +69,7 @@ from minidiarc.agent.errors import MessageError, MinidiarcError, NotFoundError, 
 from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript, Param
 from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path
-from minidiarc.agent.terms import Compound, Term, Var
+from minidiarc.agent.terms import NAME_RE, Compound, Term, Var
 from minidiarc.agent.types import TypeSystem
 from minidiarc.agent.vocabulary import ACTIONDB, BODY
 
@@ -204,7 +205,7 @@ class ActionDB(Component):
     def requests(self):
         return {"lookup": self.lookup, "by_effect": self.by_effect, "list": self.list,
                 "versions": self.versions, "history": self.history, "catalog": self.catalog,
-                "commit": self.commit, "undo": self.undo, "forget": self.forget, "use_version": self.use_version,
+                "commit": self.commit, "undo": self.undo, "forget": self.forget, "meet": self.meet, "use_version": self.use_version,
                 "primitives": self.primitives, "announce": self.announce}
 
     def subscriptions(self):
@@ -438,6 +439,18 @@ class ActionDB(Component):
         return {"kind": "undo", "name": target, "undone": _jsonable(last), "version": number,
                 "forgotten": version is None, "script": codec.to_dict(version.script) if version else None,
                 "before": codec.to_dict(previous.script) if previous is not None else None}
+
+    def meet(self, msg: Message):
+        """People met while the robot runs (a new speaker): known as agents from now on; the store's own
+        constants are never retyped."""
+        names = msg.field("names", list, [])
+        if not all(isinstance(n, str) and n and NAME_RE.match(n) and n == n.lower() for n in names):
+            raise MessageError(f"meet: names must be lower-case names, found {names!r}")
+        with self._lock:
+            new = {n: "agent" for n in names if n not in self.store.types.constants}
+            if new:
+                self.store.types = self.store.types.with_constants(new)
+        return {"added": sorted(new)}
 
     def forget(self, msg: Message):
         """Forget a script ("forget how to nod"): lookups find it no more; its history stays, and an undo

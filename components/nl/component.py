@@ -101,6 +101,10 @@ class Language(Component):
             with self._lock:
                 self._base = self._base.extended(constants={speaker: "agent"})
                 self._phrasing_stale = True
+            try:                              # and the action database types them as agents too
+                self.call(V.ACTIONDB, "meet", {"names": [speaker]}, timeout=2.0)
+            except MinidiarcError as e:
+                log.info("nl: the action database did not meet %s (%s)", speaker, e)
 
     def requests(self):
         return {"hear": self.hear, "parse": self.parse}

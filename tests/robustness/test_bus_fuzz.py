@@ -190,8 +190,8 @@ def garbage_request(draw):
 
 
 KINDS = {  # the kinds each component accepts (checked against ping below)
-    "actiondb": ["announce", "by_effect", "catalog", "commit", "forget", "history", "list", "lookup", "ping",
-                 "primitives", "undo", "use_version", "versions"],
+    "actiondb": ["announce", "by_effect", "catalog", "commit", "forget", "history", "list", "lookup", "meet",
+                 "ping", "primitives", "undo", "use_version", "versions"],
     "modifier": ["learn", "like", "modify", "ping"],
     "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "submit"],
     "sequencer": ["cancel", "ping", "run"],

@@ -56,3 +56,11 @@ def test_a_verb_taught_in_one_sentence_is_stored_with_its_words(bus, db_dir):
     with robot(bus, db_dir):
         assert hear(bus, "Wiggle the fork.")["goal"] == "wiggle(self,fork)"
         assert current(bus, "wiggle").say == ("wiggle {obj}",)
+
+
+def test_a_speaker_nobody_listed_is_known_by_name_from_their_first_words(bus, db_dir):
+    with robot(bus, db_dir):
+        assert hear(bus, "Pass me the knife.", "zelda")["goal"] == "pass(self,zelda,knife)"
+        reply = hear(bus, "Pass the cup to zelda.")
+        assert reply["ok"] and reply["goal"] == "pass(self,zelda,cup)", reply["text"]
+        assert hear(bus, "Hello.", "zelda")["text"] == "Hello, Zelda."
