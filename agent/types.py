@@ -106,6 +106,12 @@ class TypeSystem:
                 raise ArgumentTypeError(str(term), i, str(a), want, got, where)
         return fn.result
 
+    def with_constants(self, extra: Mapping[str, str]) -> "TypeSystem":
+        """A copy that also knows ``extra`` constants (people met at run time, a transcript's speakers)."""
+        merged = dict(self.constants)
+        merged.update(extra)
+        return TypeSystem(self.parents, merged, self.functions, self.predicates)
+
     # --- files ----------------------------------------------------------------------------------
 
     def to_dict(self) -> dict:

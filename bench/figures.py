@@ -9,7 +9,7 @@ measured is a :class:`Figure` with ``value=None`` and the reason in ``note`` —
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Literal
 
 from .stats import Summary

@@ -37,6 +37,8 @@ Requests (body fields; replies):
 ``undo``       ``name`` (optional: else the last change of any name)   ``kind``, ``name``, ``undone`` (the record),
                                                                        ``version`` (null: forgotten), ``forgotten``,
                                                                        ``script``, ``before``
+``meet``       ``names`` (people met: agents from now on)                ``added``
+``forget``     ``name``                                                 ``kind``, ``name``, ``forgotten``, ``before``
 ``use_version````name``, ``number`` (optional: the one before)         ``kind``, ``name``, ``version``, ``script``,
                                                                        ``before``
 ``primitives`` --                                                      ``declared``, ``announced``, ``performable``
@@ -67,7 +69,7 @@ from minidiarc.agent.errors import MessageError, MinidiarcError, NotFoundError, 
 from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript, Param
 from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path, with_new_version
-from minidiarc.agent.terms import Compound, Term, Var
+from minidiarc.agent.terms import NAME_RE, Compound, Term, Var
 from minidiarc.agent.types import TypeSystem
 from minidiarc.agent.vocabulary import ACTIONDB, BODY
 
@@ -156,9 +158,11 @@ class ActionDB(Component):
     name = ACTIONDB
     workers = 4
 
-    def __init__(self, db: str | Path, name: str | None = None, body: str = BODY):
+    def __init__(self, db: str | Path, name: str | None = None, body: str = BODY, people=()):
         super().__init__(name)
         self.db = Path(db)
+        self.people = tuple(people)
+        """Names of persons the robot meets (its scene, roles, speakers): agents, besides the store's types."""
         self.body_name = body
         self.store: ScriptStore | None = None
         self._lock = threading.RLock()          # one writer at a time; readers see whole changes
@@ -170,6 +174,9 @@ class ActionDB(Component):
 
     def setup(self) -> None:
         self.store = ScriptStore.open(self.db)
+        new = {p: "agent" for p in self.people if p not in self.store.types.constants}
+        if new:
+            self.store.types = self.store.types.with_constants(new)
 
     def teardown(self) -> None:
         if self.store is not None:
@@ -194,7 +201,7 @@ class ActionDB(Component):
     def requests(self):
         return {"lookup": self.lookup, "by_effect": self.by_effect, "list": self.list,
                 "versions": self.versions, "history": self.history, "catalog": self.catalog,
-                "commit": self.commit, "undo": self.undo, "use_version": self.use_version,
+                "commit": self.commit, "undo": self.undo, "forget": self.forget, "meet": self.meet, "use_version": self.use_version,
                 "primitives": self.primitives, "announce": self.announce}
 
     def subscriptions(self):
@@ -425,6 +432,34 @@ class ActionDB(Component):
         return {"kind": "undo", "name": target, "undone": _jsonable(last), "version": number,
                 "forgotten": version is None, "script": codec.to_dict(version.script) if version else None,
                 "before": codec.to_dict(previous.script) if previous is not None else None}
+
+    def meet(self, msg: Message):
+        """People met while the robot runs (a new speaker): known as agents from now on; the store's own
+        constants are never retyped."""
+        names = msg.field("names", list, [])
+        if not all(isinstance(n, str) and n and NAME_RE.match(n) and n == n.lower() for n in names):
+            raise MessageError(f"meet: names must be lower-case names, found {names!r}")
+        with self._lock:
+            new = {n: "agent" for n in names if n not in self.store.types.constants}
+            if new:
+                self.store.types = self.store.types.with_constants(new)
+        return {"added": sorted(new)}
+
+    def forget(self, msg: Message):
+        """Forget a script ("forget how to nod"): lookups find it no more; its history stays, and an undo
+        brings it back."""
+        name = _name(msg)
+        with self._lock:
+            store = self.store
+            if name not in store:
+                raise NotFoundError(f"no script named {name!r}")
+            previous = store.current(name)
+            if previous.script.primitive:
+                raise StoreError(f"{name} is a basic action of the body; it cannot be forgotten")
+            store.restore(name, [], {"forget": True, **_caller_meta(msg)})
+        self._changed(name, 0, "restore", {"forget": True})
+        return {"kind": "forget", "name": name, "version": None, "forgotten": True, "script": None,
+                "before": codec.to_dict(previous.script)}
 
     def use_version(self, msg: Message):
         name = _name(msg)

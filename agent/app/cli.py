@@ -181,7 +181,7 @@ def _up_team(args) -> int:
 
 
 def _component_host(args) -> int:
-    from minidiarc.agent.app.team import HOSTS, load_team, serve_host
+    from minidiarc.agent.app.team import load_team, serve_host
     if not args.team:
         return fail(f"the component {args.name} is a team's: give --team FILE")
     if bool(args.connect) == bool(args.zenoh_config):
@@ -343,8 +343,10 @@ def _play(args, json_out) -> int:
         def open_session(t=t):
             if t.team is not None:
                 return _open_team_transcript(t, args.processes)
+            speakers = {t.speaker} | {turn.speaker for turn in t.turns if turn.speaker}
             return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
-                                 processes=args.processes, fresh=True, roles=t.roles or None)
+                                 processes=args.processes, fresh=True, roles=t.roles or None,
+                                 people=sorted(s for s in speakers if s))
         snapshots = Path(args.snapshots) if args.snapshots else None
         result = play(t, open_session, snapshots)
         results.append(result)
@@ -378,6 +380,18 @@ def _open_repl_team(args):
     return TeamDialogue.open(load_team(args.team), db=args.db, processes=args.processes)
 
 
+def seed_store(db: Path) -> int:
+    """A missing or empty store directory is created and given the shipped scripts (a first run); the
+    number of scripts given, 0 when it already held a store."""
+    from minidiarc.agent.store import copy_store, shipped_db_path
+    if db.exists() and not db.is_dir():
+        raise MinidiarcError(f"{db} is a file, not a store directory")
+    if db.is_dir() and (any(db.glob("*.yaml")) or (db / ".minidiarc").exists()):
+        return 0
+    copy_store(shipped_db_path(), db)
+    return len([p for p in db.glob("*.yaml") if p.stem != "types"])
+
+
 def cmd_repl(args) -> int:
     import signal
     from minidiarc.agent.app.dialogue import Dialogue
@@ -385,6 +399,10 @@ def cmd_repl(args) -> int:
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
+    if args.db is not None:
+        seeded = seed_store(Path(args.db))
+        if seeded:
+            print(f"{args.db} had no scripts: it now holds the robot's {seeded} shipped scripts.")
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         dialogue = _open_repl_team(args) if args.team else \

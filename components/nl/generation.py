@@ -1,262 +1,34 @@
-"""Generation: scripts, modifications, results and justifications in English, from the same lexicon.
+"""Generation: the speech acts — describing a script, confirming a change, explaining a failure, asking,
+offering, answering — each a sentence built from the phrases of :mod:`.voice`.
 
-Two voices: the robot's (``I`` is the robot, ``you`` the person it talks to) for descriptions,
-confirmations and explanations, and the person's (``I`` is the speaker, ``you`` the robot) for
-instructions, used to say a modification as the person would say it (:func:`say_modification`); what the
-person's voice says, :class:`~.understanding.Understander` understands back. A step is said by its
-action's first frame (or, when an object is a pronoun, the first frame where the pronoun reads well: "pick
-it up"); an object said again is "it" when it is the object mentioned last. Nothing here raises on an
-unknown predicate or reason: it is said as well as it can be.
+The robot's voice says descriptions, confirmations and explanations; the person's voice says a
+modification as the person would (:func:`say_modification`), and what it says,
+:class:`~.understanding.Understander` understands back. Nothing here raises on an unknown predicate or
+reason: it is said as well as it can be.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
 from typing import Iterable
 
 from minidiarc.agent.decision import Decision
-from minidiarc.agent.modification import (Insert, Modification, Remove,
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.modification import (Insert, Modification, Remove, Replace,
                                           StepLocation, parse_modification)
 from minidiarc.agent.operators import Change, ModResult
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, substitute
+from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, parse_term, substitute
 
-from .lexicon import Action, Lexicon, Slot, Template, name_words, shipped_lexicon
-from .tokens import NOT_SALIENT_AFTER
+from .lexicon import Lexicon, name_words, shipped_lexicon
+from minidiarc.agent.vocabulary import SELF
 
-SELF = Const("self")
-
-
-@dataclass
-class Voice:
-    """Who is "I" and who is "you", and what was said already (for pronouns)."""
-    me: Term
-    you: Term
-    lexicon: Lexicon
-    last_object: Term | None = None
-    robot: bool = True
-
-    # --- noun phrases -----------------------------------------------------------------------------
-
-    def np(self, t: Term, case: str = "object", actor: Term | None = None, salient: bool = True) -> str:
-        """A term as a noun phrase; case is "subject", "object" or "reflexive" (an argument of a generic)."""
-        if t == self.me:
-            return {"subject": "I", "object": "me", "reflexive": "me" if not self.robot else "myself"}[case]
-        if t == self.you:
-            if case == "reflexive" and self.you == SELF:
-                return "yourself"
-            return "you"
-        if type(t) is Compound:
-            if t.functor in self.lexicon.functions and len(t.args) == 1:
-                word = self.lexicon.functions[t.functor][0]
-                return f"{word} {self.np(t.args[0], 'object')}"
-            return str(t)
-        if type(t) is Var:
-            return "the " + " ".join(name_words(t.name))
-        typ = self.lexicon.type_of(t.name)
-        words = self.lexicon.constant_words(t.name)
-        if typ == "agent":
-            return words[:1].upper() + words[1:]
-        if typ == "object":
-            if self.last_object == t:
-                return "it"
-            if salient:
-                self.last_object = t
-            return "the " + words
-        if typ == "bodypart":
-            owner = actor if actor is not None else SELF
-            if owner == self.me:
-                return "my " + words
-            if owner == self.you:
-                return "your " + words
-            return "the " + words
-        if t.name in self.lexicon.actions:
-            return self.lexicon.actions[t.name].bare
-        return words
-
-    # --- verb phrases -----------------------------------------------------------------------------
-
-    def action(self, name: str) -> Action | None:
-        return self.lexicon.actions.get(name)
-
-    def vp(self, step: Compound, form: str = "base") -> str:
-        """The verb phrase of a step without its actor: "move it toward you"; form base / s / ing."""
-        action = self.action(step.functor)
-        if action is None or len(action.roles) != len(step.args):
-            return self.generic(step, form)
-        actor = step.args[0] if action.implied_actor else None
-        filler = {r: a for r, a in zip(action.roles, step.args)}
-        frame = self._frame(action, filler)
-        words = []
-        for k, item in enumerate(frame.spoken or frame.items):
-            if isinstance(item, Slot):
-                salient = not (words and words[-1] in NOT_SALIENT_AFTER)
-                words.append(self.np(filler[item.role], "object", actor, salient))
-            elif k == 0:
-                words.append(self.inflect(item, form))
-            else:
-                words.append(item)
-        return " ".join(words)
-
-    def _frame(self, action: Action, filler: dict):
-        """The first frame, unless an object said as "it" reads badly there ("pick up it")."""
-        def pronoun(role):
-            t = filler.get(role)
-            return t is not None and self.lexicon.type_of(getattr(t, "name", "")) == "object" and t == self.last_object
-
-        first = action.frames[0]
-        for frame in action.frames:
-            ok = True
-            for k, item in enumerate(frame.items):
-                if isinstance(item, Slot) and pronoun(item.role):
-                    nxt = frame.items[k + 1] if k + 1 < len(frame.items) else None
-                    if k != 1 or isinstance(nxt, Slot):
-                        ok = False
-            if ok:
-                return frame
-        return first
-
-    def generic(self, step: Compound, form: str) -> str:
-        """An action the lexicon has no frame for: "do action 0 with the ball, Andy and left"."""
-        head = f"{self.inflect('do', form)} {' '.join(name_words(step.functor))}"
-        if not step.args:
-            return head
-        return f"{head} with {join([self.np(a, 'reflexive') for a in step.args], oxford=False)}"
-
-    def inflect(self, verb: str, form: str) -> str:
-        if form == "s":
-            return self.lexicon.s_form(verb)
-        if form == "ing":
-            return self.lexicon.ing_form(verb)
-        return verb
-
-    def clause(self, step: Compound) -> str:
-        """The step as what its actor does: "I stand up", "you pass me the knife", "Andy moves it left"."""
-        actor = self.actor(step)
-        if actor is None or actor == self.me or actor == self.you:
-            subject = "I" if actor == self.me else "you"
-            if actor is None:
-                subject = "I" if self.me == SELF else "you"
-            return f"{subject} {self.vp(step, 'base')}"
-        return f"{self.np(actor, 'subject')} {self.vp(step, 's')}"
-
-    def order(self, step: Compound) -> str:
-        """The step as an order to the robot: "move the knife up", "have Andy grab the cup"."""
-        actor = self.actor(step)
-        if actor is None or actor == SELF:
-            return self.vp(step, "base")
-        return f"have {self.np(actor, 'object')} {self.vp(step, 'base')}"
-
-    def gerund(self, step: Compound) -> str:
-        actor = self.actor(step)
-        if actor is None or actor == SELF:
-            return self.vp(step, "ing")
-        return f"having {self.np(actor, 'object')} {self.vp(step, 'base')}"
-
-    def actor(self, step: Compound) -> Term | None:
-        action = self.action(step.functor)
-        if action is None or not action.implied_actor or len(action.roles) != len(step.args):
-            return None
-        return step.args[0]
-
-    # --- states -----------------------------------------------------------------------------------
-
-    def state(self, formula: Compound, mode: str = "finite", same_subject: Compound | None = None) -> str:
-        """A condition in words. mode: finite ("I am holding it"), must ("I must be holding it"), neednot
-        ("I no longer need to be holding it"), gerund ("me holding it", after "instead of")."""
-        negative = is_negation(formula) and type(formula.args[0]) is Compound
-        f = formula.args[0] if negative else formula
-        pred = self.lexicon.predicates.get(f.functor)
-        if pred is None or len(pred.types) != len(f.args) or not pred.templates:
-            text = f"{f} holds" if not negative else f"{f} does not hold"
-            return text
-        tpl = _said_template(pred)
-        subject = f.args[0]
-        omit = mode == "gerund" and same_subject is not None and _subject(same_subject) == subject
-        subj = "" if omit else self.np(subject, "subject")
-        rest = []
-        for k, item in enumerate(tpl.items):
-            if isinstance(item, int):
-                salient = not (rest and rest[-1] in NOT_SALIENT_AFTER)
-                rest.append(self.np(f.args[item], "object", actor=subject, salient=salient))
-            elif not (tpl.kind == "verb" and k == 0):
-                rest.append(item)
-        rest_text = " ".join(rest)
-        person = "1" if subj == "I" else ("2" if subj == "you" else "3")
-        if tpl.kind == "be":
-            be = {"1": "am", "2": "are", "3": "is"}[person]
-            if mode == "must":
-                aux = "must not be" if negative else "must be"
-            elif mode == "neednot":
-                aux = ("no longer needs to be" if person == "3" else "no longer need to be")
-                if negative:
-                    aux += " not"
-            elif mode == "gerund":
-                aux = "not being" if negative else "being"
-                if tpl.items and isinstance(tpl.items[0], str) and tpl.items[0].endswith("ing"):
-                    aux = "not" if negative else ""
-                subj = self.np(subject, "object") if subj == "I" else subj
-            else:
-                aux = f"{be} not" if negative else be
-            words = [subj, aux, rest_text]
-        else:
-            verb = tpl.items[0]
-            if mode == "must":
-                v = f"must not {verb}" if negative else f"must {verb}"
-            elif mode == "neednot":
-                v = ("no longer needs to " if person == "3" else "no longer need to ") + verb
-                if negative:
-                    v = ("no longer needs to not " if person == "3" else "no longer need to not ") + verb
-            elif mode == "gerund":
-                v = ("not " if negative else "") + self.lexicon.ing_form(verb)
-                subj = self.np(subject, "object") if subj == "I" else subj
-            else:
-                if negative:
-                    v = ("cannot " if verb == "see" else ("does not " if person == "3" else "do not ")) + verb
-                else:
-                    v = self.lexicon.s_form(verb) if person == "3" else verb
-            words = [subj, v, rest_text]
-        return " ".join(w for w in words if w)
-
+from .voice import Voice, cap, join, person_voice, robot_voice
 
 
 COMPONENT_WORDS = {"actiondb": "action database", "goals": "goal manager", "nl": "language system",
                    "sequencer": "sequencer", "modifier": "modifier", "body": "body"}
 """The architecture's components in words a person knows (the bus names are for programmers)."""
-
-def _subject(f: Compound) -> Term | None:
-    inner = f.args[0] if is_negation(f) and type(f.args[0]) is Compound else f
-    return inner.args[0] if type(inner) is Compound and inner.args else None
-
-
-def _said_template(pred) -> Template:
-    verbs = [t for t in pred.templates if t.kind == "verb"]
-    if pred.name == "see" and verbs:
-        return verbs[0]
-    return pred.templates[0]
-
-
-def join(parts: list[str], oxford: bool = True) -> str:
-    parts = [p for p in parts if p]
-    if not parts:
-        return ""
-    if len(parts) == 1:
-        return parts[0]
-    if len(parts) == 2:
-        return f"{parts[0]} and {parts[1]}"
-    return ", ".join(parts[:-1]) + ("," if oxford else "") + " and " + parts[-1]
-
-
-def _cap(s: str) -> str:
-    return s[:1].upper() + s[1:] if s else s
-
-
-def robot_voice(speaker: str, lexicon: Lexicon | None = None) -> Voice:
-    return Voice(SELF, Const(speaker), lexicon or shipped_lexicon(), robot=True)
-
-
-def person_voice(speaker: str, lexicon: Lexicon | None = None) -> Voice:
-    return Voice(Const(speaker), SELF, lexicon or shipped_lexicon(), robot=False)
 
 
 # --- describing a script --------------------------------------------------------------------------
@@ -269,7 +41,7 @@ def describe(script: ActionScript, goal: Compound | None, speaker: str, lexicon:
     binding = script.binding(goal)
     intro = v.vp(goal, "base")
     if script.primitive:
-        return f"{_cap(v.clause(goal))} directly; it is one of my basic actions."
+        return f"{cap(v.clause(goal))} directly; it is one of my basic actions."
     steps = [substitute(s, binding) for s in script.steps]
     if not steps:
         return f"I know the name of {intro}, but it has no steps yet."
@@ -298,7 +70,7 @@ def say_modification(modification: Modification | Compound | str, speaker: str,
     op, loc = mod.op, mod.location
     if mod.is_like:
         new, base = v.order(mod.target), v.order(mod.base)
-        return _cap(f"{new} is like {base}, but {_like_op(v, op, loc)}.")
+        return cap(f"{new} is like {base}, but {_like_op(v, op, loc)}.")
     if isinstance(loc, StepLocation):
         target = v.clause(mod.target)
         if isinstance(op, Insert):
@@ -458,8 +230,8 @@ def _change_sentence(v: Voice, change: Change, head: Compound, g) -> str:
         return f"Now I know that {clause}, {v.state(new, 'finite' if finite else 'must')}."
     if change.op == "remove":
         if finite:
-            return f"{_cap(clause)}, I no longer assume that {v.state(old)}."
-        return f"{_cap(clause)}, {v.state(old, 'neednot')}."
+            return f"{cap(clause)}, I no longer assume that {v.state(old)}."
+        return f"{cap(clause)}, {v.state(old, 'neednot')}."
     said_new = v.state(new, 'finite' if finite else 'must')
     return f"Now I know that {clause}, {said_new} instead of {v.state(old, 'gerund', same_subject=new)}."
 
@@ -616,7 +388,7 @@ def refusal(speaker: Term, lexicon: Lexicon | None = None) -> str:
     lex = lexicon or shipped_lexicon()
     who = ""
     if type(speaker) is Const and speaker.name != "someone":
-        who = _cap(lex.constant_words(speaker.name) if lex.type_of(speaker.name) else speaker.name)
+        who = cap(lex.constant_words(speaker.name) if lex.type_of(speaker.name) else speaker.name)
     return f"Sorry, {who}, only a supervisor can change how I do things." if who else \
         "Sorry, only a supervisor can change how I do things."
 
@@ -628,10 +400,12 @@ def _is_refusal(r) -> bool:
 
 # --- explaining a failure -------------------------------------------------------------------------
 
-def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = None) -> str:
+def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = None,
+            details: dict | None = None) -> str:
     """A justification predicate as an apology with its reason:
     ``cannot(handOver(self,brad,knife),because(not(holding(self,knife))))`` ->
-    "Sorry, I cannot hand you the knife because I am not holding the knife."."""
+    "Sorry, I cannot hand you the knife because I am not holding the knife.". ``details`` (the goal's
+    reply: the error's kind, and the steps a change looked among) make a refused change specific."""
     v = robot_voice(speaker, lexicon)
     if type(justification) is Compound and justification.functor == "cannot" and justification.args:
         goal = justification.args[0]
@@ -644,8 +418,18 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
                     return "I have not asked you anything to say yes or no to."
                 if _is_refusal(r):
                     return refusal(r.args[0].args[0], lexicon)
+                lesson = _lesson_reason(v, r)
+                if lesson is not None:
+                    return lesson
                 if _is_know_how(r):
+                    if goal.functor in V.SPECIAL_GOALS:
+                        return f"Sorry, I do not know how to {_bare(v, r.args[0].args[1])}."
                     return f"Sorry, I do not know how to {v.vp(goal)}."
+                if type(r) is Compound and r.functor == "rejected":
+                    return refused_change(v, goal, str(r.args[0]) if r.args else "Error", details or {})
+            if goal.functor in V.SPECIAL_GOALS:
+                why = join([_reason(v, r, None) for r in reasons], oxford=False)
+                return f"Sorry, I cannot {_request(v, goal)}" + (f" because {why}." if why else ".")
             what = v.vp(goal)
             v.last_object = None
             why = join([_reason(v, r, goal) for r in reasons], oxford=False)
@@ -655,13 +439,137 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
     return "Sorry, I cannot do that."
 
 
+def _request(v: Voice, goal: Compound) -> str:
+    """What a person asked for with a conversational goal, in words: "change how I pass you the knife"."""
+    f, args = goal.functor, goal.args
+    if f == V.MODIFY and args and type(args[0]) is Compound:
+        if len(args) == 4:
+            return f"learn how to {v.vp(args[0])}"
+        return f"change how I {v.vp(args[0])}"
+    if f in (V.LEARN, V.BEGIN_LEARNING, V.LIKE) and len(args) > 1 and type(args[1]) is Compound:
+        return f"learn how to {v.vp(args[1])}"
+    if f == V.FORGET and len(args) > 1:
+        return f"forget how to {_bare(v, args[1])}"
+    if f == V.USE_OLD and len(args) > 1:
+        return f"go back to the old way to {_bare(v, args[1])}"
+    if f == V.DESCRIBE and len(args) > 1 and type(args[1]) is Compound:
+        return f"describe how to {v.vp(args[1])}"
+    if f not in V.SPECIAL_GOALS:
+        return v.vp(goal)
+    return {V.UNDO: "undo that", V.END_LEARNING: "finish the lesson", V.DONE: "finish",
+            V.LIST: "list what I know"}.get(f, "do that")
+
+
+def _lesson_reason(v: Voice, r) -> str | None:
+    if r == V.NOT_LEARNING:
+        return "I was not learning anything; to teach me, say 'I will teach you how to ...'."
+    if type(r) is Compound and r.functor == "stillLearning" and r.args and type(r.args[0]) is Compound:
+        what = v.vp(r.args[0])
+        return f"I am still learning how to {what}; say 'that is how you {_person_vp(v, r.args[0])}' first."
+    if type(r) is Compound and r.functor == "noSteps" and r.args and type(r.args[0]) is Compound:
+        return f"You have not shown me any steps of how to {v.vp(r.args[0])} yet."
+    return None
+
+
+def _person_vp(v: Voice, goal: Compound) -> str:
+    """A goal as the person would say it to the robot ("pass me the knife")."""
+    return Voice(v.you, v.me, v.lexicon, robot=False).vp(goal)
+
+
+REFUSALS = {
+    "UnknownActionError": "I do not know that action",
+    "NotFoundError": "I do not know that action",
+    "ArgumentTypeError": "the action does not fit what it is done with",
+    "ArityError": "the action does not take that many things",
+    "UnknownNameError": "I do not know one of the names in it",
+    "TypeCheckError": "the action does not fit what it is done with",
+    "MalformedModificationError": "that is not a change I can make",
+    "ScriptError": "that would not be a script I could carry out",
+    "StoreError": "my action database would not take it",
+    "MessageError": "I could not make sense of the request",
+}
+"""A refused change's error kind as a reason a person understands (the kernel's message is for programmers)."""
+
+
+def plain_message(message: str, lexicon: Lexicon | None = None) -> str | None:
+    """A store's message ("pickUp is as it was first stored; there is nothing to undo") with its names in
+    words; None when it is not plain English (it quotes a formula or a variable)."""
+    if not message or "(" in message or "?" in message or "{" in message or "'" in message:
+        return None
+    lex = lexicon or shipped_lexicon()
+    words = [bare_name(w, lex) if re.fullmatch(r"[a-z]+(?:[A-Z0-9_]\w*)+", w) else w for w in message.split()]
+    return " ".join(words).rstrip(".")
+
+
+def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
+    """A change the kernel refused, in words: nothing matched is said as what was looked for and where,
+    with the nearest real step offered ("Did you mean after I raise my arms?")."""
+    if kind == "NoMatchError" and goal.functor == V.MODIFY:
+        said = _no_match(v, goal, details)
+        if said is not None:
+            return said
+    if kind == "ModificationError":
+        return f"Sorry, I cannot {_request(v, goal)}: it would change one of my basic actions."
+    if kind in ("StoreError", "NotFoundError"):
+        said = plain_message(details.get("message", ""), v.lexicon)
+        if said:
+            return f"Sorry, I cannot {_request(v, goal)}: {said}."
+    reason = REFUSALS.get(kind, "something in it does not fit what I know")
+    return f"Sorry, I cannot {_request(v, goal)}: {reason}."
+
+
+def _no_match(v: Voice, goal: Compound, details: dict) -> str | None:
+    from minidiarc.agent.errors import MinidiarcError
+    try:
+        mod = parse_modification(goal)
+    except MinidiarcError:
+        return None
+    target = mod.base if mod.is_like else mod.target
+    lead = f"When I {v.vp(target)}"
+    op, loc = mod.op, mod.location
+    if not isinstance(loc, StepLocation):
+        v.last_object = None
+        item = op.old if isinstance(op, Replace) else getattr(op, "item", None)
+        if item is None:
+            return None
+        return f"Sorry, {v.vp(target)} has no such condition: {v.state(item)} is not one of them."
+    nearest = [parse_term(s) for s in details.get("nearest") or ()]
+    anchor_missing = loc.anchor is not None and details.get("missing") == "anchor"
+    if isinstance(op, Insert) or anchor_missing:
+        if loc.anchor is None:
+            return None
+        text = f"{lead} I never {_clause_vp(v, loc.anchor)}, so I do not know where that goes."
+        if nearest:
+            text += f" Did you mean {loc.side} {v.clause(nearest[0])}?"
+        return text
+    looked = op.old if isinstance(op, Replace) else op.item
+    where = f" {loc.side} {v.clause(loc.anchor)}" if loc.anchor is not None else ""
+    what = "remove" if isinstance(op, Remove) else "replace"
+    text = f"{lead} I never {_clause_vp(v, looked)}{where}, so there was nothing to {what}."
+    if details.get("side") in ("before", "after") and loc.anchor is not None:
+        v.last_object = None
+        text += f" Did you mean {details['side']} {v.clause(loc.anchor)}?"
+    elif nearest:
+        near = nearest[0]
+        text += f" Did you mean {v.gerund(near)}?" if loc.anchor is None else \
+            f" Did you mean {loc.side} {v.clause(near)}?"
+    return text
+
+
+def _clause_vp(v: Voice, step: Compound) -> str:
+    actor = v.actor(step)
+    if actor is None or actor == v.me:
+        return v.vp(step)
+    return f"have {v.np(actor, 'object')} {v.vp(step)}"
+
+
 def _is_know_how(r) -> bool:
     return type(r) is Compound and is_negation(r) and type(r.args[0]) is Compound and r.args[0].functor == "knowHow"
 
 
 def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
     if type(r) is not Compound:
-        return f"of {r}"
+        return f"of {' '.join(name_words(str(getattr(r, 'name', r))))}" if type(r) is Const else "something went wrong"
     if r.functor == "failed" and len(r.args) >= 1 and type(r.args[0]) is Compound:
         step = r.args[0]
         if goal is not None:
@@ -696,7 +604,11 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         return join([_reason(v, a, goal) for a in r.args], oxford=False)
     if r.functor in v.lexicon.predicates:
         return v.state(r)
-    return f"something went wrong ({r})"
+    if r.functor == "rejected":
+        return REFUSALS.get(str(r.args[0]) if r.args else "", "something in it does not fit what I know")
+    if r == V.CANCELLED_REASON:
+        return "I was stopped"
+    return "something went wrong"
 
 
 def _no_longer(v: Voice, f: Compound) -> str:
@@ -752,7 +664,97 @@ def answer_query(query: Compound, facts: Iterable[Compound], speaker: str, lexic
         for fact in facts:
             v.last_object = None
             parts.append(v.state(fact))
-        return _cap(join(parts)) + "."
+        return cap(join(parts)) + "."
     filler = Compound(f.functor, tuple(Const("anything") if type(a) is Var else a for a in f.args))
     text = v.state(Compound("not", (filler,)))
-    return _cap(text.replace("anything", "anything")) + "."
+    return cap(text.replace("anything", "anything")) + "."
+
+
+# --- lessons, questions about skills, and social replies -------------------------------------------
+
+def bare_name(name: str, lexicon: Lexicon | None = None) -> str:
+    """An action named without its arguments: "hand things over", "nod", "fetch"."""
+    lex = lexicon or shipped_lexicon()
+    action = lex.actions.get(name)
+    return action.bare if action is not None else " ".join(name_words(name))
+
+
+def lesson_said(kind: str, reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The reply to opening or dropping a lesson (or the differences being asked for)."""
+    v = robot_voice(speaker, lexicon)
+    lesson = reply.get("lesson") or {}
+    if lesson.get("begun"):
+        text = f"Ok. Show me how to {v.vp(parse_term(lesson['goal']))}"
+        if lesson.get("outer"):
+            v.last_object = None
+            text += f"; then we go on with how to {v.vp(parse_term(lesson['outer']))}"
+        return text + "."
+    dropped = reply.get("dropped")
+    if dropped == "lesson":
+        text = f"Ok, I forgot the lesson on how to {v.vp(parse_term(reply['goal']))}; I did not store any of it."
+        if reply.get("outer"):
+            v.last_object = None
+            text += f" I am still learning how to {v.vp(parse_term(reply['outer']))}."
+        return text
+    if dropped == "differences":
+        return f"Ok, I did not learn how to {v.vp(parse_term(reply['goal']))}."
+    return "Ok."
+
+
+_WHY_LAPSED = {"cancelled": "you stopped me", "idle": "it was left unfinished for too long",
+               "interrupted": "you went on to something else", "lost": "my goal manager was restarted"}
+
+
+def lapsed_lesson(lapsed: list[dict], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """What was dropped since the speaker's last turn: "I dropped the lesson on how to nod, because you
+    stopped me; none of it was stored."."""
+    v = robot_voice(speaker, lexicon)
+    out = []
+    for lapse in lapsed:
+        why = lapse.get("why", "")
+        if why.startswith("speaker:"):
+            who = why.split(":", 1)[1]
+            reason = f"{v.np(Const(who), 'subject') if who and who[0].isalpha() else 'someone'} asked me to do " \
+                     f"something else"
+        else:
+            reason = _WHY_LAPSED.get(why, "I was interrupted")
+        v.last_object = None
+        what = v.vp(parse_term(lapse["goal"]))
+        if lapse.get("kind") == "differences":
+            out.append(f"I stopped asking about the differences of how to {what}, because {reason}; I did not "
+                       f"learn it.")
+        else:
+            out.append(f"I dropped the lesson on how to {what}, because {reason}; none of it was stored.")
+    return " ".join(out)
+
+
+def knows_how(goal: Compound, knows: bool, speaker: str, lexicon: Lexicon | None = None, *,
+              primitive: bool = False, known: bool = False) -> str:
+    """The answer to "do you know how to X" / "can you X": yes, or no and why."""
+    v = robot_voice(speaker, lexicon)
+    if knows:
+        return f"Yes, I know how to {v.vp(goal)}."
+    if primitive:
+        return f"No, I cannot {v.vp(goal)}: my body has no way to {bare_name(goal.functor, v.lexicon)}."
+    if known:
+        return f"No, I know how to {bare_name(goal.functor, v.lexicon)}, but not with those things."
+    return f"No, I do not know how to {v.vp(goal)}."
+
+
+def _speaker_name(speaker: str, lexicon: Lexicon | None) -> str:
+    lex = lexicon or shipped_lexicon()
+    if not speaker or not speaker[0].isalpha():
+        return ""
+    words = lex.constant_words(speaker) if lex.type_of(speaker) else " ".join(name_words(speaker))
+    return cap(words)
+
+
+def greeting(speaker: str, lexicon: Lexicon | None = None) -> str:
+    who = _speaker_name(speaker, lexicon)
+    return f"Hello, {who}." if who else "Hello."
+
+
+def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:
+    who = _speaker_name(speaker, lexicon)
+    return f"You are welcome, {who}." if who else "You are welcome."
+

@@ -18,6 +18,7 @@ from typing import Callable
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.terms import Compound, Const, Term
+from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import CATEGORY_OF_TYPE, Learned, Lexicon, words_name
 
@@ -92,7 +93,8 @@ _kw("DESCRIBE", "describe how to", "describe how you", "explain how to", "explai
     "what are steps to", "what are steps of")
 _kw("CONDKIND", "pre condition", "precondition", "pre conditions", "preconditions", "requirement",
     "condition before", value="pre")
-_kw("CONDKIND", "operating condition", "operating conditions", "condition while", value="operating")
+_kw("CONDKIND", "operating condition", "operating conditions", "condition while", "overall condition",
+    "overall conditions", "during condition", "maintenance condition", value="operating")
 _kw("CONDKIND", "effect", "post condition", "postcondition", "success condition", "success post condition",
     "success effect", "effects", "post conditions", value="post")
 _kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
@@ -104,6 +106,19 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
     "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
     "use original version of", "use original way of", "go back to old way to", "use old way for",
     "go back to old", "use old", "use original")
+_kw("TEACH", "i will teach you how to", "i am going to teach you how to", "let me teach you how to",
+    "i want to teach you how to", "i would like to teach you how to", "i will teach you to", "i will teach you",
+    "i will show you how to", "i am going to show you how to", "let me show you how to", "i want to show you how to",
+    "i am going to teach you", "i will now teach you how to", "i will teach you how", "learn how to",
+    "i am teaching you how to", "i will explain how to", "here is how to", "here is how you")
+_kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", "and is how you", "and is how to",
+    "is how you do", "now you know how to", "is how you can", "are steps to", "are steps of", "were steps to",
+    "was how to", "was how you")
+_kw("KNOWHOW", "do you know how to", "do you know how", "can you", "are you able to", "do you know to",
+    "are you capable of", "is it possible for you to", "do you understand how to", "do you remember how to")
+_kw("FORGET", "forget how to", "forget how you", "forget about how to", "unlearn", "stop knowing how to",
+    "forget what you do to", "forget how")
+_kw("FROM", "from")
 _kw("TO", "to", "so that you can", "in order to")
 _kw("YOU", "you")
 _kw("HAVE", "have", "has")
@@ -111,12 +126,13 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
-_START_FILLERS = ("can you", "could you", "would you", "will you", "would you please", "could you please",
+_START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
-                  "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then")
+                  "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
+                  "next", "after that", "and then", "then", "now", "and", "and now")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
-_AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
+AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
                         "may", "might", "still", "necessarily", "definitely", "really", "do", "does", "did",
                         "not", "was", "were", "keep", "stay", "remain", "end", "up", "there", "true", "it",
                         "longer", "anymore", "need", "needs", "no", "mean", "means", "sure"))
@@ -185,7 +201,7 @@ def spans_of(text: str) -> list[tuple[str, int, int]]:
 
 
 @dataclass
-class Vocabulary:
+class WordTables:
     """The tables the tokenizer matches against, built once per lexicon."""
     lexicon: Lexicon
     phrases: dict = field(default_factory=dict)        # first word -> [(tuple of words, [(type, value)])]
@@ -194,7 +210,7 @@ class Vocabulary:
     constant_first: frozenset = frozenset()            # the first words of the constants' phrases
 
     @classmethod
-    def build(cls, lexicon: Lexicon) -> "Vocabulary":
+    def build(cls, lexicon: Lexicon) -> "WordTables":
         v = cls(lexicon)
         table: dict[tuple, list] = {}
         for p, toks in _KEYWORDS.items():
@@ -216,7 +232,7 @@ class Vocabulary:
                              for words, toks in lst]
                      for first, lst in v.phrases.items()}
         v.constant_first = frozenset(words[0] for words in lexicon.constant_phrases)
-        known = set(lexicon.words) | set(lexicon.verb_forms) | set(_AUX_WORDS) | set(_DETERMINERS)
+        known = set(lexicon.words) | set(lexicon.verb_forms) | set(AUX_WORDS) | set(_DETERMINERS)
         known |= {w for p in _KEYWORDS for w in p.split()} | _OBJ_PRONOUNS | _SPEAKER | _THIRD
         known |= {w for words in lexicon.constant_phrases for w in words}
         v.known = frozenset(known)
@@ -232,7 +248,6 @@ def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
         return typ, value, True
 
 
-_SELF = Const("self")
 _DROPPED = _DETERMINERS - {"that"}
 """Determiners the tokenizer drops always ("that" only when the utterance is more than that word)."""
 
@@ -240,7 +255,7 @@ _DROPPED = _DETERMINERS - {"that"}
 class Tokenizer:
     def __init__(self, lexicon: Lexicon):
         self.lexicon = lexicon
-        self.vocab = Vocabulary.build(lexicon)
+        self.vocab = WordTables.build(lexicon)
         self._start_fillers = sorted((tuple(f.split()) for f in _START_FILLERS), key=lambda t: -len(t))
         self._fillers_by_first: dict[str, list[tuple[str, ...]]] = {}
         for f in self._start_fillers:                 # longest first within each first word, as above
@@ -316,7 +331,7 @@ class Tokenizer:
                 me = me or Const(speaker)
                 append(Tok("AGENT", me, w, pos, "speaker", end=end))
             elif w in _THIRD:
-                if w == "her" and i < n and (ws[i] in known and ws[i] not in _AUX_WORDS):
+                if w == "her" and i < n and (ws[i] in known and ws[i] not in AUX_WORDS):
                     nxt = ws[i]
                     if nxt in vocab.constant_first or nxt in _OBJ_PRONOUNS:
                         continue      # "her arms": a determiner
@@ -352,7 +367,7 @@ class Tokenizer:
                 t = Tok("QAUX", t.value, t.text, t.pos, end=t.end)
             # "toward you": the robot
             if t.type == "YOU" and out and out[-1].type == "TOWARD":
-                t = Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
+                t = Tok("AGENT", SELF, t.text, t.pos, end=t.end)
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
@@ -449,7 +464,7 @@ class Tokenizer:
                         raise NotUnderstoodError(
                             text, f"Sorry, I don't understand: I don't know who '{t.text}' is.", t.text, t.pos)
                     t.value = agent
-                elif t.value != _SELF and t.form != "speaker":
+                elif t.value != SELF and t.form != "speaker":
                     agent = t.value
             elif t.type == "TOWARDX":
                 for a in t.args:
@@ -489,10 +504,10 @@ def _np(toks: list[Tok], i: int) -> tuple[int, Tok]:
     if t.type == "TOWARD" and i + 1 < len(toks) and toks[i + 1].type in ("AGENT", "YOU"):
         who = toks[i + 1]
         if who.type == "YOU":
-            who = Tok("AGENT", _SELF, who.text, who.pos, end=who.end)
+            who = Tok("AGENT", SELF, who.text, who.pos, end=who.end)
         return i + 2, Tok("TOWARDX", t.value, f"{t.text} {who.text}", t.pos, "", (who,), who.end)
     if t.type == "YOU":
-        return i + 1, Tok("AGENT", _SELF, t.text, t.pos, end=t.end)
+        return i + 1, Tok("AGENT", SELF, t.text, t.pos, end=t.end)
     return i + 1, t
 
 

@@ -21,16 +21,21 @@ from typing import Callable, Iterable
 import lark
 from lark import Token, Tree
 from lark.lexer import Lexer
+from lark.visitors import Interpreter
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.modification import (ConditionLocation, Insert, Modification, Remove, Replace,
                                           StepLocation)
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Const, Term, load_grammar, substitute
+from minidiarc.agent import vocabulary as V
+from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, load_grammar, substitute
+from minidiarc.agent.vocabulary import SELF
 
-from .frames import SELF, Matcher, said
-from .lexicon import Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon
-from .tokens import NP_TYPES, Tok, Tokenizer, np_term, spans_of
+from . import hints
+from .frames import Matcher, items_with_towards, said
+from .lexicon import (Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon,
+                      words_name)
+from .tokens import AUX_WORDS, NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
 
@@ -47,6 +52,12 @@ class DialogueContext:
     last_failure: Compound | None = None
     learned: Learned = field(default_factory=Learned)
     scripts: ScriptLookup | None = None
+    guesses: dict[str, Action] = field(default_factory=dict)
+    """How actions nobody taught were said ("show me the knife"), to say that the robot does not know them."""
+    session: dict = field(default_factory=dict)
+    """What the goal manager said was open for this speaker at the last turn (lessons, differences)."""
+    differences: tuple[Compound, Compound] | None = None
+    """(new, base) while the differences of "new is like base" are asked for: a change said alone is to new."""
 
     def note_failure(self, justification: Compound) -> None:
         """The goal manager's last justification, for "why?"."""
@@ -77,94 +88,27 @@ _PARSER = lark.Lark(load_grammar("utterance.lark"), parser="lalr", lexer=_ListLe
 
 class _SyntaxError(Exception):
     """Where the parse stopped: the index of the token not expected (None: the utterance ended too
-    early) and the terminals the parser expected there."""
+    early), the terminals the parser expected there, and lark's error (for its ``match_examples``)."""
 
-    def __init__(self, index: int | None, expected):
-        self.index, self.expected = index, expected
+    def __init__(self, index: int | None, expected, error: lark.exceptions.UnexpectedInput):
+        self.index, self.expected, self.error = index, expected, error
 
 
-def _expected(row: dict) -> set:
-    return {s for s in row if s.isupper()}         # as lark's UnexpectedToken.expected
+def _stream(toks: list[Tok]) -> list[Token]:
+    return [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
 
 
 def _lark_parse(toks: list[Tok]) -> Tree:
-    """lark's own parse of ``toks``, with the :class:`Tok` as the tree's leaves. The reference that
-    tests compare :func:`_lalr_parse` with, and its stand-in should lark's tables not be readable."""
-    stream = [Token(t.type, t.text, start_pos=i) for i, t in enumerate(toks)]
+    """lark's LALR parse of ``toks`` (its public API), with the :class:`Tok` as the tree's leaves."""
     try:
-        tree = _PARSER.parse(stream)
+        tree = _PARSER.parse(_stream(toks))
     except lark.exceptions.UnexpectedToken as e:
-        raise _SyntaxError(None if e.token.type == "$END" else e.token.start_pos, e.expected) from None
+        raise _SyntaxError(None if e.token.type == "$END" else e.token.start_pos, e.expected, e) from None
     except lark.exceptions.UnexpectedEOF as e:
-        raise _SyntaxError(None, e.expected) from None
+        raise _SyntaxError(None, e.expected, e) from None
     for t in tree.iter_subtrees():
         t.children = [toks[c.start_pos] if isinstance(c, Token) else c for c in t.children]
     return tree
-
-
-def _tables(parser: lark.Lark):
-    """lark's LALR table for the utterance grammar, flattened for :func:`_lalr_parse`: state -> {symbol:
-    next state (an int: shift or goto) | (rule length, lark's tree-building callback, rule's name)
-    (reduce)}, and the start and end states. None if this lark keeps them elsewhere."""
-    try:
-        from lark.parsers.lalr_analysis import Shift
-        inner = parser.parser.parser.parser
-        table, callbacks = inner.parse_table, inner.callbacks
-        rows = {state: {str(sym): int(arg) if action is Shift else
-                        (len(arg.expansion), callbacks[arg], str(arg.origin.name))
-                        for sym, (action, arg) in row.items()}
-                for state, row in table.states.items()}
-        return rows, table.start_states["start"], table.end_states["start"]
-    except (AttributeError, ImportError, KeyError, TypeError, ValueError):
-        return None
-
-
-_TABLES = _tables(_PARSER)
-
-
-def _lalr_parse(toks: list[Tok]) -> Tree:
-    """The tree of ``toks`` (its leaves the :class:`Tok` themselves), by lark's LALR loop
-    (``ParserState.feed_token``) run here over lark's own table and callbacks: the same trees and the
-    same errors as ``_PARSER.parse``, without a lark ``Token`` per word, a lexer thread, or lark's
-    per-token overhead (a third of understanding a paper instruction, in a profile)."""
-    if _TABLES is None:
-        return _lark_parse(toks)
-    rows, state, end = _TABLES
-    states, values = [state], []
-    for i, tok in enumerate(toks):
-        typ = tok.type
-        while True:
-            act = rows[state].get(typ)
-            if act is None:
-                raise _SyntaxError(i, _expected(rows[state]))
-            if act.__class__ is int:               # shift
-                state = act
-                states.append(state)
-                values.append(tok)
-                break
-            state = _reduce(act, rows, states, values)
-    while True:                                    # the end: reduce until the start symbol is complete
-        act = rows[state].get("$END")
-        if act is None:
-            raise _SyntaxError(None, _expected(rows[state]))
-        state = _reduce(act, rows, states, values)  # never a shift (lark asserts as much)
-        if state == end:
-            return values[-1]
-
-
-def _reduce(act: tuple, rows: dict, states: list, values: list) -> int:
-    """One reduction of the LALR loop: the rule's children become its tree, then go to the rule's state."""
-    size, build, origin = act
-    if size:
-        children = values[-size:]
-        del states[-size:]
-        del values[-size:]
-    else:
-        children = []
-    values.append(build(children))
-    state = rows[states[-1]][origin]
-    states.append(state)
-    return state
 
 
 class Understander:
@@ -195,55 +139,89 @@ class Understander:
             arity=ctx.arity, spans=spans)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
-        tree = self._parse(text, toks)
+        if len(toks) > MAX_TOKENS:
+            raise NotUnderstoodError(text, f"Sorry, I don't understand: what begins '{said(toks[:6], text)}' is too "
+                                           f"long for one instruction; say it in shorter sentences.",
+                                     toks[MAX_TOKENS].text, toks[MAX_TOKENS].pos)
         reading = _Reading(self, text, toks, ctx, speaker)
-        goal = reading.start(tree)
+        try:
+            tree = _lark_parse(toks)
+        except _SyntaxError as e:
+            goal = self._unknown_action(reading)
+            if goal is None:
+                raise self._syntax_error(text, toks, e) from None
+        else:
+            goal = reading.start(tree)
         # only now, when everything was understood, does the context change
         ctx.last_object, ctx.last_agent = last_object, last_agent
         for action in reading.learned:
             ctx.learned.add(action)
+        for action in reading.guessed:
+            ctx.guesses.setdefault(action.name, action)
+        return goal
+
+    def _unknown_action(self, reading: "_Reading") -> Compound | None:
+        """An order with a known word that is no action of the robot's ("show me the knife"): the goal it
+        would be, for the robot to say it does not know how; its phrasing is kept in the context's
+        ``guesses`` for saying so. A word the robot has never heard is refused instead, named. None when
+        the utterance is not of that shape."""
+        toks = reading.toks
+        first = toks[0]
+        if first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
+            return None
+        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD") for t in toks[1:]):
+            return None
+        if len([t for t in toks if t.type == "WORD"]) > 3:
+            return None
+        try:
+            action, goal = reading.new_action(toks)
+        except NotUnderstoodError:
+            return None
+        reading.ctx.guesses[action.name] = action
         return goal
 
     def _phrase(self, spans: list[tuple[str, int, int]]) -> Compound | None:
         """The fixed meaning of a whole utterance ("why", "undo that"), from its words (``spans_of``), or
         None. Each word is at least one word of the normalised key, so an utterance with more words than
         the longest fixed phrase is none of them, and no key is made for it."""
+        said = [w for w, _, _ in spans if w not in ("please", ",")]
+        if 2 <= len(said) <= 4 and said[-1] not in self.lexicon.verb_forms:    # "hello dempster", "thanks nao"
+            social = self.lexicon.phrases.get(normalise_phrase(" ".join(said[:-1])))
+            if social is not None and social.functor in (V.GREET, V.THANK):
+                return social
         words = [w for w, _, _ in self.tokenizer.strip_fillers([s for s in spans if s[0] != "please"])
                  if w != ","]
         if len(words) > self._longest_phrase:
             return None
         return self.lexicon.phrases.get(normalise_phrase(" ".join(words)))
 
-    def _parse(self, text: str, toks: list[Tok]) -> Tree:
-        try:
-            return _lalr_parse(toks)
-        except _SyntaxError as e:
-            raise self._syntax_error(text, toks, e.index, e.expected) from None
-
-    def _syntax_error(self, text: str, toks: list[Tok], index: int | None, expected) -> NotUnderstoodError:
-        """``index``: the token the parser did not expect; None when the utterance ended too early."""
+    def _syntax_error(self, text: str, toks: list[Tok], e: _SyntaxError) -> NotUnderstoodError:
+        """Where the parse stopped (``e.index`` None: the utterance ended too early), with the hint of the
+        labelled examples that stop the parser the same way."""
         new = next((t for t in toks if t.type == "NEW"), None)
-        at_end = index is None
-        if at_end:
-            index = len(toks)
+        index = len(toks) if e.index is None else e.index
         if new is not None and toks.index(new) <= index:
             return NotUnderstoodError(text, f"Sorry, I don't understand the word '{new.text}'.", new.text, new.pos,
                                       self.matcher.suggest(new.text))
+        found = hints.hint(e.error.match_examples(self._parse_example, hints.examples()))
+        advice = f"; {found.advice}" if found is not None else ""
+        if e.index is None:
+            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks, text)}' stops too early"
+                                            f"{advice}.", None, len(text))
         before = said(toks[max(0, index - 4):index], text)
-        expected = set(expected or ())
-        if at_end:
-            hint = _hint(expected)
-            return NotUnderstoodError(text, f"Sorry, I don't understand: '{said(toks, text)}' stops too early{hint}.",
-                                      None, len(text))
         bad = toks[index]
         where = f" after '{before}'" if before else " at the start"
-        hint = _hint(expected) if bad.type in ("COMMA",) else ""
-        if toks[0].type == "WHEN" and bad.type == "WORD" and bad.value in ("is", "are", "am", "be"):
-            hint = "; to add a condition, say 'before you ...', 'while you ...' or 'after you ...'"
-        elif toks[0].type in ("AFTER", "BEFORE", "WHILE") and bad.type in ("VERB", "CAUSE", "GENERIC"):
-            hint = "; to add a step, say which action it belongs to: 'when you ..., ...'"
-        return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{hint}.", bad.text, bad.pos)
+        return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{advice}.", bad.text, bad.pos)
 
+    def _parse_example(self, text: str) -> Tree:
+        """A hint's example parsed the way an utterance is (for lark's ``match_examples``)."""
+        toks = self.tokenizer.tokenize(text, "brad", last_object=Const("knife"), last_agent=Const("andy"))[0]
+        return _PARSER.parse(_stream(toks))
+
+
+MAX_TOKENS = 200
+"""The most words (after fillers and names are read) one utterance is parsed with: a person's instruction is
+far shorter, and refusing a longer one at once keeps understanding fast whatever is pasted in."""
 
 MAX_REASON = 400
 """The longest reply to an utterance not understood: the words quoted from a very long utterance are
@@ -261,18 +239,15 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
 
 
-def _hint(expected: set) -> str:
-    if expected & {"WITHOUT", "BUT"} and not expected & {"VERB"}:
-        return "; how is it different? Say 'without ...' or 'but ... instead of ...'"
-    if "WHEN" in expected and len(expected) <= 4:
-        return "; which action do you mean? Say 'when you ...'"
-    if "WITH" in expected:
-        return "; replace it with what? Say 'replace ... with ...'"
-    if expected & {"VERB", "GENERIC"}:
-        return "; I expected an action such as 'pick up the knife'"
-    if expected & {"WORD", "MODAL"}:
-        return "; I expected a state such as 'you are holding the knife'"
-    return ""
+def _name_words(items: list) -> list[str]:
+    """The words that name a new action: the verb and the words before its first noun phrase ("present
+    the ball to andy" is present, "hand over the cup to me" handOver)."""
+    out = []
+    for i in items:
+        if isinstance(i, Slot):
+            break
+        out.append(i)
+    return out
 
 
 # --- reading the parse tree -------------------------------------------------------------------------
@@ -286,12 +261,14 @@ class _Loc:
 _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "failure": "failure"}
 
 
-class _Reading:
-    """One utterance's parse tree turned into its goal predicate (explicit table of rules, no magic)."""
+class _Reading(Interpreter):
+    """One utterance's parse tree turned into its goal predicate: a method per alternative of the start
+    rule, visited top-down (the context decides how a clause reads, so no bottom-up transformer)."""
 
     def __init__(self, u: Understander, text: str, toks: list[Tok], ctx: DialogueContext, speaker: str):
         self.u, self.text, self.toks, self.ctx, self.speaker = u, text, toks, ctx, speaker
         self.learned: list[Action] = []
+        self.guessed: list[Action] = []
 
     # helpers --------------------------------------------------------------------------------------
 
@@ -345,23 +322,96 @@ class _Reading:
 
     # the start ------------------------------------------------------------------------------------
 
-    _HANDLERS = {
-        "command": "command", "describe": "describe", "learn": "learn",
-        "modify_when": "modify_when", "modify_when_loc": "modify_when_loc",
-        "modify_after": "modify_after", "modify_explicit": "modify_explicit",
-        "condition": "condition", "condition_after": "condition",
-        "like": "like", "query_wh": "query_wh", "query_yn": "query_yn",
-        "undo_to": "undo_to", "use_old": "use_old",
-    }
-    """The start rule's alternatives -> the method reading each (names, so no bound methods are made
-    per utterance)."""
-
     def start(self, tree: Tree) -> Compound:
-        node = tree.children[0]
-        return getattr(self, self._HANDLERS[node.data])(node)
+        """The start rule's alternative, read by the method of its name (lark's ``Interpreter.visit``)."""
+        return self.visit(tree.children[0])
 
-    def command(self, node: Tree) -> Compound:
-        return self.step(self.trees(node)[0])
+    def person_step(self, node: Tree) -> Compound:
+        """"I will grab it": a step the speaker does (in a lesson, a step of the skill taught)."""
+        words = [t for t in self.tokens(node) if t.type == "WORD"]
+        if words and words[0].value not in ("will", "can", "shall", "then", "now", "also", "must", "should"):
+            raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
+        return self.goal(self.trees(node)[0], Const(self.speaker))
+
+    def condition_after(self, node: Tree) -> Compound:
+        return self.condition(node)               # the state said first reads the same
+
+    def cond_add(self, node: Tree) -> Compound:
+        return self.cond_top(node)
+
+    def cond_del(self, node: Tree) -> Compound:
+        return self.cond_top(node)
+
+    def instruction(self, node: Tree) -> Compound:
+        """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
+        tree = self.trees(node)[0]
+        said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
+        if tree.data == "ins" and not said_how and (self.ctx.differences is None or self.sub(tree, "seq") is None):
+            return self.step(next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused")))
+        if self.ctx.differences is not None:
+            new, base = self.ctx.differences
+            seq = self.sub(tree, "seq")
+            loc = None
+            if seq is not None:                # "first, locate me": at the start of the new script
+                loc = _Loc("start" if self.tokens(seq)[0].type == "START_LOC" else "end")
+            return self.instr(new, tree, loc, base=None, where=base)
+        raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; which "
+                        f"action do you mean? Say 'when you ...'.")
+
+    # teaching over several turns, and questions about what the robot knows ---------------------------
+
+    def teach(self, node: Tree) -> Compound:
+        return Compound(V.BEGIN_LEARNING, (SELF, self.head(self.trees(node)[0])))
+
+    def taught(self, node: Tree) -> Compound:
+        return Compound(V.END_LEARNING, (SELF, self.head(self.trees(node)[0])))
+
+    def knowhow(self, node: Tree) -> Compound:
+        goal = self.head(self.trees(node)[0], learn=False)
+        return Compound(V.KNOWS_HOW, (SELF, goal))
+
+    def forget(self, node: Tree) -> Compound:
+        goal = self.head(self.trees(node)[0], learn=False)
+        return Compound(V.FORGET, (SELF, Const(goal.functor)))
+
+    # a condition said the other way round ---------------------------------------------------------
+
+    def cond_top(self, node: Tree) -> Compound:
+        """"add pre condition sees the knife to pick up the knife": the state, then TO or FROM and the
+        action (the last such split that reads as an action); without the action, the differences'."""
+        kind = next(t.value for t in self.tokens(node) if t.type == "CONDKIND")
+        items = [c.children[0] if isinstance(c.children[0], Tok) else c.children[0].children[0]
+                 for c in self.trees(node)]
+        target = state_items = None
+        for k in range(len(items) - 2, 0, -1):
+            if items[k].type in ("TO", "FROM") and items[k + 1].type in ("VERB", "GENERIC"):
+                try:
+                    target = self.u.matcher.vp(items[k + 1:], SELF, self.text, self.ctx.learned)
+                except NotUnderstoodError:
+                    continue
+                state_items = items[:k]
+                break
+        if target is None:
+            if self.ctx.differences is None:
+                raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; "
+                                f"say which, for example 'add pre condition you see the knife to pick up the "
+                                f"knife'.")
+            target, state_items = self.ctx.differences[0], items
+        f = self.free_state(state_items)
+        op = Insert(f) if node.data == "cond_add" else Remove(f)
+        return Modification(target, op, ConditionLocation(kind)).to_term()
+
+    def free_state(self, items: list[Tok]) -> Compound:
+        """A state with or without its subject: "you see the knife", "sees the knife", "holding it"."""
+        subject: Term = SELF
+        rest = items
+        if items and items[0].type in ("YOU", "I") or (len(items) > 1 and items[0].type in ("AGENT", "OBJ", "BODY")
+                                                      and items[1].type not in NP_TYPES):
+            first = items[0]
+            subject = SELF if first.type == "YOU" else (Const(self.speaker) if first.type == "I" else np_term(first))
+            rest = items[1:]
+        f, _ = self.u.matcher.state(subject, rest, self.text)
+        return f
 
     def describe(self, node: Tree) -> Compound:
         return Compound("describeAction", (SELF, self.step(self.trees(node)[0], missing_ok=True)))
@@ -434,7 +484,9 @@ class _Reading:
         steps = [self.step(self.trees(ls)[-1]) for ls in self.trees(node) if ls.data == "lstep"]
         return Compound("learnAction", (SELF, goal, Compound("steps", tuple(steps))))
 
-    def head(self, head: Tree) -> Compound:
+    def head(self, head: Tree, learn: bool = True) -> Compound:
+        """The action a teaching names; a word nobody taught becomes a new action (kept in the context
+        when ``learn`` and the utterance is understood)."""
         toks = self.vp_toks(head)
         if head.data == "head_vp":
             try:
@@ -442,39 +494,46 @@ class _Reading:
             except NotUnderstoodError:
                 pass
         if head.data == "head_generic" and not toks[0].args:
-            words = name_words(toks[0].value)
             name = toks[0].value
-            items = ["do", *words]
-            args: list[Term] = [SELF]
-            roles = ["actor"]
+            action = Action(name, ("actor",), ("agent",), (Frame(name, ("do", *name_words(name)), 0),),
+                            " ".join(["do", *name_words(name)]))
+            goal = Compound(name, (SELF,))
         else:
-            first = toks[0]
-            lead = first.value if first.type == "VERB" else first.text
-            words, items, args, roles = [lead], [lead], [SELF], ["actor"]
-            counts: dict[str, int] = {}
-            for t in toks[1:] if head.data != "head_generic" else toks[0].args:
-                if t.type in NP_TYPES or t.type == "TOWARDX":
-                    typ = {"AGENT": "agent", "OBJ": "object", "DIR": "direction", "BODY": "bodypart"}.get(t.type,
-                                                                                                       "direction")
-                    role = {"agent": "recipient", "object": "object", "direction": "direction",
-                            "bodypart": "bodypart"}[typ]
-                    counts[role] = counts.get(role, 0) + 1
-                    if counts[role] > 1:
-                        role = f"{role}{counts[role]}"
-                    items.append(Slot(role, typ))
-                    roles.append(role)
-                    args.append(np_term(t))
-                elif t.type != "TOWARD":
-                    words.append(t.text)
-                    items.append(t.text)
-            from .lexicon import words_name
-            name = words_name(words) if head.data != "head_generic" else toks[0].value
+            action, goal = self.new_action(toks, generic=head.data == "head_generic")
+        (self.learned if learn else self.guessed).append(action)
+        return goal
+
+    def new_action(self, toks: list[Tok], generic: bool = False) -> tuple[Action, Compound]:
+        """An action nobody taught, from how it is said: its words name it, and each noun phrase is a
+        parameter (an agent the recipient, an object the object ...): "serve me the plate" is
+        ``serve {recipient} {object}``, ``serve(self,brad,plate)``."""
+        first = toks[0]
+        lead = first.value if first.type == "VERB" else first.text
+        words, items, args, roles = [lead], [lead], [SELF], ["actor"]
+        counts: dict[str, int] = {}
+        for t in (toks[0].args if generic else items_with_towards(toks[1:])):
+            if t.type in NP_TYPES or t.type == "TOWARDX":
+                typ = {"AGENT": "agent", "OBJ": "object", "DIR": "direction", "BODY": "bodypart"}.get(t.type,
+                                                                                                   "direction")
+                role = {"agent": "recipient", "object": "object", "direction": "direction",
+                        "bodypart": "bodypart"}[typ]
+                counts[role] = counts.get(role, 0) + 1
+                if counts[role] > 1:
+                    role = f"{role}{counts[role]}"
+                items.append(Slot(role, typ))
+                roles.append(role)
+                args.append(np_term(t))
+            elif t.type != "TOWARD":
+                words.append(t.text)
+                items.append(t.text)
+        name = toks[0].value if generic else words_name(_name_words(items))
+        if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
+            raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.", first)
         frame = Frame(name, tuple(items), 0)
         types = tuple(s.type if isinstance(s, Slot) else "agent" for s in
                       [Slot("actor", "agent")] + [i for i in items if isinstance(i, Slot)])
-        self.learned.append(Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))))
-        return Compound(name, tuple(args))
-
+        return Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))), \
+            Compound(name, tuple(args))
     # modifying steps ------------------------------------------------------------------------------
 
     def modify_when(self, node: Tree) -> Compound:
@@ -501,8 +560,10 @@ class _Reading:
             return _Loc("before", self.clause(self.trees(tree)[0]))
         return _Loc("start" if tree.data == "loc_start" else "end")
 
-    def instr(self, target: Compound, tree: Tree, loc: _Loc | None, base: Compound | None) -> Compound:
-        """ins / rem / rep_with / rep_instead / rep_instead_first under ``target``."""
+    def instr(self, target: Compound, tree: Tree, loc: _Loc | None, base: Compound | None,
+              where: Compound | None = None) -> Compound:
+        """ins / rem / rep_with / rep_instead / rep_instead_first under ``target``; ``where`` is the stored
+        script whose first step "at the start" means, when not the target's (a new one not stored yet)."""
         steps = [t for t in self.trees(tree) if t.data in ("step_self", "step_caused", "step_ing")]
         locs = [t for t in self.trees(tree) if t.data.startswith("loc_")]
         if locs:
@@ -522,7 +583,7 @@ class _Reading:
                                                   if t.data == "item"], steps[0]))
         else:                                               # rep_instead_first
             op = Replace(self.step(steps[1]), self.step(steps[0]))
-        location = self.location(op, loc, base or target)
+        location = self.location(op, loc, where or base or target)
         mod = Modification(target, op, location, base)
         return mod.to_term()
 
@@ -530,8 +591,7 @@ class _Reading:
         """'move it toward me instead of forward': the old step is the new one with that argument.
         'put the fork left of the plate instead of on the cup': the new step's words up to where they
         differ, then the words after 'instead of' (the longest such start that reads as a step)."""
-        from .frames import _items_with_towards
-        nps = _items_with_towards(items)
+        nps = items_with_towards(items)
         if step is not None and not (len(nps) == 1 and (nps[0].type in NP_TYPES or nps[0].type == "TOWARDX")):
             vp = self.vp_toks(self.trees(step)[0])
             for k in range(len(vp) - 1, 0, -1):
@@ -618,10 +678,59 @@ class _Reading:
 
     def like(self, node: Tree) -> Compound:
         trees = self.trees(node)
-        new, base, op_tree = self.step(trees[0]), self.step(trees[1]), trees[2]
-        if new.functor == base.functor:
-            raise self.fail(f"Sorry, I don't understand: an action cannot be like itself.")
-        return self.instr(new, op_tree, None, base=base)
+        base = self.step(trees[1])
+        new = self.like_new(trees[0], base)
+        return self.instr(new, trees[2], None, base=base)
+
+    def like_bare(self, node: Tree) -> Compound:
+        """"X is like Y" and nothing more: the differences will be asked for."""
+        trees = self.trees(node)
+        base = self.step(trees[1])
+        return Compound(V.LIKE, (SELF, self.like_new(trees[0], base), base))
+
+    def like_new(self, tree: Tree, base: Compound) -> Compound:
+        """The new side of "X is like Y": a known phrase, or a new verb whose frame is read off the parallel
+        with the known side — each noun phrase takes the role of the same argument of Y ("offer me the mug"
+        beside "pass me the mug": offer {recipient} {object}), and X takes Y's arguments."""
+        if tree.data == "like_new":
+            new = self.step(self.trees(tree)[0])
+            if new.functor == base.functor:
+                raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
+            return new
+        toks = [c if isinstance(c, Tok) else c.children[0] for c in tree.children]
+        toks = [toks[0].children[0] if isinstance(toks[0], Tree) else toks[0], *toks[1:]]
+        base_action = self.action_of(base)
+        roles = base_action.roles if base_action is not None else \
+            ("actor",) + tuple(f"arg{i}" for i in range(1, len(base.args)))
+        types = base_action.types if base_action is not None else \
+            ("agent",) + tuple(self.type_of(a) or "thing" for a in base.args[1:])
+        words, items, used = [], [], set()
+        for t in items_with_towards(toks):
+            if t.type in NP_TYPES or t.type == "TOWARDX":
+                term = np_term(t)
+                at = next((i for i, a in enumerate(base.args) if a == term and i not in used and i > 0), None)
+                if at is None:
+                    raise self.fail(f"Sorry, I don't understand '{said([t], self.text)}' in "
+                                    f"'{said(toks, self.text)}': it is not in what it is like.", t)
+                used.add(at)
+                items.append(Slot(roles[at], types[at]))
+            elif t.type == "TOWARD":
+                raise self.fail(f"Sorry, I don't understand '{t.text}' in '{said(toks, self.text)}'.", t)
+            else:
+                words.append(t.text)
+                items.append(t.text)
+        name = words_name(_name_words(items))
+        if name == base.functor:
+            raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
+        if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
+            raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.")
+        frame = Frame(name, tuple(items), 0)
+        self.learned.append(Action(name, roles, types, (frame,), " ".join(words)))
+        return Compound(name, base.args)
+
+    def action_of(self, goal: Compound) -> Action | None:
+        action = self.u.lexicon.actions.get(goal.functor) or self.ctx.learned.actions.get(goal.functor)
+        return action if action is not None and len(action.roles) == len(goal.args) else None
 
 
 # --- the command line's helper ----------------------------------------------------------------------

@@ -11,7 +11,7 @@ import pytest
 
 from minidiarc.agent.bus import Bus
 from minidiarc.agent.component import Component, State, event_key, rpc_key
-from minidiarc.agent.errors import BusError, BusTimeoutError, MessageError, RemoteError
+from minidiarc.agent.errors import BusError, BusTimeoutError, RemoteError
 from minidiarc.agent.messages import MAX_MESSAGE_BYTES
 from minidiarc.agent.terms import parse_term
 

@@ -6,7 +6,7 @@ from collections import Counter
 import pytest
 
 from minidiarc.agent.evaluation import generator, reference
-from minidiarc.agent.evaluation.generator import CONDITIONS, CONSTANTS, generate, iter_cases, pool_signatures
+from minidiarc.agent.evaluation.generator import CONDITIONS, generate, iter_cases, pool_signatures
 
 
 @pytest.fixture(scope="module")

@@ -3,7 +3,7 @@ from minidiarc.agent.consistency import check_change, dry_run, ground_problem
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import apply_modification
 from minidiarc.agent.store import MemoryCatalog, ScriptStore, shipped_db_path
-from minidiarc.agent.terms import Const, Var, parse_formula as F
+from minidiarc.agent.terms import Const, Var
 from zoo import EXERCISE, PAPER_MODS
 
 

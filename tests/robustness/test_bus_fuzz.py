@@ -23,7 +23,7 @@ from minidiarc.agent import vocabulary as V
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import FormulaSyntaxError, RemoteError
 from minidiarc.agent.app.launcher import Agent
-from minidiarc.agent.messages import KIND_RE, MAX_MESSAGE_BYTES, Message, encode
+from minidiarc.agent.messages import KIND_RE, MAX_MESSAGE_BYTES
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 
@@ -191,9 +191,9 @@ def garbage_request(draw):
 
 
 KINDS = {  # the kinds each component accepts (checked against ping below)
-    "actiondb": ["announce", "by_effect", "catalog", "commit", "history", "list", "lookup", "ping", "primitives",
-                 "undo", "use_version", "versions"],
-    "modifier": ["learn", "modify", "ping"],
+    "actiondb": ["announce", "by_effect", "catalog", "commit", "forget", "history", "list", "lookup", "meet",
+                 "ping", "primitives", "undo", "use_version", "versions"],
+    "modifier": ["learn", "like", "modify", "ping"],
     "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "role", "submit"],
     "sequencer": ["cancel", "ping", "run"],
     "body": ["cancel", "configure", "facts", "holds", "info", "inject", "perform", "ping", "reset", "snapshot"],
