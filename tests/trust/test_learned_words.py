@@ -4,7 +4,7 @@
 from minidiarc.agent import codec
 from minidiarc.components.goals.roles import Roles
 
-from trust_helpers import current, hear, robot, seed
+from helpers import current, hear, robot, seed
 
 SET_TABLE = """name: setTable
 say: ["set {obj} on the table", "lay {obj} out"]

@@ -9,7 +9,9 @@ from minidiarc.components.modifier import Modifier
 from minidiarc.components.nl.component import Language
 from minidiarc.components.sequencer import Sequencer
 
-from trust_helpers import ScriptedBody, ask, current, hear
+from minidiarc.sim.scripted import ScriptedBody
+
+from helpers import ask, current, hear
 
 
 def test_a_goal_manager_restarted_mid_lesson_is_told_and_nothing_is_stored(bus, db_dir):

@@ -6,7 +6,7 @@ import re
 
 from minidiarc.components.goals.roles import Roles
 
-from trust_helpers import current, hear, robot
+from helpers import current, hear, robot
 
 ERROR_PATHS = [
     ("brad", "When you do a squat, remove crouch after you stand up."),
