@@ -187,3 +187,34 @@ class NotUnderstoodError(LanguageError):
         if suggestion:
             msg += f" Did you mean {suggestion!r}?"
         super().__init__(msg)
+
+
+# --- planning -------------------------------------------------------------------------------------
+
+class PlanningError(MinidiarcError):
+    """A planner could not be asked, or could not answer (not a goal that simply has no plan)."""
+
+
+class PlannerUnavailableError(PlanningError):
+    """The planning engine the configuration names is not installed."""
+
+    def __init__(self, engine: str, installed: tuple[str, ...] = ()):
+        self.engine, self.installed = engine, tuple(installed)
+        have = f"; installed: {', '.join(self.installed)}" if self.installed else ""
+        super().__init__(f"the planner {engine!r} is not installed{have}")
+
+
+class PlannerTimeoutError(PlanningError):
+    """The planner found no answer within the configured time."""
+
+    def __init__(self, engine: str, seconds: float):
+        self.engine, self.seconds = engine, seconds
+        super().__init__(f"the planner {engine!r} found no answer within {seconds:g} s")
+
+
+class PlannerFailedError(PlanningError):
+    """The planner stopped with an error of its own."""
+
+    def __init__(self, engine: str, detail: str):
+        self.engine, self.detail = engine, detail
+        super().__init__(f"the planner {engine!r} stopped with an error: {detail}")

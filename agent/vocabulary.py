@@ -157,6 +157,8 @@ def keep_change(name: str) -> Compound:
 _NAME = re.compile(r"[a-z][A-Za-z0-9_]*\Z")
 
 NOTHING_TO_CONFIRM = Const("nothingToConfirm")
+NO_PLAN = Const("noPlan")
+"""The reason a state goal fails when the planner finds no way to make it true: ``cannot(F,because(noPlan))``."""
 CANCELLED_REASON = Const("cancelled")
 """The reason a step carries when it was stopped by a cancel (the goal's justification is ``cancelled(G)``)."""
 

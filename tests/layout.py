@@ -28,6 +28,8 @@ CONFINED = {
     "pybullet": "minidiarc.sim",
     "pybullet_data": "minidiarc.sim",
     "pybullet_utils": "minidiarc.sim",
+    "unified_planning": "minidiarc.agent.planning",
+    "up_pyperplan": "minidiarc.agent.planning",
 }
 
 

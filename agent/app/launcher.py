@@ -65,7 +65,13 @@ def _goals(config):
     roles = config.get("roles")
     if roles is None:
         roles = initial_roles(config.get("robot", "pr2"))
-    return GoalManager(facts=config.get("facts", ()), roles=Roles.from_config(roles))
+    from minidiarc.components.goals.planning import PlannerConfig
+    planner = config.get("planner")
+    if planner is None:             # the robot configuration's planner: engine, timeout, actors
+        from minidiarc.sim.config import load_robot
+        planner = load_robot(config.get("robot", "pr2")).extra.get("planner")
+    return GoalManager(facts=config.get("facts", ()), roles=Roles.from_config(roles),
+                       planner=PlannerConfig.from_config(planner))
 
 
 def _sequencer(config):

@@ -5,8 +5,9 @@ Every goal gets an id (``g1``, ``g2`` ...) and a status published on ``goals/eve
 
 - **Action goals** (``pass(self,brad,knife)``) and **state goals** (``holding(self,knife)``) change the
   world. They are carried out one at a time, in order, by the manager's runner thread: the action is
-  selected by name and argument types (the newest live version that fits) or, for a state goal, by
-  effect (a script whose success post-conditions unify with it); its pre-conditions are checked
+  selected by name and argument types (the newest live version that fits); a state goal is planned
+  (:mod:`.planning`: unified-planning over the current scripts, from the beliefs) and the plan's actions
+  carried out one by one, each like an action goal; its pre-conditions are checked
   against the beliefs (grounded with the binding); the sequencer runs it; on success its success
   post-conditions are asserted (``not(F)`` retracts F), on failure its failure post-conditions.
 - **Conversational goals** (the vocabulary of :mod:`minidiarc.agent.vocabulary`: describe, modify,
@@ -21,9 +22,8 @@ Trust (who may change skills, and asking before a change breaks something):
 - **Questions**: a modification the modifier's consistency check flags is not stored; the goal is
   answered ``asked(keepChange(NAME))`` with the problems, and the question is kept for that speaker:
   ``answer(yes)`` stores the change (``confirmed``), ``answer(no)`` drops it. A goal that fails on a
-  pre-condition some action's effect would establish is answered with an *offer* (``reply.offer``, the
-  plan: one action per missing condition, planned backwards over the actions' effects and
-  pre-conditions, on a copy of the beliefs); ``answer(yes)`` carries out the plan and then the goal,
+  pre-condition a plan would establish is answered with an *offer* (``reply.offer``, the planner's plan
+  for the missing pre-conditions from the beliefs); ``answer(yes)`` carries out the plan and then the goal,
   ``answer(no)`` drops it. A new question replaces an unanswered one.
 
 Every result is ``{id, goal, speaker, status, justification, reply}``: the justification is a
@@ -58,18 +58,17 @@ from typing import Any, Iterable
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.component import Component
-from minidiarc.agent.errors import BusTimeoutError, MessageError, MinidiarcError, RemoteError
+from minidiarc.agent.errors import (BusTimeoutError, MessageError, MinidiarcError, PlanningError, RemoteError,
+                                    TypeCheckError)
 from minidiarc.agent.messages import Message
 from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, substitute, unify
 from minidiarc.components.goals.beliefs import Beliefs
 from minidiarc.components.goals.justification import error_reply, from_error
+from minidiarc.components.goals.planning import GoalPlanner, PlannerConfig
 from minidiarc.components.goals.roles import Roles
 
 KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST)
 """Goals that leave a question asked of the speaker open (asking about things before answering)."""
-
-PLAN_DEPTH = 3
-"""How many actions deep a repair plan may chain (an action to make another's pre-condition true ...)."""
 
 log = logging.getLogger(__name__)
 
@@ -123,9 +122,11 @@ class GoalManager(Component):
     """Request threads: a waiting ``submit`` holds one for the goal's duration, and the sequencer's belief
     requests for the running goal must still find a free one."""
 
-    def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None, roles: Roles | None = None):
+    def __init__(self, facts: Iterable[Compound | str] = (), name: str | None = None, roles: Roles | None = None,
+                 planner: PlannerConfig | None = None):
         super().__init__(name)
         self.roles = roles if roles is not None else Roles.open()
+        self.planner = GoalPlanner(planner if planner is not None else PlannerConfig(), self.call)
         self._questions: dict[str, Question] = {}
         self.initial = [parse_term(f) if isinstance(f, str) else f for f in facts]
         self.beliefs = Beliefs(self.initial)
@@ -310,7 +311,7 @@ class GoalManager(Component):
         if missing:
             info = {**info, "missing": [str(f) for f in missing]}
             if goal is rec.goal and rec.plan is None and top is goal:   # the person's own goal: offer a repair
-                plan = self._repair_plan(missing, exclude=goal)
+                plan = self._repair_plan(missing)
                 if plan:
                     info["offer"] = [str(a) for a in plan]
                     self._ask(rec.speaker, Question("repair", goal, rec.meta(), plan=tuple(plan)))
@@ -341,7 +342,8 @@ class GoalManager(Component):
         info["retracted"] = [str(f) for f in removed]
 
     def _achieve_state(self, rec: Goal, goal: Compound):
-        """A state goal: done if believed; else the first script whose effects give it, run."""
+        """A state goal: done if believed; else planned from the beliefs and each action carried out in
+        turn (the first that fails ends it); unsolvable: said so, and nothing runs."""
         if not is_ground(goal):
             return None
         try:
@@ -350,77 +352,33 @@ class GoalManager(Component):
         except MinidiarcError:
             return None
         try:
-            matches = self.call(V.ACTIONDB, "by_effect", {"goal": str(goal)}).body["matches"]
+            found = self.planner.plan([goal], self.beliefs.facts())
+        except TypeCheckError as e:          # a predicate or constant no script or type declares
+            return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), error_reply(e)
+        except PlanningError as e:
+            return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), {**error_reply(e), "planner": True}
         except MinidiarcError as e:
             return V.Status.FAILED, from_error(goal, e, V.ACTIONDB), error_reply(e)
-        for m in matches:
-            script = codec.from_dict(m["script"], "a script found by effect")
-            binding = {Var(k[1:]): parse_term(v) for k, v in m["binding"].items()}
-            action = Compound(script.name, tuple(substitute(v, binding) for v in script.variables))
-            if not is_ground(action):
-                continue
-            try:
-                found = self.call(V.ACTIONDB, "lookup", {"goal": str(action)}).body
-            except MinidiarcError as e:
-                return V.Status.FAILED, from_error(goal, e, V.ACTIONDB), error_reply(e)
-            if found.get("found"):
-                status, just, info = self._achieve_action(rec, action, found, top=goal)
-                info["via"] = str(action)
-                return status, just, info
-        return None
+        if not found.found:
+            return V.Status.FAILED, V.cannot(goal, V.NO_PLAN), {"unsolvable": True, "engine": found.engine}
+        steps = [str(a) for a in found.steps]
+        done: list[str] = []
+        for action in found.steps:
+            status, just, info = self._achieve(rec, action)
+            if status is not V.Status.SUCCEEDED:
+                return status, just, {**info, "plan": steps, "done": done}
+            done.append(str(action))
+        return V.Status.SUCCEEDED, V.succeeded(goal), {"plan": steps, "done": done}
 
-    # --- repair plans: backwards over the actions' effects ----------------------------------------
-
-    def _repair_plan(self, missing: list[Compound], exclude: Compound) -> list[Compound] | None:
-        """Ground actions that, done in order, make every formula of ``missing`` believed (each action's own
-        pre-conditions planned for first, at most :data:`PLAN_DEPTH` deep); None when there is no such plan."""
+    def _repair_plan(self, missing: list[Compound]) -> list[Compound] | None:
+        """The planner's actions making every formula of ``missing`` believed; None when there is none
+        (or the planner could not say)."""
         try:
-            found = self._plan(missing, frozenset(self.beliefs.facts()), PLAN_DEPTH, frozenset({exclude}))
+            found = self.planner.plan(missing, self.beliefs.facts())
         except MinidiarcError as e:
             log.info("goals: no repair plan (%s)", e)
             return None
-        return found[0] if found is not None else None
-
-    def _plan(self, needed, facts: frozenset, depth: int, avoid: frozenset):
-        """``(actions, facts after them)`` making every formula of ``needed`` hold from ``facts``, or None."""
-        plan: list[Compound] = []
-        for f in needed:
-            if Beliefs(facts).holds(f):
-                continue
-            found = self._establish(f, facts, depth, avoid)
-            if found is None:
-                return None
-            steps, facts = found
-            plan += steps
-        return plan, facts
-
-    def _establish(self, f: Compound, facts: frozenset, depth: int, avoid: frozenset):
-        """One action whose success post-conditions give ``f`` (newest change first), after a plan for its
-        own pre-conditions: ``(actions, facts after them)``, or None."""
-        if depth <= 0 or not is_ground(f):
-            return None
-        for m in self.call(V.ACTIONDB, "by_effect", {"goal": str(f)}).body["matches"]:
-            script = codec.from_dict(m["script"], "a script found by effect")
-            binding = {Var(k[1:]): parse_term(v) for k, v in m["binding"].items()}
-            action = Compound(script.name, tuple(substitute(v, binding) for v in script.variables))
-            if not is_ground(action) or action in avoid:
-                continue
-            found = self.call(V.ACTIONDB, "lookup", {"goal": str(action)}).body
-            if not found.get("found"):
-                continue
-            chosen = codec.from_dict(found["script"], f"the script {action.functor}")
-            if chosen.primitive and not found.get("performable"):
-                continue
-            theta = chosen.binding(action)
-            first = self._plan([substitute(p, theta) for p in chosen.pre], facts, depth - 1, avoid | {action})
-            if first is None:
-                continue
-            steps, after = first
-            state = Beliefs(after)
-            state.assert_all(e for e in (substitute(p, theta) for p in chosen.post) if is_ground(e))
-            if state.holds(f):
-                return steps + [action], frozenset(state.facts())
-        return None
+        return list(found.steps) if found.found and found.steps else None
 
     # --- questions ------------------------------------------------------------------------------
 

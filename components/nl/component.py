@@ -32,7 +32,7 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Var, parse_term
 
 from .generation import (acknowledge, answer_query, changed, confirm, describe, explain, keep_question,
-                         kept_as_it_was, list_actions, offer)
+                         kept_as_it_was, list_actions, offer, said_plan)
 from .understanding import DialogueContext, Understander
 
 log = logging.getLogger(__name__)
@@ -173,6 +173,8 @@ class Language(Component):
             if reply.get("answered") == "keep":
                 return say_outcome(reply["outcome"], speaker)
             return "Ok."
+        if reply.get("plan"):                 # a state goal planned and carried out: the plan said back
+            return said_plan([parse_term(a) for a in reply["plan"]], speaker)
         return acknowledge(goal)
 
 

@@ -602,6 +602,34 @@ def offer(justification: Compound, plan: Iterable[Compound], speaker: str, lexic
     return f"{text} Shall I {said} first?"
 
 
+# --- plans -----------------------------------------------------------------------------------------
+
+def said_plan(plan: Iterable[Compound], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """A plan said back: "I will pick up the knife and then hand it to you."."""
+    v = robot_voice(speaker, lexicon)
+    phrases = [v.vp(a) for a in plan]
+    if not phrases:
+        return "Ok, that is so already."
+    return "I will " + ", then ".join(phrases[:-1]) + (" and then " if len(phrases) > 1 else "") + phrases[-1] + "."
+
+
+def no_way(formula: Compound, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """A state goal the planner found no plan for: "I know no way to make you hold the knife."."""
+    return f"I know no way to {_causative(robot_voice(speaker, lexicon), formula)}."
+
+
+def _causative(v: Voice, f: Compound) -> str:
+    """Making a state true: "make you hold the knife" (a verb template), else "make sure that ..."."""
+    pred = v.lexicon.predicates.get(f.functor) if type(f) is Compound else None
+    verbs = [t for t in pred.templates if t.kind == "verb"] if pred is not None and len(pred.types) == len(f.args) else []
+    if not verbs:
+        return f"make sure that {v.state(f)}" if type(f) is Compound else f"make {f} true"
+    words = [] if f.args[0] == v.me else ["make", v.np(f.args[0], "object")]
+    for item in verbs[0].items:
+        words.append(v.np(f.args[item], "object", actor=f.args[0]) if isinstance(item, int) else item)
+    return " ".join(words)
+
+
 def _reason_formula(justification: Compound) -> Compound | None:
     """The condition a ``cannot(G,because(not(F)))`` failure names (F), else None."""
     from minidiarc.agent.vocabulary import reason_of
@@ -646,7 +674,10 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
                     return refusal(r.args[0].args[0], lexicon)
                 if _is_know_how(r):
                     return f"Sorry, I do not know how to {v.vp(goal)}."
-            what = v.vp(goal)
+                if r == Const("noPlan"):
+                    return no_way(goal, speaker, lexicon)
+            state_goal = goal.functor in v.lexicon.predicates and goal.functor not in v.lexicon.actions
+            what = _causative(v, goal) if state_goal else v.vp(goal)
             v.last_object = None
             why = join([_reason(v, r, goal) for r in reasons], oxford=False)
             return f"Sorry, I cannot {what}" + (f" because {why}." if why else ".")
@@ -687,6 +718,8 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         if is_negation(f):
             return v.state(f.args[0]) + " after all" if type(f.args[0]) is Compound else str(f)
         return _no_longer(v, f)
+    if r.functor == "rejected" and r.args and str(r.args[0]) in PLANNER_TROUBLE:
+        return PLANNER_TROUBLE[str(r.args[0])]
     if r.functor == "notResponding":
         what = r.args[0] if r.args else Const("body")
         return f"my {COMPONENT_WORDS.get(str(what)) or ' '.join(name_words(str(what)))} is not responding"
@@ -695,6 +728,15 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
     if r.functor in v.lexicon.predicates:
         return v.state(r)
     return f"something went wrong ({r})"
+
+
+PLANNER_TROUBLE = {
+    "PlannerTimeoutError": "my planner found no answer in time",
+    "PlannerUnavailableError": "the planner I am set up to use is not installed",
+    "PlannerFailedError": "my planner stopped with an error",
+    "UnknownNameError": "I do not know one of the names in it",
+}
+"""Why planning a state goal could not even start or finish, in words (the reply carries the details)."""
 
 
 def _no_longer(v: Voice, f: Compound) -> str:

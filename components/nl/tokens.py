@@ -107,6 +107,7 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
 _kw("TO", "to", "so that you can", "in order to")
 _kw("YOU", "you")
 _kw("HAVE", "have", "has")
+_kw("WANT", "want", "would like", "wish")
 _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",

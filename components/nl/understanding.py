@@ -352,6 +352,8 @@ class _Reading:
         "condition": "condition", "condition_after": "condition",
         "like": "like", "query_wh": "query_wh", "query_yn": "query_yn",
         "undo_to": "undo_to", "use_old": "use_old",
+        "goal_make_sure": "state_goal", "goal_should": "state_goal", "goal_want": "state_goal",
+        "goal_want_object": "state_goal", "goal_want_to": "state_goal",
     }
     """The start rule's alternatives -> the method reading each (names, so no bound methods are made
     per utterance)."""
@@ -386,6 +388,31 @@ class _Reading:
                             f"Ask, for example, 'are you holding the knife?'")
         f, _ = self.state(state)
         return Compound("queryState", (SELF, f))
+
+    # state goals ----------------------------------------------------------------------------------
+
+    def state_goal(self, node: Tree) -> Compound:
+        """The state itself is the goal (``holding(brad,knife)``); the goal manager plans for it."""
+        kind = node.data
+        if kind == "goal_want_object":                       # "I want the knife": me holding it
+            return Compound("holding", (Const(self.speaker), np_term(self.tokens(node)[-1])))
+        if kind in ("goal_want", "goal_want_to"):
+            subj = self.sub(node, "subject")
+            subject = np_term(subj.children[0]) if subj is not None else Const(self.speaker)
+            items = [t.children[0] for t in self.trees(node) if t.data == "sitem"]
+            f, mode = self.u.matcher.state(subject, items, self.text)
+        else:
+            state = self.trees(node)[0]
+            said_items = [t.children[0] for t in self.trees(state) if t.data == "sitem"]
+            if kind == "goal_should" and not any(t.type == "MODAL" for t in said_items):
+                words = self.text.strip().rstrip(".!?")
+                words = words[:1].lower() + words[1:]
+                raise self.fail(f"Sorry, I don't understand '{words}' as something to do. "
+                                f"To have me make it true, say 'make sure {words}'.")
+            f, mode = self.state(state)
+        if mode == "unneeded":
+            raise self.fail(f"Sorry, I don't understand '{said(self.toks, self.text)}': what should be true?")
+        return f
 
     # states ---------------------------------------------------------------------------------------
 

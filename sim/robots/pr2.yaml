@@ -11,3 +11,4 @@ scene:
 primitives: [findObj, graspObj, moveObj, releaseObj, placeOn, locate]
 roles: {brad: supervisor}        # who may change skills (modify, teach, undo); a transcript may override
 default_role: user               # anyone else may ask and command, not change
+planner: {engine: pyperplan, timeout: 2.0}   # plans state goals (any engine unified-planning has installed)

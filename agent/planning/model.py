@@ -1,0 +1,272 @@
+"""The action database as a planning problem: scripts, types and beliefs as a unified-planning Problem.
+
+Each script becomes an instantaneous action with the script's parameters, its pre-conditions as
+preconditions and its success post-conditions as effects (``not(F)`` deletes F); the type hierarchy
+becomes user types, the declared constants objects, the facts the initial state (closed world). What
+PDDL's STRIPS fragment cannot say — operating conditions, failure post-conditions, a condition over a
+term that is not a parameter or a declared constant — is kept in :attr:`Model.unsaid`, one line per
+thing, for the domain's comment, never silently dropped.
+
+The actor trap: left free, the first agent parameter of an action would let the planner make ``brad``
+pick up the knife. The robot acts only as itself (or as the robots of its team), so every action whose
+script has an agent parameter needs ``may-act`` of its first one, true of the actors alone.
+
+unified-planning is imported when a model is first built, not with this module: importing it takes
+about a second, and the REPL's first prompt must not wait for it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable
+
+from ..errors import UnknownNameError
+from ..script import ActionScript
+from ..terms import Compound, Const, Var, is_negation
+from ..types import TypeSystem
+
+ACTS = "may-act"
+"""The static predicate naming who may be the actor of a planned action (hyphenated: no script's or
+types file's predicate is read as one, as the kernel's names keep ``-`` for locations)."""
+
+_up = None
+
+
+def up():
+    """unified_planning.shortcuts, imported on first use (and its credits banner silenced)."""
+    global _up
+    if _up is None:
+        import unified_planning.shortcuts as shortcuts
+        shortcuts.get_environment().credits_stream = None
+        _up = shortcuts
+    return _up
+
+
+@dataclass
+class Model:
+    """A unified-planning Problem and the maps back to the kernel's values."""
+    problem: object
+    scripts: dict[str, ActionScript]             # UP action name -> script
+    objects: dict[str, object]                   # constant name -> UP Object
+    fluents: dict[str, object]                   # predicate -> UP Fluent
+    unsaid: list[str] = field(default_factory=list)
+
+    def action(self, instance) -> Compound:
+        """A plan's action instance as the ground goal that calls the script: ``pickUp(self,knife)``."""
+        script = self.scripts[instance.action.name]
+        return Compound(script.name, tuple(Const(p.object().name) for p in instance.actual_parameters))
+
+    def expression(self, formula: Compound, params: dict | None = None):
+        """A formula (``not`` allowed) as a UP expression; parameters from ``params`` (name -> UP parameter)."""
+        neg = is_negation(formula)
+        atom = formula.args[0] if neg else formula
+        fluent = self.fluents[atom.functor]
+        args = []
+        for a in atom.args:
+            if type(a) is Var:
+                args.append(params[a.name])
+            else:
+                args.append(self.objects[a.name])
+        e = fluent(*args)
+        return up().Not(e) if neg else e
+
+
+class _Builder:
+    """One build of a :class:`Model`: types and fluents made once, each script an action."""
+
+    def __init__(self, types: TypeSystem, name: str, signatures: dict[str, tuple[str, ...]]):
+        self.t = types
+        self.signatures = signatures
+        self.u = up()
+        self.problem = self.u.Problem(name)
+        self.types: dict[str, object] = {}
+        self.fluents: dict[str, object] = {}
+        self.objects: dict[str, object] = {}
+        self.unsaid: list[str] = []
+        self.acts = None
+
+    def type(self, name: str):
+        if name not in self.types:
+            parent = self.t.parents.get(name)
+            father = self.type(parent) if parent is not None else None
+            self.types[name] = self.u.UserType(name, father)
+        return self.types[name]
+
+    def fluent(self, functor: str, arity: int):
+        """The fluent of a predicate (typed by :func:`signatures`); None when the predicate cannot be typed
+        or this use has another number of arguments."""
+        sig = self.signatures.get(functor)
+        if sig is None or len(sig) != arity:
+            return None
+        if functor not in self.fluents:
+            params = {f"x{i}": self.type(t) for i, t in enumerate(sig)}
+            f = self.u.Fluent(functor, self.u.BoolType(), **params)
+            self.problem.add_fluent(f, default_initial_value=False)
+            self.fluents[functor] = f
+        return self.fluents[functor]
+
+    def obj(self, name: str):
+        if name not in self.objects:
+            o = self.u.Object(name, self.type(self.t.constants[name]))
+            self.problem.add_object(o)
+            self.objects[name] = o
+        return self.objects[name]
+
+    def arg_type(self, term, ptypes: dict[str, str]) -> str | None:
+        """The type of a condition's argument, or None when STRIPS cannot say it."""
+        if type(term) is Var:
+            return ptypes.get(term.name)
+        if type(term) is Const:
+            return self.t.constants.get(term.name)
+        return None
+
+    def atom(self, formula: Compound, ptypes: dict[str, str], params: dict):
+        """A literal as (expression, positive), or None (with the reason kept) when STRIPS cannot say it."""
+        neg = is_negation(formula)
+        atom = formula.args[0] if neg else formula
+        if type(atom) is not Compound:
+            return None
+        ts = tuple(self.arg_type(a, ptypes) for a in atom.args)
+        if None in ts:
+            return None
+        fluent = self.fluent(atom.functor, len(ts))
+        if fluent is None:
+            return None
+        args = [params[a.name] if type(a) is Var else self.obj(a.name) for a in atom.args]
+        return fluent(*args), not neg
+
+    def action(self, script: ActionScript):
+        params = {p.name: self.type(p.type) for p in script.params}
+        a = self.u.InstantaneousAction(script.name, **params)
+        ps = {p.name: a.parameter(p.name) for p in script.params}
+        ptypes = script.param_types
+        actor = next((p for p in script.params if self.t.is_subtype(p.type, "agent")), None) \
+            if self.t.has_type("agent") else None
+        if actor is not None:
+            a.add_precondition(self.acts_fluent()(ps[actor.name]))
+        for kind, conds in (("pre-condition", script.pre), ("success post-condition", script.post)):
+            for f in conds:
+                said = self.atom(f, ptypes, ps)
+                if said is None:
+                    self.unsaid.append(f"{script.name}: the {kind} {f} (an argument that is not a parameter "
+                                       f"or a declared constant, or a predicate with no one type per argument)")
+                elif kind == "pre-condition":
+                    a.add_precondition(said[0] if said[1] else self.u.Not(said[0]))
+                else:
+                    a.add_effect(said[0], said[1])
+        for f in script.operating:
+            self.unsaid.append(f"{script.name}: the operating condition {f} (must hold while it runs)")
+        for f in script.failure:
+            self.unsaid.append(f"{script.name}: the failure post-condition {f} (holds if it fails)")
+        self.problem.add_action(a)
+        return a
+
+    def acts_fluent(self):
+        if self.acts is None:
+            self.acts = self.u.Fluent(ACTS, self.u.BoolType(), x0=self.type("agent"))
+            self.problem.add_fluent(self.acts, default_initial_value=False)
+        return self.acts
+
+
+def build(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Compound] = (),
+          goal: Iterable[Compound] = (), actors: Iterable[str] = ("self",), name: str = "minidiarc") -> Model:
+    """The planning problem of ``scripts`` (current versions) from ``facts`` to ``goal``.
+
+    Every declared constant is an object; facts that are not ground positive atoms of the domain are
+    left out (the world is closed); a goal over an unknown predicate or constant raises
+    :class:`UnknownNameError` naming it (see :func:`check_formulas`).
+    """
+    goal, scripts = tuple(goal), tuple(scripts)
+    check_formulas(types, goal, scripts, "the goal")
+    b = _Builder(types, name, signatures(types, scripts))
+    for c in types.constants:
+        b.obj(c)
+    by_name = {b.action(s).name: s for s in scripts}
+    if types.has_type("agent"):
+        acts = b.acts_fluent()
+        for who in actors:
+            if who in b.objects:
+                b.problem.set_initial_value(acts(b.objects[who]), True)
+    for g in goal:
+        said = b.atom(g, {}, {})
+        if said is None:
+            raise UnknownNameError("predicate", (g.args[0] if is_negation(g) else g).functor,
+                                   tuple(b.signatures), "the goal")
+        b.problem.add_goal(said[0] if said[1] else b.u.Not(said[0]))
+    for f in facts:
+        if type(f) is Compound and not is_negation(f) and f.functor in b.signatures \
+                and all(type(a) is Const and a.name in b.objects for a in f.args):
+            said = b.atom(f, {}, {})
+            if said is not None:
+                b.problem.set_initial_value(said[0], True)
+    return Model(b.problem, by_name, b.objects, b.fluents, b.unsaid)
+
+
+def signatures(types: TypeSystem, scripts: Iterable[ActionScript]) -> dict[str, tuple[str, ...]]:
+    """Predicate -> argument types: the types file's, else per argument the narrowest type above every
+    use in the scripts' conditions (a predicate whose uses share no type is left out: STRIPS cannot type it)."""
+    declared = dict(types.predicates or {})
+    uses: dict[str, list] = {}
+    for s in scripts:
+        ptypes = s.param_types
+        for conds in (s.pre, s.operating, s.post, s.failure):
+            for f in conds:
+                atom = f.args[0] if is_negation(f) else f
+                if type(atom) is not Compound or atom.functor in declared:
+                    continue
+                ts = [ptypes.get(a.name) if type(a) is Var else
+                      types.constants.get(a.name) if type(a) is Const else None for a in atom.args]
+                prev = uses.setdefault(atom.functor, ts)
+                if prev is not ts:
+                    if prev is None or len(prev) != len(ts):
+                        uses[atom.functor] = None
+                    else:
+                        uses[atom.functor] = [_common(types, x, y) for x, y in zip(prev, ts)]
+    out = dict(declared)
+    for p, ts in uses.items():
+        if ts is not None and None not in ts:
+            out[p] = tuple(ts)
+    return out
+
+
+def _common(types: TypeSystem, a: str | None, b: str | None) -> str | None:
+    """The narrowest type that ``a`` and ``b`` both are, or None."""
+    if a is None or b is None:
+        return None
+    t = a
+    while t is not None and not types.is_subtype(b, t):
+        t = types.parents[t]
+    return t
+
+
+def known_predicates(types: TypeSystem, scripts: Iterable[ActionScript]) -> dict[str, int]:
+    """Predicate -> arity: the types file's, and any a script's conditions use."""
+    out = {p: len(ts) for p, ts in (types.predicates or {}).items()}
+    for s in scripts:
+        for conds in (s.pre, s.operating, s.post, s.failure):
+            for f in conds:
+                atom = f.args[0] if is_negation(f) else f
+                if type(atom) is Compound:
+                    out.setdefault(atom.functor, len(atom.args))
+    return out
+
+
+def check_formulas(types: TypeSystem, formulas: Iterable[Compound], scripts: Iterable[ActionScript],
+                   where: str) -> None:
+    """Every formula is a (negated) predicate the domain knows over declared constants, or the error
+    names the unknown predicate or constant."""
+    known = known_predicates(types, scripts)
+    for f in formulas:
+        atom = f.args[0] if is_negation(f) else f
+        if type(atom) is not Compound:
+            raise UnknownNameError("predicate", str(atom), tuple(known), where)
+        if atom.functor not in known:
+            raise UnknownNameError("predicate", atom.functor, tuple(known), where)
+        if known[atom.functor] != len(atom.args):
+            from ..errors import ArityError
+            raise ArityError("predicate", atom.functor, known[atom.functor], len(atom.args), where)
+        for a in atom.args:
+            if type(a) is not Const:
+                raise UnknownNameError("constant", str(a), tuple(types.constants), where)
+            if a.name not in types.constants:
+                raise UnknownNameError("constant", a.name, tuple(types.constants), where)
