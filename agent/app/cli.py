@@ -63,6 +63,10 @@ def cmd_scripts(args) -> int:
     from minidiarc.agent.app.describe import script_table
     from minidiarc.agent.store import ScriptStore, shipped_db_path
     db = args.db or shipped_db_path()
+    if args.action == "export":
+        return _export(args, db)
+    if args.pddl or args.goal or args.fact:
+        return fail(f"--pddl, --goal and --fact go with 'scripts export', not 'scripts {args.action}'")
     with ScriptStore.open(db, writable=False) as store:
         if args.action == "list":
             if args.name:
@@ -88,6 +92,27 @@ def cmd_scripts(args) -> int:
             for v in versions:
                 console.print(script_table(v.script, title=f"{v.name} (version {v.number}, {v.event})"))
         return 0
+
+
+def _export(args, db) -> int:
+    """The current scripts as domain.pddl and problem.pddl (the facts the initial state, the goals the goal)."""
+    from minidiarc.agent.planning import build, pddl
+    from minidiarc.agent.store import ScriptStore
+    from minidiarc.agent.terms import parse_formula
+    if not args.pddl:
+        return fail("'scripts export' needs --pddl DIR, the directory to write domain.pddl and problem.pddl in")
+    if args.name:
+        return fail("'scripts export' takes no NAME: it exports every current script")
+    goal = [parse_formula(g) for g in args.goal or ()]
+    facts = [parse_formula(f) for f in args.fact or ()]
+    with ScriptStore.open(db, writable=False) as store:
+        scripts = [store.lookup(n) for n in store.names()]
+        model = build(store.types, scripts, facts, goal)
+    domain, problem = pddl.write(model, args.pddl)
+    console.print(f"wrote {domain} ({len(scripts)} actions) and {problem}", markup=False, soft_wrap=True)
+    for line in model.unsaid:
+        console.print(f"  not in STRIPS, named in the domain's comment: {line}", markup=False, soft_wrap=True)
+    return 0
 
 
 # --- eval -------------------------------------------------------------------------------------------
@@ -260,12 +285,15 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--from", dest="from_file", metavar="FILE", help="a file of predicates, one per line")
     m.add_argument("predicates", nargs="*", metavar="PREDICATE")
 
-    s = sub.add_parser("scripts", help="list the scripts of a store, or show one")
-    s.add_argument("action", choices=("list", "show"))
+    s = sub.add_parser("scripts", help="list the scripts of a store, show one, or export them as PDDL")
+    s.add_argument("action", choices=("list", "show", "export"))
     s.add_argument("name", nargs="?", metavar="NAME")
     s.add_argument("--all-versions", action="store_true", help="every live version, oldest first")
     s.add_argument("--format", choices=("yaml", "text"), default="text")
     s.add_argument("--db", help="the store directory (default: the shipped scripts)")
+    s.add_argument("--pddl", metavar="DIR", help="export: where to write domain.pddl and problem.pddl")
+    s.add_argument("--goal", action="append", metavar="FORMULA", help="export: a goal formula (repeatable)")
+    s.add_argument("--fact", action="append", metavar="FORMULA", help="export: an initial fact (repeatable)")
 
     e = sub.add_parser("eval", help="the paper's random evaluation against an independent reference")
     e.add_argument("--scripts", type=int, default=50)

@@ -11,6 +11,9 @@ The actor trap: left free, the first agent parameter of an action would let the 
 pick up the knife. The robot acts only as itself (or as the robots of its team), so every action whose
 script has an agent parameter needs ``may-act`` of its first one, true of the actors alone.
 
+The object trap: a types file's ``object`` written as a PDDL type is PDDL's own root ``object``, and
+every root type would read back as its child; :func:`pddl_type_name` keeps the two apart.
+
 unified-planning is imported when a model is first built, not with this module: importing it takes
 about a second, and the REPL's first prompt must not wait for it.
 """
@@ -71,6 +74,17 @@ class Model:
         return up().Not(e) if neg else e
 
 
+def pddl_type_name(name: str, types: TypeSystem) -> str:
+    """A type's name in the problem: the types file's, except that ``object`` (PDDL's root type, which
+    every type without a parent is written under) gets a ``_`` until it names no other type."""
+    if name.lower() != "object":
+        return name
+    out = name + "_"
+    while out in types.parents:
+        out += "_"
+    return out
+
+
 class _Builder:
     """One build of a :class:`Model`: types and fluents made once, each script an action."""
 
@@ -89,7 +103,7 @@ class _Builder:
         if name not in self.types:
             parent = self.t.parents.get(name)
             father = self.type(parent) if parent is not None else None
-            self.types[name] = self.u.UserType(name, father)
+            self.types[name] = self.u.UserType(pddl_type_name(name, self.t), father)
         return self.types[name]
 
     def fluent(self, functor: str, arity: int):
