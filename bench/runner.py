@@ -66,9 +66,9 @@ class Run:
 
 def families() -> tuple[Family, ...]:
     """Every family, in the order they run (cheap and self-contained first)."""
-    from . import bus_rtt, dialogue, ops, reaction, simulation, startup, store_scale, understanding
-    return (ops.FAMILY, understanding.FAMILY, store_scale.FAMILY, bus_rtt.FAMILY, dialogue.FAMILY,
-            startup.FAMILY, simulation.FAMILY, reaction.FAMILY)
+    from . import bus_rtt, dialogue, ops, planning, reaction, simulation, startup, store_scale, understanding
+    return (ops.FAMILY, understanding.FAMILY, store_scale.FAMILY, planning.FAMILY, bus_rtt.FAMILY,
+            dialogue.FAMILY, startup.FAMILY, simulation.FAMILY, reaction.FAMILY)
 
 
 def all_specs() -> list[Spec]:

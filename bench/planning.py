@@ -1,0 +1,97 @@
+"""Planning a state goal with unified-planning (pyperplan): the shipped robots and generated stores.
+
+Timed after the import (it is paid once per process, and measured on its own in a fresh interpreter): the
+kernel's :func:`minidiarc.agent.planning.plan` from the action database to a plan — the model built from the
+current scripts, the relevant actions chosen, the engine asked. The shipped robots plan "make Brad hold the
+knife" (pr2, pickUp declaring its effect as after the paper's fourth case: two actions) and "crouch" (nao);
+the generated stores are the paper's evaluation scripts at 100 and 1,000, planning ``holding(self,ball)``.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+from minidiarc.agent import codec
+from minidiarc.agent.evaluation import generator
+from minidiarc.agent.errors import PlanningError
+from minidiarc.agent.planning import plan, relevant
+from minidiarc.agent.planning.model import up
+from minidiarc.agent.store import ScriptStore, shipped_db_path
+from minidiarc.agent.terms import parse_formula as F
+from minidiarc.sim.config import load_robot
+
+from .figures import Measurement, Spec, at_most
+from .runner import Context, Family
+from .stats import Summary, time_calls
+
+SPECS = (
+    Spec("planning.import.s", "s", "importing unified_planning.shortcuts in a fresh interpreter (paid once, "
+         "at the first plan, never before the REPL's prompt)"),
+    Spec("planning.pr2.ms", "ms", "planning 'make Brad hold the knife' for the pr2 (pick up, then hand over)",
+         targets=(at_most(50.0),)),
+    Spec("planning.nao.ms", "ms", "planning 'crouch' (crouching(self)) for the nao", targets=(at_most(50.0),)),
+    Spec("planning.store100.ms", "ms", "planning holding(self,ball) over a generated store of 100 scripts"),
+    Spec("planning.store1000.ms", "ms", "the same over 1,000 generated scripts", "the same at 100",
+         (at_most(1000.0),)),
+)
+
+PICK_UP = ("name: pickUp\nparams: [{act1: agent}, {obj: object}]\npost: ['holding(?act1,?obj)']\n"
+           "steps: ['findObj(?act1,?obj)', 'graspObj(?act1,?obj)', 'moveObj(?act1,?obj,up)']\n")
+
+
+def _shipped(robot: str):
+    prims = load_robot(robot).primitives
+    with ScriptStore.open(shipped_db_path(), writable=False) as s:
+        scripts = [s.lookup(n) for n in s.names()]
+        return s.types, [x for x in scripts if not x.primitive or x.name in prims]
+
+
+def _timed(types, scripts, facts, goal, reps: int) -> tuple[Summary, object]:
+    found = plan(types, scripts, facts, goal)
+    return Summary.of(time_calls(lambda: plan(types, scripts, facts, goal), reps)).scaled(1e3), found
+
+
+def measure(ctx: Context) -> dict:
+    out: dict = {}
+    code = "import time; t = time.perf_counter(); import unified_planning.shortcuts; print(time.perf_counter() - t)"
+    samples = [float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
+               for _ in range(ctx.reps(3, 1))]
+    out["planning.import.s"] = Measurement.of(Summary.of(samples))
+    up()
+    reps = ctx.reps(30, 10)
+
+    types, scripts = _shipped("pr2")
+    scripts = [codec.loads(PICK_UP) if s.name == "pickUp" else s for s in scripts]
+    t, found = _timed(types, scripts, [F("on(knife,table)")], [F("holding(brad,knife)")], reps)
+    out["planning.pr2.ms"] = Measurement.of(t, note=f"plan: {', '.join(map(str, found.steps))}")
+    types, scripts = _shipped("nao")
+    t, found = _timed(types, scripts, [F("standing(self)")], [F("crouching(self)")], reps)
+    out["planning.nao.ms"] = Measurement.of(t, note=f"plan: {', '.join(map(str, found.steps))}")
+
+    with ScriptStore.open(shipped_db_path(), writable=False) as s:
+        types = s.types
+    for n, name in ((100, "planning.store100.ms"), (1000, "planning.store1000.ms")):
+        dicts = generator.initial_actions() + [c.script for c in generator.iter_cases(n - 5, 0, ctx.seed)]
+        scripts = [codec.from_dict(d) for d in dicts]
+        chosen = len(relevant(scripts, [F("holding(self,ball)")]))
+        try:
+            t, found = _timed(types, scripts, [F("on(mug,table)")], [F("holding(self,ball)")], ctx.reps(10, 3))
+        except PlanningError as e:
+            out[name] = f"failed: {e} ({chosen} of {n} scripts relevant)"
+            continue
+        out[name] = Measurement.of(t, out.get("planning.store100.ms") if n == 1000 else None,
+                                   f"{_said(found)}; {chosen} of {n} scripts relevant")
+    if isinstance(out.get("planning.store1000.ms"), Measurement) and isinstance(out["planning.store100.ms"], Measurement):
+        small = out["planning.store100.ms"]
+        out["planning.store1000.ms"] = Measurement(out["planning.store1000.ms"].value, out["planning.store1000.ms"].p90,
+                                                   out["planning.store1000.ms"].n, small.value,
+                                                   out["planning.store1000.ms"].note)
+    return out
+
+
+def _said(found) -> str:
+    return f"{len(found.steps)}-action plan" if found.found else "no plan (unsolvable)"
+
+
+FAMILY = Family("planning", "Planning state goals", SPECS, measure)
