@@ -354,6 +354,8 @@ class GoalManager(Component):
         try:
             found = self.planner.plan([goal], self.beliefs.facts())
         except TypeCheckError as e:          # a predicate or constant no script or type declares
+            if getattr(e, "kind", None) == "predicate":
+                return None                  # neither a script nor a state: "I do not know how to ..."
             return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), error_reply(e)
         except PlanningError as e:
             return V.Status.FAILED, V.cannot(goal, V.rejected(type(e).__name__)), {**error_reply(e), "planner": True}

@@ -143,13 +143,15 @@ def test_the_repair_offer_is_the_planners_plan_for_the_missing_pre_condition(bus
         assert submit(bus, "answer(yes)").ok and "holding(brad,knife)" in beliefs(bus)
 
 
-@pytest.mark.parametrize("goal,name", [("hodling(brad,knife)", "'hodling'"), ("holding(brad,knfe)", "'knfe'")])
-def test_a_goal_over_unknown_names_is_refused_naming_the_name(bus, db_dir, body, goal, name):
+def test_a_goal_over_unknown_names_is_refused_naming_the_name(bus, db_dir, body):
     with parts(bus, db_dir, body):
         ready(bus)
         before = beliefs(bus)
-        r = submit(bus, goal)
-        assert not r.ok and r.reply["error"] == "UnknownNameError" and name in r.reply["message"]
+        r = submit(bus, "holding(brad,knfe)")
+        assert not r.ok and r.reply["error"] == "UnknownNameError" and "'knfe'" in r.reply["message"]
+        assert "did you mean knife" in r.reply["message"]
+        r = submit(bus, "hodling(brad,knife)")      # neither a script nor a predicate: not known how
+        assert not r.ok and r.reason == P("not(knowHow(self,hodling))")
         assert body.performed == [] and beliefs(bus) == before
 
 
