@@ -93,10 +93,10 @@ def test_the_paper_justification_of_an_unmet_pre_condition(bus, parts, body):
 
 def test_a_state_goal_is_reached_by_effect(bus, parts, body):
     r = submit(bus, "holding(self,knife)")
-    assert r.justification == P("cannot(holding(self,knife),because(not(knowHow(self,holding))))")
+    assert r.justification == P("cannot(holding(self,knife),because(noPlan))")     # planned: no way yet
     assert submit(bus, PAPER_MODS["pickUp"]).ok
     r = submit(bus, "holding(self,knife)")
-    assert r.ok and r.reply["via"] == "pickUp(self,knife)" and body.performed[-1] == "moveObj(self,knife,up)"
+    assert r.ok and r.reply["plan"] == ["pickUp(self,knife)"] and body.performed[-1] == "moveObj(self,knife,up)"
     n = len(body.performed)
     again = submit(bus, "holding(self,knife)")
     assert again.ok and again.reply["already"] and len(body.performed) == n
