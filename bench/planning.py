@@ -9,8 +9,11 @@ the generated stores are the paper's evaluation scripts at 100 and 1,000, planni
 
 from __future__ import annotations
 
+import json
+import os
 import subprocess
 import sys
+import time
 
 from minidiarc.agent import codec
 from minidiarc.agent.evaluation import generator
@@ -72,22 +75,41 @@ def measure(ctx: Context) -> dict:
     with ScriptStore.open(shipped_db_path(), writable=False) as s:
         types = s.types
     for n, name in ((100, "planning.store100.ms"), (1000, "planning.store1000.ms")):
-        dicts = generator.initial_actions() + [c.script for c in generator.iter_cases(n - 5, 0, ctx.seed)]
-        scripts = [codec.from_dict(d) for d in dicts]
-        chosen = len(relevant(scripts, [F("holding(self,ball)")]))
-        try:
-            t, found = _timed(types, scripts, [F("on(mug,table)")], [F("holding(self,ball)")], ctx.reps(10, 3))
-        except PlanningError as e:
-            out[name] = f"failed: {e} ({chosen} of {n} scripts relevant)"
+        # a child process: a planner given up on keeps its thread busy, and must not slow what comes next
+        code = f"from minidiarc.bench.planning import store_child; store_child({n}, {ctx.seed}, {ctx.reps(10, 3)})"
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+        if proc.returncode != 0:
+            out[name] = f"failed: {proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else proc.returncode}"
             continue
-        out[name] = Measurement.of(t, out.get("planning.store100.ms") if n == 1000 else None,
-                                   f"{_said(found)}; {chosen} of {n} scripts relevant")
-    if isinstance(out.get("planning.store1000.ms"), Measurement) and isinstance(out["planning.store100.ms"], Measurement):
-        small = out["planning.store100.ms"]
-        out["planning.store1000.ms"] = Measurement(out["planning.store1000.ms"].value, out["planning.store1000.ms"].p90,
-                                                   out["planning.store1000.ms"].n, small.value,
-                                                   out["planning.store1000.ms"].note)
+        got = json.loads(proc.stdout.strip().splitlines()[-1])
+        base = out.get("planning.store100.ms") if n == 1000 else None
+        out[name] = Measurement(got["median"], got["p90"], got["n"],
+                                base.value if isinstance(base, Measurement) else None, got["note"])
     return out
+
+
+def store_child(n: int, seed: int, reps: int) -> None:
+    """In a child process: plan over a generated store of ``n`` scripts; one JSON line on stdout."""
+    up()
+    with ScriptStore.open(shipped_db_path(), writable=False) as s:
+        types = s.types
+    dicts = generator.initial_actions() + [c.script for c in generator.iter_cases(n - 5, 0, seed)]
+    scripts = [codec.from_dict(d) for d in dicts]
+    goal, facts = [F("holding(self,ball)")], [F("on(mug,table)")]
+    chosen = len(relevant(scripts, goal))
+    try:
+        t, found = _timed(types, scripts, facts, goal, reps)
+        got = {"median": t.median, "p90": t.p90, "n": t.n, "note": f"{_said(found)}; {chosen} of {n} scripts relevant"}
+    except PlanningError as e:   # the time until the robot answers is then the planner's limit
+        t0 = time.perf_counter()
+        try:
+            plan(types, scripts, facts, goal)
+        except PlanningError:
+            pass
+        got = {"median": (time.perf_counter() - t0) * 1e3, "p90": None, "n": 1,
+               "note": f"no answer: {e} ({chosen} of {n} scripts relevant: too many ground actions)"}
+    print(json.dumps(got), flush=True)
+    os._exit(0)   # not waiting for a planner thread that was given up on
 
 
 def _said(found) -> str:
