@@ -39,6 +39,9 @@ SPECS = (
          (at_most(1000.0),)),
 )
 
+LIMIT = 60.0
+"""Seconds a generated store's plan may take here: the figure is the planning time, not the robot's limit."""
+
 PICK_UP = ("name: pickUp\nparams: [{act1: agent}, {obj: object}]\npost: ['holding(?act1,?obj)']\n"
            "steps: ['findObj(?act1,?obj)', 'graspObj(?act1,?obj)', 'moveObj(?act1,?obj,up)']\n")
 
@@ -50,9 +53,10 @@ def _shipped(robot: str):
         return s.types, [x for x in scripts if not x.primitive or x.name in prims]
 
 
-def _timed(types, scripts, facts, goal, reps: int) -> tuple[Summary, object]:
-    found = plan(types, scripts, facts, goal)
-    return Summary.of(time_calls(lambda: plan(types, scripts, facts, goal), reps)).scaled(1e3), found
+def _timed(types, scripts, facts, goal, reps: int, timeout: float = 2.0) -> tuple[Summary, object]:
+    found = plan(types, scripts, facts, goal, timeout=timeout)
+    return Summary.of(time_calls(lambda: plan(types, scripts, facts, goal, timeout=timeout), reps,
+                                 warmup=0)).scaled(1e3), found
 
 
 def measure(ctx: Context) -> dict:
@@ -98,12 +102,12 @@ def store_child(n: int, seed: int, reps: int) -> None:
     goal, facts = [F("holding(self,ball)")], [F("on(mug,table)")]
     chosen = len(relevant(scripts, goal))
     try:
-        t, found = _timed(types, scripts, facts, goal, reps)
+        t, found = _timed(types, scripts, facts, goal, reps, timeout=LIMIT)
         got = {"median": t.median, "p90": t.p90, "n": t.n, "note": f"{_said(found)}; {chosen} of {n} scripts relevant"}
     except PlanningError as e:   # the time until the robot answers is then the planner's limit
         t0 = time.perf_counter()
         try:
-            plan(types, scripts, facts, goal)
+            plan(types, scripts, facts, goal, timeout=LIMIT)
         except PlanningError:
             pass
         got = {"median": (time.perf_counter() - t0) * 1e3, "p90": None, "n": 1,

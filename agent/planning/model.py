@@ -28,6 +28,10 @@ from ..script import ActionScript
 from ..terms import Compound, Const, Var, is_negation
 from ..types import TypeSystem
 
+ACTING = "acting-agent"
+"""For a planner (not for export): the actors' own type, below their declared one; each action's actor
+parameter has it, so no tuple with another actor is ever ground (equal to ``may-act``, and far smaller)."""
+
 ACTS = "may-act"
 """The static predicate naming who may be the actor of a planned action (hyphenated: no script's or
 types file's predicate is read as one, as the kernel's names keep ``-`` for locations)."""
@@ -88,8 +92,11 @@ def pddl_type_name(name: str, types: TypeSystem) -> str:
 class _Builder:
     """One build of a :class:`Model`: types and fluents made once, each script an action."""
 
-    def __init__(self, types: TypeSystem, name: str, signatures: dict[str, tuple[str, ...]]):
+    def __init__(self, types: TypeSystem, name: str, signatures: dict[str, tuple[str, ...]],
+                 actors: tuple[str, ...] = (), acting: str | None = None):
         self.t = types
+        self.actors = actors
+        self.acting = acting          # the actors' one declared type, when they get a type of their own
         self.signatures = signatures
         self.u = up()
         self.problem = self.u.Problem(name)
@@ -100,6 +107,10 @@ class _Builder:
         self.acts = None
 
     def type(self, name: str):
+        if name == ACTING:
+            if name not in self.types:
+                self.types[name] = self.u.UserType(ACTING, self.type(self.acting))
+            return self.types[name]
         if name not in self.types:
             parent = self.t.parents.get(name)
             father = self.type(parent) if parent is not None else None
@@ -121,7 +132,8 @@ class _Builder:
 
     def obj(self, name: str):
         if name not in self.objects:
-            o = self.u.Object(name, self.type(self.t.constants[name]))
+            acts = self.acting is not None and name in self.actors
+            o = self.u.Object(name, self.type(ACTING if acts else self.t.constants[name]))
             self.problem.add_object(o)
             self.objects[name] = o
         return self.objects[name]
@@ -150,13 +162,16 @@ class _Builder:
         return fluent(*args), not neg
 
     def action(self, script: ActionScript):
-        params = {p.name: self.type(p.type) for p in script.params}
+        actor = next((p for p in script.params if self.t.is_subtype(p.type, "agent")), None) \
+            if self.t.has_type("agent") else None
+        typed = self.acting is not None and actor is not None
+        if typed and not self.t.is_subtype(self.acting, actor.type):
+            return None                      # none of the actors could be its actor
+        params = {p.name: self.type(ACTING if typed and p is actor else p.type) for p in script.params}
         a = self.u.InstantaneousAction(script.name, **params)
         ps = {p.name: a.parameter(p.name) for p in script.params}
         ptypes = script.param_types
-        actor = next((p for p in script.params if self.t.is_subtype(p.type, "agent")), None) \
-            if self.t.has_type("agent") else None
-        if actor is not None:
+        if actor is not None and not typed:
             a.add_precondition(self.acts_fluent()(ps[actor.name]))
         for kind, conds in (("pre-condition", script.pre), ("success post-condition", script.post)):
             for f in conds:
@@ -183,7 +198,8 @@ class _Builder:
 
 
 def build(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Compound] = (),
-          goal: Iterable[Compound] = (), actors: Iterable[str] = ("self",), name: str = "minidiarc") -> Model:
+          goal: Iterable[Compound] = (), actors: Iterable[str] = ("self",), name: str = "minidiarc",
+          actors_typed: bool = False) -> Model:
     """The planning problem of ``scripts`` (current versions) from ``facts`` to ``goal``.
 
     Every declared constant is an object; facts that are not ground positive atoms of the domain are
@@ -192,11 +208,18 @@ def build(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Co
     """
     goal, scripts = tuple(goal), tuple(scripts)
     check_formulas(types, goal, scripts, "the goal")
-    b = _Builder(types, name, signatures(types, scripts))
+    actors = tuple(a for a in actors if a in types.constants)
+    kinds = {types.constants[a] for a in actors}
+    acting = kinds.pop() if actors_typed and len(kinds) == 1 else None
+    b = _Builder(types, name, signatures(types, scripts), actors, acting)
     for c in types.constants:
         b.obj(c)
-    by_name = {b.action(s).name: s for s in scripts}
-    if types.has_type("agent"):
+    by_name = {}
+    for s in scripts:
+        a = b.action(s)
+        if a is not None:
+            by_name[a.name] = s
+    if types.has_type("agent") and acting is None:
         acts = b.acts_fluent()
         for who in actors:
             if who in b.objects:

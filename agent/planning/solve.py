@@ -7,7 +7,8 @@ over (:func:`relevant`): an action whose effects touch no predicate the goal nee
 another relevant action's pre-conditions, can neither help nor hinder, and leaving it out keeps the
 grounding small in a store of a thousand scripts.
 
-The engine runs on a thread of its own and is given ``timeout`` seconds: pyperplan ignores unified-
+pyperplan is asked first with a fast, incomplete search (:data:`FAST_FIRST`). The engine runs on a thread
+of its own and is given ``timeout`` seconds: pyperplan ignores unified-
 planning's timeout, so the wait is ours. A late answer is dropped; nothing a planner does touches the
 beliefs or the store.
 """
@@ -15,6 +16,7 @@ beliefs or the store.
 from __future__ import annotations
 
 import threading
+import time
 from dataclasses import dataclass
 from typing import Iterable
 
@@ -25,6 +27,11 @@ from ..types import TypeSystem
 from .model import Model, build, up
 
 DEFAULT_ENGINE = "pyperplan"
+FAST_FIRST = {"pyperplan": {"search": "ehs", "heuristic": "hff"}}
+"""Engines tried first with a fast, incomplete setting: enforced hill climbing on FF's heuristic finds the
+short plans of a large store in a fraction of the time of pyperplan's default (weighted A* on h_add,
+which evaluates the heuristic for every one of the thousands of actions applicable at the start); when it
+finds nothing, the engine's complete default decides, in the time that is left."""
 DEFAULT_TIMEOUT = 2.0
 """Seconds a planner may take before the goal is given up (the robot configuration may say otherwise)."""
 
@@ -70,7 +77,7 @@ def plan(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Com
     scripts = tuple(scripts)
     from .model import check_formulas
     check_formulas(types, goal, scripts, "the goal")
-    model = build(types, relevant(scripts, goal), facts, goal, actors)
+    model = build(types, relevant(scripts, goal), facts, goal, actors, actors_typed=True)
     return solve(model, engine, timeout)
 
 
@@ -97,7 +104,17 @@ def solve(model: Model, engine: str = DEFAULT_ENGINE, timeout: float = DEFAULT_T
         except Exception as e:
             raise PlannerFailedError(engine, f"the problem could not be made readable for it ({e})") from e
         problem, back = compiled.problem, compiled.map_back_action_instance
-    result = _run(engine, problem, timeout)
+    deadline = time.monotonic() + timeout
+    result = None
+    if engine in FAST_FIRST:
+        result = _run(engine, problem, timeout, FAST_FIRST[engine])
+        if result.plan is None:
+            result = None
+    if result is None:
+        try:
+            result = _run(engine, problem, max(deadline - time.monotonic(), 0.001))
+        except PlannerTimeoutError as e:
+            raise PlannerTimeoutError(engine, timeout) from e     # the configured limit, not what was left
     status = result.status.name.lower()
     if result.plan is None:
         return Plan(None, engine, status)
@@ -111,14 +128,14 @@ def planners() -> tuple[str, ...]:
     return tuple(n for n in factory.engines if factory.engine(n).is_oneshot_planner())
 
 
-def _run(engine: str, problem, timeout: float):
-    """The engine's ``solve`` on a thread, waited for at most ``timeout`` seconds."""
+def _run(engine: str, problem, timeout: float, params: dict | None = None):
+    """The engine's ``solve`` (with ``params``) on a thread, waited for at most ``timeout`` seconds."""
     u = up()
     box: dict = {}
 
     def work():
         try:
-            with u.OneshotPlanner(name=engine) as planner:
+            with u.OneshotPlanner(name=engine, params=params) as planner:
                 box["result"] = planner.solve(problem)
         except BaseException as e:   # handed to the waiting thread, which raises it as the planner's error
             box["error"] = e
