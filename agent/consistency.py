@@ -1,9 +1,10 @@
-"""The consistency check: a symbolic dry run of a script through its steps' conditions.
+"""The consistency check: a script's steps validated against its steps' conditions.
 
 The paper's open problem (Discussion and Future Work): a modified script used inside another can break
 it, and the break shows only when a post-condition contradicts what a later step needs. Before a change
-is stored we run the modified script, and every script that uses it, on a symbolic state — a set of
-literals over the script's own parameters, starting from its pre-conditions — and report:
+is stored the step sequence of the modified script, and of every script that uses it, goes through
+unified-planning's sequential plan validator (:mod:`minidiarc.agent.planning.validate`), over the
+script's own parameters, from its pre-conditions, and its reasons are reported as:
 
 - ``pre``: a step whose pre-conditions are contradicted by what earlier steps established;
 - ``operating``: an operating condition (of the script, or of a step) contradicted by a step's effects
@@ -65,41 +66,62 @@ def step_effects(step_script: ActionScript, lookup: Lookup, depth: int = 0) -> t
     if step_script.post or step_script.primitive or depth > 8:
         return tuple(step_script.post)
     initial = frozenset(step_script.pre)
-    return dry_run(step_script, lookup, depth + 1).effects(initial)
+    return Run(_final_state(step_script, lookup, depth + 1), ()).effects(initial)
+
+
+def _steps(script: ActionScript, lookup: Lookup, depth: int) -> list[tuple[ActionScript | None, dict, tuple]]:
+    """Per step: the script it calls (None: unknown, the type checker's business), the binding, its effects."""
+    out = []
+    for step in script.steps:
+        callee = lookup(step.functor)
+        if callee is None or len(callee.params) != len(step.args):
+            out.append((None, {}, ()))
+            continue
+        binding = {p.var: a for p, a in zip(callee.params, step.args)}
+        out.append((callee, binding, tuple(substitute(f, binding) for f in step_effects(callee, lookup, depth))))
+    return out
+
+
+def _final_state(script: ActionScript, lookup: Lookup, depth: int, steps=None) -> dict:
+    """The literals known after the steps (literal -> index of the step that set it; None: assumed)."""
+    state: dict = {f: None for f in script.pre}
+    for i, (_, _, effects) in enumerate(steps if steps is not None else _steps(script, lookup, depth)):
+        for f in effects:
+            _assert(state, f, i)
+    return state
 
 
 def dry_run(script: ActionScript, lookup: Lookup, depth: int = 0) -> Run:
-    """Run ``script`` symbolically from its pre-conditions; report what contradicts what."""
-    state: dict = {f: None for f in script.pre}
-    problems = []
+    """Run ``script``'s steps from its pre-conditions through unified-planning's sequential plan validator
+    (:mod:`minidiarc.agent.planning.validate`); report what contradicts what."""
+    from .planning.validate import Need, violations
+    steps = _steps(script, lookup, depth)
+    needs = []
+    for i, (callee, binding, _) in enumerate(steps):
+        if callee is None:
+            continue
+        needs += [Need("pre", i, substitute(f, binding)) for f in callee.pre]
+        needs += [Need("operating", i, substitute(f, binding)) for f in callee.operating]
     ended_by_self = {f for f in script.operating if negate(f) in script.post}
-    last = len(script.steps) - 1
-    for i, step in enumerate(script.steps):
-        callee = lookup(step.functor)
-        if callee is None or len(callee.params) != len(step.args):
-            continue   # unknown steps are the type checker's business
-        binding = {p.var: a for p, a in zip(callee.params, step.args)}
-        for f in callee.pre:
-            g = substitute(f, binding)
-            if negate(g) in state:
-                by = state[negate(g)]
-                problems.append(Problem("pre", script.name, i, step, g, by, script.steps[by] if by is not None else None))
-        for f in callee.operating:
-            g = substitute(f, binding)
-            if negate(g) in state:
-                by = state[negate(g)]
-                problems.append(Problem("operating", script.name, i, step, g, by,
-                                        script.steps[by] if by is not None else None))
-        for f in step_effects(callee, lookup, depth):
-            _assert(state, substitute(f, binding), i)
-        for f in script.operating:
-            if negate(f) in state and state[negate(f)] == i and not (i == last and f in ended_by_self):
-                problems.append(Problem("operating", script.name, None, None, f, i, step))
-    for f in script.post:
-        if negate(f) in state:
-            by = state[negate(f)]
-            problems.append(Problem("post", script.name, None, None, f, by, script.steps[by] if by is not None else None))
-    return Run(state, tuple(problems))
+    for i in range(1, len(steps)):
+        needs += [Need("operating", i, f, own=True) for f in script.operating]
+    if steps:
+        needs += [Need("operating", None, f, own=True) for f in script.operating if f not in ended_by_self]
+    needs += [Need("post", None, f) for f in script.post]
+    problems: dict = {}
+    if needs:
+        for v in violations(tuple(script.pre), [e for _, _, e in steps], needs):
+            by = v.broken_by
+            breaker = script.steps[by] if by is not None else None
+            if v.need.own:
+                p = Problem("operating", script.name, None, None, v.need.condition, by, breaker)
+            elif v.need.step is None:
+                p = Problem("post", script.name, None, None, v.need.condition, by, breaker)
+            else:
+                p = Problem(v.need.kind, script.name, v.need.step, script.steps[v.need.step], v.need.condition,
+                            by, breaker)
+            problems.setdefault(p.key(), p)
+    return Run(_final_state(script, lookup, depth, steps), tuple(problems.values()))
 
 
 @dataclass(frozen=True)

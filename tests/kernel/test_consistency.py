@@ -60,3 +60,16 @@ def test_handover_ends_its_own_operating_condition_without_a_problem():
     after.put(r.script)
     (p,) = check_change(r.original, r.script, c.lookup, after.lookup, []).problems
     assert p.kind == "operating" and str(p.condition) == "holding(?a1,?o1)"   # released before its last step now
+
+
+def test_every_break_is_found_though_the_validator_stops_at_the_first():
+    c = catalog("name: needsup\nprimitive: true\nparams: [{act: agent}]\npre:\n  - raised(?act,arms)\n",
+                "name: needsdown\nprimitive: true\nparams: [{act: agent}]\npre:\n  - not(raised(?act,arms))\n",
+                "name: routine\nparams: [{act: agent}]\noperating:\n  - standing(?act)\npost:\n  - raised(?act,arms)\n"
+                "steps:\n  - raise(?act,arms)\n  - needsup(?act)\n  - needsdown(?act)\n  - crouch(?act)\n"
+                "  - needsup(?act)\n  - lower(?act,arms)\n")
+    problems = {(p.kind, p.step_index, str(p.condition), p.broken_by)
+                for p in dry_run(c.lookup("routine"), c.lookup).problems}
+    assert problems == {("pre", 2, "not(raised(?act,arms))", 0),      # raised by step 0
+                        ("operating", None, "standing(?act)", 3),    # crouching ends standing
+                        ("post", None, "raised(?act,arms)", 5)}      # lowered at the end
