@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
-from ..terms import Compound, is_negation
+from ..terms import Compound, is_negation, negate
 from .model import up
 
 
@@ -102,8 +102,15 @@ class _Replay:
             return validator.validate(problem, plan)
 
 
-def violations(start: Sequence[Compound], effects: Sequence[Sequence[Compound]], needs: Sequence[Need]) -> list[Violation]:
-    """Every need the step sequence breaks (steps' ``effects`` applied in order from ``start``)."""
+def violations(start: Sequence[Compound], effects: Sequence[Sequence[Compound]], needs: Sequence[Need],
+               screen: bool = True) -> list[Violation]:
+    """Every need the step sequence breaks (steps' ``effects`` applied in order from ``start``).
+
+    ``screen``: skip the validator when no need's opposite is ever assumed or set (most scripts: steps
+    without effects), as it could then break nothing; a test holds this to the validator's answer."""
+    known = set(start).union(*effects)
+    if screen and not any(negate(n.condition) in known for n in needs):
+        return []          # nothing ever makes a needed condition's opposite known: the validator would agree
     replay = _Replay(start, effects)
     needs = list(needs)
     found: list[Violation] = []
