@@ -63,20 +63,6 @@ class Model:
         script = self.scripts[instance.action.name]
         return Compound(script.name, tuple(Const(p.object().name) for p in instance.actual_parameters))
 
-    def expression(self, formula: Compound, params: dict | None = None):
-        """A formula (``not`` allowed) as a UP expression; parameters from ``params`` (name -> UP parameter)."""
-        neg = is_negation(formula)
-        atom = formula.args[0] if neg else formula
-        fluent = self.fluents[atom.functor]
-        args = []
-        for a in atom.args:
-            if type(a) is Var:
-                args.append(params[a.name])
-            else:
-                args.append(self.objects[a.name])
-        e = fluent(*args)
-        return up().Not(e) if neg else e
-
 
 def pddl_type_name(name: str, types: TypeSystem) -> str:
     """A type's name in the problem: the types file's, except that ``object`` (PDDL's root type, which
@@ -199,19 +185,20 @@ class _Builder:
 
 def build(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Compound] = (),
           goal: Iterable[Compound] = (), actors: Iterable[str] = ("self",), name: str = "minidiarc",
-          actors_typed: bool = False) -> Model:
+          actors_typed: bool = False, check: bool = True, typed_by: Iterable[ActionScript] | None = None) -> Model:
     """The planning problem of ``scripts`` (current versions) from ``facts`` to ``goal``.
 
-    Every declared constant is an object; facts that are not ground positive atoms of the domain are
+    Every declared constant is an object; predicates are typed by ``typed_by`` (default: ``scripts``); facts that are not ground positive atoms of the domain are
     left out (the world is closed); a goal over an unknown predicate or constant raises
     :class:`UnknownNameError` naming it (see :func:`check_formulas`).
     """
     goal, scripts = tuple(goal), tuple(scripts)
-    check_formulas(types, goal, scripts, "the goal")
+    if check:
+        check_formulas(types, goal, scripts, "the goal")
     actors = tuple(a for a in actors if a in types.constants)
     kinds = {types.constants[a] for a in actors}
     acting = kinds.pop() if actors_typed and len(kinds) == 1 else None
-    b = _Builder(types, name, signatures(types, scripts), actors, acting)
+    b = _Builder(types, name, signatures(types, scripts if typed_by is None else typed_by), actors, acting)
     for c in types.constants:
         b.obj(c)
     by_name = {}

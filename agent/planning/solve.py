@@ -24,7 +24,7 @@ from ..errors import PlannerFailedError, PlannerTimeoutError, PlannerUnavailable
 from ..script import ActionScript
 from ..terms import Compound, is_negation
 from ..types import TypeSystem
-from .model import Model, build, up
+from .model import Model, build, check_formulas, up
 
 DEFAULT_ENGINE = "pyperplan"
 FAST_FIRST = {"pyperplan": {"search": "ehs", "heuristic": "hff"}}
@@ -75,9 +75,9 @@ def plan(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Com
     """A plan from ``facts`` to ``goal`` with the relevant ``scripts`` (raises the planner's errors)."""
     goal = tuple(goal)
     scripts = tuple(scripts)
-    from .model import check_formulas
-    check_formulas(types, goal, scripts, "the goal")
-    model = build(types, relevant(scripts, goal), facts, goal, actors, actors_typed=True)
+    check_formulas(types, goal, scripts, "the goal")        # against every script, not just the relevant
+    model = build(types, relevant(scripts, goal), facts, goal, actors, actors_typed=True, check=False,
+                  typed_by=scripts)
     return solve(model, engine, timeout)
 
 
