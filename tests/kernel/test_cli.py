@@ -102,3 +102,21 @@ def test_parse_prints_one_predicate_per_utterance_and_errors_in_place(tmp_path):
     assert p.returncode == 1
     p = run("parse", "--speaker", "andy", "Pass me the knife.")
     assert p.stdout.strip() == "pass(self,andy,knife)"
+
+
+def test_scripts_export_writes_pddl_a_planner_reads_and_refuses_unknown_names(db_dir, tmp_path):
+    run("modify", "--db", str(db_dir), "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))")
+    p = run("scripts", "export", "--pddl", str(tmp_path / "out"), "--db", str(db_dir), "--goal", "holding(brad,knife)",
+            "--fact", "on(knife,table)")
+    assert "not in STRIPS, named in the domain's comment: handOver: the operating condition" in p.stdout
+    domain, problem = (tmp_path / "out" / "domain.pddl").read_text(), (tmp_path / "out" / "problem.pddl").read_text()
+    assert domain.startswith(";; The action scripts") and "(:action pickup" in domain
+    assert "(holding brad knife)" in problem and "(on knife table)" in problem
+    from minidiarc.agent.planning import pddl
+    from minidiarc.agent.planning.model import up
+    with up().OneshotPlanner(name="pyperplan") as planner:
+        plan = planner.solve(pddl.read(tmp_path / "out" / "domain.pddl", tmp_path / "out" / "problem.pddl")).plan
+    assert [a.action.name for a in plan.actions] == ["pickup", "handover"]
+    bad = run("scripts", "export", "--pddl", str(tmp_path / "bad"), "--goal", "holding(brad,knfe)", check=False)
+    assert bad.returncode == 1 and "unknown constant 'knfe'" in bad.stderr and not (tmp_path / "bad").exists()
+    assert "needs --pddl DIR" in run("scripts", "export", check=False).stderr
