@@ -25,12 +25,15 @@ from typing import Iterable
 
 from ..errors import UnknownNameError
 from ..script import ActionScript
-from ..terms import Compound, Const, Var, is_negation
+from ..terms import Compound, Const, Var, is_negation, variables
 from ..types import TypeSystem
 
 ACTING = "acting-agent"
 """For a planner (not for export): the actors' own type, below their declared one; each action's actor
-parameter has it, so no tuple with another actor is ever ground (equal to ``may-act``, and far smaller)."""
+parameter has it, so no tuple with another actor is ever ground (equal to ``may-act``, and far smaller).
+In the same mode a parameter that no pre- or post-condition names is left out of the action and called
+with the first constant of its type: every value would give the same action, and grounding each is
+what makes a large store slow."""
 
 ACTS = "may-act"
 """The static predicate naming who may be the actor of a planned action (hyphenated: no script's or
@@ -58,10 +61,14 @@ class Model:
     fluents: dict[str, object]                   # predicate -> UP Fluent
     unsaid: list[str] = field(default_factory=list)
 
+    layouts: dict[str, dict[str, Const]] = field(default_factory=dict)
+
     def action(self, instance) -> Compound:
         """A plan's action instance as the ground goal that calls the script: ``pickUp(self,knife)``."""
         script = self.scripts[instance.action.name]
-        return Compound(script.name, tuple(Const(p.object().name) for p in instance.actual_parameters))
+        given = iter(Const(p.object().name) for p in instance.actual_parameters)
+        fixed = self.layouts.get(script.name, {})
+        return Compound(script.name, tuple(fixed[p.name] if p.name in fixed else next(given) for p in script.params))
 
 
 def pddl_type_name(name: str, types: TypeSystem) -> str:
@@ -91,6 +98,7 @@ class _Builder:
         self.objects: dict[str, object] = {}
         self.unsaid: list[str] = []
         self.acts = None
+        self.layouts: dict[str, dict[str, Const]] = {}
 
     def type(self, name: str):
         if name == ACTING:
@@ -153,9 +161,20 @@ class _Builder:
         typed = self.acting is not None and actor is not None
         if typed and not self.t.is_subtype(self.acting, actor.type):
             return None                      # none of the actors could be its actor
-        params = {p.name: self.type(ACTING if typed and p is actor else p.type) for p in script.params}
+        layout = {}                          # a parameter no condition names -> the one value it is planned with
+        if self.acting is not None:
+            named = {v for f in (*script.pre, *script.post) for v in variables(f)}
+            for p in script.params:
+                if p.var not in named and p is not actor:
+                    values = self.t.constants_of(p.type)
+                    if not values:
+                        return None          # no value to call it with
+                    layout[p.name] = Const(values[0])
+        self.layouts[script.name] = layout
+        params = {p.name: self.type(ACTING if typed and p is actor else p.type) for p in script.params
+                  if p.name not in layout}
         a = self.u.InstantaneousAction(script.name, **params)
-        ps = {p.name: a.parameter(p.name) for p in script.params}
+        ps = {p.name: a.parameter(p.name) for p in script.params if p.name not in layout}
         ptypes = script.param_types
         if actor is not None and not typed:
             a.add_precondition(self.acts_fluent()(ps[actor.name]))
@@ -223,7 +242,7 @@ def build(types: TypeSystem, scripts: Iterable[ActionScript], facts: Iterable[Co
             said = b.atom(f, {}, {})
             if said is not None:
                 b.problem.set_initial_value(said[0], True)
-    return Model(b.problem, by_name, b.objects, b.fluents, b.unsaid)
+    return Model(b.problem, by_name, b.objects, b.fluents, b.unsaid, b.layouts)
 
 
 def signatures(types: TypeSystem, scripts: Iterable[ActionScript]) -> dict[str, tuple[str, ...]]:
