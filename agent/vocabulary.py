@@ -187,6 +187,9 @@ def no_steps(goal: Compound) -> Compound:
     """``noSteps(G)``: a lesson ended before any step was shown."""
     return Compound("noSteps", (goal,))
 
+
+NO_PLAN = Const("noPlan")
+"""The reason a state goal fails when the planner finds no way to make it true: ``cannot(F,because(noPlan))``."""
 CANCELLED_REASON = Const("cancelled")
 """The reason a step carries when it was stopped by a cancel (the goal's justification is ``cancelled(G)``)."""
 

@@ -34,7 +34,7 @@ from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
 from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain, greeting,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, plain_message, you_are_welcome)
+                         offer, plain_message, said_plan, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .understanding import DialogueContext, Understander
@@ -320,6 +320,8 @@ class Language(Component):
             if reply.get("answered") == "keep":
                 return say_outcome(reply["outcome"], speaker, lex)
             return "Ok."
+        if reply.get("plan"):                 # a state goal planned and carried out: the plan said back
+            return said_plan([parse_term(a) for a in reply["plan"]], speaker)
         return acknowledge(goal)
 
 

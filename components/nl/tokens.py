@@ -122,6 +122,7 @@ _kw("FROM", "from")
 _kw("TO", "to", "so that you can", "in order to")
 _kw("YOU", "you")
 _kw("HAVE", "have", "has")
+_kw("WANT", "want", "would like", "wish")
 _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
