@@ -72,6 +72,9 @@ class TypeSystem:
 
     # --- questions ------------------------------------------------------------------------------
 
+    def has_type(self, name: str) -> bool:
+        return name in self.parents
+
     def require_type(self, name: str, where: str = "") -> str:
         if name not in self.parents:
             raise UnknownNameError("type", name, tuple(self.parents), where)
@@ -111,6 +114,10 @@ class TypeSystem:
         merged = dict(self.constants)
         merged.update(extra)
         return TypeSystem(self.parents, merged, self.functions, self.predicates)
+
+    def constants_of(self, t: str) -> tuple[str, ...]:
+        """Every constant whose type is ``t`` or a subtype of it, sorted (the planner's objects)."""
+        return tuple(sorted(c for c, ct in self.constants.items() if self.is_subtype(ct, t)))
 
     # --- files ----------------------------------------------------------------------------------
 

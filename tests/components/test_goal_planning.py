@@ -17,7 +17,9 @@ from minidiarc.components.goals.planning import PlannerConfig
 from minidiarc.components.modifier import Modifier
 from minidiarc.components.sequencer import Sequencer
 
-from component_helpers import FakeBody, ask, started
+from minidiarc.sim.scripted import ScriptedBody
+
+from helpers import ask, started
 
 P = parse_term
 ADD_EFFECT = "modifyAction(pickUp(self,knife),insert(holding(self,knife)),post-condition(success))"
@@ -72,7 +74,7 @@ def _slow():
 
 @pytest.fixture
 def body():
-    return FakeBody()
+    return ScriptedBody.of_robot("pr2", predicates=("holding", "see", "on"))
 
 
 def parts(bus, db_dir, body, planner=None):
