@@ -14,19 +14,19 @@ TRANSCRIPTS = sorted((ROOT / "transcripts").glob("1[0-3]-*.yaml"))
 
 @pytest.mark.parametrize("mode", [[], ["--processes"]], ids=["one-process", "processes"])
 def test_the_table_tasks_pass(mode, tmp_path):
-    assert [p.name for p in TRANSCRIPTS] == ["10-set-the-table.yaml", "11-clear-the-plate.yaml",
-                                             "12-set-the-table-wordings.yaml", "13-clear-the-plate-wordings.yaml"]
+    assert [p.name for p in TRANSCRIPTS] == ["24-set-the-table.yaml", "25-clear-the-plate.yaml",
+                                             "26-set-the-table-wordings.yaml", "27-clear-the-plate-wordings.yaml"]
     p = subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", *map(str, TRANSCRIPTS), "--json",
                         "--snapshots", str(tmp_path), *mode], capture_output=True, text=True, timeout=900, cwd=ROOT)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)
     assert out["ok"] and len(out["transcripts"]) == 4
     replies = {Path(t["path"]).name: [turn["reply"] for turn in t["turns"]] for t in out["transcripts"]}
-    assert replies["10-set-the-table.yaml"][2] == ("Ok. When I set the table I will now put the second fork left of "
+    assert replies["24-set-the-table.yaml"][2] == ("Ok. When I set the table I will now put the second fork left of "
                                                    "the plate instead of placing the second fork on the fork.")
-    assert replies["11-clear-the-plate.yaml"][1] == ("Ok. When I clear the plate I will now also take the cutlery off "
+    assert replies["25-clear-the-plate.yaml"][1] == ("Ok. When I clear the plate I will now also take the cutlery off "
                                                      "the plate before I empty it into the trash bin.")
-    for name in ("12-set-the-table-wordings.yaml", "13-clear-the-plate-wordings.yaml"):
+    for name in ("26-set-the-table-wordings.yaml", "27-clear-the-plate-wordings.yaml"):
         confirmations = [r for r in replies[name] if "I will now" in r]
         assert len(confirmations) == 4 and len(set(confirmations)) == 1     # four wordings, one change
     pngs = sorted(tmp_path.glob("*.png"))

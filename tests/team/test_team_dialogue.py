@@ -97,7 +97,7 @@ def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_se
 def dance():
     from minidiarc.agent.app.transcript import load_transcript
     from pathlib import Path
-    return load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "11-team-dance.yaml").scripts
+    return load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "20-team-dance.yaml").scripts
 
 
 def test_two_robots_each_running_a_script_with_steps_for_the_other_both_finish():

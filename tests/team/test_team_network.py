@@ -70,7 +70,7 @@ def replies_of(result):
 
 
 def test_two_routers_for_two_hosts_give_the_same_results_as_one_process(tmp_path):
-    transcript = load_transcript(ROOT / "transcripts" / "11-team-dance.yaml")
+    transcript = load_transcript(ROOT / "transcripts" / "20-team-dance.yaml")
     alone = replies_of(play(transcript, lambda t: TeamDialogue.open(NAOS, scripts=t.scripts, fresh=True)))
     pa, pb = free_port(), free_port()
     host_a = router(pa)
