@@ -72,8 +72,23 @@ def text(node, path: str, what: str) -> str:
     return node.value
 
 
+ODD_BREAKS = re.compile("[\x85\u2028\u2029]")
+"""Characters YAML counts as line breaks but editors do not show as such: refused, so that every line
+number an error names is the line a person finds in their editor."""
+
+
+def _line_at(text: str, index) -> int | None:
+    """The 1-based line (counted in newlines, as editors count) of a character index."""
+    return text.count("\n", 0, index) + 1 if isinstance(index, int) else None
+
+
 def compose(text: str, path: str):
     """The node tree of ``text`` (None for an empty document), refusing anything but plain YAML."""
+    odd = ODD_BREAKS.search(text)
+    if odd is not None:
+        raise ScriptFileError(path, _line_at(text, odd.start()),
+                              f"not valid here: the character {odd.group()!r} is a line break editors do not "
+                              f"show; use a plain newline")
     try:
         for event in yaml.parse(text, Loader=SafeLoader):
             if isinstance(event, yaml.AliasEvent):
@@ -82,13 +97,13 @@ def compose(text: str, path: str):
                                       f"(write the value out in full)")
         node = yaml.compose(text, Loader=SafeLoader)
     except yaml.reader.ReaderError as e:      # a character YAML does not allow: no mark, a position
-        at = text.count("\n", 0, e.position) + 1 if isinstance(e.position, int) else None
+        at = _line_at(text, e.position)
         char = e.character if isinstance(e.character, str) else chr(e.character)
         raise ScriptFileError(path, at, f"not valid YAML: the character {char!r} is not allowed "
                                         f"({e.reason})") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
-        raise ScriptFileError(path, mark.line + 1 if mark else None,
+        raise ScriptFileError(path, _line_at(text, mark.index) if mark else None,
                               f"not valid YAML: {getattr(e, 'problem', None) or e}") from None
     if node is not None:
         _refuse_tags(node, path)

@@ -94,3 +94,12 @@ def test_types_file_round_trips_and_keeps_on_a_name():
 def test_description_with_special_characters_round_trips():
     s = codec.loads("name: x\ndescription: 'pass ?obj to ?act2: carefully # really'\nparams: []\n")
     assert codec.loads(codec.dumps(s)).description == "pass ?obj to ?act2: carefully # really"
+
+
+def test_a_line_break_editors_do_not_show_is_refused_on_its_line():
+    # YAML counts NEL (and the Unicode line and paragraph separators) as line breaks; editors do not, so a
+    # line number after one would point past the file's end (found by the file fuzzer)
+    for odd in ("\x85", "\u2028", "\u2029"):
+        with pytest.raises(ScriptFileError) as info:
+            codec.loads(f"name: crouch\nprimitive: true\nparams:\n{odd}0", "f.yaml")
+        assert info.value.line == 4 and "line break" in str(info.value)

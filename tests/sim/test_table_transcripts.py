@@ -1,4 +1,4 @@
-"""The user study's two tasks as a user plays them: `minidiarc play` on transcripts 10-13, in one process and
+"""The user study's two tasks as a user plays them: `minidiarc play` on transcripts 24-27, in one process and
 with one process per component; the robot says its corrections back in words, and every turn leaves a picture."""
 
 import json
@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-TRANSCRIPTS = sorted((ROOT / "transcripts").glob("1[0-3]-*.yaml"))
+TRANSCRIPTS = sorted((ROOT / "transcripts").glob("2[4-7]-*.yaml"))
 
 
 @pytest.mark.parametrize("mode", [[], ["--processes"]], ids=["one-process", "processes"])
