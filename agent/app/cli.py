@@ -66,8 +66,8 @@ def cmd_scripts(args) -> int:
     db = args.db or shipped_db_path()
     if args.action == "export":
         return _export(args, db)
-    if args.pddl or args.goal or args.fact:
-        return fail(f"--pddl, --goal and --fact go with 'scripts export', not 'scripts {args.action}'")
+    if args.pddl or args.goal or args.fact or args.world:
+        return fail(f"--pddl, --goal, --fact and --world go with 'scripts export', not 'scripts {args.action}'")
     with ScriptStore.open(db, writable=False) as store:
         if args.action == "list":
             if args.name:
@@ -108,12 +108,38 @@ def _export(args, db) -> int:
     facts = [parse_formula(f) for f in args.fact or ()]
     with ScriptStore.open(db, writable=False) as store:
         scripts = [store.lookup(n) for n in store.names()]
+        if args.world:
+            facts += _ground_truth(args.world, store.types, scripts)
         model = build(store.types, scripts, facts, goal)
     domain, problem = pddl.write(model, args.pddl)
     console.print(f"wrote {domain} ({len(scripts)} actions) and {problem}", markup=False, soft_wrap=True)
     for line in model.unsaid:
         console.print(f"  not in STRIPS, named in the domain's comment: {line}", markup=False, soft_wrap=True)
     return 0
+
+
+def _ground_truth(robot: str, types, scripts) -> list:
+    """The simulator's ground truth of ``robot``'s default scene, as facts over what the store can name
+    (predicates its scripts or types use, constants its types know): the initial state "on request"."""
+    from minidiarc.agent.planning.model import known_predicates
+    from minidiarc.sim import World
+    from minidiarc.sim.quiet import silenced_output
+    with silenced_output():
+        world = World(robot)
+    try:
+        truth = world.facts()
+    finally:
+        world.close()
+    usable = known_predicates(types, scripts)
+    signatures = types.predicates or {}
+
+    def fits(f) -> bool:
+        names = [getattr(a, "name", None) for a in f.args]
+        if f.functor not in usable or any(n not in types.constants for n in names):
+            return False
+        wanted = signatures.get(f.functor)
+        return wanted is None or all(types.is_subtype(types.constants[n], w) for n, w in zip(names, wanted))
+    return [f for f in truth if fits(f)]
 
 
 # --- eval -------------------------------------------------------------------------------------------
@@ -476,6 +502,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--pddl", metavar="DIR", help="export: where to write domain.pddl and problem.pddl")
     s.add_argument("--goal", action="append", metavar="FORMULA", help="export: a goal formula (repeatable)")
     s.add_argument("--fact", action="append", metavar="FORMULA", help="export: an initial fact (repeatable)")
+    s.add_argument("--world", metavar="ROBOT", help="export: add the simulator's ground truth of ROBOT's scene "
+                                                     "(pr2, nao, kinova) to the initial state")
 
     e = sub.add_parser("eval", help="the paper's random evaluation against an independent reference")
     e.add_argument("--scripts", type=int, default=50)

@@ -120,3 +120,16 @@ def test_scripts_export_writes_pddl_a_planner_reads_and_refuses_unknown_names(db
     bad = run("scripts", "export", "--pddl", str(tmp_path / "bad"), "--goal", "holding(brad,knfe)", check=False)
     assert bad.returncode == 1 and "unknown constant 'knfe'" in bad.stderr and not (tmp_path / "bad").exists()
     assert "needs --pddl DIR" in run("scripts", "export", check=False).stderr
+
+
+def test_scripts_export_takes_the_initial_state_from_the_simulator_on_request(tmp_path):
+    p = run("scripts", "export", "--pddl", str(tmp_path / "out"), "--world", "pr2", "--goal", "holding(brad,knife)")
+    assert "wrote" in p.stdout and "pybullet build time" not in p.stdout + p.stderr
+    problem = (tmp_path / "out" / "problem.pddl").read_text()
+    init = problem.split("(:init", 1)[1].split("(:goal", 1)[0]
+    # what the pr2's scene really has: the robot sees the knife, the knife lies on the table; nothing is held
+    assert "(see self knife)" in init and "(on knife table)" in init and "(holding " not in init
+    from minidiarc.agent.planning import pddl
+    assert pddl.read(tmp_path / "out" / "domain.pddl", tmp_path / "out" / "problem.pddl").initial_values
+    bad = run("scripts", "list", "--world", "pr2", check=False)
+    assert bad.returncode == 1 and "go with 'scripts export'" in bad.stderr
