@@ -454,7 +454,10 @@ class _Reading(Interpreter):
             said_items = [t.children[0] for t in self.trees(state) if t.data == "sitem"]
             if kind == "goal_should" and not any(t.type == "MODAL" for t in said_items):
                 words = self.text.strip().rstrip(".!?")
-                words = words[:1].lower() + words[1:]
+                if words[1:2].islower():                  # "The knife is on the plate" -> "the knife ..."
+                    words = words[:1].lower() + words[1:]
+                if not re.fullmatch(r"[A-Za-z' ,]+", words):    # no sentence to suggest around
+                    raise self.fail(f"Sorry, I don't understand '{words}' as something to do.")
                 raise self.fail(f"Sorry, I don't understand '{words}' as something to do. "
                                 f"To have me make it true, say 'make sure {words}'.")
             f, mode = self.state(state)

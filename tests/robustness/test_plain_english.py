@@ -134,3 +134,13 @@ def test_lessons_and_questions_are_said_plainly():
         for knows in (True, False):
             for primitive, known in ((False, False), (True, False), (False, True)):
                 assert_plain(knows_how(P(goal), knows, "brad", primitive=primitive, known=known))
+
+
+def test_a_state_said_as_an_order_is_refused_in_the_persons_words():
+    # found by the fuzzer above: "DEMPSTER:_" was echoed back as "dEMPSTER:_" inside a suggestion
+    for text in ("DEMPSTER:_", "DEMPSTER:0"):
+        try:
+            reply = U.understand(text, "brad", primed_context(U))
+        except NotUnderstoodError as e:
+            reply = str(e)
+        assert_plain(str(reply), text)
