@@ -21,7 +21,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
                         help="a tenth of --quick's sizes: that every family runs and reports, figures not worth quoting")
     parser.add_argument("--json", action="store_true", help="print one JSON object with every figure")
     parser.add_argument("--only", nargs="+", metavar="FAMILY",
-                        help="run only these families (ops, nl, store, bus, dialogue, startup, sim, reaction, team)")
+                        help="run only these families (ops, nl, store, planning, bus, dialogue, startup, sim, reaction, team)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the generated scripts (default 0)")
     parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     return parser
