@@ -48,3 +48,27 @@ def test_a_broken_transcript_is_one_error_line(tmp_path):
     t.write_text("turns:\n  - sayy: hi\n")
     p = play(str(t))
     assert p.returncode == 1 and p.stderr.startswith(f"error: {t}:2: turn: unknown key 'sayy'")
+
+
+LANGUAGE_AND_PLANNING = sorted(str(p.relative_to(p.parents[1])) for p in
+                               __import__("pathlib").Path(__file__).resolve().parents[2].glob("transcripts/1[0-8]-*.yaml"))
+
+
+def test_the_teaching_and_planning_transcripts_pass_with_a_process_per_component(tmp_path):
+    """Teaching over turns, nested lessons, differences, conditions said DIARC's way, who may teach, people by
+    name (10-15) and the planned state goals (16-18), each with every component in a process of its own."""
+    assert len(LANGUAGE_AND_PLANNING) == 9, LANGUAGE_AND_PLANNING
+    p = play("--processes", *LANGUAGE_AND_PLANNING, "--json")
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    out = json.loads(p.stdout)
+    assert out["ok"] and len(out["transcripts"]) == 9
+
+
+def test_the_team_transcripts_pass_with_a_process_per_component():
+    """The shared squat change used by the other robot, the dance with the roles swapped, own skills (19-21):
+    each robot's components in processes of their own, the bodies in one, the action databases in one."""
+    team = [f"transcripts/{n}.yaml" for n in ("19-team-shared-squat", "20-team-dance", "21-team-own-skills")]
+    p = play("--processes", *team, "--json")
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    out = json.loads(p.stdout)
+    assert out["ok"] and len(out["transcripts"]) == 3
