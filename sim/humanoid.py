@@ -3,13 +3,15 @@
 All motion is position control through physics. To keep a biped of boxes from falling over, the pelvis
 hangs from a fixed constraint to the world; crouching lowers that constraint while the legs fold (hip
 ``-a``, knee ``2a``, ankle ``-a`` keep the feet flat under the hips), so the knees really bend and the
-body really goes down. Ground truth is read back from the simulation: ``raised`` from the shoulder
-angles, ``crouching`` and ``standing`` from the knee angles and the pelvis height.
+body really goes down. The head pitches on its neck: raised it looks up, lowered it looks down. Ground
+truth is read back from the simulation: ``raised`` from the shoulder and neck angles, ``crouching`` and
+``standing`` from the knee angles and the pelvis height.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from importlib import resources
 
 import pybullet
@@ -23,11 +25,23 @@ from minidiarc.sim.physics import Physics
 STAND_HEIGHT = 0.245       # pelvis origin above the soles when the legs are straight
 THIGH = SHIN = 0.10
 CROUCH_FOLD = 0.75         # hip pitch when crouched (knee = 2x)
-ARM_UP = math.pi / 2       # shoulder angle of a raised arm: pointing forward
-RAISED_ABOVE = 1.2         # a shoulder beyond this angle counts as raised
 JOINT_FORCE = 30.0
-ARMS = {"left_arm": ("left_shoulder",), "right_arm": ("right_shoulder",),
-        "arms": ("left_shoulder", "right_shoulder")}
+
+
+@dataclass(frozen=True)
+class Part:
+    """A body part that is raised and lowered: its joints, their angles up and down, and the angle beyond
+    which it counts as raised (shoulders point the arms forward; the neck tilts the head up or down)."""
+    joints: tuple[str, ...]
+    up: float
+    down: float
+    raised_above: float
+
+
+ARM = dict(up=math.pi / 2, down=0.0, raised_above=1.2)
+PARTS = {"arms": Part(("left_shoulder", "right_shoulder"), **ARM),
+         "left_arm": Part(("left_shoulder",), **ARM), "right_arm": Part(("right_shoulder",), **ARM),
+         "head": Part(("neck",), up=0.5, down=-0.4, raised_above=0.25)}
 LEGS = ("left", "right")
 
 
@@ -40,7 +54,7 @@ class HumanoidBody:
 
     KIND = "humanoid"
     PRIMITIVES = {"raise": 2, "lower": 2, "crouch": 1, "standUp": 1}
-    BODYPARTS = ("arms", "left_arm", "right_arm")
+    BODYPARTS = tuple(PARTS)
     reach = 0.25
 
     def __init__(self, physics: Physics, kitchen: Kitchen, base: tuple[float, float, float]):
@@ -83,8 +97,8 @@ class HumanoidBody:
         return False
 
     def raised(self, part: str) -> bool:
-        joints = ARMS.get(part)
-        return joints is not None and all(self.angle(j) > RAISED_ABOVE for j in joints)
+        spec = PARTS.get(part)
+        return spec is not None and all(self.angle(j) > spec.raised_above for j in spec.joints)
 
     def knees(self) -> tuple[float, float]:
         return tuple(self.angle(f"{side}_knee") for side in LEGS)
@@ -109,10 +123,10 @@ class HumanoidBody:
         return self.handlers[functor](*args[1:])
 
     def raise_part(self, part) -> Outcome:
-        return self._arms(part, "raise", ARM_UP)
+        return self._move_part(part, "raise")
 
     def lower_part(self, part) -> Outcome:
-        return self._arms(part, "lower", 0.0)
+        return self._move_part(part, "lower")
 
     def crouch(self) -> Outcome:
         if self.crouching():
@@ -132,13 +146,15 @@ class HumanoidBody:
 
     # --- motion -------------------------------------------------------------------------------------
 
-    def _arms(self, part, verb: str, angle: float) -> Outcome:
+    def _move_part(self, part, verb: str) -> Outcome:
         name = part.name if type(part) is Const else str(part)
-        joints = ARMS.get(name)
-        if joints is None:
+        spec = PARTS.get(name)
+        if spec is None:
             step = Compound(verb, (SELF, part))
+            can = ", ".join(p.replace("_", " ") for p in PARTS)
             return Outcome.failure(pred("not", Compound("capable", (SELF, step))),
-                                   f"I cannot {verb} my {name}: I can {verb} {', '.join(ARMS)}")
+                                   f"I cannot {verb} my {name.replace('_', ' ')}: I can {verb} my {can}")
+        joints, angle = spec.joints, (spec.up if verb == "raise" else spec.down)
         start = {j: self._targets[j] for j in joints}
         for k in range(1, 21):
             for j in joints:

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- A small humanoid in the spirit of the Nao, made of boxes: minidiarc/sim/humanoid.py drives it.
      Standing, the soles are 0.245 m below the pelvis origin. Joint axes are chosen so that a positive
-     shoulder angle raises an arm forward and a positive knee angle bends the knee. -->
+     shoulder angle raises an arm forward, a positive neck angle tilts the head up (the dark visor is its
+     face) and a positive knee angle bends the knee. -->
 <robot name="nao_like">
   <link name="pelvis">
     <inertial><origin xyz="0 0 0"/><mass value="1.0"/><inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial>
@@ -18,13 +19,15 @@
     <origin xyz="0 0 0.025"/><axis xyz="0 1 0"/>
   </joint>
   <link name="head">
-    <inertial><origin xyz="0 0 0"/><mass value="0.4"/><inertia ixx="0.0005" ixy="0" ixz="0" iyy="0.0005" iyz="0" izz="0.0005"/></inertial>
-    <visual><geometry><sphere radius="0.05"/></geometry><material name="mat3"><color rgba="0.92 0.92 0.95 1"/></material></visual>
-    <collision><geometry><sphere radius="0.05"/></geometry></collision>
+    <inertial><origin xyz="0 0 0.05"/><mass value="0.4"/><inertia ixx="0.0005" ixy="0" ixz="0" iyy="0.0005" iyz="0" izz="0.0005"/></inertial>
+    <visual><origin xyz="0 0 0.05"/><geometry><sphere radius="0.05"/></geometry><material name="mat3"><color rgba="0.92 0.92 0.95 1"/></material></visual>
+    <visual><origin xyz="0.042 0 0.06"/><geometry><box size="0.02 0.07 0.02"/></geometry><material name="mat12"><color rgba="0.2 0.2 0.25 1"/></material></visual>
+    <collision><origin xyz="0 0 0.05"/><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
-  <joint name="neck" type="fixed">
+  <joint name="neck" type="revolute">
     <parent link="torso"/><child link="head"/>
-    <origin xyz="0 0 0.195"/><axis xyz="0 1 0"/>
+    <origin xyz="0 0 0.145"/><axis xyz="0 -1 0"/>
+    <limit lower="-0.8" upper="0.8" effort="10" velocity="4"/>
   </joint>
   <link name="left_arm">
     <inertial><origin xyz="0 0 -0.08"/><mass value="0.15"/><inertia ixx="0.0005" ixy="0" ixz="0" iyy="0.0005" iyz="0" izz="0.0005"/></inertial>

@@ -39,6 +39,35 @@ def test_one_arm_at_a_time(nao):
     assert holds(nao, "raised(self,right_arm)") and holds(nao, "not(raised(self,arms))")
 
 
+def face(world):
+    """Where the head's face points: the height of a point 0.1 m ahead of the head, from its link pose."""
+    c = world.physics.client
+    state = c.getLinkState(world.body.body, world.body.joints["neck"], computeForwardKinematics=True)
+    ahead, _ = c.multiplyTransforms(state[4], state[5], [0.1, 0, 0.05], [0, 0, 0, 1])
+    return ahead[2] - state[4][2]
+
+
+def test_the_nao_starts_looking_ahead(nao):
+    assert abs(nao.body.angle("neck")) < 0.05 and abs(face(nao) - 0.05) < 0.01
+    assert holds(nao, "not(raised(self,head))")
+
+
+def test_raising_the_head_tilts_it_up_and_lowering_it_tilts_it_down(nao):
+    level = face(nao)
+    run(nao, "raise(self,head)")
+    assert nao.body.angle("neck") > 0.4 and face(nao) - level > 0.03
+    assert holds(nao, "raised(self,head)") and holds(nao, "not(raised(self,arms))")
+    assert raised_facts(nao) == ["raised(self,head)"]
+    run(nao, "lower(self,head)")
+    assert nao.body.angle("neck") < -0.3 and level - face(nao) > 0.03
+    assert holds(nao, "not(raised(self,head))") and raised_facts(nao) == []
+    assert holds(nao, "standing(self)"), "nodding does not topple the nao"
+
+
+def raised_facts(world):
+    return [str(f) for f in world.facts() if f.functor == "raised"]
+
+
 def test_crouch_bends_the_knees_and_lowers_the_body(nao):
     height = nao.body.pelvis_height()
     run(nao, "crouch(self)")
