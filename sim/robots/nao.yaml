@@ -1,8 +1,7 @@
 name: nao
 description: >-
   A small humanoid standing on the floor by the table: it raises and lowers its arms and its head
-  (looks up and down), crouches and
-  stands up; it cannot grasp or carry objects.
+  (looks up and down), crouches and stands up; it cannot grasp or carry objects.
 body: humanoid
 base: [-1.0, 0.1, 0.0]           # x, y, yaw: on the floor off the near end of the table
 scene:
