@@ -5,7 +5,10 @@
 # actions:    action name -> its parameters by role (the first, `actor`, is the clause's subject and is
 #             never spoken as an argument) and its verb-phrase frames. The FIRST frame is the one the robot
 #             says; all are understood. A frame is words and {role} slots; a role's type is given by
-#             `roles` below. `bare` is how the action is named without arguments ("I am not able to crouch").
+#             `roles` below. A slot {role=constant} fixes the role to that constant and is not said:
+#             "look up {bodypart=head}" is raise with the head. The robot says a step by the first frame
+#             whose fixed roles are the step's own arguments ("I look up"), else by the first frame that
+#             fixes none. `bare` is how the action is named without arguments ("I am not able to crouch").
 # verbs:      irregular verb forms (s-form, -ing form); regular ones are made by rule.
 # constants:  constant name -> its type and the words that name it (several words make one name); a group
 #             lists its `members`, and objects said together ("the fork and the knife") name the smallest
@@ -57,10 +60,14 @@ actions:
     frames: ["locate {other}", "find {other}", "look for {other}"]
   raise:
     params: [actor, bodypart]
-    frames: ["raise {bodypart}", "lift {bodypart}", "put {bodypart} up"]
+    frames: ["raise {bodypart}", "lift {bodypart}", "put {bodypart} up", "raise {bodypart} up", "lift {bodypart} up",
+             "tilt {bodypart} up", "tilt {bodypart} back", "look up {bodypart=head}", "look upward {bodypart=head}",
+             "look upwards {bodypart=head}"]
   lower:
     params: [actor, bodypart]
-    frames: ["lower {bodypart}", "put {bodypart} down"]
+    frames: ["lower {bodypart}", "put {bodypart} down", "lower {bodypart} down", "tilt {bodypart} down",
+             "tilt {bodypart} forward", "look down {bodypart=head}", "look downward {bodypart=head}",
+             "look downwards {bodypart=head}"]
   crouch:
     params: [actor]
     frames: ["crouch down", "crouch"]

@@ -3,7 +3,8 @@
 The utterance grammar only says where a verb phrase or a state begins and ends; which action or predicate
 it is, and with which arguments, is decided here, against the lexicon (and the phrases learned in the
 dialogue). A verb phrase matches a frame when its words are the frame's words and its noun phrases fill the
-frame's slots with the right kind of thing; a state matches a predicate template after its auxiliaries
+frame's slots with the right kind of thing (a slot that fixes its role, as "look up" fixes the head of
+raise, takes its constant and no words); a state matches a predicate template after its auxiliaries
 ("must", "no longer need to", "is") are read off as the state's *mode*. When nothing matches, the error
 names the word where matching went furthest, or what is missing.
 """
@@ -15,7 +16,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from minidiarc.agent.errors import NotUnderstoodError
-from minidiarc.agent.terms import Compound, Term, Var
+from minidiarc.agent.terms import Compound, Const, Term, Var
 from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import Action, Frame, Learned, Lexicon, Slot, Template
@@ -66,6 +67,9 @@ def _match_frame(frame: Frame, items: list[Tok], missing_ok: bool):
     binding: dict[str, Term] = {}
     k = 0
     for fi in frame.items[1:]:
+        if isinstance(fi, Slot) and fi.value is not None:
+            binding[fi.role] = Const(fi.value)
+            continue
         if k >= len(items):
             if missing_ok and isinstance(fi, Slot):
                 binding[fi.role] = Var(fi.role)
@@ -138,9 +142,10 @@ class Matcher:
             raise NotUnderstoodError(text, f"Sorry, I don't understand '{phrase}': I know no action said that way.",
                                      head.text, head.pos)
         if depth >= len(items):
-            wanted = frame.items[1 + depth] if 1 + depth < len(frame.items) else None
+            said_items = frame.said_items
+            wanted = said_items[1 + depth] if 1 + depth < len(said_items) else None
             words = " ".join(_SLOT_WORDS.get(i.type, "something") if isinstance(i, Slot) else i
-                             for i in frame.items)
+                             for i in said_items)
             what = (f"{_SLOT_WORDS.get(wanted.type, 'something')}" if isinstance(wanted, Slot) else f"'{wanted}'")
             raise NotUnderstoodError(
                 text, f"Sorry, I don't understand '{phrase}': {what} is missing; I know '{words}'.",

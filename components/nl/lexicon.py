@@ -2,7 +2,8 @@
 
 One lexicon serves understanding and generation. An action has parameters by *role* (the first, the
 actor, is the clause's subject) and verb-phrase *frames* such as ``pass {recipient} {object}``; the first
-frame is the one the robot says, all are understood. A predicate says how a state is put in words after
+frame is the one the robot says, all are understood, and a frame that fixes a role (``look up
+{bodypart=head}``: raise with the head, said without it) is said for the steps it fits. A predicate says how a state is put in words after
 its subject (``holding {1}`` after a form of "to be", ``see {1}`` as a verb). Verb forms are made by rule
 with the lexicon's exceptions. The lexicon is immutable; phrases learned in a dialogue live in an
 overlay (:class:`Learned`) kept by the dialogue context, never in this object.
@@ -26,11 +27,14 @@ CATEGORY_OF_TYPE = {"agent": "AGENT", "object": "OBJ", "direction": "DIR", "body
 
 @dataclass(frozen=True)
 class Slot:
+    """Where a frame says a role's noun phrase; a slot with a ``value`` fixes the role to that constant and
+    is not said ("look up {bodypart=head}" is raising the head)."""
     role: str
     type: str
+    value: str | None = None
 
     def __str__(self):
-        return "{" + self.role + "}"
+        return "{" + self.role + ("" if self.value is None else "=" + self.value) + "}"
 
 
 @dataclass(frozen=True)
@@ -48,6 +52,16 @@ class Frame:
     @property
     def literals(self) -> tuple[str, ...]:
         return tuple(i for i in self.items if isinstance(i, str))
+
+    @property
+    def said_items(self) -> tuple:
+        """The items that are words or noun phrases: the frame without the roles it fixes."""
+        return tuple(i for i in self.items if not isinstance(i, Slot) or i.value is None)
+
+    @property
+    def fixed(self) -> dict[str, str]:
+        """role -> the constant this frame fixes it to."""
+        return {i.role: i.value for i in self.items if isinstance(i, Slot) and i.value is not None}
 
     def text(self) -> str:
         return " ".join(str(i) for i in self.items)
@@ -101,6 +115,13 @@ class Lexicon:
         self.role_types = roles
         self.verb_forms_extra = {k: dict(v) for k, v in (data.get("verbs") or {}).items()}
 
+        self.constants: dict[str, tuple[str, tuple[str, ...]]] = {}     # name -> (type, word phrases)
+        self.groups: dict[str, frozenset[str]] = {}                      # group -> the constants it names
+        for name, spec in (data.get("constants") or {}).items():
+            self.constants[name] = (spec["type"], tuple(spec.get("words") or (name,)))
+            if spec.get("members"):
+                self.groups[name] = frozenset(spec["members"])
+
         self.actions: dict[str, Action] = {}
         for name, spec in (data.get("actions") or {}).items():
             params = tuple(spec["params"])
@@ -109,12 +130,15 @@ class Lexicon:
             for i, text in enumerate(spec["frames"]):
                 spoken = []
                 for w in text.split():
-                    m = re.fullmatch(r"\{(\w+)\}", w)
+                    m = re.fullmatch(r"\{(\w+)(?:=(\w+))?\}", w)
                     if m:
-                        role = m.group(1)
+                        role, value = m.groups()
                         if role not in params:
                             raise ValueError(f"lexicon: frame {text!r} of {name} names role {role}, not a parameter")
-                        spoken.append(Slot(role, types[role]))
+                        if value is not None and self.type_of(value) != types[role]:
+                            raise ValueError(f"lexicon: frame {text!r} of {name} fixes {role} to {value}, "
+                                             f"which is not a known {types[role]}")
+                        spoken.append(Slot(role, types[role], value))
                     else:
                         spoken.append(w)
                 items = tuple(w for w in spoken if w not in ("a", "an", "the"))
@@ -123,12 +147,6 @@ class Lexicon:
             bare = spec.get("bare") or " ".join(i for i in first.items if isinstance(i, str))
             self.actions[name] = Action(name, params, tuple(types[r] for r in params), tuple(frames), bare)
 
-        self.constants: dict[str, tuple[str, tuple[str, ...]]] = {}     # name -> (type, word phrases)
-        self.groups: dict[str, frozenset[str]] = {}                      # group -> the constants it names
-        for name, spec in (data.get("constants") or {}).items():
-            self.constants[name] = (spec["type"], tuple(spec.get("words") or (name,)))
-            if spec.get("members"):
-                self.groups[name] = frozenset(spec["members"])
         self.functions = {name: tuple(spec.get("words") or (name,)) for name, spec in (data.get("functions") or {}).items()}
 
         self.predicates: dict[str, Predicate] = {}

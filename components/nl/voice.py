@@ -3,7 +3,8 @@
 A :class:`Voice` knows who is "I" and who is "you" — the robot's voice (``I`` the robot, ``you`` the person)
 or the person's (``I`` the speaker, ``you`` the robot) — and what was said already, for pronouns. A step
 is said by its action's first frame (or, when an object is a pronoun, the first frame where the pronoun
-reads well: "pick it up"); an object said again is "it" when it is the object mentioned last. Nothing
+reads well: "pick it up"), unless a frame fixes roles to just the step's arguments: raising the head is
+"look up"; an object said again is "it" when it is the object mentioned last. Nothing
 here raises on an unknown predicate: it is said as well as it can be. The speech acts that use these
 phrases (descriptions, confirmations, explanations ...) are in :mod:`.generation`.
 """
@@ -79,8 +80,12 @@ class Voice:
         actor = step.args[0] if action.implied_actor else None
         filler = {r: a for r, a in zip(action.roles, step.args)}
         frame = self._frame(action, filler)
+        if frame is None:
+            return self.generic(step, form)
         words = []
         for k, item in enumerate(frame.spoken or frame.items):
+            if isinstance(item, Slot) and item.value is not None:
+                continue
             if isinstance(item, Slot):
                 salient = not (words and words[-1] in NOT_SALIENT_AFTER)
                 words.append(self.np(filler[item.role], "object", actor, salient))
@@ -91,13 +96,21 @@ class Voice:
         return " ".join(words)
 
     def _frame(self, action: Action, filler: dict):
-        """The first frame, unless an object said as "it" reads badly there ("pick up it")."""
+        """The first frame that fixes roles to just these arguments ("look up"); else the first frame of those
+        that fix none, unless an object said as "it" reads badly there ("pick up it"); None when no frame fits."""
         def pronoun(role):
             t = filler.get(role)
             return t is not None and self.lexicon.type_of(getattr(t, "name", "")) == "object" and t == self.last_object
 
-        first = action.frames[0]
         for frame in action.frames:
+            fixed = frame.fixed
+            if fixed and all(filler.get(r) == Const(v) for r, v in fixed.items()):
+                return frame
+        general = [f for f in action.frames if not f.fixed]
+        if not general:
+            return None
+        first = general[0]
+        for frame in general:
             ok = True
             for k, item in enumerate(frame.items):
                 if isinstance(item, Slot) and pronoun(item.role):
