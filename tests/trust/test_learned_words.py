@@ -46,7 +46,7 @@ def test_a_taught_verb_is_said_back_in_its_words_not_as_a_generic_action(bus, db
         assert current(bus, "nod").say == ("nod",)
     with robot(bus, db_dir, roles=Roles({"brad": "supervisor"}, "user")):
         assert hear(bus, "Nod.")["goal"] == "nod(self)"
-        assert hear(bus, "Describe how to nod.")["text"] == "To nod I raise my head and I lower my head."
+        assert hear(bus, "Describe how to nod.")["text"] == "To nod I look up and I look down."   # the frames that fix the head
 
 
 def test_a_verb_taught_in_one_sentence_is_stored_with_its_words(bus, db_dir):
