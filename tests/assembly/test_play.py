@@ -51,17 +51,19 @@ def test_a_broken_transcript_is_one_error_line(tmp_path):
 
 
 LANGUAGE_AND_PLANNING = sorted(str(p.relative_to(p.parents[1])) for p in
-                               __import__("pathlib").Path(__file__).resolve().parents[2].glob("transcripts/1[0-8]-*.yaml"))
+                               __import__("pathlib").Path(__file__).resolve().parents[2].glob("transcripts/1[0-8]-*.yaml")
+                               ) + ["transcripts/28-teach-a-nod.yaml"]
 
 
 def test_the_teaching_and_planning_transcripts_pass_with_a_process_per_component(tmp_path):
     """Teaching over turns, nested lessons, differences, conditions said DIARC's way, who may teach, people by
-    name (10-15) and the planned state goals (16-18), each with every component in a process of its own."""
-    assert len(LANGUAGE_AND_PLANNING) == 9, LANGUAGE_AND_PLANNING
+    name (10-15), the planned state goals (16-18) and the nod taught step by step (28), each with every
+    component in a process of its own."""
+    assert len(LANGUAGE_AND_PLANNING) == 10, LANGUAGE_AND_PLANNING
     p = play("--processes", *LANGUAGE_AND_PLANNING, "--json")
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)
-    assert out["ok"] and len(out["transcripts"]) == 9
+    assert out["ok"] and len(out["transcripts"]) == 10
 
 
 def test_the_team_transcripts_pass_with_a_process_per_component():
