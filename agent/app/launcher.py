@@ -376,18 +376,13 @@ class Agent:
             self._stopped = True
         try:
             for name in reversed(ORDER):
-                child = self.children.pop(name, None)
-                if child is not None:
-                    try:
-                        child.stop()
-                    except Exception:
-                        log.exception("stopping the %s process", name)
-                component = self.components.pop(name, None)
-                if component is not None:
-                    try:
-                        component.stop()
-                    except Exception:
-                        log.exception("stopping %s", name)
+                for part, what in ((self.children.pop(name, None), "the %s process"),
+                                   (self.components.pop(name, None), "%s")):
+                    if part is not None:
+                        try:
+                            part.stop()
+                        except Exception:
+                            log.exception("stopping " + what, name)
         finally:
             self.bus.close()
 
