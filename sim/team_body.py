@@ -42,6 +42,11 @@ class TeamBody(Body):
         self.monitor = self.sim.submit(StepMonitor, self.check_every, self.pace).result()
         self._info = self.sim.submit(self._describe).result()
 
+    def info(self, msg: Message):
+        """The body's own info and ``team``: the teammates it hands their steps to (a step for one of them,
+        said in a lesson, is performed, not only recorded)."""
+        return {**self._info, "team": sorted(n for n in self.mates() if n != self.team_name)}
+
     def perform(self, msg: Message):
         step = msg.formula("step")
         actor = step.args[0] if type(step) is Compound and step.args else None

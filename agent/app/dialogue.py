@@ -30,6 +30,7 @@ class Reply:
     status: str
     justification: Compound | None = None
     robot: str | None = None          # in a team: the robot that answered
+    session: dict | None = None       # what is open for the speaker after this turn (a lesson: "learning")
 
 
 @dataclass(frozen=True)
@@ -136,7 +137,8 @@ class Dialogue(Conversation):
             if stored and stored.get("after") and stored.get("changed", True):
                 before = codec.from_dict(stored["before"]) if stored.get("before") else None
                 self._last_change = (before, codec.from_dict(stored["after"]))
-        return Reply(out["text"], goal, bool(out.get("ok")), out.get("status", ""), just)
+        return Reply(out["text"], goal, bool(out.get("ok")), out.get("status", ""), just,
+                     session=reply.get("session") or None)
 
     def cancel(self) -> None:
         try:

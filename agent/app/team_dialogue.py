@@ -5,6 +5,8 @@ shafer"); otherwise it goes to the robot this speaker last addressed (the team's
 that); "hello shafer" addresses and greets. A name at the end without a comma may be an argument
 ("do the dance with shafer"): it addresses only when the whole utterance is not understood and the
 rest is.
+While a speaker teaches a robot a lesson, a teammate named in an utterance to it is the actor of the
+lesson's next step ("shafer, raise your arms": dempster records and has shafer perform raise(shafer,arms)).
 Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
 robot (``standing(shafer)``); each is put to that robot as ``self``.
 """
@@ -33,6 +35,9 @@ class TeamDialogue(Conversation):
         self.team = team
         self._scratch = scratch
         self._last: dict[str, str] = {}
+        self._teaching: dict[str, str] = {}
+        """The robot each speaker has a lesson open with: a teammate named in it is a step of the lesson
+        ("shafer, raise your arms" while teaching dempster to dance with shafer), not an order to shafer."""
         self.views = {r: Dialogue(a, Path(a.config["db"])) for r, a in team.agents.items()}
         """Each robot's own dialogue (never closed by itself: the team stops the agents)."""
         self.answered: str = team.robots[0]
@@ -79,6 +84,8 @@ class TeamDialogue(Conversation):
         elif a.robot and a.trailing and (self._understood(listener, text, speaker)
                                          or not self._understood(a.robot, a.text, speaker)):
             pass   # the name is an argument: "do the dance with shafer"
+        elif a.robot and a.robot != listener and a.text and self._teaching.get(speaker) == listener:
+            said = f"have {a.robot} {a.text}"   # a teammate's step of the lesson open at the listener
         elif a.robot or a.greeting:
             to, said = a.robot, a.text
         to = (robot.lower() if robot else None) or to or listener
@@ -89,6 +96,10 @@ class TeamDialogue(Conversation):
         reply = self.views[to].say(said, speaker)
         if reply.status == "error":    # its language component or goal manager did not answer
             return Reply(f"{proper(to)} is not responding.", None, False, "not-responding", robot=to)
+        if (reply.session or {}).get("learning"):
+            self._teaching[speaker] = to
+        elif self._teaching.get(speaker) == to:
+            del self._teaching[speaker]
         return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
 
     def _understood(self, robot: str, text: str, speaker: str) -> bool:

@@ -91,14 +91,25 @@ class Conversation:
 
     def observed(self, rec: "Goal") -> dict | None:
         """A step someone else does, said in a lesson ("I will grab it"): recorded as a step of the skill
-        taught, not performed by the robot; the reply, or None when this is no such step."""
+        taught, not performed by the robot; the reply, or None when this is no such step. A teammate's step
+        ("shafer, raise your arms") is no such step: it is performed (the body hands it to the teammate) and
+        recorded when it succeeds, like the robot's own."""
         lesson = self.sessions.lesson(rec.speaker)
         goal = rec.goal
         if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF:
             return None
+        if type(goal.args[0]) is Const and goal.args[0].name in self._teammates():
+            return None
         lesson.steps.append(goal)
         lesson.touched = time.monotonic()
         return {"lesson": {"goal": str(lesson.goal), "recorded": len(lesson.steps), "observed": True}}
+
+    def _teammates(self) -> list[str]:
+        """The robots the body hands steps to (none for a robot alone, or when the body does not say)."""
+        try:
+            return list(self._call(V.BODY, "info", timeout=2.0).get("team", ()))
+        except MinidiarcError:
+            return []
 
     def interrupted(self, why: str) -> None:
         """Every open lesson and list of differences lapses (the running goals were cancelled)."""

@@ -140,6 +140,8 @@ AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would"
 _OBJ_PRONOUNS = frozenset(("it", "them", "object", "thing", "one", "objects", "things"))
 _SPEAKER = frozenset(("me", "i", "myself"))
 _THIRD = frozenset(("him", "her"))
+_WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
+"""What "with" may follow inside a verb phrase when a person or robot comes after it ("dance with shafer")."""
 
 _CONTRACTIONS = {"can't": ["can", "not"], "cannot": ["can", "not"], "won't": ["will", "not"],
                  "shan't": ["shall", "not"], "let's": ["let", "us"]}
@@ -369,6 +371,10 @@ class Tokenizer:
             # "toward you": the robot
             if t.type == "YOU" and out and out[-1].type == "TOWARD":
                 t = Tok("AGENT", SELF, t.text, t.pos, end=t.end)
+            # "dance with shafer": "with" before a person or robot inside a verb phrase is one of its words
+            if t.type == "WITH" and t.text.lower() == "with" and nxt is not None and nxt.type == "AGENT" and out \
+                    and out[-1].type in _WITH_AFTER:
+                t = Tok("WORD", "with", t.text, t.pos, end=t.end)
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
@@ -376,6 +382,7 @@ class Tokenizer:
             i += 1
             # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")
             if t.type in ("VERB", "VING") and t.value == "do":
+                verbs = i
                 while i < n and toks[i].type == "VERB":
                     v = toks[i]
                     out.append(Tok("WORD", v.text, v.text, v.pos, end=v.end))
@@ -383,6 +390,10 @@ class Tokenizer:
                 j = i
                 while j < n and toks[j].type == "NEW":
                     j += 1
+                if j == i > verbs and i + 1 < n and toks[i].type == "WITH" and _starts_np(toks, i + 1) \
+                        and arity and (arity(words_name(x.text for x in toks[verbs:i])) or 0) > 1:
+                    del out[len(out) - (i - verbs):]      # "do the dance with shafer", dance taught: named
+                    i = verbs
                 if j > i:
                     name_toks = toks[i:j]
                     name = words_name(x.text for x in name_toks)

@@ -241,10 +241,10 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
 
 def _name_words(items: list) -> list[str]:
     """The words that name a new action: the verb and the words before its first noun phrase ("present
-    the ball to andy" is present, "hand over the cup to me" handOver)."""
+    the ball to andy" is present, "hand over the cup to me" handOver, "dance with shafer" dance)."""
     out = []
-    for i in items:
-        if isinstance(i, Slot):
+    for k, i in enumerate(items):
+        if isinstance(i, Slot) or (i == "with" and k + 1 < len(items) and isinstance(items[k + 1], Slot)):
             break
         out.append(i)
     return out

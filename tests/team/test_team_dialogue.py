@@ -149,3 +149,24 @@ def test_a_change_one_robot_retains_is_retained_for_the_other(team):
     assert len(live) == 2 and [str(p) for p in live[-1].script.post] == ["standing(?act)"]
     assert team.say("shafer, do a squat", "brad").ok
     assert team.believes(parse_term("standing(shafer)"))
+
+
+def test_a_teammate_named_in_a_lesson_is_the_actor_of_its_next_step_not_the_listener(team):
+    assert team.say("dempster, let me teach you how to dance with shafer", "brad").robot == "dempster"
+    r = team.say("raise your arms shafer", "brad")
+    assert (r.robot, str(r.goal)) == ("dempster", "raise(shafer,arms)")
+    assert team.holds(parse_term("raised(shafer,arms)")) and not team.holds(parse_term("raised(dempster,arms)"))
+    assert str(team.say("shafer crouch down", "brad").goal) == "crouch(shafer)"
+    assert team.say("that is how you dance with shafer", "brad").ok
+    dance = team.script("dance", "dempster")
+    mate = dance.params[1].name             # the teammate's part: the second parameter
+    assert len(dance.params) == 2 and steps(team, "dempster", "dance") == [f"raise(?{mate},arms)", f"crouch(?{mate})"]
+    # the lesson is closed: a name addresses again
+    assert team.say("shafer, lower your arms", "brad").robot == "shafer"
+    assert team.holds(parse_term("not(raised(shafer,arms))"))
+
+
+def test_another_speakers_lesson_does_not_capture_a_name(team):
+    team.say("dempster, I will teach you how to dance with shafer", "brad")
+    r = team.say("shafer, raise your arms", "tyler")
+    assert r.robot == "shafer" and str(r.goal) == "raise(self,arms)"
