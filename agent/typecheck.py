@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from typing import Callable, Iterable, Mapping
 
-from .errors import ArgumentTypeError, ArityError, UnknownNameError
+from .errors import ArgumentTypeError, ArityError, ScriptError, UnknownNameError
 from .script import CONDITION_KINDS, ActionScript
 from .terms import Compound
 from .types import TypeSystem
+from .vocabulary import TOGETHER
 
 Lookup = Callable[[str], "ActionScript | None"]
 """The script a step's functor calls, by name (None when there is none)."""
@@ -39,9 +40,17 @@ def check_formula(types: TypeSystem, formula: Compound, param_types: Mapping[str
 
 def check_step(step: Compound, script: ActionScript, types: TypeSystem, lookup: Lookup,
                known: Iterable[str] = ()) -> None:
-    """A step must call a known action with the right number and types of arguments."""
-    callee = lookup(step.functor)
+    """A step must call a known action with the right number and types of arguments; ``together(S1,...,Sn)``
+    (parts done at once) needs two parts or more, each such a step."""
     where = script.name
+    if step.functor == TOGETHER:
+        if len(step.args) < 2 or not all(type(a) is Compound and a.functor != TOGETHER for a in step.args):
+            raise ScriptError(f"step {step} of {where}: together(...) needs two steps or more to do at once, "
+                              f"none of them itself together(...)")
+        for part in step.args:
+            check_step(part, script, types, lookup, known)
+        return
+    callee = lookup(step.functor)
     if callee is None:
         raise UnknownNameError("action", step.functor, tuple(known), where=f"step {step} of {where}")
     if len(step.args) != len(callee.params):

@@ -28,6 +28,9 @@ Requests:
 ``cancel``  ``id`` (optional: the running goal)                          ``cancelled`` (ids)
 ==========  ==========================================================  ========================================
 
+A ``together(S1,...,Sn)`` step runs its parts at once (for different robots: each body does its part at
+the same time) and waits for all; it fails when any part fails.
+
 Events: ``sequencer/events/step`` {``id``, ``step``, ``status`` (started|succeeded|failed), ``path``}.
 """
 
@@ -204,6 +207,8 @@ class Sequencer(Component):
     def _step(self, run: _Run, step: Compound, active: list, as_of, path: tuple, depth: int) -> None:
         if run.cancel.is_set():
             raise _Cancelled(step)
+        if step.functor == V.TOGETHER:
+            return self._together(run, step, active, as_of, path, depth)
         found = self._lookup(step, as_of, path)
         if not found.get("found"):
             raise _Failure(step, V.failed(step, V.not_know_how(step.functor)), path)
@@ -235,6 +240,33 @@ class Sequencer(Component):
         self._assert(callee.post, binding, step, path)
         if not callee.primitive:
             self._event(run, step, "succeeded", path)
+
+    def _together(self, run: _Run, step: Compound, active: list, as_of, path: tuple, depth: int) -> None:
+        """``together(S1,...,Sn)``: the parts at once, each on its own thread (so each robot's body gets its
+        part without waiting for the others'), all awaited; the step fails with the first part that failed
+        (in the order written), and is cancelled if any part was."""
+        if len(step.args) < 2 or not all(type(a) is Compound for a in step.args):
+            raise _Failure(step, V.rejected("MalformedTogether"), path)
+        outcomes: list[BaseException | None] = [None] * len(step.args)
+
+        def part(k: int, sub: Compound) -> None:
+            try:
+                self._step(run, sub, active, as_of, path, depth)
+            except BaseException as e:      # handed to the waiting thread, raised there
+                outcomes[k] = e
+
+        threads = [threading.Thread(target=part, args=(k, sub), name=f"together-{run.id}-{k}", daemon=True)
+                   for k, sub in enumerate(step.args)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        failed = [e for e in outcomes if e is not None]
+        for e in failed:
+            if isinstance(e, _Failure):
+                raise e
+        if failed:
+            raise failed[0]
 
     def _primitive(self, run: _Run, step: Compound, watch: list, path: tuple) -> None:
         self._event(run, step, "started", path)

@@ -46,7 +46,11 @@ def describe(script: ActionScript, goal: Compound | None, speaker: str, lexicon:
     if not steps:
         return f"I know the name of {intro}, but it has no steps yet."
     comma = "," if len(goal.args) > (1 if v.actor(goal) is not None else 0) else ""
-    text = f"To {intro}{comma} {join([v.clause(s) for s in steps])}."
+    clauses = [_step_clause(v, s) for s in steps]
+    if any(s.functor == V.TOGETHER for s in steps):    # "A and B" inside a step: the steps joined by "then"
+        text = f"To {intro}{comma} {', then '.join(clauses)}."
+    else:
+        text = f"To {intro}{comma} {join(clauses)}."
     extra = []
     for kind, lead, mode in (("pre", "Before I start,", "must"), ("operating", "While I do it,", "must"),
                              ("post", "Afterwards,", "finite"), ("failure", "If I fail,", "finite")):
@@ -55,6 +59,13 @@ def describe(script: ActionScript, goal: Compound | None, speaker: str, lexicon:
             v.last_object = None
             extra.append(f"{lead} {join([v.state(c, mode) for c in conds])}.")
     return " ".join([text] + extra)
+
+
+def _step_clause(v: Voice, step: Compound) -> str:
+    """A step as a clause; ``together(A,B)``: "at the same time I raise my arms and Shafer raises the arms"."""
+    if step.functor == V.TOGETHER and step.args:
+        return "at the same time " + join([v.clause(p) for p in step.args], oxford=False)
+    return v.clause(step)
 
 
 # --- saying a modification as the person would ----------------------------------------------------

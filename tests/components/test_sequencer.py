@@ -27,6 +27,16 @@ steps:
   - findObj(?act,?obj)
 """
 
+AT_ONCE = """name: atOnce
+params:
+  - act: agent
+  - obj: object
+  - obj2: object
+steps:
+  - together(findObj(?act,?obj),findObj(?act,?obj2))
+  - graspObj(?act,?obj)
+"""
+
 
 def script(bus, name):
     return ask(bus, "actiondb", "lookup", {"name": name}).body
@@ -51,6 +61,7 @@ def body():
 @pytest.fixture
 def parts(bus, db_dir, body):
     (db_dir / "careful.yaml").write_text(CAREFUL)
+    (db_dir / "atOnce.yaml").write_text(AT_ONCE)
     with started(bus, ActionDB(db_dir), Modifier(), GoalManager(), Sequencer(), body) as cs:
         wait_performable(bus)
         yield cs
@@ -139,3 +150,32 @@ def test_a_body_that_is_gone_is_not_responding(bus, parts, body):
     body.stop()
     out = run(bus, "pass(self,brad,knife)")
     assert out["status"] == "failed" and out["reason"] == "notResponding(body)"
+
+
+def test_the_parts_of_a_together_step_are_all_dispatched_before_any_is_done(bus, parts, body):
+    body.hold()
+    running = Background(run, bus, "atOnce(self,knife,cup)")
+    deadline = time.monotonic() + 5
+    while len(body.performed) < 2 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert sorted(body.performed) == ["findObj(self,cup)", "findObj(self,knife)"]   # both waiting, held
+    body.release()
+    out = running.result()
+    assert out["status"] == "succeeded"
+    assert body.performed[2:] == ["graspObj(self,knife)"]
+
+
+def test_a_together_step_fails_when_either_part_fails_and_the_next_step_is_not_run(bus, parts, body):
+    out = run(bus, "atOnce(self,knife,fork)")
+    assert out["status"] == "failed" and out["failed_step"] == "findObj(self,fork)"
+    assert out["reason"] == "failed(findObj(self,fork),not(see(self,fork)))"
+    assert sorted(body.performed) == ["findObj(self,fork)", "findObj(self,knife)"]
+
+
+def test_a_together_step_needs_two_parts():
+    from minidiarc.agent.errors import ScriptError
+    from minidiarc.agent.script import ActionScript
+    from minidiarc.agent.typecheck import check_step
+    one = ActionScript(name="lone", steps=(parse_term("together(crouch(self))"),))
+    with pytest.raises(ScriptError, match="two steps or more"):
+        check_step(one.steps[0], one, None, lambda name: None)   # refused before any type is looked at
