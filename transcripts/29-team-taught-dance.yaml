@@ -2,8 +2,15 @@
 # shafer while the lesson is open is a step of the lesson with shafer as its actor (performed by shafer's
 # body, recorded by dempster), not an order to shafer. "that is how you dance with shafer" stores
 # dance(?act,?act2); shafer then dances with dempster, the roles swapped, each body doing its own part.
+# A shipped script with a step done at once: together(A,B) has each robot do its part at the same time.
 robots: {dempster: nao, shafer: nao}
 speaker: brad
+scripts:
+  - name: cheer
+    params: [{a1: agent}, {a2: agent}]
+    steps:
+      - together(raise(?a1,arms),raise(?a2,arms))
+      - together(lower(?a1,arms),crouch(?a2))
 turns:
   - say: "Dempster, do you know how to dance with shafer?"
     reply: "^Dempster: No, I do not know how to dance with Shafer\\.$"
@@ -51,3 +58,12 @@ turns:
     goal: "dance(self,shafer)"
     reply: "^Dempster: (?i:ok)"
     world: ["crouching(shafer)", "standing(dempster)"]
+  - say: "Shafer, stand up."
+    world: ["standing(shafer)"]
+  - say: "Dempster, do the cheer with shafer."
+    goal: "cheer(self,shafer)"
+    reply: "^Dempster: (?i:ok)"
+    world: ["crouching(shafer)", "raised(shafer,arms)", "not(raised(dempster,arms))"]
+    belief: ["crouching(shafer)", "raised(shafer,arms)"]
+  - say: "Describe how to do the cheer with shafer."
+    reply: "^Dempster: .*at the same time I raise my arms and Shafer raises .*, then at the same time I lower my arms and Shafer crouches down\\.$"
