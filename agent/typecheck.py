@@ -44,9 +44,14 @@ def check_step(step: Compound, script: ActionScript, types: TypeSystem, lookup: 
     (parts done at once) needs two parts or more, each such a step."""
     where = script.name
     if step.functor == TOGETHER:
-        if len(step.args) < 2 or not all(type(a) is Compound and a.functor != TOGETHER for a in step.args):
+        if len(step.args) < 2 or not all(type(a) is Compound and a.args and a.functor != TOGETHER
+                                         for a in step.args):
             raise ScriptError(f"step {step} of {where}: together(...) needs two steps or more to do at once, "
                               f"none of them itself together(...)")
+        actors = [a.args[0] for a in step.args]
+        if len(set(actors)) < len(actors):
+            raise ScriptError(f"step {step} of {where}: the steps of together(...) are done at once, so each "
+                              f"must be by a different robot")
         for part in step.args:
             check_step(part, script, types, lookup, known)
         return

@@ -7,12 +7,15 @@ that); "hello shafer" addresses and greets. A name at the end without a comma ma
 rest is.
 While a speaker teaches a robot a lesson, a teammate named in an utterance to it is the actor of the
 lesson's next step ("shafer, raise your arms": dempster records and has shafer perform raise(shafer,arms)).
+"Both of you raise your arms" (a team of two; "all of you" for more) is the step done by the listener and
+its teammates at the same time: together(raise(self,arms),raise(shafer,arms)).
 Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
 robot (``standing(shafer)``); each is put to that robot as ``self``.
 """
 
 from __future__ import annotations
 
+import re
 import shutil
 import tempfile
 from dataclasses import replace
@@ -28,6 +31,10 @@ from minidiarc.agent.terms import Compound
 from minidiarc.agent.app.addressing import address, proper
 from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
 from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
+
+
+_EVERY = re.compile(r"\s*(both|all)\s+of\s+you\s*,?\s+(.+?)\s*[.!]*\s*\Z", re.I | re.S)
+"""'both of you raise your arms' (a team of two), 'all of you ...': the listener and its teammates at once."""
 
 
 class TeamDialogue(Conversation):
@@ -76,6 +83,14 @@ class TeamDialogue(Conversation):
             return Reply(f"There is no robot called {proper(robot)} here.", None, False, "unknown-robot")
         a = address(text, self.robots)
         listener = self.current(speaker)
+        named = a.robot is not None and not a.trailing
+        together = _EVERY.match(a.text if named else text)
+        if together and (together.group(1).lower() == "all" or len(self.robots) == 2):
+            listener = (robot.lower() if robot else None) or (a.robot if named else listener)
+            mates = [r for r in self.robots if r != listener]    # "both of you raise your arms": at once
+            text = "at the same time, " + " and ".join([together.group(2)] + [f"have {m} {together.group(2)}"
+                                                                              for m in mates])
+            a = address(text, ())
         to, said = None, text
         if a.unknown:
             if a.greeting or (not self._understood(listener, text, speaker)

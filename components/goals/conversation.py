@@ -96,7 +96,8 @@ class Conversation:
         recorded when it succeeds, like the robot's own."""
         lesson = self.sessions.lesson(rec.speaker)
         goal = rec.goal
-        if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF:
+        if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF \
+                or goal.functor == V.TOGETHER:
             return None
         if type(goal.args[0]) is Const and goal.args[0].name in self._teammates():
             return None

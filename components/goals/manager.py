@@ -54,6 +54,7 @@ from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.component import Component
 from minidiarc.agent.errors import (MessageError, MinidiarcError, PlanningError, TypeCheckError)
 from minidiarc.agent.messages import Message
+from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, is_ground, parse_term, substitute
 from minidiarc.components.goals.beliefs import Beliefs
 from minidiarc.components.goals.conversation import Conversation, Question, is_conversational
@@ -286,6 +287,8 @@ class GoalManager(Component):
         return status, just, info
 
     def _achieve(self, rec: Goal, goal: Compound):
+        if goal.functor == V.TOGETHER:
+            return self._achieve_together(rec, goal)
         try:
             found = self.call(V.ACTIONDB, "lookup", {"goal": str(goal)}).body
         except MinidiarcError as e:
@@ -298,6 +301,28 @@ class GoalManager(Component):
             return (V.Status.FAILED, V.cannot(goal, V.not_know_how(goal.functor)),
                     {"why": found.get("why", ""), "known": bool(found.get("known"))})
         return self._achieve_action(rec, goal, found)
+
+    def _achieve_together(self, rec: Goal, goal: Compound):
+        """Steps said to be done at once ("at the same time, raise your arms and shafer raise your arms"):
+        run by the sequencer as a script of that one step."""
+        actors = [p.args[0] if type(p) is Compound and p.args else None for p in goal.args]
+        if len(goal.args) < 2 or None in actors or len(set(actors)) < len(actors) or not is_ground(goal):
+            return (V.Status.FAILED, V.cannot(goal, V.rejected("MalformedTogether")),
+                    {"error": "MalformedTogether",
+                     "message": "steps done at the same time must be two or more, each by a different robot"})
+        if rec.cancel.is_set():
+            return V.Status.CANCELLED, V.cancelled(goal), {}
+        script = codec.to_dict(ActionScript(name=V.TOGETHER, steps=(goal,)))
+        try:
+            ran = self.call(V.SEQUENCER, "run", {"id": rec.id, "goal": str(goal), "script": script, "binding": {},
+                                                 "as_of": None}, timeout=RUN_TIMEOUT).body
+        except MinidiarcError as e:
+            return V.Status.FAILED, from_error(goal, e, V.SEQUENCER), error_reply(e)
+        info = {k: ran.get(k) for k in ("failed_step", "path", "trace", "reactions", "reason")}
+        status = V.Status(ran["status"])
+        if status is V.Status.FAILED:
+            return status, V.cannot(goal, V.reason_of(parse_term(ran["justification"]))), info
+        return status, V.succeeded(goal) if status is V.Status.SUCCEEDED else V.cancelled(goal), info
 
     def _achieve_action(self, rec: Goal, goal: Compound, found: dict, top: Compound | None = None):
         top = top if top is not None else goal

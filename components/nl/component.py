@@ -70,19 +70,22 @@ class Language(Component):
         self._contexts: dict[str, DialogueContext] = {}
         self._lock = threading.Lock()
         self._phrasing_stale = True
+        self._entries: dict = {}
         self._speech: dict[tuple, Lexicon] = {}
         """Lexicons extended with a dialogue's own words, by (lexicon, words): made once, not per reply."""
 
     # --- the words of the robot's skills ------------------------------------------------------------
 
-    def refresh_phrasing(self) -> None:
+    def refresh_phrasing(self) -> bool:
         """The lexicon with the phrasing the stored scripts carry (their ``say`` frames), and the speaker as
-        a person: read from the action database at the first utterance and after every change of skills."""
+        a person: read from the action database at the first utterance, after every change of skills, and
+        when an utterance is not understood (a teammate sharing the store may have been taught a skill).
+        True when the phrasing changed."""
         try:
             listed = self.call(V.ACTIONDB, "list", timeout=10.0).body.get("scripts", [])
         except MinidiarcError as e:
             log.info("nl: the skills' phrasing is not available (%s)", e)
-            return
+            return False
         entries = {}
         for item in listed:
             script = item.get("script") or {}
@@ -90,10 +93,14 @@ class Language(Component):
             entry = phrasing_entry(script.get("name", ""), params, script.get("say"))
             if entry is not None:
                 entries[script["name"]] = entry
+        with self._lock:
+            if entries == self._entries and not self._phrasing_stale:
+                return False
         lexicon = self._base.extended(actions=entries) if entries else self._base
         with self._lock:
             self.lexicon, self.understander = lexicon, Understander(lexicon)
-            self._phrasing_stale = False
+            self._phrasing_stale, self._entries = False, entries
+        return True
 
     def _know_speaker(self, speaker: str) -> None:
         """A speaker is a person the robot can be told about ("pass the knife to ravenna")."""
@@ -129,7 +136,14 @@ class Language(Component):
 
     def parse(self, msg: Message) -> dict:
         speaker = msg.field("speaker", str, "brad") or "brad"
-        goal = self.understander.understand(msg.text("text"), speaker, self.context(speaker))
+        if self._phrasing_stale:
+            self.refresh_phrasing()
+        try:
+            goal = self.understander.understand(msg.text("text"), speaker, self.context(speaker))
+        except NotUnderstoodError:
+            if not self.refresh_phrasing():
+                raise
+            goal = self.understander.understand(msg.text("text"), speaker, self.context(speaker))
         return {"goal": str(goal)}
 
     def hear(self, msg: Message) -> dict:
@@ -141,7 +155,12 @@ class Language(Component):
             self.refresh_phrasing()
         ctx = self.context(speaker)
         try:
-            goal = self.understander.understand(text, speaker, ctx)
+            try:
+                goal = self.understander.understand(text, speaker, ctx)
+            except NotUnderstoodError:
+                if not self.refresh_phrasing():
+                    raise
+                goal = self.understander.understand(text, speaker, ctx)
         except NotUnderstoodError as e:
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
                     "ok": False, "reply": {}}

@@ -68,6 +68,7 @@ _kw("SUCCESSFULLY", "successfully", "with success")
 _kw("COMMA", ",")
 _kw("AND", "and", "and then")
 _kw("WITH", "with", "by")
+_kw("AT_ONCE", "at same time", "at once", "simultaneously", "all at once")
 _kw("INSTEAD_OF", "instead of", "rather than", "in place of")
 _kw("ISLIKE", "is like", "is just like", "is same as", "is exactly like", "is similar to", "is almost like",
     "works like", "is done like")

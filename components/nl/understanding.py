@@ -333,6 +333,16 @@ class _Reading(Interpreter):
             raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
         return self.goal(self.trees(node)[0], Const(self.speaker))
 
+    def together(self, node: Tree) -> Compound:
+        """"at the same time, raise your arms and shafer raise your arms": together(S1,...,Sn)."""
+        parts = []
+        for t in self.trees(node):
+            if t.data == "tpart_agent":
+                parts.append(self.goal(self.trees(t)[0], np_term(self.tokens(t)[0])))
+            elif t.data == "tpart":
+                parts.append(self.step(self.trees(t)[0]))
+        return Compound(V.TOGETHER, tuple(parts))
+
     def condition_after(self, node: Tree) -> Compound:
         return self.condition(node)               # the state said first reads the same
 

@@ -73,6 +73,9 @@ class Voice:
 
     def vp(self, step: Compound, form: str = "base") -> str:
         """The verb phrase of a step without its actor: "move it toward you"; form base / s / ing."""
+        if step.functor == "together" and len(step.args) > 1 and all(type(a) is Compound for a in step.args):
+            rest = join([self.clause(a) for a in step.args[1:]], oxford=False)
+            return f"{self.vp(step.args[0], form)} while {rest}"    # "raise my arms while Shafer raises ..."
         action = self.action(step.functor)
         if action is None or len(action.roles) != len(step.args):
             return self.generic(step, form)

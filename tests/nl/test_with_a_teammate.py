@@ -23,3 +23,22 @@ def test_with_before_no_person_keeps_its_old_meaning():
 def test_a_teammates_step_said_with_have_names_it_as_actor():
     assert parse_lines(["have shafer then lower your arms", "then have dempster raise your arms"]) == \
         ["lower(shafer,arms)", "raise(dempster,arms)"]
+
+
+def test_steps_said_to_be_done_at_the_same_time_are_one_together_step():
+    assert parse_lines(["at the same time, raise your arms and shafer raise your arms",
+                        "simultaneously crouch down, and dempster, stand up",
+                        "at once raise your arms and have andy lower your arms"]) == \
+        ["together(raise(self,arms),raise(shafer,arms))", "together(crouch(self),standUp(dempster))",
+         "together(raise(self,arms),lower(andy,arms))"]
+
+
+def test_a_together_step_is_said_back_in_words():
+    from minidiarc.agent.script import ActionScript, Param
+    from minidiarc.agent.terms import parse_term
+    from minidiarc.components.nl import describe
+    cheer = ActionScript(name="cheer", params=(Param("a1", "agent"), Param("a2", "agent")),
+                         steps=(parse_term("together(raise(?a1,arms),raise(?a2,arms))"), parse_term("crouch(?a2)")))
+    said = describe(cheer, parse_term("cheer(self,shafer)"), "brad")
+    assert "at the same time I raise my arms and Shafer raises" in said and said.endswith("then Shafer crouches down.")
+    assert "together" not in said and "?" not in said

@@ -170,3 +170,16 @@ def test_another_speakers_lesson_does_not_capture_a_name(team):
     team.say("dempster, I will teach you how to dance with shafer", "brad")
     r = team.say("shafer, raise your arms", "tyler")
     assert r.robot == "shafer" and str(r.goal) == "raise(self,arms)"
+
+
+def test_both_of_you_is_one_step_done_by_the_listener_and_its_teammate_at_once(team):
+    r = team.say("shafer, both of you raise your arms", "brad")
+    assert (r.robot, str(r.goal), r.ok) == ("shafer", "together(raise(self,arms),raise(dempster,arms))", True)
+    assert team.holds(parse_term("raised(shafer,arms)")) and team.holds(parse_term("raised(dempster,arms)"))
+    assert team.believes(parse_term("raised(dempster,arms)"))
+
+
+def test_steps_at_once_by_the_same_robot_are_refused_and_nothing_moves(team):
+    r = team.say("at the same time raise your arms and lower your arms", "brad")
+    assert not r.ok and "together" not in r.text and "(" not in r.text
+    assert team.holds(parse_term("not(raised(dempster,arms))"))
