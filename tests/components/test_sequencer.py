@@ -30,10 +30,11 @@ steps:
 AT_ONCE = """name: atOnce
 params:
   - act: agent
+  - act2: agent
   - obj: object
   - obj2: object
 steps:
-  - together(findObj(?act,?obj),findObj(?act,?obj2))
+  - together(findObj(?act,?obj),findObj(?act2,?obj2))
   - graspObj(?act,?obj)
 """
 
@@ -154,11 +155,11 @@ def test_a_body_that_is_gone_is_not_responding(bus, parts, body):
 
 def test_the_parts_of_a_together_step_are_all_dispatched_before_any_is_done(bus, parts, body):
     body.hold()
-    running = Background(run, bus, "atOnce(self,knife,cup)")
+    running = Background(run, bus, "atOnce(self,andy,knife,cup)")
     deadline = time.monotonic() + 5
     while len(body.performed) < 2 and time.monotonic() < deadline:
         time.sleep(0.01)
-    assert sorted(body.performed) == ["findObj(self,cup)", "findObj(self,knife)"]   # both waiting, held
+    assert sorted(body.performed) == ["findObj(andy,cup)", "findObj(self,knife)"]   # both waiting, held
     body.release()
     out = running.result()
     assert out["status"] == "succeeded"
@@ -166,10 +167,10 @@ def test_the_parts_of_a_together_step_are_all_dispatched_before_any_is_done(bus,
 
 
 def test_a_together_step_fails_when_either_part_fails_and_the_next_step_is_not_run(bus, parts, body):
-    out = run(bus, "atOnce(self,knife,fork)")
+    out = run(bus, "atOnce(andy,self,knife,fork)")
     assert out["status"] == "failed" and out["failed_step"] == "findObj(self,fork)"
     assert out["reason"] == "failed(findObj(self,fork),not(see(self,fork)))"
-    assert sorted(body.performed) == ["findObj(self,fork)", "findObj(self,knife)"]
+    assert sorted(body.performed) == ["findObj(andy,knife)", "findObj(self,fork)"]
 
 
 def test_a_together_step_needs_two_parts():
@@ -179,3 +180,12 @@ def test_a_together_step_needs_two_parts():
     one = ActionScript(name="lone", steps=(parse_term("together(crouch(self))"),))
     with pytest.raises(ScriptError, match="two steps or more"):
         check_step(one.steps[0], one, None, lambda name: None)   # refused before any type is looked at
+
+
+def test_a_together_step_needs_a_different_robot_for_each_part():
+    from minidiarc.agent.errors import ScriptError
+    from minidiarc.agent.script import ActionScript
+    from minidiarc.agent.typecheck import check_step
+    same = ActionScript(name="twice", steps=(parse_term("together(crouch(self),standUp(self))"),))
+    with pytest.raises(ScriptError, match="different robot"):
+        check_step(same.steps[0], same, None, lambda name: None)
