@@ -5,12 +5,17 @@ shafer"); otherwise it goes to the robot this speaker last addressed (the team's
 that); "hello shafer" addresses and greets. A name at the end without a comma may be an argument
 ("do the dance with shafer"): it addresses only when the whole utterance is not understood and the
 rest is.
+While a speaker teaches a robot a lesson, a teammate named in an utterance to it is the actor of the
+lesson's next step ("shafer, raise your arms": dempster records and has shafer perform raise(shafer,arms)).
+"Both of you raise your arms" (a team of two; "all of you" for more) is the step done by the listener and
+its teammates at the same time: together(raise(self,arms),raise(shafer,arms)).
 Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
 robot (``standing(shafer)``); each is put to that robot as ``self``.
 """
 
 from __future__ import annotations
 
+import re
 import shutil
 import tempfile
 from dataclasses import replace
@@ -28,11 +33,18 @@ from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
 from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
+_EVERY = re.compile(r"\s*(both|all)\s+of\s+you\s*,?\s+(.+?)\s*[.!]*\s*\Z", re.I | re.S)
+"""'both of you raise your arms' (a team of two), 'all of you ...': the listener and its teammates at once."""
+
+
 class TeamDialogue(Conversation):
     def __init__(self, team: Team, scratch: Path | None = None):
         self.team = team
         self._scratch = scratch
         self._last: dict[str, str] = {}
+        self._teaching: dict[str, str] = {}
+        """The robot each speaker has a lesson open with: a teammate named in it is a step of the lesson
+        ("shafer, raise your arms" while teaching dempster to dance with shafer), not an order to shafer."""
         self.views = {r: Dialogue(a, Path(a.config["db"])) for r, a in team.agents.items()}
         """Each robot's own dialogue (never closed by itself: the team stops the agents)."""
         self.answered: str = team.robots[0]
@@ -71,6 +83,14 @@ class TeamDialogue(Conversation):
             return Reply(f"There is no robot called {proper(robot)} here.", None, False, "unknown-robot")
         a = address(text, self.robots)
         listener = self.current(speaker)
+        named = a.robot is not None and not a.trailing
+        together = _EVERY.match(a.text if named else text)
+        if together and (together.group(1).lower() == "all" or len(self.robots) == 2):
+            listener = (robot.lower() if robot else None) or (a.robot if named else listener)
+            mates = [r for r in self.robots if r != listener]    # "both of you raise your arms": at once
+            text = "at the same time, " + " and ".join([together.group(2)] + [f"have {m} {together.group(2)}"
+                                                                              for m in mates])
+            a = address(text, ())
         to, said = None, text
         if a.unknown:
             if a.greeting or (not self._understood(listener, text, speaker)
@@ -79,6 +99,8 @@ class TeamDialogue(Conversation):
         elif a.robot and a.trailing and (self._understood(listener, text, speaker)
                                          or not self._understood(a.robot, a.text, speaker)):
             pass   # the name is an argument: "do the dance with shafer"
+        elif a.robot and a.robot != listener and a.text and self._teaching.get(speaker) == listener:
+            said = f"have {a.robot} {a.text}"   # a teammate's step of the lesson open at the listener
         elif a.robot or a.greeting:
             to, said = a.robot, a.text
         to = (robot.lower() if robot else None) or to or listener
@@ -89,6 +111,10 @@ class TeamDialogue(Conversation):
         reply = self.views[to].say(said, speaker)
         if reply.status == "error":    # its language component or goal manager did not answer
             return Reply(f"{proper(to)} is not responding.", None, False, "not-responding", robot=to)
+        if (reply.session or {}).get("learning"):
+            self._teaching[speaker] = to
+        elif self._teaching.get(speaker) == to:
+            del self._teaching[speaker]
         return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
 
     def _understood(self, robot: str, text: str, speaker: str) -> bool:

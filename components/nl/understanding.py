@@ -241,10 +241,10 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
 
 def _name_words(items: list) -> list[str]:
     """The words that name a new action: the verb and the words before its first noun phrase ("present
-    the ball to andy" is present, "hand over the cup to me" handOver)."""
+    the ball to andy" is present, "hand over the cup to me" handOver, "dance with shafer" dance)."""
     out = []
-    for i in items:
-        if isinstance(i, Slot):
+    for k, i in enumerate(items):
+        if isinstance(i, Slot) or (i == "with" and k + 1 < len(items) and isinstance(items[k + 1], Slot)):
             break
         out.append(i)
     return out
@@ -332,6 +332,16 @@ class _Reading(Interpreter):
         if words and words[0].value not in ("will", "can", "shall", "then", "now", "also", "must", "should"):
             raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
         return self.goal(self.trees(node)[0], Const(self.speaker))
+
+    def together(self, node: Tree) -> Compound:
+        """"at the same time, raise your arms and shafer raise your arms": together(S1,...,Sn)."""
+        parts = []
+        for t in self.trees(node):
+            if t.data == "tpart_agent":
+                parts.append(self.goal(self.trees(t)[0], np_term(self.tokens(t)[0])))
+            elif t.data == "tpart":
+                parts.append(self.step(self.trees(t)[0]))
+        return Compound(V.TOGETHER, tuple(parts))
 
     def condition_after(self, node: Tree) -> Compound:
         return self.condition(node)               # the state said first reads the same
