@@ -67,10 +67,12 @@ def test_the_teaching_and_planning_transcripts_pass_with_a_process_per_component
 
 
 def test_the_team_transcripts_pass_with_a_process_per_component():
-    """The shared squat change used by the other robot, the dance with the roles swapped, own skills (19-21):
-    each robot's components in processes of their own, the bodies in one, the action databases in one."""
-    team = [f"transcripts/{n}.yaml" for n in ("19-team-shared-squat", "20-team-dance", "21-team-own-skills")]
+    """The shared squat change used by the other robot, the dance with the roles swapped, own skills (19-21)
+    and the dance taught over turns (29): each robot's components in processes of their own, the bodies in
+    one, the action databases in one."""
+    team = [f"transcripts/{n}.yaml" for n in ("19-team-shared-squat", "20-team-dance", "21-team-own-skills",
+                                               "29-team-taught-dance")]
     p = play("--processes", *team, "--json")
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)
-    assert out["ok"] and len(out["transcripts"]) == 3
+    assert out["ok"] and len(out["transcripts"]) == 4
