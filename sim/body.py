@@ -283,7 +283,18 @@ class Body(Component):
         job = _Job(step, watch)
         with self._lock:
             job.injections, self._pending = self._pending, []
-        reply = self._run(self._perform, job)
+            if self._current is None:
+                # current from now on, not only once the simulation thread starts it: a picture asked for
+                # meanwhile is taken between its first chunks instead of waiting behind the whole primitive
+                self._current = job
+        try:
+            reply = self._run(self._perform, job)
+        finally:
+            with self._lock:
+                if self._current is job:           # the simulation never ran it: nobody waits on it
+                    self._current = None
+            for future, _, _ in job.frames:
+                future.cancel()
         reply["id"] = msg.field("id", str, "")
         if reply["violated"] is not None:
             try:
