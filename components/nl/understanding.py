@@ -466,10 +466,8 @@ class _Reading(Interpreter):
                 words = self.text.strip().rstrip(".!?")
                 if words[1:2].islower():                  # "The knife is on the plate" -> "the knife ..."
                     words = words[:1].lower() + words[1:]
-                if not re.fullmatch(r"[A-Za-z' ,]+", words):    # no sentence to suggest around
-                    raise self.fail(f"Sorry, I don't understand '{words}' as something to do.")
                 raise self.fail(f"Sorry, I don't understand '{words}' as something to do. "
-                                f"To have me make it true, say 'make sure {words}'.")
+                                f"To have me make it true, say it after 'make sure'.")
             f, mode = self.state(state)
         if mode == "unneeded":
             raise self.fail(f"Sorry, I don't understand '{said(self.toks, self.text)}': what should be true?")

@@ -144,3 +144,12 @@ def test_a_state_said_as_an_order_is_refused_in_the_persons_words():
         except NotUnderstoodError as e:
             reply = str(e)
         assert_plain(str(reply), text)
+
+
+def test_a_state_said_as_an_order_is_not_echoed_inside_a_suggestion():
+    # found by the fuzzer: "I aA" came back inside "say 'make sure I aA'"
+    try:
+        reply = str(U.understand("I aA", "brad", primed_context(U)))
+    except NotUnderstoodError as e:
+        reply = str(e)
+    assert_plain(reply, "I aA")
