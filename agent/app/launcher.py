@@ -371,9 +371,9 @@ class Agent:
     def stop(self) -> None:
         """Stop every component and close the session. Idempotent."""
         with self._lock:
-            if self._stopped:
-                return
-            self._stopped = True
+            stopped_already, self._stopped = self._stopped, True
+        if stopped_already:
+            return
         try:
             for name in reversed(ORDER):
                 for part, what in ((self.children.pop(name, None), "the %s process"),

@@ -13,6 +13,7 @@ import re
 from typing import Iterable
 
 from minidiarc.agent.decision import Decision
+from minidiarc.agent.errors import PlannerFailedError, PlannerTimeoutError, PlannerUnavailableError, UnknownNameError
 from minidiarc.agent import vocabulary as V
 from minidiarc.agent.modification import (Insert, Modification, Remove, Replace,
                                           StepLocation, parse_modification)
@@ -655,13 +656,13 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
     return "something went wrong"
 
 
-PLANNER_TROUBLE = {
-    "PlannerTimeoutError": "my planner found no answer in time",
-    "PlannerUnavailableError": "the planner I am set up to use is not installed",
-    "PlannerFailedError": "my planner stopped with an error",
-    "UnknownNameError": "I do not know one of the names in it",
-}
-"""Why planning a state goal could not even start or finish, in words (the reply carries the details)."""
+PLANNER_TROUBLE = {error.__name__: words for error, words in (
+    (PlannerTimeoutError, "my planner found no answer in time"),
+    (PlannerUnavailableError, "the planner I am set up to use is not installed"),
+    (PlannerFailedError, "my planner stopped with an error"),
+    (UnknownNameError, "I do not know one of the names in it"))}
+"""Why planning a state goal could not even start or finish, in words, by the name of the error the goal
+manager rejected it with (the reply carries the details)."""
 
 
 def _no_longer(v: Voice, f: Compound) -> str:
