@@ -13,7 +13,11 @@ store flow: the modifier fetches a ``catalog`` snapshot, applies the operators t
 commits the new script together with the version it was made against; a commit against a version that
 is no longer current is refused as a *conflict* (the modifier then starts again from a fresh snapshot),
 so two concurrent changes are both applied and neither is lost. A commit is visible to the next lookup
-at once and is durable before it is acknowledged (the store's journal).
+at once and is durable before it is acknowledged (the store's journal): a change is made under the
+component's lock, and its fsync is waited for after the lock is let go
+(:meth:`~minidiarc.agent.store.ScriptStore.deferred_sync`), shared with the changes made meanwhile, so a
+lookup never waits on the disk. A lookup may thus see a change a few milliseconds before it is durable;
+its reply and its ``changed`` event come only once it is.
 
 Every script in a reply is a :func:`~minidiarc.agent.codec.to_dict` dict.
 
@@ -393,7 +397,7 @@ class ActionDB(Component):
         script = codec.from_dict(msg.field("script", dict), "the committed script")
         base = msg.field("base", (int, type(None)))
         meta = msg.field("meta", dict, {})
-        with self._lock:
+        with self.store.deferred_sync(), self._lock:
             store = self.store
             current = store.current(script.name) if script.name in store else None
             now = current.number if current else None
@@ -415,7 +419,7 @@ class ActionDB(Component):
         back to exactly what they were before it. Undoing again goes further back (an undo is not itself
         undone); undoing the teaching of a new script forgets it."""
         name = _name(msg) if "name" in msg.body else None
-        with self._lock:
+        with self.store.deferred_sync(), self._lock:
             store = self.store
             last = last_undoable(store.history(name, imports=False))     # an import is never undone
             if last is None:
@@ -449,7 +453,7 @@ class ActionDB(Component):
         """Forget a script ("forget how to nod"): lookups find it no more; its history stays, and an undo
         brings it back."""
         name = _name(msg)
-        with self._lock:
+        with self.store.deferred_sync(), self._lock:
             store = self.store
             if name not in store:
                 raise NotFoundError(f"no script named {name!r}")
@@ -464,7 +468,7 @@ class ActionDB(Component):
     def use_version(self, msg: Message):
         name = _name(msg)
         number = msg.field("number", (int, type(None)), None)
-        with self._lock:
+        with self.store.deferred_sync(), self._lock:
             store = self.store
             current = store.current(name)
             if number is None:  # the other live version; else the newest older one; else the newest other

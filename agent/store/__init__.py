@@ -13,8 +13,12 @@ opened for writing. The store is a :class:`~.catalog.Catalog` (versions, live ve
 callers, the callers index) kept in its :mod:`~.journal`, with its files written by a
 :mod:`~.writer` thread and an :mod:`~.effects` index for lookup by effect.
 
-Durability is the journal's: a change is acknowledged once its record is fsynced (one fsync). The
-script file is then replaced atomically (temporary file, rename), so readers see it old or new, never
+Durability is the journal's: a change is acknowledged once its record is fsynced, by an fsync it
+shares with the changes other threads make at the same time (group commit). Changes are made one at a
+time (the caller serialises them: the action database's lock); with :meth:`ScriptStore.deferred_sync`
+the wait for the disk happens after the caller lets go of its lock, so readers see a change in memory a
+few milliseconds before it is durable, while nobody is told of it before. Once durable, its
+script file is replaced atomically (temporary file, rename), so readers see it old or new, never
 half, but without an fsync of its own, and behind the reply: a thread of the store writes it
 (:meth:`ScriptStore.flush` waits for it). A writer that closes writes and syncs the files and appends a
 ``clean`` marker, and an open that finds changes after the last marker (the writer died, or power was
@@ -26,7 +30,9 @@ from __future__ import annotations
 import fcntl
 import os
 import marshal
+import threading
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -87,6 +93,9 @@ class ScriptStore(Catalog):
         self._files: FileWriter | None = None  # writes the script files behind the journal, from the first change
         self._journal: Journal | None = None
         self._lock = None
+        self._deferring = threading.local()   # .ticket: this thread's newest unsynced write, in deferred_sync
+        self._filing = threading.Lock()
+        self._unfiled: list[tuple[int, str, ActionScript | None]] = []   # (ticket, name, script) not yet durable
 
     # --- opening ----------------------------------------------------------------------------------
 
@@ -139,7 +148,11 @@ class ScriptStore(Catalog):
         """Wait until every script file agrees with the journal (the files are written behind it).
 
         A file that could not be written is tried once more, from the current version; if it fails
-        again, StoreError names it (the journal has the change: the next open rewrites the file)."""
+        again, StoreError names it (the journal has the change: the next open rewrites the file). A
+        change another thread has written but not waited for yet is synced first."""
+        journal = self._journal
+        if journal is not None and self._unfiled:
+            self._settle(journal, journal.written)
         if self._files is not None:
             self._flush(self._files)
 
@@ -166,6 +179,12 @@ class ScriptStore(Catalog):
         run) lets go without claiming that the files agree with the journal."""
         error = None
         try:
+            journal = self._journal
+            if journal is not None and journal.writable and self._unfiled:
+                try:
+                    self._settle(journal, journal.written)
+                except StoreError:
+                    pass    # the journal broke: no clean marker below, so the next open checks the files
             files, self._files = self._files, None
             if files is not None:
                 try:
@@ -315,18 +334,66 @@ class ScriptStore(Catalog):
         return self.current(script.name)
 
     def _persist(self, rec: dict, script: ActionScript | None = None) -> None:
-        """Journal (durable = acknowledged), then apply in memory, then queue the script file: the
-        store's writer thread writes it after this returns. A journal that cannot be written leaves
-        memory as it was and the store closed for writing (StoreError)."""
-        if self._journal is None or not self._journal.writable:
-            raise StoreError(self._journal.broken if self._journal is not None and self._journal.broken
+        """Write the record to the journal, apply it in memory, and (unless this thread defers it, see
+        :meth:`deferred_sync`) wait until it is durable; its script file is queued once it is. A record
+        that cannot be written leaves memory as it was and the store closed for writing (StoreError); one
+        whose fsync fails leaves the store closed for writing too, with the change in memory but never
+        acknowledged (StoreError)."""
+        journal = self._journal
+        if journal is None or not journal.writable:
+            raise StoreError(journal.broken if journal is not None and journal.broken
                              else f"store {self.directory} is open read-only")
         rec["seq"] = self.seq + 1
-        self._journal.append(encode(rec))
+        ticket = journal.write(encode(rec))
         self._apply(rec, script)
-        if self._files is None:
-            self._files = FileWriter(self.directory)
-        self._files.put(rec["name"], self.lookup(rec["name"]))
+        with self._filing:
+            self._unfiled.append((ticket, rec["name"], self.lookup(rec["name"])))
+        if getattr(self._deferring, "ticket", None) is None:
+            self._settle(journal, ticket)
+        else:
+            self._deferring.ticket = ticket
+
+    @contextmanager
+    def deferred_sync(self):
+        """Changes this thread makes inside the block return once they are in memory and written to the
+        journal, before they are durable; leaving the block waits until they are (StoreError if the
+        journal broke first). So a caller that serialises its changes under a lock of its own can let go
+        of the lock before the disk is waited for, and its readers never wait on an fsync; changes made
+        at once by several threads share one fsync (:class:`~.journal.Journal`).
+
+        What a reader may see: a change from the moment it is in memory, a few milliseconds before it is
+        durable. It must not be acknowledged (replied to, announced) before the block is left: if the
+        fsync fails, the change stays in memory, the store refuses writes, and the next open has it only
+        if its record reached the disk whole."""
+        if getattr(self._deferring, "ticket", None) is not None:     # nested: the outer block waits
+            yield
+            return
+        self._deferring.ticket = 0
+        try:
+            yield
+        finally:
+            ticket, self._deferring.ticket = self._deferring.ticket, None
+            if ticket:
+                self._settle(self._journal, ticket)
+
+    def _settle(self, journal: Journal | None, ticket: int) -> None:
+        """Wait until the journal has ``ticket`` durably, then queue the script files of every durable
+        change not queued yet, oldest first (a file never shows a change the journal could lose, and
+        a newer change to a name is never overtaken by an older one)."""
+        if journal is None:
+            raise StoreError(f"store {self.directory} was closed before a change was stored")
+        journal.sync(ticket)
+        with self._filing:
+            unfiled, n = self._unfiled, 0
+            while n < len(unfiled) and unfiled[n][0] <= ticket:
+                n += 1
+            if not n:
+                return
+            if self._files is None:
+                self._files = FileWriter(self.directory)
+            for _, name, script in unfiled[:n]:
+                self._files.put(name, script)
+            del unfiled[:n]
 
     def _apply(self, rec: dict, script: ActionScript | None = None) -> None:
         """Apply one journal record to the catalog (``script``: its script, decoded already)."""

@@ -1,5 +1,6 @@
 """A store's journal: its history, one JSON record per line, appended and fsynced before a change is
-acknowledged; the authority over the script files once it exists.
+acknowledged (one fsync shared by the changes made at once); the authority over the script files once
+it exists.
 
 A record is ``{"event", "name", "seq", "script" | "live", "meta"}`` (sorted keys, no spaces). A writer
 that closes with every file synced appends a ``clean`` marker (a record with no seq); the names changed
@@ -11,9 +12,10 @@ from __future__ import annotations
 
 import json
 import os
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import BinaryIO, Iterator
+from typing import Iterator
 
 from ..errors import StoreError
 
@@ -66,33 +68,88 @@ def cut_torn_tail(path: Path, offset: int) -> None:
 
 
 class Journal:
-    """The journal open for appending. A write that fails leaves it closed for good (its position in
-    the file is unknown then): :attr:`broken` says why, and the store must be opened again."""
+    """The journal open for appending, shared by the threads that change a store.
+
+    :meth:`write` puts records in the file (the OS's cache, not yet the disk) and returns a ticket;
+    :meth:`sync` returns once the records of a ticket are durable. Syncs are shared (group commit): the
+    first waiter fsyncs everything written so far, and a waiter whose records were written while that
+    fsync ran waits for the next one, which then covers every record written meanwhile, so N changes
+    made at once cost one or two fsyncs, not N. Writing goes on while an fsync runs.
+
+    A write or an fsync that fails leaves the journal closed for good (what reached the disk is unknown
+    then): :attr:`broken` says why, every waiter whose records were not durable yet gets a StoreError
+    saying so, and the store must be opened again (the open replays whatever reached the disk whole).
+    """
 
     def __init__(self, path: Path):
         self.path = path
-        self._file: BinaryIO | None = open(path, "ab")
+        self._fd: int | None = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_CLOEXEC, 0o666)
         self.broken: str | None = None
+        self._cv = threading.Condition(threading.Lock())
+        self._written = 0          # tickets handed out: one per write
+        self._synced = 0           # every ticket up to this one is durable
+        self._syncing = False      # an fsync is running (outside the lock)
+        self.fsyncs = 0            # fsyncs of records done (what group commit saves is visible in it)
 
     @property
     def writable(self) -> bool:
-        return self._file is not None
+        return self._fd is not None and self.broken is None
+
+    @property
+    def written(self) -> int:
+        """The ticket of the newest write."""
+        return self._written
+
+    def write(self, lines: bytes) -> int:
+        """Put ``lines`` (encoded records) at the end of the file, not yet durable; their ticket for
+        :meth:`sync`. A StoreError means nothing may be taken as written (a torn last line is dropped by
+        the next open) and the journal is closed."""
+        with self._cv:
+            if self._fd is None or self.broken is not None:
+                raise StoreError(self.broken or f"{self.path} is closed")
+            try:
+                view = memoryview(lines)
+                while view:
+                    view = view[os.write(self._fd, view):]
+            except OSError as e:
+                self._break(f"{self.path}: cannot write the journal ({e.strerror or e}); nothing was "
+                            f"changed, and the store must be opened again to be written")
+                raise StoreError(self.broken) from None
+            self._written += 1
+            return self._written
+
+    def sync(self, ticket: int) -> None:
+        """Return once the records of ``ticket`` (and every earlier one) are durable: fsync them, or wait
+        for the fsync that covers them. StoreError if the journal broke before they were."""
+        with self._cv:
+            while self._synced < ticket:
+                if self._fd is None or self.broken is not None:
+                    raise StoreError(self.broken or f"{self.path} was closed before a change was stored")
+                if self._syncing:
+                    self._cv.wait()
+                    continue
+                self._syncing, upto, fd = True, self._written, self._fd
+                self._cv.release()
+                try:
+                    os.fsync(fd)
+                    error = None
+                except OSError as e:
+                    error = e
+                finally:
+                    self._cv.acquire()
+                    self._syncing = False
+                    self._cv.notify_all()
+                self.fsyncs += 1
+                if error is not None:
+                    self._break(f"{self.path}: cannot sync the journal ({error.strerror or error}); the "
+                                f"change(s) made since the last one stored may be lost and were not "
+                                f"confirmed, and the store must be opened again to be written")
+                    raise StoreError(self.broken)
+                self._synced = max(self._synced, upto)
 
     def append(self, lines: bytes) -> None:
-        """Write and fsync ``lines`` (encoded records): once this returns they are durable."""
-        if self._file is None:
-            raise StoreError(self.broken or f"{self.path} is closed")
-        try:
-            self._file.write(lines)
-            self._file.flush()
-            os.fsync(self._file.fileno())
-        except OSError as e:
-            # unacknowledged: a record that reached the disk whole may be replayed by the next open, a
-            # torn one is dropped
-            self.close()
-            self.broken = (f"{self.path}: cannot write the journal ({e.strerror or e}); nothing was "
-                           f"changed, and the store must be opened again to be written")
-            raise StoreError(self.broken) from None
+        """Write and fsync ``lines``: once this returns they are durable."""
+        self.sync(self.write(lines))
 
     def mark_clean(self) -> bool:
         """Append the clean marker; False if it could not be written (the next open then checks the
@@ -104,9 +161,21 @@ class Journal:
             return False
 
     def close(self) -> None:
-        f, self._file = self._file, None
-        if f is not None:
+        """Let go of the file (after an fsync that is running: its descriptor must not be reused under it)."""
+        with self._cv:
+            self._close()
+
+    def _break(self, why: str) -> None:
+        self.broken = why
+        self._close()
+
+    def _close(self) -> None:
+        while self._syncing:
+            self._cv.wait()
+        fd, self._fd = self._fd, None
+        self._cv.notify_all()
+        if fd is not None:
             try:
-                f.close()
+                os.close(fd)
             except OSError:
                 pass

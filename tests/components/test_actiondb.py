@@ -11,7 +11,8 @@ from minidiarc.agent.errors import RemoteError
 from minidiarc.agent.store import ScriptStore
 from minidiarc.components.actiondb import ActionDB
 
-from helpers import ask, started
+from helpers import Background, ask, started
+from held_fsync import HeldFsync
 from minidiarc.sim.scripted import ScriptedBody
 
 
@@ -156,3 +157,29 @@ def test_catalog_around_names_is_the_neighbourhood_only(tmp_path):
     finally:
         adb.stop()
         bus.close()
+
+
+def test_lookups_are_answered_while_commits_wait_for_the_disk_and_share_its_fsync(bus, db_dir, monkeypatch):
+    fsync = HeldFsync(hold=1)
+    with started(bus, ActionDB(db_dir)) as (db,):
+        fsync.install(monkeypatch)
+        old = {n: ask(bus, "actiondb", "lookup", {"name": n}).body for n in ("pass", "squat", "pickUp")}
+        changed = {n: codec.from_dict(r["script"]) for n, r in old.items()}
+        changed = {n: s.with_steps(s.steps[:-1]) for n, s in changed.items()}
+        first = Background(commit, bus, changed["pass"], 1)
+        assert fsync.entered.wait(10)
+        seen = ask(bus, "actiondb", "lookup", {"name": "pass"}).body        # answered: the lock is not held
+        assert seen["version"] == 2 and not first.done                      # visible, not yet acknowledged
+        assert (db_dir / "pass.yaml").read_text() != codec.dumps(changed["pass"])
+        more = [Background(commit, bus, changed[n], 1) for n in ("squat", "pickUp")]   # two more workers
+        for n in ("squat", "pickUp"):
+            for _ in range(1000):
+                if ask(bus, "actiondb", "lookup", {"name": n}).body["version"] == 2:
+                    break
+                threading.Event().wait(0.01)
+        assert not any(b.done for b in more)
+        fsync.release.set()
+        assert all(b.result()["committed"] for b in [first, *more])
+        assert fsync.calls == 2                # the held fsync, and one for the two commits made meanwhile
+    with ScriptStore.open(db_dir) as store:
+        assert all(store.current(n).number == 2 and store.lookup(n) == s for n, s in changed.items())

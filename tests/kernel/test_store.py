@@ -295,19 +295,45 @@ def test_a_journal_that_cannot_be_written_changes_nothing(db_dir, monkeypatch):
     import os as _os
     s = ScriptStore.open(db_dir)
     before, seq = s.lookup("squat"), s.seq
-    real = _os.fsync
-    monkeypatch.setattr("minidiarc.agent.store.os.fsync", lambda fd: (_ for _ in ()).throw(OSError(5, "Input/output error")))
-    with pytest.raises(StoreError, match=r"journal\.jsonl: cannot write the journal \(Input/output error\); nothing was changed"):
+    real, journal_fd = _os.write, s._journal._fd
+
+    def failing(fd, data):
+        if fd == journal_fd:
+            raise OSError(28, "No space left on device")
+        return real(fd, data)
+    monkeypatch.setattr("minidiarc.agent.store.journal.os.write", failing)
+    with pytest.raises(StoreError, match=r"journal\.jsonl: cannot write the journal \(No space left on device\); nothing was changed"):
         s.modify(parse_modification(PAPER_MODS["squat"]))
-    monkeypatch.setattr("minidiarc.agent.store.os.fsync", real)
+    monkeypatch.undo()
     assert s.lookup("squat") == before and s.seq == seq            # memory as it was
     with pytest.raises(StoreError, match="must be opened again"):
         s.modify(parse_modification(PAPER_MODS["squat"]))
     s.close()
-    with ScriptStore.open(db_dir) as s:      # the record reached the disk whole: replayed, as unacknowledged ones may be
+    with ScriptStore.open(db_dir) as s:
+        assert s.lookup("squat") == before
         s.modify(parse_modification(PAPER_MODS["pass"]))
         seqs = [r["seq"] for r in s.history()]
         assert seqs == sorted(set(seqs))                           # no seq written twice
+
+
+def test_a_journal_that_cannot_be_synced_confirms_nothing_and_refuses_writes(db_dir, monkeypatch):
+    s = ScriptStore.open(db_dir)
+    seq = s.seq
+    monkeypatch.setattr("minidiarc.agent.store.journal.os.fsync",
+                        lambda fd: (_ for _ in ()).throw(OSError(5, "Input/output error")))
+    with pytest.raises(StoreError, match=r"journal\.jsonl: cannot sync the journal \(Input/output error\); the "
+                                         r"change\(s\) made since the last one stored may be lost and were not confirmed"):
+        s.modify(parse_modification(PAPER_MODS["squat"]))
+    monkeypatch.undo()
+    assert s.seq == seq + 1                # in memory (never acknowledged), and refused from now on
+    with pytest.raises(StoreError, match="must be opened again"):
+        s.modify(parse_modification(PAPER_MODS["pass"]))
+    s.close()
+    with ScriptStore.open(db_dir) as s:      # the record reached the disk whole: replayed, as unacknowledged ones may be
+        assert s.seq == seq + 1 and "lower(?act,arms)" in map(str, s.lookup("squat").steps)
+        s.modify(parse_modification(PAPER_MODS["pass"]))
+        seqs = [r["seq"] for r in s.history()]
+        assert seqs == sorted(set(seqs))
 
 
 def test_a_writer_stopped_by_a_base_exception_says_why(db_dir, monkeypatch):

@@ -1,12 +1,16 @@
 """The journal: records appended and fsynced, replayed oldest first, the clean marker, a torn last line
-dropped and cut off, corrupt lines named, a failed write that closes it for good."""
+dropped and cut off, corrupt lines named, a failed write that closes it for good; records written while
+an fsync runs share the next one, and an fsync that fails fails every waiter it covered."""
 
 import json
+import os
+import threading
 
 import pytest
 
 from minidiarc.agent.errors import StoreError
 from minidiarc.agent.store.journal import CLEAN, Journal, Replay, cut_torn_tail, encode, replay
+from held_fsync import HeldFsync
 
 RECS = [{"event": "import", "name": "a", "seq": 1, "script": {"name": "a"}, "meta": {}},
         {"event": "retain", "name": "b", "seq": 2, "script": {"name": "b"}, "meta": {"who": "brad"}},
@@ -57,8 +61,13 @@ def test_a_write_that_fails_closes_the_journal_for_good(tmp_path, monkeypatch):
     path = tmp_path / "journal.jsonl"
     j = Journal(path)
     j.append(encode(RECS[0]))
-    monkeypatch.setattr("minidiarc.agent.store.journal.os.fsync",
-                        lambda fd: (_ for _ in ()).throw(OSError(28, "No space left on device")))
+    real, fd = os.write, j._fd
+
+    def failing(to, data):
+        if to == fd:
+            raise OSError(28, "No space left on device")
+        return real(to, data)
+    monkeypatch.setattr("minidiarc.agent.store.journal.os.write", failing)
     with pytest.raises(StoreError, match=r"cannot write the journal \(No space left on device\); nothing was changed"):
         j.append(encode(RECS[1]))
     monkeypatch.undo()
@@ -66,4 +75,58 @@ def test_a_write_that_fails_closes_the_journal_for_good(tmp_path, monkeypatch):
     with pytest.raises(StoreError, match="must be opened again"):
         j.append(encode(RECS[2]))
     assert not j.mark_clean()
-    assert [rec for _, _, rec in replay(path, Replay())][0] == RECS[0]
+    assert [rec for _, _, rec in replay(path, Replay())] == RECS[:1]
+
+
+def _write_then_sync(j: Journal, lines: bytes, written: threading.Barrier, out: dict, i: int) -> None:
+    ticket = j.write(lines)
+    written.wait()
+    try:
+        j.sync(ticket)
+        out[i] = "durable"
+    except StoreError as e:
+        out[i] = str(e)
+
+
+def _held_sync_then_writers(j: Journal, fsync: HeldFsync, writers: int) -> dict:
+    """One record synced by a thread held in the held fsync, while ``writers`` threads write theirs and
+    wait; then the fsync is let go. What each thread got, by number (0: the held one)."""
+    out: dict = {}
+    first = threading.Thread(target=_write_then_sync, args=(j, encode(RECS[0]), threading.Barrier(1), out, 0))
+    first.start()
+    assert fsync.entered.wait(30)
+    written = threading.Barrier(writers + 1)
+    threads = [threading.Thread(target=_write_then_sync,
+                                args=(j, encode({**RECS[1], "seq": 10 + i}), written, out, i + 1))
+               for i in range(writers)]
+    for t in threads:
+        t.start()
+    written.wait()                  # every record is written, the first fsync still held
+    fsync.release.set()
+    for t in [first, *threads]:
+        t.join(30)
+    return out
+
+
+def test_records_written_during_an_fsync_share_the_next_one(tmp_path, monkeypatch):
+    fsync = HeldFsync(hold=1).install(monkeypatch)
+    j = Journal(tmp_path / "journal.jsonl")
+    out = _held_sync_then_writers(j, fsync, writers=6)
+    assert out == {i: "durable" for i in range(7)}
+    assert fsync.calls == 2 and j.fsyncs == 2          # the held one, and one for the six written meanwhile
+    j.close()
+    assert [rec["seq"] for _, _, rec in replay(tmp_path / "journal.jsonl", Replay())] == [1] + list(range(10, 16))
+
+
+def test_an_fsync_that_fails_fails_every_waiter_it_covered_and_closes_the_journal(tmp_path, monkeypatch):
+    fsync = HeldFsync(hold=2, error=OSError(5, "Input/output error")).install(monkeypatch)
+    j = Journal(tmp_path / "journal.jsonl")
+    j.append(encode(RECS[0]))                          # fsync 1: durable before anything goes wrong
+    out = _held_sync_then_writers(j, fsync, writers=3)
+    assert sorted(out) == [0, 1, 2, 3]
+    for why in out.values():       # every waiter told, in words, that its change may be lost
+        assert "cannot sync the journal (Input/output error)" in why and "were not confirmed" in why
+    assert not j.writable and fsync.calls == 2          # nobody tried the broken file again
+    with pytest.raises(StoreError, match="must be opened again"):
+        j.write(encode(RECS[2]))
+    assert [rec for _, _, rec in replay(tmp_path / "journal.jsonl", Replay())][0] == RECS[0]

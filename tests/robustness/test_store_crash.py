@@ -1,5 +1,6 @@
 """The store survives SIGKILL at any moment: every file is a complete version, the journal agrees with
-the files, and no acknowledged modification is lost. Two writers cannot both open it."""
+the files, and no acknowledged modification is lost, with one writer or with several threads sharing the
+journal's fsyncs. Two writers cannot both open it."""
 
 import os
 import random
@@ -19,18 +20,19 @@ WRITER = Path(__file__).with_name("store_writer.py")
 ROUNDS = int(os.environ.get("MINIDIARC_CRASH_ROUNDS", "25"))
 
 
-def start_writer(db):
-    return subprocess.Popen([sys.executable, str(WRITER), str(db)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+def start_writer(db, threads: int = 1):
+    return subprocess.Popen([sys.executable, str(WRITER), str(db), str(threads)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
 
 
-def test_sigkill_at_random_moments_loses_nothing_acknowledged(tmp_path):
+@pytest.mark.parametrize("threads", [1, 4], ids=["one writer", "four threads sharing fsyncs"])
+def test_sigkill_at_random_moments_loses_nothing_acknowledged(tmp_path, threads):
     db = copy_store(shipped_db_path(), tmp_path / "db")
-    rng = random.Random(1234)
+    rng = random.Random(1234 + threads)
     acked: dict[str, int] = {}     # name -> highest acknowledged version number
     killed_mid_run = 0
     for round_ in range(ROUNDS):
-        proc = start_writer(db)
+        proc = start_writer(db, threads)
         try:
             first = proc.stdout.readline()       # wait until it is really writing
             assert first.startswith("ACK"), proc.stderr.read()
