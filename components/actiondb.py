@@ -173,6 +173,11 @@ class ActionDB(Component):
         self._announced: dict[str, ActionScript] = {}
         self._performable: frozenset[str] = frozenset()
         self._watch = None
+        self._dicts: dict[str, tuple[ActionScript, dict]] = {}
+        """name -> (script, its codec dict): scripts are immutable, so a reply reuses the dict of a script
+        it gave before (a listing or a catalog re-encodes only what changed since)."""
+        self._listed: dict[str, tuple[tuple, dict]] = {}
+        """name -> (what its listing item depends on, the item)."""
 
     # --- lifecycle ------------------------------------------------------------------------------
 
@@ -270,6 +275,15 @@ class ActionDB(Component):
 
     # --- reading ----------------------------------------------------------------------------------
 
+    def _dict(self, script: ActionScript) -> dict:
+        """``codec.to_dict(script)``, made once per script (the dict is shared: replies never change it)."""
+        cached = self._dicts.get(script.name)
+        if cached is not None and cached[0] is script:
+            return cached[1]
+        d = codec.to_dict(script)
+        self._dicts[script.name] = (script, d)
+        return d
+
     def _script(self, name: str) -> ActionScript | None:
         return self.store.lookup(name) or self._announced.get(name)
 
@@ -311,7 +325,7 @@ class ActionDB(Component):
                goal: Compound | None = None, binding: dict | None = None):
         if binding is None and goal is not None:
             binding = script.binding(goal)
-        return {"found": True, "binding": {str(k): str(v) for k, v in (binding or {}).items()}, "known": True, "name": name, "script": codec.to_dict(script),
+        return {"found": True, "binding": {str(k): str(v) for k, v in (binding or {}).items()}, "known": True, "name": name, "script": self._dict(script),
                 "version": version.number if version else 0, "since": since,
                 "primitive": script.primitive, "performable": script.primitive and name in self._performable,
                 "versions": len(self.store.live_versions(name)) if name in self.store else 1}
@@ -323,7 +337,7 @@ class ActionDB(Component):
             for script, theta in self.store.by_effect(goal):
                 params = set(script.variables)
                 binding = {str(v): str(t) for v, t in theta.items() if v in params}
-                matches.append({"script": codec.to_dict(script), "version": self.store.current(script.name).number,
+                matches.append({"script": self._dict(script), "version": self.store.current(script.name).number,
                                 "binding": binding})
             return {"matches": matches}
 
@@ -332,11 +346,14 @@ class ActionDB(Component):
             out = []
             for name in sorted(set(self.store.names()) | set(self._announced)):
                 s = self._script(name)
-                out.append({"name": name, "head": str(s.head), "primitive": s.primitive,
-                            "performable": s.primitive and name in self._performable,
-                            "steps": len(s.steps),
-                            "versions": len(self.store.live_versions(name)) if name in self.store else 1,
-                            "script": codec.to_dict(s)})
+                key = (s, s.primitive and name in self._performable,
+                       len(self.store.live_entries(name)) if name in self.store else 1)
+                cached = self._listed.get(name)
+                if cached is None or cached[0][0] is not s or cached[0][1:] != key[1:]:
+                    cached = self._listed[name] = (key, {"name": name, "head": str(s.head), "primitive": s.primitive,
+                                                         "performable": key[1], "steps": len(s.steps),
+                                                         "versions": key[2], "script": self._dict(s)})
+                out.append(cached[1])
             return {"scripts": out}
 
     def versions(self, msg: Message):
@@ -370,8 +387,8 @@ class ActionDB(Component):
             store = self.store
             names = sorted(store.neighbourhood(around)) if around is not None else store.names()
             names = [n for n in names if store.lookup(n) is not None]
-            scripts = [codec.to_dict(store.lookup(n)) for n in names]
-            scripts += [codec.to_dict(s) for n, s in sorted(self._announced.items())]
+            scripts = [self._dict(store.lookup(n)) for n in names]
+            scripts += [self._dict(s) for n, s in sorted(self._announced.items())]
             types, digest = self._types_dict()
             out = {"seq": store.seq, "types_digest": digest, "scripts": scripts,
                    "versions": {n: store.current(n).number for n in names},
