@@ -42,6 +42,8 @@ Requests:
 from __future__ import annotations
 
 import itertools
+import marshal
+from collections import deque
 import logging
 import queue
 import threading
@@ -71,6 +73,15 @@ RUN_TIMEOUT = 3600.0
 KEEP = 1000
 """Finished goals remembered for ``result``."""
 
+LIVE_REPLIES = 32
+"""The newest goals whose replies are kept as they are; an older finished goal keeps its reply packed
+(:meth:`Goal.pack`)."""
+
+_FINISHED: Future = Future()
+_FINISHED.set_result(None)
+_PAST = threading.Event()
+"""What a packed goal waits on and is cancelled by: it is finished, and only unfinished goals are cancelled."""
+
 
 @dataclass
 class Goal:
@@ -86,6 +97,7 @@ class Goal:
     utterance: str = ""
     plan: tuple[Compound, ...] | None = None     # actions to carry out first (an accepted repair offer)
     say: tuple[str, ...] = ()                    # how a word the utterance defined is said (by position)
+    _packed: bytes | None = field(default=None, repr=False)
 
     def meta(self) -> dict:
         """What the history records about who asked, and how."""
@@ -97,9 +109,25 @@ class Goal:
         return out
 
     def result(self) -> dict:
+        reply, packed = self.reply, self._packed       # in this order: pack() sets _packed first
+        if packed is not None:
+            reply = marshal.loads(packed)
         return {"id": self.id, "goal": str(self.goal), "speaker": self.speaker, "status": self.status.value,
                 "justification": str(self.justification) if self.justification is not None else None,
-                "reply": self.reply}
+                "reply": reply}
+
+    def pack(self) -> None:
+        """Keep the reply of a finished goal as bytes, unpacked by :meth:`result`, and let go of its
+        future and cancel event: a thousand goals are remembered, and as dicts, lists and locks (a
+        listing of skills is hundreds) every full garbage collection had to walk them all."""
+        if self._packed is None and self.done.done():
+            try:
+                packed = marshal.dumps(self.reply)
+            except ValueError:       # not plain data: kept as it is
+                return
+            self._packed = packed
+            self.reply = {}
+            self.done, self.cancel = _FINISHED, _PAST
 
 
 class GoalManager(Component):
@@ -118,6 +146,7 @@ class GoalManager(Component):
         self.beliefs = Beliefs(self.initial)
         self._ids = itertools.count(1)
         self._goals: dict[str, Goal] = {}
+        self._recent: deque[Goal] = deque()     # the newest goals, their replies not packed yet
         self._lock = threading.Lock()
         self._queue: queue.SimpleQueue = queue.SimpleQueue()
         self._runner: threading.Thread | None = None
@@ -165,6 +194,9 @@ class GoalManager(Component):
             self._goals[rec.id] = rec
             while len(self._goals) > KEEP:
                 self._goals.pop(next(iter(self._goals)))
+            self._recent.append(rec)
+            if len(self._recent) > LIVE_REPLIES:
+                self._recent.popleft().pack()
         self._status(rec)
         observed = None if is_conversational(goal) else self.conversation.observed(rec)
         if is_conversational(goal):
@@ -229,7 +261,7 @@ class GoalManager(Component):
             self.last_failure = rec.result()
         self._status(rec)
         if not rec.done.done():
-            rec.done.set_result(rec.result())
+            rec.done.set_result(None)        # the waiters read rec itself
 
     def cancel_goals(self, gid: str | None) -> list[str]:
         """Cancel the goal ``gid`` (None: the running goal and every waiting one); the ids cancelled."""

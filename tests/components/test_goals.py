@@ -204,3 +204,14 @@ def test_another_speakers_order_drops_a_lesson_and_the_teacher_is_told(bus, part
     told = submit(bus, "listActions(self)")
     assert told.reply["lapsed"] == [{"kind": "lesson", "goal": "nod(self)", "why": "speaker:andy"}]
     assert "lapsed" not in submit(bus, "listActions(self)").reply
+
+
+def test_an_old_goal_keeps_its_whole_reply_packed(bus, parts):
+    from minidiarc.components.goals.manager import LIVE_REPLIES
+    listed = submit(bus, "listActions(self)")
+    for _ in range(LIVE_REPLIES + 1):             # enough newer goals for its reply to be packed
+        submit(bus, "describeAction(self,squat)")
+    manager = parts[2]
+    assert manager._goals[listed.id]._packed is not None and manager._goals[listed.id].reply == {}
+    later = ask(bus, "goals", "result", {"id": listed.id}).body
+    assert later["status"] == "succeeded" and later["reply"] == listed.reply
