@@ -12,6 +12,7 @@ robot: the same 16 speakers, the same aggregate rate, all to it.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import time
 from pathlib import Path
@@ -101,6 +102,7 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
             if s.stdout.readline().strip() != "ready":
                 raise RuntimeError("a speaker did not connect to the team")
         ctx.progress(f"  {tag}: {len(robots)} robot(s), {SPEAKERS} speakers, {RATE:g} utterances/s for {duration:g} s")
+        load = os.getloadavg()[0]
         t0 = time.perf_counter()
         for s in speakers:
             s.stdin.write("go\n")
@@ -108,6 +110,7 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
         results = [json.loads(s.stdout.readline()) for s in speakers]
         wall = time.perf_counter() - t0
         rss = _rss_mb(up.pid)
+        load = max(load, os.getloadavg()[0])
     finally:
         stop_processes(speakers + [up])
     lat = {kind: [x for r in results for x in r["latency"][kind]] for kind in ("change", "describe", "ask")}
@@ -116,7 +119,7 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
     span = max(r.get("last", wall) for r in results)
     due = {kind: [x for r in results for x in r["due"][kind]] for kind in ("change", "describe", "ask")}
     return {"lat": lat, "due": due, "rate": answered / span, "answered": answered, "failed": failed,
-            "sent": sum(r["sent"] for r in results), "rss": rss}
+            "sent": sum(r["sent"] for r in results), "rss": rss, "load": load}
 
 
 def measure(ctx: Context) -> dict:
@@ -132,7 +135,9 @@ def measure(ctx: Context) -> dict:
     note = (f"{team['answered']} of {team['sent']} utterances answered, {len(team['failed'])} failed"
             + (f" (first: {team['failed'][0]!r})" if team["failed"] else "")
             + f"; medians of the others: " + ", ".join(f"{k} {v:.1f} ms" for k, v in others.items())
-            + f"; one robot: {lone['answered']} answered, {len(lone['failed'])} failed")
+            + f"; one robot: {lone['answered']} answered, {len(lone['failed'])} failed"
+            + f"; the machine's load average (1 min, {os.cpu_count()} CPUs) up to {team['load']:.1f} in the team's "
+              f"run, {lone['load']:.1f} in the lone robot's")
     p99 = Summary(len(tc), percentile(tc, 99), percentile(tc, 99), min(tc), max(tc))
     lone_p99 = percentile(lc, 99)
     return {

@@ -1,4 +1,4 @@
-"""os.fsync held at will, for tests of what waits on the disk and what does not (no wall clock)."""
+"""A disk that holds or fails at will, for tests of what waits on it and what does not (no wall clock)."""
 
 from __future__ import annotations
 
@@ -29,3 +29,14 @@ class HeldFsync:
         """Replace the fsync the store's journal calls (os.fsync: every fsync of the process)."""
         monkeypatch.setattr("minidiarc.agent.store.journal.os.fsync", self)
         return self
+
+
+def fail_writes_to(fd: int, monkeypatch, error: OSError) -> None:
+    """Make the journal's os.write fail with ``error`` on ``fd`` only (every other write goes through)."""
+    real = os.write
+
+    def failing(to, data):
+        if to == fd:
+            raise error
+        return real(to, data)
+    monkeypatch.setattr("minidiarc.agent.store.journal.os.write", failing)

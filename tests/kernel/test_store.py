@@ -11,6 +11,7 @@ from minidiarc.agent.errors import NoMatchError, StoreError, StoreLockedError
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.store import ScriptStore
 from minidiarc.agent.terms import parse_term
+from held_fsync import fail_writes_to
 from zoo import PAPER_MODS
 
 
@@ -292,16 +293,9 @@ def test_a_script_forgotten_just_before_a_crash_stays_forgotten(db_dir):
 
 
 def test_a_journal_that_cannot_be_written_changes_nothing(db_dir, monkeypatch):
-    import os as _os
     s = ScriptStore.open(db_dir)
     before, seq = s.lookup("squat"), s.seq
-    real, journal_fd = _os.write, s._journal._fd
-
-    def failing(fd, data):
-        if fd == journal_fd:
-            raise OSError(28, "No space left on device")
-        return real(fd, data)
-    monkeypatch.setattr("minidiarc.agent.store.journal.os.write", failing)
+    fail_writes_to(s._journal._fd, monkeypatch, OSError(28, "No space left on device"))
     with pytest.raises(StoreError, match=r"journal\.jsonl: cannot write the journal \(No space left on device\); nothing was changed"):
         s.modify(parse_modification(PAPER_MODS["squat"]))
     monkeypatch.undo()

@@ -3,14 +3,13 @@ dropped and cut off, corrupt lines named, a failed write that closes it for good
 an fsync runs share the next one, and an fsync that fails fails every waiter it covered."""
 
 import json
-import os
 import threading
 
 import pytest
 
 from minidiarc.agent.errors import StoreError
 from minidiarc.agent.store.journal import CLEAN, Journal, Replay, cut_torn_tail, encode, replay
-from held_fsync import HeldFsync
+from held_fsync import HeldFsync, fail_writes_to
 
 RECS = [{"event": "import", "name": "a", "seq": 1, "script": {"name": "a"}, "meta": {}},
         {"event": "retain", "name": "b", "seq": 2, "script": {"name": "b"}, "meta": {"who": "brad"}},
@@ -61,13 +60,7 @@ def test_a_write_that_fails_closes_the_journal_for_good(tmp_path, monkeypatch):
     path = tmp_path / "journal.jsonl"
     j = Journal(path)
     j.append(encode(RECS[0]))
-    real, fd = os.write, j._fd
-
-    def failing(to, data):
-        if to == fd:
-            raise OSError(28, "No space left on device")
-        return real(to, data)
-    monkeypatch.setattr("minidiarc.agent.store.journal.os.write", failing)
+    fail_writes_to(j._fd, monkeypatch, OSError(28, "No space left on device"))
     with pytest.raises(StoreError, match=r"cannot write the journal \(No space left on device\); nothing was changed"):
         j.append(encode(RECS[1]))
     monkeypatch.undo()
