@@ -30,16 +30,16 @@ def _check_name(name: str, what: str) -> None:
 
 
 class _Atom:
-    """What constants and variables share: a checked name, immutability and a hash computed once."""
+    """What constants and variables share: a checked name, immutability, and the canonical text with
+    its hash, computed once."""
 
-    __slots__ = ("name", "_hash")
-    _TAG = ""
+    __slots__ = ("name", "_hash", "_text")
+    _PREFIX = ""
     _WHAT = ""
 
     def __init__(self, name: str):
         _check_name(name, self._WHAT)
-        object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash((self._TAG, name)))
+        _init_atom(self, name)
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
@@ -49,6 +49,9 @@ class _Atom:
 
     def __hash__(self):
         return self._hash
+
+    def __str__(self):
+        return self._text
 
     def __repr__(self):
         return f"{type(self).__name__}({self.name!r})"
@@ -61,24 +64,29 @@ class Const(_Atom):
     """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
 
     __slots__ = ()
-    _TAG, _WHAT = "c", "constant"
-
-    def __str__(self):
-        return self.name
+    _WHAT = "constant"
 
 
 class Var(_Atom):
     """A variable, written ``?name``; in a script, a parameter."""
 
     __slots__ = ()
-    _TAG, _WHAT = "v", "variable"
+    _PREFIX, _WHAT = "?", "variable"
 
-    def __str__(self):
-        return "?" + self.name
+
+def _init_atom(atom: _Atom, name: str, _set=object.__setattr__) -> None:
+    text = atom._PREFIX + name
+    _set(atom, "name", name)
+    _set(atom, "_text", text)
+    _set(atom, "_hash", hash(text))
 
 
 class Compound:
-    """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``."""
+    """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``.
+
+    A compound carries its canonical text, made when it is built (or the very text it was parsed
+    from), and is equal to another exactly when the texts are (the text is one-to-one: ``parse_term``
+    reads it back), so comparing and hashing never walk the arguments, and printing is free."""
 
     __slots__ = ("functor", "args", "_hash", "_text")
 
@@ -88,27 +96,19 @@ class Compound:
         for a in args:
             if type(a) not in _TERM_TYPES:
                 raise TypeError(f"argument {a!r} of {functor} is not a term")
-        object.__setattr__(self, "functor", functor)
-        object.__setattr__(self, "args", args)
-        object.__setattr__(self, "_hash", hash((functor, args)))
-        object.__setattr__(self, "_text", None)
+        _init_compound(self, functor, args, _canonical_text(functor, args))
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
 
     def __eq__(self, other):
-        return self is other or (type(other) is Compound and other._hash == self._hash
-                                 and other.functor == self.functor and other.args == self.args)
+        return self is other or (type(other) is Compound and other._text == self._text)
 
     def __hash__(self):
         return self._hash
 
     def __str__(self):
-        text = self._text
-        if text is None:
-            text = f"{self.functor}({','.join(map(str, self.args))})"
-            object.__setattr__(self, "_text", text)
-        return text
+        return self._text
 
     def __repr__(self):
         return f"Compound({self.functor!r}, {self.args!r})"
@@ -121,27 +121,35 @@ class Compound:
         return len(self.args)
 
 
+def _canonical_text(functor: str, args: tuple) -> str:
+    return f"{functor}({','.join([a._text for a in args])})"
+
+
+def _init_compound(c: Compound, functor: str, args: tuple, text: str, _set=object.__setattr__) -> None:
+    _set(c, "functor", functor)
+    _set(c, "args", args)
+    _set(c, "_text", text)
+    _set(c, "_hash", hash(text))
+
+
 def _const(name: str) -> Const:
     """A constant whose name the scanner has already matched: no second regex check."""
     c = object.__new__(Const)
-    object.__setattr__(c, "name", name)
-    object.__setattr__(c, "_hash", hash((Const._TAG, name)))
+    _init_atom(c, name)
     return c
 
 
 def _var(name: str) -> Var:
     v = object.__new__(Var)
-    object.__setattr__(v, "name", name)
-    object.__setattr__(v, "_hash", hash((Var._TAG, name)))
+    _init_atom(v, name)
     return v
 
 
-def _compound(functor: str, args: tuple, _new=object.__new__, _set=object.__setattr__) -> Compound:
-    c = _new(Compound)
-    _set(c, "functor", functor)
-    _set(c, "args", args)
-    _set(c, "_hash", hash((functor, args)))
-    _set(c, "_text", None)
+def _compound(functor: str, args: tuple, text: str | None = None) -> Compound:
+    """A compound of a checked functor and terms; ``text``: its canonical text, when the caller has it
+    (the text a flat formula was parsed from)."""
+    c = object.__new__(Compound)
+    _init_compound(c, functor, args, _canonical_text(functor, args) if text is None else text)
     return c
 
 
@@ -376,21 +384,22 @@ def atom(text: str) -> Term:
 
 
 def _flat_parse(text: str) -> Compound | None:
-    """The commonest formulas, with one regex match that checks every name; None for anything else."""
+    """The commonest formulas, with one regex match that checks every name; None for anything else.
+    The text matched is canonical, so it is the compound's own text."""
     m = FLAT_COMPOUND.match(text)
     if m is None:
         return None
     functor, args = m.groups()
-    if not args:
-        return _compound(functor, ())
-    return _compound(functor, tuple([atom(a) for a in args.split(",")]))
+    return _compound(functor, tuple(map(atom, args.split(","))) if args else (), text)
 
 
 @lru_cache(maxsize=1 << 16)
 def parse_term(text: str) -> Term:
     """Parse the canonical text of a term; raise :class:`FormulaSyntaxError` saying where and why."""
-    if not isinstance(text, str):
-        raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
+    if type(text) is not str:
+        if not isinstance(text, str):
+            raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
+        text = str(text)         # a str subclass: the text a compound keeps is a plain one
     fast = _flat_parse(text) or _fast_parse(text)
     if fast is not None:
         return fast

@@ -1,9 +1,11 @@
+import pickle
+
 import pytest
 from hypothesis import given, settings, strategies as st
 
 from minidiarc.agent.errors import FormulaSyntaxError
-from minidiarc.agent.terms import (Compound, Const, Var, _PARSER, _fast_parse, negate, parse_formula, parse_term,
-                                   pred, substitute, unify)
+from minidiarc.agent.terms import (Compound, Const, Var, _PARSER, _fast_parse, _flat_parse, negate, parse_formula,
+                                   parse_term, pred, substitute, unify)
 
 names = st.from_regex(r"[A-Za-z0-9_]{1,6}(-[A-Za-z0-9_]{1,4})?", fullmatch=True)
 terms = st.recursive(
@@ -26,6 +28,26 @@ def test_fast_scanner_agrees_with_the_lark_grammar(t):
     spaced = text.replace(",", " , ").replace("(", "( ")
     for s in (text, spaced):
         assert _fast_parse(s) == _PARSER.parse(s)
+
+
+flat_formulas = st.builds(Compound, names, st.lists(st.one_of(names.map(Const), names.map(Var)), max_size=4).map(tuple))
+
+
+@given(flat_formulas)
+@settings(max_examples=200)
+def test_a_flat_formula_parsed_keeps_its_text_and_equals_the_one_built(t):
+    text = str(t)
+    fast, slow = _flat_parse(text), _PARSER.parse(text)
+    assert fast == slow == t and hash(fast) == hash(slow) == hash(t)
+    assert str(fast) == text and fast.args == slow.args
+
+
+@given(terms, terms)
+@settings(max_examples=200)
+def test_terms_are_equal_exactly_when_their_texts_are(a, b):
+    rebuilt = pickle.loads(pickle.dumps(a))
+    assert rebuilt == a and hash(rebuilt) == hash(a) and rebuilt is not a
+    assert (a == b) == (str(a) == str(b)) == (repr(a) == repr(b))
 
 
 @given(st.text(alphabet="ab?(), -", max_size=12))
