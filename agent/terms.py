@@ -90,13 +90,13 @@ class Compound:
 
     __slots__ = ("functor", "args", "_hash", "_text")
 
-    def __init__(self, functor: str, args: tuple = ()):
+    def __new__(cls, functor: str, args: tuple = ()):
         _check_name(functor, "functor")
         args = tuple(args)
         for a in args:
             if type(a) not in _TERM_TYPES:
                 raise TypeError(f"argument {a!r} of {functor} is not a term")
-        _init_compound(self, functor, args, _canonical_text(functor, args))
+        return _compound(functor, args)
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
@@ -121,15 +121,24 @@ class Compound:
         return len(self.args)
 
 
-def _canonical_text(functor: str, args: tuple) -> str:
-    return f"{functor}({','.join([a._text for a in args])})"
+class _ThawedCompound:
+    """A compound being built: a compound's slots without its guard against assignment. Setting four
+    slots through ``object.__setattr__`` costs more than building the rest of a parsed formula, so
+    :func:`_compound` fills one of these with plain assignments and then gives it its class."""
+
+    __slots__ = Compound.__slots__
 
 
-def _init_compound(c: Compound, functor: str, args: tuple, text: str, _set=object.__setattr__) -> None:
-    _set(c, "functor", functor)
-    _set(c, "args", args)
-    _set(c, "_text", text)
-    _set(c, "_hash", hash(text))
+def _compound(functor: str, args: tuple, text: str | None = None) -> Compound:
+    """A compound of a checked functor and terms; ``text``: its canonical text, when the caller has it
+    (the text a flat formula was parsed from)."""
+    c = _ThawedCompound()
+    c.functor = functor
+    c.args = args
+    c._text = text = f"{functor}({','.join([a._text for a in args])})" if text is None else text
+    c._hash = hash(text)
+    c.__class__ = Compound
+    return c
 
 
 def _const(name: str) -> Const:
@@ -143,14 +152,6 @@ def _var(name: str) -> Var:
     v = object.__new__(Var)
     _init_atom(v, name)
     return v
-
-
-def _compound(functor: str, args: tuple, text: str | None = None) -> Compound:
-    """A compound of a checked functor and terms; ``text``: its canonical text, when the caller has it
-    (the text a flat formula was parsed from)."""
-    c = object.__new__(Compound)
-    _init_compound(c, functor, args, _canonical_text(functor, args) if text is None else text)
-    return c
 
 
 Term = Union[Const, Var, Compound]
@@ -371,26 +372,38 @@ def _fast_parse(text: str) -> Term | None:
 NAME_PATTERN = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
 """A constant's, variable's or functor's name, as a regular expression to build others from."""
 
-FLAT_COMPOUND = re.compile(rf"({NAME_PATTERN})\((\??{NAME_PATTERN}(?:,\??{NAME_PATTERN})*)?\)\Z")
-"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``;
-group 1 is the functor, group 2 the arguments' texts joined by commas."""
-
 
 @lru_cache(maxsize=1 << 16)
 def atom(text: str) -> Term:
-    """The constant or variable (``?name``) of a text already known to match :data:`NAME_PATTERN`: one
-    shared value per name for every flat compound parsed (terms are immutable)."""
-    return _var(text[1:]) if text[0] == "?" else _const(text)
+    """The constant or variable (``?name``) a text names, its name checked once: one shared value per
+    name for every flat compound parsed (terms are immutable). ValueError for a text that is not a
+    name (not remembered)."""
+    if text[:1] == "?":
+        _check_name(text[1:], "variable")
+        return _var(text[1:])
+    _check_name(text, "constant")
+    return _const(text)
+
+
+@lru_cache(maxsize=1 << 12)
+def _functor(name: str) -> str:
+    """A functor's name, checked once (ValueError, not remembered, for a text that is not a name)."""
+    _check_name(name, "functor")
+    return name
 
 
 def _flat_parse(text: str) -> Compound | None:
-    """The commonest formulas, with one regex match that checks every name; None for anything else.
-    The text matched is canonical, so it is the compound's own text."""
-    m = FLAT_COMPOUND.match(text)
-    if m is None:
+    """The commonest formulas, a functor of constants and variables in canonical form
+    (``holding(?a1,knife)``, ``step()``), cut at its parentheses and commas, each name checked by the
+    table that interns it; None for anything else. Such a text is canonical: it is the compound's own."""
+    head, paren, rest = text.partition("(")
+    inner = rest[:-1]
+    if not paren or rest[-1:] != ")" or "(" in inner or ")" in inner:
         return None
-    functor, args = m.groups()
-    return _compound(functor, tuple(map(atom, args.split(","))) if args else (), text)
+    try:
+        return _compound(_functor(head), tuple(map(atom, inner.split(","))) if inner else (), text)
+    except ValueError:
+        return None
 
 
 @lru_cache(maxsize=1 << 16)

@@ -52,13 +52,13 @@ def test_terms_are_equal_exactly_when_their_texts_are(a, b):
 
 @given(st.text(alphabet="ab?(), -", max_size=12))
 @settings(max_examples=400)
-def test_fast_scanner_never_accepts_what_lark_rejects(text):
-    fast = _fast_parse(text)
+def test_fast_scanners_never_accept_what_lark_rejects(text):
     try:
         slow = _PARSER.parse(text)
     except Exception:
         slow = None
-    assert fast is None or fast == slow
+    for fast in (_fast_parse(text), _flat_parse(text)):
+        assert fast is None or (fast == slow and str(fast) == str(slow))
 
 
 @pytest.mark.parametrize("text, column, found", [
