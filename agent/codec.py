@@ -180,16 +180,15 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
     if not _KEY_SET.issuperset(data):
         unknown = set(data) - _KEY_SET
         raise ScriptFileError(where, None, f"unknown key(s) {sorted(unknown)}; expected some of {', '.join(KEYS)}")
+    get = data.get
     try:
         name = data["name"]
-        params = tuple(_param(item) for item in data.get("params") or ())
-        get = data.get
-        return ActionScript.from_parts(name, params,
-                                       CondSet.of_formulas(_parse_list(get("pre"), "pre")),
-                                       CondSet.of_formulas(_parse_list(get("operating"), "operating")),
-                                       CondSet.of_formulas(_parse_list(get("post"), "post")),
-                                       CondSet.of_formulas(_parse_list(get("failure"), "failure")),
-                                       _parse_list(get("steps"), "steps"), bool(get("primitive", False)),
+        return ActionScript.from_parts(name, tuple(map(_param, get("params") or ())),
+                                       CondSet.of_formulas(_formulas(get("pre"), "pre")),
+                                       CondSet.of_formulas(_formulas(get("operating"), "operating")),
+                                       CondSet.of_formulas(_formulas(get("post"), "post")),
+                                       CondSet.of_formulas(_formulas(get("failure"), "failure")),
+                                       _formulas(get("steps"), "steps"), bool(get("primitive", False)),
                                        get("description"), tuple(get("say") or ()))
     except KeyError:
         raise ScriptFileError(where, None, "missing key 'name'") from None
@@ -198,12 +197,14 @@ def from_dict(data, where: str = "<script>") -> ActionScript:
 
 
 def _param(item) -> Param:
+    if type(item) is dict and len(item) == 1:
+        (pname, ptype), = item.items()
+        if type(pname) is str and type(ptype) is str:
+            return _checked_param(pname.lstrip("?"), ptype)
     if not (isinstance(item, dict) and len(item) == 1):
         raise ScriptError(f"params: expected an item 'name: type', found {item!r}")
     (pname, ptype), = item.items()
-    if type(ptype) is not str:
-        return Param(str(pname).lstrip("?"), ptype)       # raises the error that names it
-    return _checked_param(str(pname).lstrip("?"), ptype)
+    return Param(str(pname).lstrip("?"), ptype)       # raises the error that names what is wrong
 
 
 @lru_cache(maxsize=1 << 16)
@@ -213,20 +214,20 @@ def _checked_param(name: str, type_: str) -> Param:
     return Param(name, type_)
 
 
-def _parse_list(value, key) -> tuple:
-    if not value:
-        if value is None or value == []:
-            return ()
-    if not isinstance(value, list):
-        raise ScriptError(f"{key}: expected a list, found {type(value).__name__}")
+def _formulas(texts, key) -> tuple:
+    """The formulas of a list of texts (None: none)."""
+    if texts is None:
+        return ()
+    if not isinstance(texts, list):
+        raise ScriptError(f"{key}: expected a list, found {type(texts).__name__}")
     out = []
-    for item in value:
-        if type(item) is not str:
-            if not isinstance(item, str):
-                raise ScriptError(f"{key}: expected a formula as text, found {item!r}")
-            item = str(item)
-        f = parse_term(item)             # cached; parse_formula's own check only when it is not a compound
-        out.append(f if type(f) is Compound else parse_formula(item))
+    for text in texts:
+        if type(text) is not str:
+            if not isinstance(text, str):
+                raise ScriptError(f"{key}: expected a formula as text, found {text!r}")
+            text = str(text)
+        f = parse_term(text)
+        out.append(f if type(f) is Compound else parse_formula(text))   # raises: a formula is expected
     return tuple(out)
 
 

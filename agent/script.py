@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field, replace
+from operator import attrgetter
 from typing import Iterable, Iterator
 
 from .errors import ArityError, ScriptError
@@ -46,9 +47,9 @@ class CondSet:
         if not formulas:
             return _EMPTY
         c = object.__new__(cls)
-        ordered = tuple(dict.fromkeys(formulas)) if len(formulas) > 1 else formulas
-        object.__setattr__(c, "_items", ordered)
-        object.__setattr__(c, "_set", frozenset(ordered))
+        members = frozenset(formulas)
+        object.__setattr__(c, "_items", formulas if len(members) == len(formulas) else tuple(dict.fromkeys(formulas)))
+        object.__setattr__(c, "_set", members)
         return c
 
     def __setattr__(self, key, value):
@@ -116,6 +117,8 @@ class Param:
         """The parameter as a variable: made once (the operators and the dry run ask for it per step)."""
         return self._var
 
+
+_param_name = attrgetter("name")
 
 Signature = tuple  # (name, (type, ...))
 
@@ -188,27 +191,20 @@ class ActionScript:
     def from_parts(cls, name, params: tuple, pre: CondSet, operating: CondSet, post: CondSet, failure: CondSet,
                    steps: tuple, primitive: bool, description, say: tuple = ()) -> "ActionScript":
         """The constructor for the codec, whose parts are already of the right kinds (a tuple of Params,
-        CondSets, a tuple of the parser's compounds): the same checks as ``__post_init__`` on the rest."""
+        CondSets, a tuple of the parser's compounds): the same checks as ``__post_init__`` on the rest.
+        The fields are set at once, as a frozen dataclass keeps them (in the instance's ``__dict__``)."""
         if type(name) is not str or not NAME_RE.match(name) or "-" in name:
             raise ScriptError(f"invalid action name {name!r}: letters, digits and '_' only")
-        if len(params) > 1 and len({p.name for p in params}) != len(params):
+        if len(params) > 1 and len(set(map(_param_name, params))) != len(params):
             names = [p.name for p in params]
             dup = next(n for n in names if names.count(n) > 1)
             raise ScriptError(f"action {name}: parameter {dup} is declared twice")
         if primitive and steps:
             raise ScriptError(f"primitive {name} cannot have steps")
         self = object.__new__(cls)
-        put = object.__setattr__
-        put(self, "name", name)
-        put(self, "params", params)
-        put(self, "pre", pre)
-        put(self, "operating", operating)
-        put(self, "post", post)
-        put(self, "failure", failure)
-        put(self, "steps", steps)
-        put(self, "primitive", primitive)
-        put(self, "description", description)
-        put(self, "say", check_phrasing(name, [p.name for p in params], say) if say else ())
+        vars(self).update(name=name, params=params, pre=pre, operating=operating, post=post, failure=failure,
+                          steps=steps, primitive=primitive, description=description,
+                          say=check_phrasing(name, [p.name for p in params], say) if say else ())
         return self
 
     # --- derived views ----------------------------------------------------------------------------
