@@ -216,7 +216,7 @@ def _checked_param(name: str, type_: str) -> Param:
 
 def _formulas(texts, key) -> tuple:
     """The formulas of a list of texts (None: none)."""
-    if texts is None:
+    if not texts and (texts is None or texts == []):
         return ()
     if not isinstance(texts, list):
         raise ScriptError(f"{key}: expected a list, found {type(texts).__name__}")

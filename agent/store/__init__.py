@@ -219,7 +219,7 @@ class ScriptStore(Catalog):
         """Current scripts whose success post-conditions unify with ``goal``, newest change first,
         with the unifiers; at most ``limit`` of them. Only the scripts returned are decoded: the
         index (:mod:`~.effects`) names the candidates, and one that only *may* unify has its
-        post-conditions parsed and unified first."""
+        post-conditions parsed and unified before it is decoded."""
         out: list[tuple[ActionScript, dict]] = []
         if limit is not None and limit <= 0:
             return out
@@ -231,23 +231,21 @@ class ScriptStore(Catalog):
             seen.add(name)
             version = self._live[name][-1][0]
             if sure:                    # a flat post-condition unifies with the goal of constants
-                ground = True
+                theta = first_unifier(version.script.post, goal, True)
             else:
                 ground = is_ground(goal) if ground is None else ground
-                if first_unifier(self._posts(version), goal, ground) is None:
-                    continue
-            script = version.script
-            theta = first_unifier(script.post, goal, ground)
+                theta = first_unifier(self._posts(version), goal, ground)
             if theta is not None:
-                out.append((script, theta))
+                out.append((version.script, theta))
                 if limit is not None and len(out) >= limit:
                     break
         return out
 
     @staticmethod
     def _posts(version: Version) -> list[Compound]:
-        """The success post-conditions, parsed without decoding the rest of the script (a text that
-        does not parse: decoding it raises the error that says where)."""
+        """The success post-conditions, parsed without decoding the rest of the script: the script's
+        own, in its order, so the first that unifies is its (a text that does not parse: decoding it
+        raises the error that says where)."""
         if version.decoded:
             return list(version.script.post)
         try:

@@ -72,7 +72,7 @@ def ground_shapes(names: tuple[str, ...]) -> Iterable[Shape]:
     at each position the goal's constant, a variable first seen there, or a variable seen before at a
     position holding the same constant."""
     if len(set(names)) == len(names):         # no constant twice: no variable can stand twice
-        return product(*((c, i) for i, c in enumerate(names)))
+        return product(*zip(names, range(len(names))))
     shapes: list[Shape] = [()]
     for i, c in enumerate(names):
         shapes = [s + (x,) for s in shapes
@@ -200,8 +200,12 @@ class EffectIndex:
 
 def constant_names(f: Compound) -> tuple[str, ...] | None:
     """The names of the arguments of ``f`` when they are all constants (None otherwise)."""
-    names = tuple(a.name if type(a) is Const else None for a in f.args)
-    return None if None in names else names
+    names = []
+    for a in f.args:
+        if type(a) is not Const:
+            return None
+        names.append(a.name)
+    return tuple(names)
 
 
 def _discard(buckets: dict, key, name: str) -> None:
