@@ -385,23 +385,17 @@ def atom(text: str) -> Term:
     return _const(text)
 
 
-@lru_cache(maxsize=1 << 12)
-def _functor(name: str) -> str:
-    """A functor's name, checked once (ValueError, not remembered, for a text that is not a name)."""
-    _check_name(name, "functor")
-    return name
-
-
 def _flat_parse(text: str) -> Compound | None:
     """The commonest formulas, a functor of constants and variables in canonical form
-    (``holding(?a1,knife)``, ``step()``), cut at its parentheses and commas, each name checked by the
-    table that interns it; None for anything else. Such a text is canonical: it is the compound's own."""
+    (``holding(?a1,knife)``, ``step()``), cut at its parentheses and commas, each argument checked by
+    the table that interns it; None for anything else. Such a text is canonical: it is the compound's
+    own. (Functors are not interned: a store has as many as it has scripts.)"""
     head, paren, rest = text.partition("(")
     inner = rest[:-1]
-    if not paren or rest[-1:] != ")" or "(" in inner or ")" in inner:
+    if not paren or rest[-1:] != ")" or "(" in inner or ")" in inner or not NAME_RE.match(head):
         return None
     try:
-        return _compound(_functor(head), tuple(map(atom, inner.split(","))) if inner else (), text)
+        return _compound(head, tuple(map(atom, inner.split(","))) if inner else (), text)
     except ValueError:
         return None
 
