@@ -369,10 +369,6 @@ def _fast_parse(text: str) -> Term | None:
     return result
 
 
-NAME_PATTERN = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
-"""A constant's, variable's or functor's name, as a regular expression to build others from."""
-
-
 @lru_cache(maxsize=1 << 16)
 def atom(text: str) -> Term:
     """The constant or variable (``?name``) a text names, its name checked once: one shared value per
