@@ -30,16 +30,16 @@ def _check_name(name: str, what: str) -> None:
 
 
 class _Atom:
-    """What constants and variables share: a checked name, immutability and a hash computed once."""
+    """What constants and variables share: a checked name, immutability, and the canonical text with
+    its hash, computed once."""
 
-    __slots__ = ("name", "_hash")
-    _TAG = ""
+    __slots__ = ("name", "_hash", "_text")
+    _PREFIX = ""
     _WHAT = ""
 
     def __init__(self, name: str):
         _check_name(name, self._WHAT)
-        object.__setattr__(self, "name", name)
-        object.__setattr__(self, "_hash", hash((self._TAG, name)))
+        _init_atom(self, name)
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
@@ -49,6 +49,9 @@ class _Atom:
 
     def __hash__(self):
         return self._hash
+
+    def __str__(self):
+        return self._text
 
     def __repr__(self):
         return f"{type(self).__name__}({self.name!r})"
@@ -61,54 +64,51 @@ class Const(_Atom):
     """A constant: an individual (``knife``, ``self``), a direction (``up``) or a keyword (``success``)."""
 
     __slots__ = ()
-    _TAG, _WHAT = "c", "constant"
-
-    def __str__(self):
-        return self.name
+    _WHAT = "constant"
 
 
 class Var(_Atom):
     """A variable, written ``?name``; in a script, a parameter."""
 
     __slots__ = ()
-    _TAG, _WHAT = "v", "variable"
+    _PREFIX, _WHAT = "?", "variable"
 
-    def __str__(self):
-        return "?" + self.name
+
+def _init_atom(atom: _Atom, name: str, _set=object.__setattr__) -> None:
+    text = atom._PREFIX + name
+    _set(atom, "name", name)
+    _set(atom, "_text", text)
+    _set(atom, "_hash", hash(text))
 
 
 class Compound:
-    """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``."""
+    """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``.
+
+    A compound carries its canonical text, made when it is built (or the very text it was parsed
+    from), and is equal to another exactly when the texts are (the text is one-to-one: ``parse_term``
+    reads it back), so comparing and hashing never walk the arguments, and printing is free."""
 
     __slots__ = ("functor", "args", "_hash", "_text")
 
-    def __init__(self, functor: str, args: tuple = ()):
+    def __new__(cls, functor: str, args: tuple = ()):
         _check_name(functor, "functor")
         args = tuple(args)
         for a in args:
             if type(a) not in _TERM_TYPES:
                 raise TypeError(f"argument {a!r} of {functor} is not a term")
-        object.__setattr__(self, "functor", functor)
-        object.__setattr__(self, "args", args)
-        object.__setattr__(self, "_hash", hash((functor, args)))
-        object.__setattr__(self, "_text", None)
+        return _compound(functor, args)
 
     def __setattr__(self, key, value):
         raise AttributeError("terms are immutable")
 
     def __eq__(self, other):
-        return self is other or (type(other) is Compound and other._hash == self._hash
-                                 and other.functor == self.functor and other.args == self.args)
+        return self is other or (type(other) is Compound and other._text == self._text)
 
     def __hash__(self):
         return self._hash
 
     def __str__(self):
-        text = self._text
-        if text is None:
-            text = f"{self.functor}({','.join(map(str, self.args))})"
-            object.__setattr__(self, "_text", text)
-        return text
+        return self._text
 
     def __repr__(self):
         return f"Compound({self.functor!r}, {self.args!r})"
@@ -121,28 +121,37 @@ class Compound:
         return len(self.args)
 
 
+class _ThawedCompound:
+    """A compound being built: a compound's slots without its guard against assignment. Setting four
+    slots through ``object.__setattr__`` costs more than building the rest of a parsed formula, so
+    :func:`_compound` fills one of these with plain assignments and then gives it its class."""
+
+    __slots__ = Compound.__slots__
+
+
+def _compound(functor: str, args: tuple, text: str | None = None) -> Compound:
+    """A compound of a checked functor and terms; ``text``: its canonical text, when the caller has it
+    (the text a flat formula was parsed from)."""
+    c = _ThawedCompound()
+    c.functor = functor
+    c.args = args
+    c._text = text = f"{functor}({','.join([a._text for a in args])})" if text is None else text
+    c._hash = hash(text)
+    c.__class__ = Compound
+    return c
+
+
 def _const(name: str) -> Const:
     """A constant whose name the scanner has already matched: no second regex check."""
     c = object.__new__(Const)
-    object.__setattr__(c, "name", name)
-    object.__setattr__(c, "_hash", hash((Const._TAG, name)))
+    _init_atom(c, name)
     return c
 
 
 def _var(name: str) -> Var:
     v = object.__new__(Var)
-    object.__setattr__(v, "name", name)
-    object.__setattr__(v, "_hash", hash((Var._TAG, name)))
+    _init_atom(v, name)
     return v
-
-
-def _compound(functor: str, args: tuple, _new=object.__new__, _set=object.__setattr__) -> Compound:
-    c = _new(Compound)
-    _set(c, "functor", functor)
-    _set(c, "args", args)
-    _set(c, "_hash", hash((functor, args)))
-    _set(c, "_text", None)
-    return c
 
 
 Term = Union[Const, Var, Compound]
@@ -360,37 +369,40 @@ def _fast_parse(text: str) -> Term | None:
     return result
 
 
-NAME_PATTERN = r"[A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*"
-"""A constant's, variable's or functor's name, as a regular expression to build others from."""
-
-FLAT_COMPOUND = re.compile(rf"({NAME_PATTERN})\((\??{NAME_PATTERN}(?:,\??{NAME_PATTERN})*)?\)\Z")
-"""A flat compound in canonical form (no spaces, no nesting): ``holding(?a1,knife)``, ``step()``;
-group 1 is the functor, group 2 the arguments' texts joined by commas."""
-
-
 @lru_cache(maxsize=1 << 16)
 def atom(text: str) -> Term:
-    """The constant or variable (``?name``) of a text already known to match :data:`NAME_PATTERN`: one
-    shared value per name for every flat compound parsed (terms are immutable)."""
-    return _var(text[1:]) if text[0] == "?" else _const(text)
+    """The constant or variable (``?name``) a text names, its name checked once: one shared value per
+    name for every flat compound parsed (terms are immutable). ValueError for a text that is not a
+    name (not remembered)."""
+    if text[:1] == "?":
+        _check_name(text[1:], "variable")
+        return _var(text[1:])
+    _check_name(text, "constant")
+    return _const(text)
 
 
 def _flat_parse(text: str) -> Compound | None:
-    """The commonest formulas, with one regex match that checks every name; None for anything else."""
-    m = FLAT_COMPOUND.match(text)
-    if m is None:
+    """The commonest formulas, a functor of constants and variables in canonical form
+    (``holding(?a1,knife)``, ``step()``), cut at its parentheses and commas, each argument checked by
+    the table that interns it; None for anything else. Such a text is canonical: it is the compound's
+    own. (Functors are not interned: a store has as many as it has scripts.)"""
+    head, paren, rest = text.partition("(")
+    inner = rest[:-1]
+    if not paren or rest[-1:] != ")" or "(" in inner or ")" in inner or not NAME_RE.match(head):
         return None
-    functor, args = m.groups()
-    if not args:
-        return _compound(functor, ())
-    return _compound(functor, tuple([atom(a) for a in args.split(",")]))
+    try:
+        return _compound(head, tuple(map(atom, inner.split(","))) if inner else (), text)
+    except ValueError:
+        return None
 
 
 @lru_cache(maxsize=1 << 16)
 def parse_term(text: str) -> Term:
     """Parse the canonical text of a term; raise :class:`FormulaSyntaxError` saying where and why."""
-    if not isinstance(text, str):
-        raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
+    if type(text) is not str:
+        if not isinstance(text, str):
+            raise FormulaSyntaxError(repr(text), 1, "a term as text", type(text).__name__)
+        text = str(text)         # a str subclass: the text a compound keeps is a plain one
     fast = _flat_parse(text) or _fast_parse(text)
     if fast is not None:
         return fast
