@@ -43,6 +43,7 @@ import json
 import logging
 import os
 import queue
+import random
 import re
 import socket
 import threading
@@ -113,11 +114,40 @@ def tcp_endpoint(port: int) -> str:
     return f"tcp/127.0.0.1:{port}"
 
 
+PORT_RANGE_ENV = "MINIDIARC_PORT_RANGE"
+"""``LOW-HIGH``: :func:`free_port` picks from these ports only. The test suite gives each parallel worker
+a range of its own below the kernel's ephemeral ports, so neither another worker nor an outgoing
+connection's local port can take a port between the check and the listener's bind."""
+
+_handed: set[int] = set()
+
+
 def free_port() -> int:
-    """A TCP port on 127.0.0.1 that was free a moment ago (for tests and the launcher)."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    """A TCP port on 127.0.0.1 that was free a moment ago (for tests and the launcher): any the kernel
+    offers, or one of :data:`PORT_RANGE_ENV`'s not handed out before by this process."""
+    span = os.environ.get(PORT_RANGE_ENV)
+    if not span:
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            s.bind(("127.0.0.1", 0))
+            return s.getsockname()[1]
+    m = re.fullmatch(r"\s*(\d+)\s*-\s*(\d+)\s*", span)
+    low, high = (int(m.group(1)), int(m.group(2))) if m else (0, -1)
+    if not 0 < low <= high <= 65535:
+        raise BusConfigError(f"{PORT_RANGE_ENV}={span!r}: expected LOW-HIGH, two ports in 1..65535, LOW <= HIGH")
+    size = high - low + 1
+    start = random.randrange(size)      # processes sharing a range (a test and its child) rarely collide
+    for i in range(size):
+        port = low + (start + i) % size
+        if port in _handed:
+            continue
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+        _handed.add(port)
+        return port
+    raise BusConfigError(f"no free port left in {PORT_RANGE_ENV}={span}")
 
 
 def loopback_config(mode: str = "peer", listen: Iterable[str] = (), connect: Iterable[str] = (),

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from hypothesis import settings
 
-from minidiarc.agent.bus import Bus
+from minidiarc.agent.bus import PORT_RANGE_ENV, Bus
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 
 from layout import FOLDERS
@@ -33,6 +33,18 @@ class FolderNameGuard(importlib.abc.MetaPathFinder):
 
 
 sys.meta_path.insert(0, FolderNameGuard())
+
+
+def worker_ports() -> str:
+    """This pytest-xdist worker's own thousand ports (``gw0`` from 20000, ``gw1`` from 21000, ...), below
+    the kernel's ephemeral ports: what :func:`~minidiarc.agent.bus.free_port` hands out here, and in the
+    processes the tests start, comes from no other worker and is no outgoing connection's."""
+    number = os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw")
+    low = 20000 + 1000 * (int(number) % 12 if number.isdigit() else 0)
+    return f"{low}-{low + 999}"
+
+
+os.environ[PORT_RANGE_ENV] = worker_ports()
 
 settings.register_profile("dev", max_examples=100, deadline=None)
 settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)

@@ -1,36 +1,75 @@
-"""The paper's four cases, played as a user plays them: `minidiarc play` in a subprocess."""
+"""The transcripts played as a user plays them: `minidiarc play` in a subprocess, with the whole robot in one
+process and with a process per component."""
 
 import json
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 
-def play(*args):
+def play(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", *args], capture_output=True,
-                          text=True, timeout=600)
+                          text=True, timeout=600, cwd=cwd)
 
 
-PAPER_CASES = [f"transcripts/{name}.yaml" for name in ("01-pass-the-knife", "02-squat", "03-show",
-                                                        "04-pickup-handover")]
+ROOT = Path(__file__).resolve().parents[2]
+ONE_PROCESS = {
+    "paper-and-trust": "0[1-9]-*",
+    "teaching": "1[0-5]-*",
+    "planning-and-nod": "1[6-8]-* 28-*",
+    "team": "19-* 2[0-3]-* 29-*",
+}
+"""Every transcript played with the whole robot in one process, in groups that parallel workers share out;
+the table tasks (24-27) are played in one process, and checked turn by turn, in
+tests/sim/test_table_transcripts.py."""
+PLAYED_ELSEWHERE = "2[4-7]-*"
 
 
-@pytest.mark.parametrize("mode", [["transcripts/"], ["--processes", *PAPER_CASES]], ids=["one-process", "processes"])
-def test_the_four_cases_pass(mode, tmp_path):
-    """Every transcript in one process; the paper's four with a process per component (each transcript
-    starts a fresh agent: six processes)."""
-    p = play(*mode, "--json", "--snapshots", str(tmp_path))
-    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
-    out = json.loads(p.stdout)
-    assert out["ok"] and len(out["transcripts"]) >= 4
+def transcripts(patterns: str) -> list[str]:
+    return sorted(str(p.relative_to(ROOT)) for pattern in patterns.split() for p in (ROOT / "transcripts").glob(pattern))
+
+
+def test_every_transcript_is_played_in_one_process():
+    grouped = [t for patterns in [*ONE_PROCESS.values(), PLAYED_ELSEWHERE] for t in transcripts(patterns)]
+    assert sorted(grouped) == transcripts("*.yaml") and len(set(grouped)) == len(grouped)
+
+
+def check_paper_cases(out):
     replies = {t["path"].split("/")[-1]: [turn["reply"] for turn in t["turns"]] for t in out["transcripts"]}
     assert replies["04-pickup-handover.yaml"][1] == "Sorry, I cannot hand you the knife because I am not holding the knife."
     assert replies["03-show.yaml"][0] == "Sorry, I do not know how to show you the knife."
     assert replies["02-squat.yaml"][1] == "To do a squat I raise my arms, I crouch down, and I stand up."
-    pngs = sorted(tmp_path.glob("*.png"))
+
+
+def check_snapshots(out, folder):
+    pngs = sorted(folder.glob("*.png"))
     assert len(pngs) == sum(len(t["turns"]) for t in out["transcripts"])
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
+
+
+@pytest.mark.parametrize("group", ONE_PROCESS)
+def test_the_transcripts_pass_in_one_process(group, tmp_path):
+    """Each group in one `minidiarc play` (each transcript starts a fresh agent). The first group is played
+    as a folder, as README's first command plays transcripts/: the paper's four cases say what the paper
+    has the robot say, and every turn leaves a picture."""
+    played = transcripts(ONE_PROCESS[group])
+    args = played
+    if group == "paper-and-trust":
+        folder = tmp_path / "transcripts"
+        folder.mkdir()
+        for t in played:
+            shutil.copy(ROOT / t, folder)
+        args = [str(folder), "--snapshots", str(tmp_path / "pictures")]
+    p = play(*args, "--json", cwd=ROOT)
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    out = json.loads(p.stdout)
+    assert out["ok"] and [Path(t["path"]).name for t in out["transcripts"]] == [Path(t).name for t in played]
+    if group == "paper-and-trust":
+        check_paper_cases(out)
+        check_snapshots(out, tmp_path / "pictures")
 
 
 def test_a_failing_check_makes_play_fail(tmp_path):
@@ -50,29 +89,29 @@ def test_a_broken_transcript_is_one_error_line(tmp_path):
     assert p.returncode == 1 and p.stderr.startswith(f"error: {t}:2: turn: unknown key 'sayy'")
 
 
-LANGUAGE_AND_PLANNING = sorted(str(p.relative_to(p.parents[1])) for p in
-                               __import__("pathlib").Path(__file__).resolve().parents[2].glob("transcripts/1[0-8]-*.yaml")
-                               ) + ["transcripts/28-teach-a-nod.yaml"]
+PROCESSES = {
+    "paper": "0[1-4]-*",
+    "teaching": "1[0-5]-*",
+    "planning-and-nod": "1[6-8]-* 28-*",
+    "team": "19-* 2[01]-* 29-*",
+}
+"""The kinds played with a process per component (each transcript starts a fresh agent): the paper's four
+cases (six processes each); teaching over turns, nested lessons, differences, conditions said DIARC's way,
+who may teach, people by name (10-15); the planned state goals (16-18) and the nod taught step by step
+(28); the shared squat change used by the other robot, the dance with the roles swapped, own skills
+(19-21) and the dance taught over turns (29), each robot's components in processes of their own, the
+bodies in one, the action databases in one. The table tasks: tests/sim/test_table_transcripts.py."""
 
 
-def test_the_teaching_and_planning_transcripts_pass_with_a_process_per_component(tmp_path):
-    """Teaching over turns, nested lessons, differences, conditions said DIARC's way, who may teach, people by
-    name (10-15), the planned state goals (16-18) and the nod taught step by step (28), each with every
-    component in a process of its own."""
-    assert len(LANGUAGE_AND_PLANNING) == 10, LANGUAGE_AND_PLANNING
-    p = play("--processes", *LANGUAGE_AND_PLANNING, "--json")
+@pytest.mark.parametrize("group", PROCESSES)
+def test_the_transcripts_pass_with_a_process_per_component(group, tmp_path):
+    played = transcripts(PROCESSES[group])
+    assert len(played) == {"paper": 4, "teaching": 6, "planning-and-nod": 4, "team": 4}[group], played
+    snapshots = ["--snapshots", str(tmp_path)] if group == "paper" else []
+    p = play("--processes", *played, "--json", *snapshots, cwd=ROOT)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)
-    assert out["ok"] and len(out["transcripts"]) == 10
-
-
-def test_the_team_transcripts_pass_with_a_process_per_component():
-    """The shared squat change used by the other robot, the dance with the roles swapped, own skills (19-21)
-    and the dance taught over turns (29): each robot's components in processes of their own, the bodies in
-    one, the action databases in one."""
-    team = [f"transcripts/{n}.yaml" for n in ("19-team-shared-squat", "20-team-dance", "21-team-own-skills",
-                                               "29-team-taught-dance")]
-    p = play("--processes", *team, "--json")
-    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
-    out = json.loads(p.stdout)
-    assert out["ok"] and len(out["transcripts"]) == 4
+    assert out["ok"] and [t["path"] for t in out["transcripts"]] == played
+    if snapshots:
+        check_paper_cases(out)
+        check_snapshots(out, tmp_path)

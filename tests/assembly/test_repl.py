@@ -10,6 +10,7 @@ import subprocess
 import sys
 import termios
 import time
+from pathlib import Path
 
 import pytest
 
@@ -47,6 +48,28 @@ class Terminal:
 
     def type(self, text):
         os.write(self.master, text.encode())
+
+    def work_ticks(self) -> int:
+        """Clock ticks of CPU the REPL's threads other than the reading one have used: the robot's work
+        (its simulation, its bus); they stay still while the REPL waits at the prompt."""
+        total = 0
+        for task in Path(f"/proc/{self.proc.pid}/task").iterdir():
+            if task.name != str(self.proc.pid):
+                try:
+                    fields = (task / "stat").read_text().rsplit(")", 1)[1].split()
+                except OSError:     # the thread has just ended
+                    continue
+                total += int(fields[11]) + int(fields[12])      # utime, stime
+        return total
+
+    def wait_working(self, since: int, ticks: int = 2, timeout: float = 30.0) -> None:
+        """Until the robot has worked ``ticks`` more than ``since``: the line was read and acted on, so
+        the REPL waits on the robot now."""
+        deadline = time.monotonic() + timeout
+        while self.work_ticks() < since + ticks:
+            if time.monotonic() > deadline:
+                raise AssertionError(f"the robot did not start working within {timeout} s; screen:\n{self.seen}")
+            time.sleep(0.005)
 
     def close(self):
         if self.proc.poll() is None:
@@ -97,8 +120,9 @@ def test_a_session_with_nonsense_commands_ctrl_c_and_ctrl_d(repl, tmp_path):
     repl.proc.send_signal(signal.SIGINT)
     assert "Ctrl-D quits" in repl.read_until(r"Ctrl-D quits\)")
     # Ctrl-C while the robot acts: it stops (or had finished) and the session goes on
+    idle = repl.work_ticks()
     repl.type("Pass me the knife.\n")
-    time.sleep(0.05)
+    repl.wait_working(since=idle)
     repl.proc.send_signal(signal.SIGINT)
     screen = repl.read_until(r"robot: [^\n]*\n")
     repl.type("Describe how to pass me the knife.\n")

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import logging
+import os
 import socket
 
 import pytest
 
 from minidiarc.agent.bus import (
-    LINK_PROTOCOLS, check_loopback_endpoint, client_config, config_from_file, config_json, free_port,
+    LINK_PROTOCOLS, PORT_RANGE_ENV, check_loopback_endpoint, client_config, config_from_file, config_json, free_port,
     loopback_config, router_config)
 from minidiarc.agent.errors import BusConfigError
 
@@ -113,3 +114,39 @@ def test_free_port_is_bindable_on_loopback():
     assert 0 < port <= 65535
     with socket.socket() as s:
         s.bind(("127.0.0.1", port))
+
+
+def four_free_ports_below_the_ephemeral_ones() -> int:
+    """The first of four consecutive ports free now, from this worker's range (no one else's)."""
+    low = int(os.environ.get(PORT_RANGE_ENV, "20000-").split("-")[0])
+    for first in range(low, low + 400, 4):
+        try:
+            for port in range(first, first + 4):
+                with socket.socket() as s:
+                    s.bind(("127.0.0.1", port))
+        except OSError:
+            continue
+        return first
+    raise AssertionError(f"no four free ports from {low}")
+
+
+def test_free_port_keeps_to_its_range_skips_taken_ports_and_never_hands_one_twice(monkeypatch):
+    low = four_free_ports_below_the_ephemeral_ones()
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", low))
+        monkeypatch.setenv(PORT_RANGE_ENV, f"{low}-{low + 3}")
+        got = set()
+        for _ in range(3):
+            port = free_port()
+            assert low < port <= low + 3      # the bound port is skipped
+            got.add(port)
+        assert len(got) == 3
+        with pytest.raises(BusConfigError, match="no free port left"):
+            free_port()
+
+
+@pytest.mark.parametrize("span", ["", "x-3", "5-4", "0-10", "1-70000"])
+def test_a_bad_port_range_is_named(monkeypatch, span):
+    monkeypatch.setenv(PORT_RANGE_ENV, span or " ")
+    with pytest.raises(BusConfigError, match=PORT_RANGE_ENV):
+        free_port()
