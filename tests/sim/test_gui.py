@@ -1,4 +1,5 @@
-"""--gui: the pybullet window opens (on a virtual screen) and the robot works in it at real time."""
+"""--gui: the pybullet window opens (on a virtual screen) and the robot works in it, at real time (the ``perf``
+test)."""
 
 import shutil
 import subprocess
@@ -24,11 +25,25 @@ w.close()
 """
 
 
-@pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no virtual screen (xvfb) on this machine")
-def test_the_gui_runs_the_robot_at_real_time():
+NO_SCREEN = pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no virtual screen (xvfb) on this machine")
+
+
+def run_in_a_window() -> float:
+    """Find, grasp and lift the knife in a pybullet window on a virtual screen; wall seconds per simulated one."""
     p = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", sys.executable, "-c", CHILD],
                        capture_output=True, text=True, timeout=180)
     line = next((ln for ln in p.stdout.splitlines() if ln.startswith("GUI-OK")), None)
     assert p.returncode == 0 and line, p.stdout[-2000:] + p.stderr[-2000:]
-    wall_per_sim_second = float(line.split()[1])
-    assert 0.8 < wall_per_sim_second < 3.0     # real time with a window, not 20x faster than it
+    return float(line.split()[1])
+
+
+@NO_SCREEN
+def test_the_gui_opens_and_the_robot_works_in_it():
+    assert run_in_a_window() > 0
+
+
+@NO_SCREEN
+@pytest.mark.perf
+def test_the_gui_runs_the_robot_at_real_time():
+    """A wall-clock figure (a loaded machine renders slower): real time with a window, not 20x faster."""
+    assert 0.8 < run_in_a_window() < 3.0
