@@ -70,3 +70,20 @@ def store(db_dir):
         yield s
     finally:
         s.close()
+
+
+LONGEST_FIRST = (
+    "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py", "sim/test_gui.py",
+    "team/", "robustness/", "planning/test_planner_model.py", "components/test_paper_cases.py", "web/",
+)
+"""Where the tests that take longest are (seconds each, where most take milliseconds)."""
+
+
+def pytest_collection_modifyitems(config, items):
+    """With parallel workers the longest tests start first, so that no worker is left alone with one of
+    them at the end; each module's tests keep their order."""
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        def rank(item) -> int:
+            where = item.nodeid.removeprefix("tests/")
+            return next((i for i, p in enumerate(LONGEST_FIRST) if where.startswith(p)), len(LONGEST_FIRST))
+        items.sort(key=rank)

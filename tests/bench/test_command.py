@@ -10,6 +10,9 @@ import pytest
 
 from minidiarc.bench import runner
 
+# on one worker: one smoke run of the bench (about 30 s) for the module, not one per worker
+pytestmark = pytest.mark.xdist_group("bench")
+
 # figures whose parts exist: these must carry a number
 MEASURED_ALWAYS = {
     "ops.eval450.wall", "ops.rate450", "ops.rate.large", "ops.apply.us", "ops.parse.us", "ops.generate.large",

@@ -29,6 +29,9 @@ from minidiarc.agent.terms import parse_term
 
 from language_cases import examples
 
+# on one worker: one agent for the module, its store checked against its start
+pytestmark = pytest.mark.xdist_group("bus-fuzz")
+
 FUZZ = dict(deadline=None, database=None,
             suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much])
 

@@ -28,6 +28,10 @@ from minidiarc.components.nl.understanding import MAX_REASON
 from language_cases import (SCALE, SCRIPTS, check_understanding, context_state, copy_context, examples, mutated,
                             names_a_word_or_place, primed_context, utterances, word_salad)
 
+# on one worker: the count test and the agent's before-and-after test read what the tests
+# before them recorded in this process
+pytestmark = pytest.mark.xdist_group("language-fuzz")
+
 FUZZ = dict(deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 U = Understander()

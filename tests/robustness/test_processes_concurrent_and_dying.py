@@ -30,6 +30,9 @@ from minidiarc.agent.app.launcher import Agent
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 
+# on one worker: one agent in processes for the module
+pytestmark = pytest.mark.xdist_group("processes-dying")
+
 CLIENT = Path(__file__).with_name("modify_client.py")
 ROUNDS = int(os.environ.get("MINIDIARC_CONCURRENT_ROUNDS", "12"))
 
