@@ -49,6 +49,19 @@ class Terminal:
     def type(self, text):
         os.write(self.master, text.encode())
 
+    def interrupt_at_the_prompt(self, timeout: float = 60.0) -> str:
+        """Ctrl-C at the prompt until the REPL says "(Ctrl-D quits)". Readline shows the prompt before it
+        waits on the terminal; a Ctrl-C that lands in between is acted on only with the next signal (or
+        after the next line), so it is sent again each half second until it is answered."""
+        deadline = time.monotonic() + timeout
+        while True:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                return self.read_until(r"\(Ctrl-D quits\)", timeout=0.5)
+            except AssertionError:
+                if self.proc.poll() is not None or time.monotonic() > deadline:
+                    raise
+
     def work_ticks(self) -> int:
         """Clock ticks of CPU the REPL's threads other than the reading one have used: the robot's work
         (its simulation, its bus); they stay still while the REPL waits at the prompt."""
@@ -117,8 +130,7 @@ def test_a_session_with_nonsense_commands_ctrl_c_and_ctrl_d(repl, tmp_path):
     repl.read_until(r"brad> ")
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     # Ctrl-C at the prompt: the session goes on
-    repl.proc.send_signal(signal.SIGINT)
-    assert "Ctrl-D quits" in repl.read_until(r"Ctrl-D quits\)")
+    assert "Ctrl-D quits" in repl.interrupt_at_the_prompt()
     # Ctrl-C while the robot acts: it stops (or had finished) and the session goes on
     idle = repl.work_ticks()
     repl.type("Pass me the knife.\n")
