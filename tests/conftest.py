@@ -9,6 +9,7 @@ shared machine's timing is no property of the code.
 
 import importlib.abc
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -45,6 +46,11 @@ def worker_ports() -> str:
 
 
 os.environ[PORT_RANGE_ENV] = worker_ports()
+
+# A suite started in the background by a shell without job control inherits Ctrl-C ignored, and so would
+# every process the tests start: the tests that press Ctrl-C on the REPL or on `up` could not be heard.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 settings.register_profile("dev", max_examples=100, deadline=None)
 settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)

@@ -51,5 +51,10 @@ def test_up_runs_the_agent_until_interrupted(tmp_path):
         time.sleep(0.2)
     finally:
         p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=20)
+        try:
+            out, err = p.communicate(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.communicate()
+            raise
     assert p.returncode == 0, err
