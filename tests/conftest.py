@@ -9,13 +9,14 @@ shared machine's timing is no property of the code.
 
 import importlib.abc
 import os
+import signal
 import sys
 from pathlib import Path
 
 import pytest
 from hypothesis import settings
 
-from minidiarc.agent.bus import Bus
+from minidiarc.agent.bus import PORT_RANGE_ENV, Bus
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 
 from layout import FOLDERS
@@ -33,6 +34,23 @@ class FolderNameGuard(importlib.abc.MetaPathFinder):
 
 
 sys.meta_path.insert(0, FolderNameGuard())
+
+
+def worker_ports() -> str:
+    """This pytest-xdist worker's own thousand ports (``gw0`` from 20000, ``gw1`` from 21000, ...), below
+    the kernel's ephemeral ports: what :func:`~minidiarc.agent.bus.free_port` hands out here, and in the
+    processes the tests start, comes from no other worker and is no outgoing connection's."""
+    number = os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw")
+    low = 20000 + 1000 * (int(number) % 12 if number.isdigit() else 0)
+    return f"{low}-{low + 999}"
+
+
+os.environ[PORT_RANGE_ENV] = worker_ports()
+
+# A suite started in the background by a shell without job control inherits Ctrl-C ignored, and so would
+# every process the tests start: the tests that press Ctrl-C on the REPL or on `up` could not be heard.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 settings.register_profile("dev", max_examples=100, deadline=None)
 settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)
@@ -58,3 +76,20 @@ def store(db_dir):
         yield s
     finally:
         s.close()
+
+
+LONGEST_FIRST = (
+    "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py", "sim/test_gui.py",
+    "team/", "robustness/", "planning/test_planner_model.py", "components/test_paper_cases.py", "web/",
+)
+"""Where the tests that take longest are (seconds each, where most take milliseconds)."""
+
+
+def pytest_collection_modifyitems(config, items):
+    """With parallel workers the longest tests start first, so that no worker is left alone with one of
+    them at the end; each module's tests keep their order."""
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        def rank(item) -> int:
+            where = item.nodeid.removeprefix("tests/")
+            return next((i for i, p in enumerate(LONGEST_FIRST) if where.startswith(p)), len(LONGEST_FIRST))
+        items.sort(key=rank)

@@ -10,6 +10,7 @@ import subprocess
 import sys
 import termios
 import time
+from pathlib import Path
 
 import pytest
 
@@ -47,6 +48,41 @@ class Terminal:
 
     def type(self, text):
         os.write(self.master, text.encode())
+
+    def interrupt_at_the_prompt(self, timeout: float = 60.0) -> str:
+        """Ctrl-C at the prompt until the REPL says "(Ctrl-D quits)". Readline shows the prompt before it
+        waits on the terminal; a Ctrl-C that lands in between is acted on only with the next signal (or
+        after the next line), so it is sent again each half second until it is answered."""
+        deadline = time.monotonic() + timeout
+        while True:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                return self.read_until(r"\(Ctrl-D quits\)", timeout=0.5)
+            except AssertionError:
+                if self.proc.poll() is not None or time.monotonic() > deadline:
+                    raise
+
+    def work_ticks(self) -> int:
+        """Clock ticks of CPU the REPL's threads other than the reading one have used: the robot's work
+        (its simulation, its bus); they stay still while the REPL waits at the prompt."""
+        total = 0
+        for task in Path(f"/proc/{self.proc.pid}/task").iterdir():
+            if task.name != str(self.proc.pid):
+                try:
+                    fields = (task / "stat").read_text().rsplit(")", 1)[1].split()
+                except OSError:     # the thread has just ended
+                    continue
+                total += int(fields[11]) + int(fields[12])      # utime, stime
+        return total
+
+    def wait_working(self, since: int, ticks: int = 2, timeout: float = 30.0) -> None:
+        """Until the robot has worked ``ticks`` more than ``since``: the line was read and acted on, so
+        the REPL waits on the robot now."""
+        deadline = time.monotonic() + timeout
+        while self.work_ticks() < since + ticks:
+            if time.monotonic() > deadline:
+                raise AssertionError(f"the robot did not start working within {timeout} s; screen:\n{self.seen}")
+            time.sleep(0.005)
 
     def close(self):
         if self.proc.poll() is None:
@@ -94,11 +130,11 @@ def test_a_session_with_nonsense_commands_ctrl_c_and_ctrl_d(repl, tmp_path):
     repl.read_until(r"brad> ")
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     # Ctrl-C at the prompt: the session goes on
-    repl.proc.send_signal(signal.SIGINT)
-    assert "Ctrl-D quits" in repl.read_until(r"Ctrl-D quits\)")
+    assert "Ctrl-D quits" in repl.interrupt_at_the_prompt()
     # Ctrl-C while the robot acts: it stops (or had finished) and the session goes on
+    idle = repl.work_ticks()
     repl.type("Pass me the knife.\n")
-    time.sleep(0.05)
+    repl.wait_working(since=idle)
     repl.proc.send_signal(signal.SIGINT)
     screen = repl.read_until(r"robot: [^\n]*\n")
     repl.type("Describe how to pass me the knife.\n")
