@@ -1,6 +1,6 @@
 """The user study's two flaws come from the physics alone: the kinova's shipped scripts, expanded down to
 their primitives and performed on the simulator (no agent, no bus), stack the forks and throw the cutlery
-away — every run alike, with the same poses to the bit (three runs on one world, each after a reset: a reset
+away — every run alike, with the same poses to the bit (ten runs on one world, each after a reset: a reset
 that left anything behind would part the second run from the first) — and the corrected steps do neither."""
 
 import pytest
@@ -10,7 +10,7 @@ from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Var, parse_formula, substitute
 from sim_steps import holds, run
 
-RUNS = 3
+RUNS = 10
 CLEAR_SCENE = {"objects": {"plate": [-0.15, 0.0], "fork": [-0.15, 0.06], "knife": [-0.15, -0.06],
                            "bread": [-0.09, 0.0], "cheese": [-0.06, 0.032], "carrot": [-0.065, -0.03],
                            "trash_bin": [-0.30, 0.36]}}
