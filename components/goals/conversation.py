@@ -310,7 +310,7 @@ class Conversation:
             return status, just if just.functor == "asked" else V.succeeded(goal), out
         if self.sessions.lesson(rec.speaker) is not None:
             return self._end_learning(Compound(V.END_LEARNING, (V.SELF,)), rec)
-        return self._ok(goal, {})
+        return self._ok(goal, {"open": None})        # nothing was being taught: said so, nothing changes
 
     # --- what the robot knows -------------------------------------------------------------------
 

@@ -286,6 +286,8 @@ class Language(Component):
             return "Ok. Any other differences?"
         if kind in (V.BEGIN_LEARNING, V.STOP_LEARNING) or (reply.get("lesson") or {}).get("begun"):
             return lesson_said(kind, reply, speaker, lex)
+        if kind == V.DONE and "open" in reply and reply["open"] is None:
+            return "Ok. I was not learning anything, so there is nothing to finish."
         if kind in (V.END_LEARNING, V.DONE, V.LIKE) or (kind == V.ANSWER and "decision" in reply):
             if reply.get("pending"):
                 return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
@@ -354,9 +356,9 @@ def say_outcome(outcome: dict, speaker: str, lexicon: Lexicon | None = None, con
     result = outcome_result(outcome)
     decision = Decision(outcome["decision"]) if outcome.get("decision") else None
     users, kept = outcome.get("affected") or (), outcome.get("kept") or ()
-    if result.modification is None:   # taught: "Ok. Now I know how to ..."
+    if result.modification is None:   # taught: "Ok. Now I know how to ..."; recalled: "I learned how to ..."
         text = changed_taught(result, speaker, lexicon)
-        return "Ok. " + text if confirming else text
+        return "Ok. " + text if confirming else text.replace("Now I know", "The last thing I learned was", 1)
     if confirming:
         return confirm(result, decision, speaker, lexicon, users=users, kept=kept)
     return changed(result, decision, speaker, lexicon, users=users, kept=kept)

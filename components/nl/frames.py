@@ -62,6 +62,13 @@ def items_with_towards(items: list[Tok]) -> list[Tok]:
     return out
 
 
+def _manner(items: list[Tok]) -> bool:
+    """Whether the items after a verb only say how its action is done: the body part it moves and a
+    direction, each at most once ("your head", "down", "your head down")."""
+    kinds = [t.type for t in items]
+    return bool(kinds) and len(kinds) <= 2 and set(kinds) <= {"BODY", "DIR"} and len(set(kinds)) == len(kinds)
+
+
 def _match_frame(frame: Frame, items: list[Tok], missing_ok: bool):
     """(binding role -> term, None) on success, or (None, depth reached) on failure."""
     binding: dict[str, Term] = {}
@@ -136,6 +143,14 @@ class Matcher:
                 return Compound(action.name, tuple(args))
             if depth > best[0]:
                 best = (depth, frame)
+        manner = _manner(items)
+        if manner:                  # "nod your head", "bow down": how an action without arguments is done
+            for action, frame in self.frames_of(head.value, learned):
+                if len(frame.said_items) == 1 and _match_frame(frame, [], False)[0] is not None \
+                        and all(r == "actor" or any(isinstance(i, Slot) and i.role == r for i in frame.items)
+                                for r in action.roles):
+                    binding = _match_frame(frame, [], False)[0]
+                    return Compound(action.name, tuple(actor if r == "actor" else binding[r] for r in action.roles))
         depth, frame = best
         phrase = said(toks, text)
         if frame is None:

@@ -22,6 +22,7 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, parse_term, substitute
 
 from .lexicon import Lexicon, name_words, shipped_lexicon
+from .tokens import KEYWORD_WORDS
 from minidiarc.agent.vocabulary import SELF
 
 from .voice import Voice, cap, join, person_voice, robot_voice
@@ -464,7 +465,7 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
                 if _is_know_how(r):
                     if goal.functor in V.SPECIAL_GOALS:
                         return f"Sorry, I do not know how to {_bare(v, r.args[0].args[1])}."
-                    return f"Sorry, I do not know how to {v.vp(goal)}."
+                    return f"Sorry, I do not know how to {v.vp(goal)}." + _teachable(v, goal)
                 if type(r) is Compound and r.functor == "rejected":
                     return refused_change(v, goal, str(r.args[0]) if r.args else "Error", details or {})
                 if r == V.NO_PLAN:
@@ -480,6 +481,16 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
     if type(justification) is Compound:
         return f"Sorry, I cannot do that because {_reason(v, justification, None)}."
     return "Sorry, I cannot do that."
+
+
+def _teachable(v: Voice, goal: Compound) -> str:
+    """For an action whose verb the robot had never heard ("walk forward"): that it can be taught, and
+    how to start; nothing for a known word used for an unknown action ("show me the knife")."""
+    shipped = shipped_lexicon()
+    verb = name_words(goal.functor)[:1]
+    if not verb or verb[0] in shipped.words or verb[0] in shipped.verb_forms or verb[0] in KEYWORD_WORDS:
+        return ""
+    return f" You can teach me: say 'I will teach you how to {_person_vp(v, goal)}'."
 
 
 def _request(v: Voice, goal: Compound) -> str:
@@ -619,19 +630,22 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
             for a in goal.args:
                 if type(a) is Const and v.lexicon.type_of(a.name) == "object":
                     v.last_object = a
-        text = f"I cannot {v.vp(step)}"
-        if len(r.args) > 1:
-            inner = _reason(v, r.args[1], step)
-            text += f": {inner}"
-        return text
+        inner = _reason(v, r.args[1], step) if len(r.args) > 1 else None
+        if step == goal and inner:          # the goal itself failed: its reason, not "I cannot" twice
+            return inner
+        return f"I cannot {v.vp(step)}" + (f": {inner}" if inner else "")
     if is_negation(r) and type(r.args[0]) is Compound:
         f = r.args[0]
         if f.functor == "knowHow" and len(f.args) == 2:
             return f"I do not know how to {_bare(v, f.args[1])}"
         if f.functor == "capable" and len(f.args) == 2:
+            if f.args[1] == goal and f.args[0] == v.me:     # the step explained: its body cannot
+                return "my body has no way to do that"
             who = v.np(f.args[0], "subject")
             be = "am" if who == "I" else ("are" if who == "you" else "is")
-            return f"{who} {be} not able to {_bare(v, f.args[1])}"
+            step = f.args[1]
+            what = v.vp(step) if type(step) is Compound and step.args else _bare(v, step)
+            return f"{who} {be} not able to {what}"
         return v.state(r)
     if r.functor == "violated" and len(r.args) == 1 and type(r.args[0]) is Compound:
         f = r.args[0]

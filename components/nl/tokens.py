@@ -107,11 +107,18 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
     "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
     "use original version of", "use original way of", "go back to old way to", "use old way for",
     "go back to old", "use old", "use original")
-_kw("TEACH", "i will teach you how to", "i am going to teach you how to", "let me teach you how to",
-    "i want to teach you how to", "i would like to teach you how to", "i will teach you to", "i will teach you",
-    "i will show you how to", "i am going to show you how to", "let me show you how to", "i want to show you how to",
-    "i am going to teach you", "i will now teach you how to", "i will teach you how", "learn how to",
-    "i am teaching you how to", "i will explain how to", "here is how to", "here is how you")
+_TEACHERS = ("i will", "i will now", "i am going to", "i am gonna", "i want to", "i would like to", "let me",
+             "i can", "i shall", "i need to", "we will", "we are going to", "let us", "i will try to",
+             "i am about to", "i could")
+"""How a person says they are about to teach ("I'm going to", "let me"): with a teaching verb and a way to
+name the action (below) they open a lesson, whatever the combination."""
+_TEACH_VERBS = {"teach you": ("how to", "to", "how you", "how", ""), "show you": ("how to", "how you", "how")}
+_kw("TEACH", *(f"{who} {verb} {how}".strip() for who in _TEACHERS for verb, hows in _TEACH_VERBS.items()
+               for how in hows))
+_kw("TEACH", "learn how to", "learn to", "here is how to", "here is how you", "you will learn how to",
+    "you will learn to", "you are going to learn how to", "you are going to learn to", "watch how to",
+    "time to learn how to", "let us learn how to", "now learn how to", "i am teaching you how to",
+    "i am teaching you to", "i am showing you how to", "i will explain how to", "i will explain to you how to")
 _kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", "and is how you", "and is how to",
     "is how you do", "now you know how to", "is how you can", "are steps to", "are steps of", "were steps to",
     "was how to", "was how you")
@@ -128,6 +135,9 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
+_kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")    # "lower both (of your) arms"
+KEYWORD_WORDS = frozenset(w for p in _KEYWORDS for w in p.split())
+"""Every word of a structural phrase: words the robot has heard, though they name no action."""
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
@@ -146,14 +156,21 @@ _WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
 
 _CONTRACTIONS = {"can't": ["can", "not"], "cannot": ["can", "not"], "won't": ["will", "not"],
                  "shan't": ["shall", "not"], "let's": ["let", "us"]}
+_UNMARKED = {"cannot": ("can", "not"), "thats": ("that", "is"), "whats": ("what", "is"), "dont": ("do", "not"),
+             "doesnt": ("does", "not"), "didnt": ("did", "not"), "cant": ("can", "not"), "wont": ("will", "not"),
+             "isnt": ("is", "not"), "arent": ("are", "not"), "im": ("i", "am"), "youre": ("you", "are"),
+             "ive": ("i", "have"), "lets": ("let", "us"), "theres": ("there", "is"), "heres": ("here", "is"),
+             "wasnt": ("was", "not"), "shouldnt": ("should", "not"), "couldnt": ("could", "not"),
+             "wouldnt": ("would", "not"), "havent": ("have", "not"), "youll": ("you", "will")}
+"""Words that open without an apostrophe, as people type them ("thats it", "dont"): none is a word itself."""
 _IS_S = frozenset(("it's", "what's", "that's", "there's", "he's", "she's", "who's", "where's", "here's"))
 
 
 def _split_word(w: str) -> list[str]:
     """One matched word (letters, digits, '_' and apostrophes) as the words it stands for, lower case."""
-    if w and "'" not in w:                  # the common case: only "cannot" opens without an apostrophe
+    if w and "'" not in w:                  # the common case: only the unmarked contractions open
         w = w.lower()
-        return ["can", "not"] if w == "cannot" else [w]
+        return list(_UNMARKED[w]) if w in _UNMARKED else [w]
     return _split_apostrophe(w)
 
 
@@ -170,6 +187,8 @@ def _split_apostrophe(w: str) -> list[str]:
     if w.endswith("'s"):
         return [w[:-2], "is"] if w in _IS_S else [w[:-2]]
     w = w.replace("'", "")
+    if w in _UNMARKED:
+        return list(_UNMARKED[w])
     return [w] if w else []
 
 
@@ -191,9 +210,9 @@ def spans_of(text: str) -> list[tuple[str, int, int]]:
         g = m.group()
         if "'" not in g:                    # the fast path of _split_word, inlined
             w = g.lower()
-            if w == "cannot":
-                append(("can", m.start(), m.end()))
-                append(("not", m.start(), m.end()))
+            if w in _UNMARKED:
+                for part in _UNMARKED[w]:
+                    append((part, m.start(), m.end()))
             else:
                 append((w, m.start(), m.end()))
         else:

@@ -161,15 +161,18 @@ class Understander:
         return goal
 
     def _unknown_action(self, reading: "_Reading") -> Compound | None:
-        """An order with a known word that is no action of the robot's ("show me the knife"): the goal it
-        would be, for the robot to say it does not know how; its phrasing is kept in the context's
-        ``guesses`` for saying so. A word the robot has never heard is refused instead, named. None when
-        the utterance is not of that shape."""
+        """An order whose verb is no action of the robot's ("show me the knife", "walk forward"): the goal
+        it would be, for the robot to say it does not know how (and can be taught); its phrasing is kept in
+        the context's ``guesses`` for saying so. A word never heard that is close to a known one ("rasie")
+        is refused instead, named with what was meant. None when the utterance is not of that shape."""
         toks = reading.toks
         first = toks[0]
-        if first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
+        if first.type == "NEW":             # a verb never heard ("walk forward"), unless it looks like a slip
+            if self.matcher.suggest(first.text) is not None:
+                return None
+        elif first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
             return None
-        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD") for t in toks[1:]):
+        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") for t in toks[1:]):
             return None
         if len([t for t in toks if t.type == "WORD"]) > 3:
             return None
