@@ -104,6 +104,9 @@ class Matcher:
     def __post_init__(self):
         # verb -> [(action, frame)] in the lexicon's order: a verb phrase tries only its verb's frames
         # (the lexicon is immutable, so this is made once)
+        self.particles = frozenset(w for typ, words in self.lexicon.constants.values() if typ == "direction"
+                                   for w in words)
+        """The direction words ("up", "down"): after a verb, a particle that may go unsaid ("stand")."""
         self._by_verb: dict[str, list[tuple[Action, Frame]]] = {}
         for action in self.lexicon.actions.values():
             for frame in action.frames:
@@ -143,6 +146,11 @@ class Matcher:
                 return Compound(action.name, tuple(args))
             if depth > best[0]:
                 best = (depth, frame)
+        if not items:               # "stand", "sit": a verb whose only frame words after it are a particle
+            for action, frame in self.frames_of(head.value, learned):
+                rest = frame.said_items[1:]
+                if len(rest) == 1 and rest[0] in self.particles and len(action.roles) == 1:
+                    return Compound(action.name, (actor,))
         manner = _manner(items)
         if manner:                  # "nod your head", "bow down": how an action without arguments is done
             for action, frame in self.frames_of(head.value, learned):
