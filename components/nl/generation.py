@@ -541,6 +541,7 @@ REFUSALS = {
     "ScriptError": "that would not be a script I could carry out",
     "StoreError": "my action database would not take it",
     "MessageError": "I could not make sense of the request",
+    "MalformedTogether": "steps done at the same time must be two or more, each by a different robot",
 }
 """A refused change's error kind as a reason a person understands (the kernel's message is for programmers)."""
 
@@ -633,14 +634,17 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
         inner = _reason(v, r.args[1], step) if len(r.args) > 1 else None
         if step == goal and inner:          # the goal itself failed: its reason, not "I cannot" twice
             return inner
-        return f"I cannot {v.vp(step)}" + (f": {inner}" if inner else "")
+        actor = v.actor(step)
+        who = "I" if actor is None or actor == v.me else v.np(actor, "subject")
+        return f"{who} cannot {v.vp(step)}" + (f": {inner}" if inner else "")
     if is_negation(r) and type(r.args[0]) is Compound:
         f = r.args[0]
         if f.functor == "knowHow" and len(f.args) == 2:
             return f"I do not know how to {_bare(v, f.args[1])}"
         if f.functor == "capable" and len(f.args) == 2:
-            if f.args[1] == goal and f.args[0] == v.me:     # the step explained: its body cannot
-                return "my body has no way to do that"
+            if f.args[1] == goal:                           # the step explained: its body cannot
+                owner = "my" if f.args[0] == v.me else f"{v.np(f.args[0], 'subject')}'s"
+                return f"{owner} body has no way to do that"
             who = v.np(f.args[0], "subject")
             be = "am" if who == "I" else ("are" if who == "you" else "is")
             step = f.args[1]
