@@ -178,6 +178,16 @@ class Matcher:
         raise NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}' in '{phrase}'.", bad.text, bad.pos,
                                  suggestion)
 
+    def reach(self, toks: list[Tok], learned: Learned | None = None) -> int:
+        """How many of the items after the verb its best frame reads before it stops (all of them when
+        one fits): 0 when no action of the verb fits even how the phrase begins."""
+        items = items_with_towards(toks[1:])
+        best = 0
+        for _, frame in self.frames_of(toks[0].value, learned):
+            binding, depth = _match_frame(frame, items, False)
+            best = max(best, len(items) if binding is not None else depth)
+        return best
+
     def generic(self, tok: Tok, actor: Term, text: str, learned: Learned | None) -> Compound:
         """'do action 0 with the ball and andy': every argument is said, none is implied."""
         if learned and tok.value in learned.actions and not tok.args:

@@ -360,7 +360,14 @@ class _Reading(Interpreter):
         tree = self.trees(node)[0]
         said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
         if tree.data == "ins" and not said_how and (self.ctx.differences is None or self.sub(tree, "seq") is None):
-            return self.step(next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused")))
+            step = next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused"))
+            try:
+                return self.step(step)
+            except NotUnderstoodError:
+                goal = self.other_sense(step) if self.sub(tree, "seq") is None else None
+                if goal is None:
+                    raise
+                return goal
         if self.ctx.differences is not None:
             new, base = self.ctx.differences
             seq = self.sub(tree, "seq")
@@ -370,6 +377,28 @@ class _Reading(Interpreter):
             return self.instr(new, tree, loc, base=None, where=base)
         raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; which "
                         f"action do you mean? Say 'when you ...'.")
+
+    def other_sense(self, step: Tree) -> Compound | None:
+        """A known verb said the way none of its actions is, from its first word on ("turn right", when
+        "turn" is only said of tipping a thing over): an action the robot does not know, as for a verb
+        never heard. None when some action of the verb reads part of it (a real mistake, said as such) or
+        when the new action would take the name of one the robot has."""
+        if step.data != "step_self":
+            return None
+        toks = self.vp_toks(self.trees(step)[0])
+        if toks[0].type != "VERB" or len(toks) < 2 or \
+                any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") for t in toks[1:]):
+            return None
+        if self.u.matcher.reach(toks, self.ctx.learned) > 0:
+            return None
+        try:
+            action, goal = self.new_action(toks)
+        except NotUnderstoodError:
+            return None
+        if action.name in self.u.lexicon.actions or action.name in self.ctx.learned.actions:
+            return None
+        self.guessed.append(action)
+        return goal
 
     # teaching over several turns, and questions about what the robot knows ---------------------------
 
