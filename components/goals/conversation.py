@@ -201,6 +201,10 @@ class Conversation:
         diffs = self.sessions.current_differences(rec.speaker)
         if diffs is not None and self._is_difference(goal, diffs):
             return self._difference(goal, rec, diffs)
+        if len(goal.args) == 4 and type(goal.args[0]) is Compound:     # "X is like Y, but ..."
+            known = self._known_already(goal, goal.args[0])
+            if known is not None:
+                return known
         return self._change(goal, rec, "modify", {"predicate": str(goal)}, goal.args[0].functor
                             if goal.args and type(goal.args[0]) is Compound else None)
 
@@ -279,6 +283,9 @@ class Conversation:
         _, new, base = self._args(goal, (3,))
         if type(new) is not Compound or type(base) is not Compound:
             raise MessageError(f"likeAction needs two actions, found {goal}")
+        known = self._known_already(goal, new)
+        if known is not None:
+            return known
         try:                                    # the base must be known, and the new side fit it
             self._call(V.MODIFIER, "like", {"target": str(new), "base": str(base), "dry_run": True}, timeout=30.0)
         except MinidiarcError as e:
@@ -286,6 +293,19 @@ class Conversation:
         self.sessions.open_differences(rec.speaker, Differences(new, base, rec.meta()))
         return V.Status.SUCCEEDED, V.asked(Compound("differences", (new,))), {"differences": "asked",
                                                                               "goal": str(new)}
+
+    def _known_already(self, goal: Compound, new: Compound):
+        """The refusal of "X is like Y" when X is already a skill ("give me the fork" is handing it over):
+        making it again from Y would replace it unasked; None when X is new."""
+        try:
+            found = self._call(V.ACTIONDB, "lookup", {"name": new.functor})
+        except MinidiarcError:
+            return None                  # the change itself will meet the trouble and say it
+        if not found.get("found"):
+            return None
+        return V.Status.FAILED, V.cannot(goal, V.rejected("AlreadyKnownError")), {
+            "error": "AlreadyKnownError", "name": new.functor,
+            "message": f"{new.functor} is already known; change it instead of making it again"}
 
     def _difference(self, goal: Compound, rec: "Goal", diffs: Differences):
         changes = [str(c) for c in diffs.changes + [goal]]

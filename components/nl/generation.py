@@ -563,6 +563,11 @@ def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
         said = _no_match(v, goal, details)
         if said is not None:
             return said
+    if kind == "AlreadyKnownError":
+        new = goal.args[1] if goal.functor == V.LIKE and len(goal.args) > 1 else goal.args[0]
+        if type(new) is Compound:
+            return (f"Sorry, I already know how to {v.vp(new)}, so I will not make it again from another action. "
+                    f"To change it, say 'when you {_person_vp(v, new)}, ...'.")
     if kind == "ModificationError":
         return f"Sorry, I cannot {_request(v, goal)}: it would change one of my basic actions."
     if kind in ("StoreError", "NotFoundError"):
