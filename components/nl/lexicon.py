@@ -246,6 +246,18 @@ def shipped_lexicon() -> Lexicon:
     return Lexicon(yaml.load(text, Loader=_Loader))
 
 
+_SOMEONE = {"agent": "someone", "object": "something"}
+
+
+def bare_of(items) -> str:
+    """An action named without its arguments, from a frame's items: its words, with "someone" or
+    "something" for the noun phrases among them and the one its last word asks for, when that is not the
+    verb ("dance with someone", "put something into something"; "serve" alone)."""
+    last = max((k for k, i in enumerate(items) if isinstance(i, str)), default=0)
+    return " ".join(i if isinstance(i, str) else _SOMEONE.get(i.type, "something")
+                    for k, i in enumerate(items) if isinstance(i, str) or (last > 0 and 0 < k <= last + 1))
+
+
 def phrasing_entry(name: str, params: list[tuple[str, str]], say) -> dict | None:
     """A script's ``say`` frames (``offer {act2} {obj}``, slots naming its parameters) as a lexicon entry: the
     first parameter is the implied actor when it is an agent no frame names. None without frames."""
@@ -256,8 +268,10 @@ def phrasing_entry(name: str, params: list[tuple[str, str]], say) -> dict | None
     frames = [str(f) for f in say]
     if params and params[0][1] == "agent" and not any("{" + names[0] + "}" in f.split() for f in frames):
         roles[0] = "actor"
-    return {"params": roles, "types": [t for _, t in params], "frames": frames,
-            "bare": " ".join(w for w in frames[0].split() if not w.startswith("{"))}
+    types = dict(params)
+    items = [Slot(w[1:-1], types.get(w[1:-1], "thing")) if w.startswith("{") and w.endswith("}") else w
+             for w in frames[0].split() if w not in ("a", "an", "the")]
+    return {"params": roles, "types": [t for _, t in params], "frames": frames, "bare": bare_of(items)}
 
 
 def action_entry(action: "Action") -> dict:

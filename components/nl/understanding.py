@@ -33,8 +33,8 @@ from minidiarc.agent.vocabulary import SELF
 
 from . import hints
 from .frames import Matcher, items_with_towards, said
-from .lexicon import (Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon,
-                      words_name)
+from .lexicon import (Action, Frame, Learned, Lexicon, Slot, bare_of, name_words, normalise_phrase,
+                      shipped_lexicon, words_name)
 from .tokens import AUX_WORDS, NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
@@ -602,7 +602,7 @@ class _Reading(Interpreter):
         frame = Frame(name, tuple(items), 0)
         types = tuple(s.type if isinstance(s, Slot) else "agent" for s in
                       [Slot("actor", "agent")] + [i for i in items if isinstance(i, Slot)])
-        return Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))), \
+        return Action(name, tuple(roles), types, (frame,), bare_of(items)), \
             Compound(name, tuple(args))
     # modifying steps ------------------------------------------------------------------------------
 
@@ -795,7 +795,7 @@ class _Reading(Interpreter):
         if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
             raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.")
         frame = Frame(name, tuple(items), 0)
-        self.learned.append(Action(name, roles, types, (frame,), " ".join(words)))
+        self.learned.append(Action(name, roles, types, (frame,), bare_of(items)))
         return Compound(name, base.args)
 
     def action_of(self, goal: Compound) -> Action | None:
