@@ -182,6 +182,23 @@ def test_a_lesson_records_the_orders_that_succeed_and_teaches_them_at_its_end(bu
     assert submit(bus, "endLearning(self,fetch(self,knife))").reason == P("notLearning")
 
 
+def test_done_with_nothing_open_changes_nothing_and_says_so(bus, parts):
+    before = ask(bus, "actiondb", "lookup", {"name": "pass"}).body["version"]
+    r = submit(bus, "done(self)")
+    assert r.ok and r.reply["open"] is None and "name" not in r.reply
+    assert ask(bus, "actiondb", "lookup", {"name": "pass"}).body["version"] == before
+
+
+def test_a_skill_already_known_is_not_made_again_like_another(bus, parts):
+    before = ask(bus, "actiondb", "lookup", {"name": "handOver"}).body["script"]
+    bare = submit(bus, "likeAction(self,handOver(self,brad,fork),pass(self,brad,fork))")
+    assert bare.status == "failed" and bare.reason == P("rejected(AlreadyKnownError)")
+    assert "session" not in bare.reply                                     # no differences asked for
+    said = submit(bus, "modifyAction(handOver(self,brad,fork),pass(self,brad,fork),remove(releaseObj(self,fork)),step())")
+    assert said.status == "failed" and said.reply["error"] == "AlreadyKnownError"
+    assert ask(bus, "actiondb", "lookup", {"name": "handOver"}).body["script"] == before
+
+
 def test_the_differences_are_checked_one_by_one_and_stored_at_once(bus, parts):
     asked = submit(bus, "likeAction(self,offer(self,brad,mug),pass(self,brad,mug))")
     assert asked.ok and asked.justification == P("asked(differences(offer(self,brad,mug)))")

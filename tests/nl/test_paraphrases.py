@@ -1,0 +1,138 @@
+"""The word classes and frames that let a person say a thing their own way (issue: held-out dialogues and
+utterances nobody has seen): teaching openers read from their parts, quantifiers before a noun, contractions
+typed without an apostrophe, verbs never heard, a body part or particle said with an action that takes no
+arguments, a known verb in a sense the robot has no action for, and the bare name of a new action."""
+
+import pytest
+
+from minidiarc.agent.errors import NotUnderstoodError
+from minidiarc.agent.terms import parse_term
+from minidiarc.components.nl import DialogueContext
+from minidiarc.components.nl.lexicon import Slot, bare_of, phrasing_entry
+from minidiarc.components.nl.tokens import words_of
+
+P = parse_term
+
+
+def understood(understander, text, ctx=None, speaker="brad"):
+    return understander.understand(text, speaker, ctx if ctx is not None else DialogueContext())
+
+
+@pytest.mark.parametrize("who", ["I will", "I'm going to", "let me", "I'd like to", "we are going to", "I need to"])
+@pytest.mark.parametrize("how", ["teach you how to", "teach you to", "show you how to"])
+def test_a_lesson_opens_however_the_opener_is_put_together(understander, who, how):
+    assert understood(understander, f"{who} {how} bow.") == P("beginLearning(self,bow(self))")
+
+
+@pytest.mark.parametrize("text", ["I want you to learn to wave.", "Here is how you wave.", "You will learn how to wave.",
+                                  "I am teaching you to wave."])
+def test_other_openers_name_the_action_taught(understander, text):
+    assert understood(understander, text) == P("beginLearning(self,wave(self))")
+
+
+def test_a_teaching_opener_without_an_action_is_still_refused(understander):
+    with pytest.raises(NotUnderstoodError, match="stops too early"):
+        understood(understander, "I will teach you")
+
+
+@pytest.mark.parametrize("text", ["lower both arms", "lower both of your arms", "lower all of your arms",
+                                  "lower each of your arms"])
+def test_quantifiers_before_a_noun_are_fillers(understander, text):
+    assert understood(understander, text) == P("lower(self,arms)")
+
+
+def test_a_quantifier_does_not_hide_a_group_or_a_fixed_phrase(understander):
+    assert understood(understander, "put all the cutlery on the table") == P("placeOn(self,cutlery,table)")
+    assert understood(understander, "at the same time, raise your arms and shafer raise your arms") == \
+        P("together(raise(self,arms),raise(shafer,arms))")
+
+
+def test_contractions_typed_without_an_apostrophe_open():
+    assert [w for w, _ in words_of("thats it, dont drop it, im done")] == \
+        ["that", "is", "it", ",", "do", "not", "drop", "it", ",", "i", "am", "done"]
+    assert [w for w, _ in words_of("that's it")] == [w for w, _ in words_of("thats it")]
+
+
+def test_a_contraction_without_apostrophe_reads_like_the_one_with(understander):
+    assert understood(understander, "Okay thats it") == P("done(self)")
+    assert understood(understander, "when you pass me the knife dont release it") == \
+        understood(understander, "when you pass me the knife don't release it") == \
+        P("modifyAction(pass(self,brad,knife),remove(releaseObj(self,knife)),step())")
+    ctx = DialogueContext()
+    understood(understander, "I will teach you how to nod", ctx)
+    assert understood(understander, "thats how you nod", ctx) == P("endLearning(self,nod(self))")
+
+
+def test_a_verb_never_heard_is_an_action_not_known(understander):
+    ctx = DialogueContext()
+    assert understood(understander, "walk forward", ctx) == P("walk(self,forward)")
+    assert understood(understander, "wave to andy", ctx) == P("waveTo(self,andy)")
+    assert "walk" in ctx.guesses and ctx.guesses["walk"].bare == "walk"
+
+
+def test_a_slip_of_a_known_word_is_refused_with_what_was_meant(understander):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, "rasie your arms")
+    assert e.value.suggestion == "raise" and "the word 'rasie'" in str(e.value)
+
+
+def test_an_action_without_arguments_said_with_the_body_part_it_moves(understander):
+    ctx = DialogueContext()
+    understood(understander, "I will teach you how to nod", ctx)
+    understood(understander, "that is how you nod", ctx)
+    for text in ("nod your head", "nod your head down", "nod"):
+        assert understood(understander, text, ctx) == P("nod(self)"), text
+    assert understood(understander, "squat down") == P("squat(self)")
+    assert understood(understander, "raise your head") == P("raise(self,head)")     # its own argument
+
+
+def test_a_body_part_is_no_manner_of_an_action_with_arguments(understander):
+    with pytest.raises(NotUnderstoodError):
+        understood(understander, "pass your head")
+    with pytest.raises(NotUnderstoodError):
+        understood(understander, "squat your head your arms")
+
+
+@pytest.mark.parametrize("text", ["stand", "could you please stand", "please stand"])
+def test_a_verb_whose_particle_goes_unsaid(understander, text):
+    assert understood(understander, text) == P("standUp(self)")
+
+
+def test_only_a_particle_goes_unsaid(understander):
+    with pytest.raises(NotUnderstoodError, match="missing"):
+        understood(understander, "look")                 # "look for": no direction word
+    with pytest.raises(NotUnderstoodError, match="missing"):
+        understood(understander, "pass the knife")
+
+
+def test_a_known_verb_in_a_sense_the_robot_has_no_action_for(understander):
+    ctx = DialogueContext()
+    assert understood(understander, "turn right", ctx) == P("turn(self,right)")
+    assert understood(understander, "move left", ctx) == P("move(self,left)")
+    assert understood(understander, "turn the cup over above the plate") == P("tipInto(self,cup,plate)")
+
+
+def test_a_known_verb_read_part_way_is_a_mistake_not_a_new_action(understander):
+    with pytest.raises(NotUnderstoodError, match="'knife' in 'raise the knife'"):
+        understood(understander, "raise the knife")     # raise would take another action's name
+    with pytest.raises(NotUnderstoodError, match="'andy' in 'pick up andy'"):
+        understood(understander, "pick up andy")
+    with pytest.raises(NotUnderstoodError):
+        understood(understander, "first turn right")     # only a plain order is read so
+
+
+@pytest.mark.parametrize("text", ["What did I just teach you?", "what have you learned", "What did you learn?"])
+def test_asking_what_was_taught_last(understander, text):
+    assert understood(understander, text) == P("whatChanged(self)")
+
+
+def test_the_bare_name_of_a_new_action_keeps_a_word_for_what_it_asks_for(understander):
+    ctx = DialogueContext()
+    understood(understander, "I will teach you how to dance with shafer", ctx)
+    understood(understander, "I will teach you how to serve me the plate", ctx)
+    understood(understander, "I will teach you how to put the cup into the bin", ctx)
+    bare = {name: a.bare for name, a in ctx.learned.actions.items()}
+    assert bare == {"dance": "dance with someone", "serve": "serve", "put": "put something into something"}
+    assert bare_of(["walk", "to", Slot("object", "object")]) == "walk to something"
+    assert phrasing_entry("dance", [("a1", "agent"), ("a2", "agent")], ["dance with {a2}"])["bare"] == \
+        "dance with someone"
