@@ -194,7 +194,8 @@ def test_a_skill_already_known_is_not_made_again_like_another(bus, parts):
     bare = submit(bus, "likeAction(self,handOver(self,brad,fork),pass(self,brad,fork))")
     assert bare.status == "failed" and bare.reason == P("rejected(AlreadyKnownError)")
     assert "session" not in bare.reply                                     # no differences asked for
-    said = submit(bus, "modifyAction(handOver(self,brad,fork),pass(self,brad,fork),remove(releaseObj(self,fork)),step())")
+    said = submit(bus, "modifyAction(handOver(self,brad,fork),pass(self,brad,fork),"
+                       "remove(releaseObj(self,fork)),step())")
     assert said.status == "failed" and said.reply["error"] == "AlreadyKnownError"
     assert ask(bus, "actiondb", "lookup", {"name": "handOver"}).body["script"] == before
 

@@ -24,8 +24,8 @@ def test_a_lesson_opens_however_the_opener_is_put_together(understander, who, ho
     assert understood(understander, f"{who} {how} bow.") == P("beginLearning(self,bow(self))")
 
 
-@pytest.mark.parametrize("text", ["I want you to learn to wave.", "Here is how you wave.", "You will learn how to wave.",
-                                  "I am teaching you to wave."])
+@pytest.mark.parametrize("text", ["I want you to learn to wave.", "Here is how you wave.",
+                                  "You will learn how to wave.", "I am teaching you to wave."])
 def test_other_openers_name_the_action_taught(understander, text):
     assert understood(understander, text) == P("beginLearning(self,wave(self))")
 
