@@ -91,7 +91,8 @@ _kw("END_LOC", "at end", "finally", "last", "lastly", "in end", "at last", "afte
 _kw("DESCRIBE", "describe how to", "describe how you", "explain how to", "explain how you", "tell me how to",
     "tell me how you", "show me how to", "show me how you", "how do you", "how would you", "how to",
     "how can you", "how will you", "describe", "explain", "what do you do to", "what steps do you take to",
-    "what are steps to", "what are steps of")
+    "what are steps to", "what are steps of", "explain what you do to", "tell me what you do to",
+    "describe what you do to", "what do you do when you")
 _kw("CONDKIND", "pre condition", "precondition", "pre conditions", "preconditions", "requirement",
     "condition before", value="pre")
 _kw("CONDKIND", "operating condition", "operating conditions", "condition while", "overall condition",
@@ -120,7 +121,7 @@ _kw("TEACH", "learn how to", "learn to", "here is how to", "here is how you", "y
     "time to learn how to", "let us learn how to", "now learn how to", "i am teaching you how to",
     "i am teaching you to", "i am showing you how to", "i will explain how to", "i will explain to you how to")
 _kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", "and is how you", "and is how to",
-    "is how you do", "now you know how to", "is how you can", "are steps to", "are steps of", "were steps to",
+    "is how you do", "now you know how to", "you know how to", "you now know how to", "is how you can", "are steps to", "are steps of", "were steps to",
     "was how to", "was how you")
 _kw("KNOWHOW", "do you know how to", "do you know how", "can you", "are you able to", "do you know to",
     "are you capable of", "is it possible for you to", "do you understand how to", "do you remember how to")
@@ -151,6 +152,9 @@ AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would"
 _OBJ_PRONOUNS = frozenset(("it", "them", "object", "thing", "one", "objects", "things"))
 _SPEAKER = frozenset(("me", "i", "myself"))
 _THIRD = frozenset(("him", "her"))
+_REQUESTS = frozenset(("DESCRIBE", "FORGET", "UNDO_TO", "USE_OLD", "REMOVE", "REPLACE", "INSERT", "WHEN", "CAUSE",
+                       "MAKE_SURE", "START_LOC", "END_LOC", "AT_ONCE", "TEACH"))
+"""What may follow "can you" in a request that is no question of know-how ("can you describe how to ...")."""
 _WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
 """What "with" may follow inside a verb phrase when a person or robot comes after it ("dance with shafer")."""
 
@@ -403,7 +407,7 @@ class Tokenizer:
             # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")
             if t.type in ("VERB", "VING") and t.value == "do":
                 verbs = i
-                while i < n and toks[i].type == "VERB":
+                while i < n and toks[i].type == "VERB" and (i == verbs or self._do_prefix(toks[verbs:i + 1])):
                     v = toks[i]
                     out.append(Tok("WORD", v.text, v.text, v.pos, end=v.end))
                     i += 1
@@ -440,6 +444,9 @@ class Tokenizer:
                     last = args[-1] if args else name_toks[-1]
                     out.append(Tok("GENERICING" if t.type == "VING" else "GENERIC", name,
                                    f"{t.text} {said}", t.pos, t.form, tuple(args), last.end, want))
+        # "can you describe how to ...", "can you have andy ...": a polite request, not a question
+        if len(out) > 1 and out[0].type == "KNOWHOW" and out[0].value == "can you" and out[1].type in _REQUESTS:
+            out = out[1:]
         # commas: none at the ends, no doubles
         cleaned: list[Tok] = []
         for t in out:
@@ -453,6 +460,13 @@ class Tokenizer:
                 and cleaned[-2].value == "for" and cleaned[-3].type in NP_TYPES:
             cleaned = cleaned[:-2]
         return cleaned
+
+    def _do_prefix(self, words: list[Tok]) -> bool:
+        """Whether "do" and ``words`` begin a frame said with "do" ("do a squat"): a verb after them that
+        does not ("when you do a squat lower your arms") is the next step's."""
+        said = tuple(w.text for w in words)
+        return any(f.items[:1] == ("do",) and f.literals[1:1 + len(said)] == said
+                   for a in self.lexicon.actions.values() for f in a.frames)
 
     def _groups(self, toks: list[Tok]) -> list[Tok]:
         """Different objects said together ("the fork and the knife", "the knife, the fork and the spoon")

@@ -136,3 +136,35 @@ def test_the_bare_name_of_a_new_action_keeps_a_word_for_what_it_asks_for(underst
     assert bare_of(["walk", "to", Slot("object", "object")]) == "walk to something"
     assert phrasing_entry("dance", [("a1", "agent"), ("a2", "agent")], ["dance with {a2}"])["bare"] == \
         "dance with someone"
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("can you describe how to do a squat", "describeAction(self,squat(self))"),
+    ("can you forget how to do a squat", "forgetAction(self,squat)"),
+    ("can you have andy pick up the ball", "pickUp(andy,ball)"),
+    ("can you do a squat", "knowsHow(self,squat(self))"),            # a question of know-how still
+])
+def test_can_you_before_a_request_is_polite_not_a_question(understander, text, goal):
+    assert understood(understander, text) == P(goal)
+
+
+def test_the_words_after_do_are_the_name_only_while_a_frame_is_said(understander):
+    assert understood(understander, "when you do a squat lower your arms last") == \
+        P("modifyAction(squat(self),insert(lower(self,arms)),step())")
+    assert understood(understander, "do a squat") == P("squat(self)")
+    assert understood(understander, "do the jumping jack") == P("jumpingJack()")
+
+
+@pytest.mark.parametrize("text", ["now you know how to nod", "ok, now you know how to nod", "you now know how to nod"])
+def test_now_you_know_ends_a_lesson(understander, text):
+    ctx = DialogueContext()
+    understood(understander, "I will teach you how to nod", ctx)
+    assert understood(understander, text, ctx) == P("endLearning(self,nod(self))")
+
+
+@pytest.mark.parametrize("text, goal", [("great job", "thank(self)"), ("cheers", "thank(self)"),
+                                        ("you're done", "done(self)"), ("what happened?", "explainFailure(self)"),
+                                        ("list everything you can do", "listActions(self)"),
+                                        ("explain what you do to squat", "describeAction(self,squat(self))")])
+def test_more_ways_of_the_fixed_requests(understander, text, goal):
+    assert understood(understander, text) == P(goal)
