@@ -620,6 +620,19 @@ class _Reading(Interpreter):
         target = self.clause(trees[1])
         return self.instr(target, trees[0], None, base=None)
 
+    def modify_when_state(self, node: Tree) -> Compound:
+        """"when you hand me the knife, you must be holding it": a pre-condition of the step."""
+        trees = self.trees(node)
+        target = self.clause(trees[0])
+        said_state = trees[1]
+        if said_state.data == "state_must":
+            items = [c if isinstance(c, Tok) else c.children[0] for c in said_state.children[1:]]
+            f, mode = self.u.matcher.state(SELF, items, self.text)
+        else:
+            f, mode = self.state(self.trees(said_state)[0])
+        op = Remove(f) if mode == "unneeded" else Insert(f)
+        return Modification(target, op, ConditionLocation("pre")).to_term()
+
     def sub_clause(self, node: Tree) -> Tree:
         return self.trees(node)[0]
 

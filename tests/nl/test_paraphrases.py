@@ -168,3 +168,18 @@ def test_now_you_know_ends_a_lesson(understander, text):
                                         ("explain what you do to squat", "describeAction(self,squat(self))")])
 def test_more_ways_of_the_fixed_requests(understander, text, goal):
     assert understood(understander, text) == P(goal)
+
+
+@pytest.mark.parametrize("text", ["when you pass me the knife, make sure you are holding it",
+                                  "when you pass me the knife, you must be holding it",
+                                  "whenever you pass me the knife you have to be holding it"])
+def test_a_state_said_after_when_is_what_must_hold_first(understander, text):
+    assert understood(understander, text) == \
+        P("modifyAction(pass(self,brad,knife),insert(holding(self,knife)),pre-condition())")
+
+
+def test_an_order_after_when_is_still_a_step(understander):
+    assert understood(understander, "when you pass me the knife, you must locate me") == \
+        P("modifyAction(pass(self,brad,knife),insert(locate(self,brad)),step())")
+    assert understood(understander, "when you pass me the knife, make sure you locate me") == \
+        P("modifyAction(pass(self,brad,knife),insert(locate(self,brad)),step())")
