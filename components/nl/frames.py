@@ -62,6 +62,20 @@ def items_with_towards(items: list[Tok]) -> list[Tok]:
     return out
 
 
+def _unknown_name(bad: Tok, wanted: Slot, after: Tok | None, text: str, phrase: str) -> str:
+    """A word never heard where a noun phrase goes: a describing word before one the robot knows ("the red
+    cup"), or the name of a thing or person it does not know ("the bottle", "Tom")."""
+    word = text[bad.pos:bad.end] if 0 <= bad.pos < bad.end <= len(text) else bad.text
+    if after is not None and _fits(after, wanted.type):
+        known = ("the " if after.type in ("OBJ", "BODY") else "") + said([after], text)
+        return f"Sorry, I don't understand '{word}' in '{phrase}': I know {known}, but not what '{word}' says about it."
+    if wanted.type == "agent":
+        return f"Sorry, I don't know anyone called '{word}'."
+    if wanted.type == "object":
+        return f"Sorry, I don't know anything called '{word}'."
+    return f"Sorry, I don't understand '{word}' in '{phrase}'."
+
+
 def _manner(items: list[Tok]) -> bool:
     """Whether the items after a verb only say how its action is done: the body part it moves and a
     direction, each at most once ("your head", "down", "your head down")."""
@@ -175,8 +189,12 @@ class Matcher:
                 head.text, head.pos)
         bad = items[depth]
         suggestion = self.suggest(bad.text) if bad.type == "NEW" else None
-        raise NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}' in '{phrase}'.", bad.text, bad.pos,
-                                 suggestion)
+        said_items = frame.said_items
+        wanted = said_items[1 + depth] if 1 + depth < len(said_items) else None
+        reason = f"Sorry, I don't understand '{bad.text}' in '{phrase}'."
+        if bad.type == "NEW" and suggestion is None and isinstance(wanted, Slot):
+            reason = _unknown_name(bad, wanted, items[depth + 1] if depth + 1 < len(items) else None, text, phrase)
+        raise NotUnderstoodError(text, reason, bad.text, bad.pos, suggestion)
 
     def reach(self, toks: list[Tok], learned: Learned | None = None) -> int:
         """How many of the items after the verb its best frame reads before it stops (all of them when

@@ -183,3 +183,22 @@ def test_an_order_after_when_is_still_a_step(understander):
         P("modifyAction(pass(self,brad,knife),insert(locate(self,brad)),step())")
     assert understood(understander, "when you pass me the knife, make sure you locate me") == \
         P("modifyAction(pass(self,brad,knife),insert(locate(self,brad)),step())")
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("pass me the bottle", "Sorry, I don't know anything called 'bottle'."),
+    ("pass Tom the cup", "Sorry, I don't know anyone called 'Tom'."),
+    ("pass the cup to Tom", "Sorry, I don't know anyone called 'Tom'."),
+    ("pick up the red cup",
+     "Sorry, I don't understand 'red' in 'pick up the red cup': I know the cup, but not what 'red' says about it."),
+])
+def test_a_word_never_heard_where_a_thing_or_person_goes_is_said_as_such(understander, text, reason):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, text)
+    assert str(e.value) == reason
+
+
+def test_a_slip_where_a_thing_goes_is_still_offered_its_correction(understander):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, "pass me the knfe")
+    assert e.value.suggestion == "knife"
