@@ -42,7 +42,9 @@ actions:
   placeOn:
     params: [actor, object, destination]
     frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}",
-             "put {object} on top of {destination}", "place {object} on top of {destination}"]
+             "put {object} on top of {destination}", "place {object} on top of {destination}",
+             "set {object} on {destination}", "set {object} down on {destination}", "lay {object} on {destination}",
+             "move {object} onto {destination}", "put {object} onto {destination}", "place {object} onto {destination}"]
   moveObj:
     params: [actor, object, direction]
     frames: ["move {object} {direction}"]
@@ -92,14 +94,22 @@ actions:
     frames: ["put {object} left of {destination}", "put {object} to the left of {destination}",
              "put {object} on the left of {destination}", "place {object} left of {destination}",
              "place {object} to the left of {destination}", "place {object} on the left of {destination}",
-             "lay {object} left of {destination}", "lay {object} to the left of {destination}"]
+             "lay {object} left of {destination}", "lay {object} to the left of {destination}",
+             "put {object} on the left side of {destination}", "put {object} to the left side of {destination}",
+             "place {object} on the left side of {destination}", "place {object} to the left side of {destination}",
+             "move {object} to the left of {destination}", "move {object} to the left side of {destination}",
+             "set {object} to the left of {destination}", "set {object} left of {destination}"]
     bare: put things left of others
   placeRightOf:
     params: [actor, object, destination]
     frames: ["put {object} right of {destination}", "put {object} to the right of {destination}",
              "put {object} on the right of {destination}", "place {object} right of {destination}",
              "place {object} to the right of {destination}", "place {object} on the right of {destination}",
-             "lay {object} right of {destination}", "lay {object} to the right of {destination}"]
+             "lay {object} right of {destination}", "lay {object} to the right of {destination}",
+             "put {object} on the right side of {destination}", "put {object} to the right side of {destination}",
+             "place {object} on the right side of {destination}", "place {object} to the right side of {destination}",
+             "move {object} to the right of {destination}", "move {object} to the right side of {destination}",
+             "set {object} to the right of {destination}", "set {object} right of {destination}"]
     bare: put things right of others
   takeOff:
     params: [actor, object, destination]
@@ -170,8 +180,10 @@ functions:
 predicates:
   holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
   on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
-  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}"]}
-  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}"]}
+  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}",
+                                                  "on the left side of {1}", "to the left side of {1}"]}
+  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}",
+                                                  "on the right side of {1}", "to the right side of {1}"]}
   in: {args: [object, object], be: ["in {1}", "inside {1}"]}
   touching: {args: [thing, thing], be: ["touching {1}"], verb: ["touch {1}"]}
   see: {args: [agent, object], verb: ["see {1}"], be: ["seeing {1}"]}

@@ -62,6 +62,9 @@ def items_with_towards(items: list[Tok]) -> list[Tok]:
     return out
 
 
+_ARTICLES = frozenset(("a", "an", "the"))
+
+
 def _unknown_name(bad: Tok, wanted: Slot, after: Tok | None, text: str, phrase: str) -> str:
     """A word never heard where a noun phrase goes: a describing word before one the robot knows ("the red
     cup"), or the name of a thing or person it does not know ("the bottle", "Tom")."""
@@ -306,6 +309,8 @@ class Matcher:
                     return None, k
                 args[it] = term
                 k += 1
+            elif it in _ARTICLES:           # said, but dropped with the other determiners when heard
+                continue
             else:
                 if k >= len(rest):
                     return None, k

@@ -202,3 +202,24 @@ def test_a_slip_where_a_thing_goes_is_still_offered_its_correction(understander)
     with pytest.raises(NotUnderstoodError) as e:
         understood(understander, "pass me the knfe")
     assert e.value.suggestion == "knife"
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("is the fork to the left of the plate", "queryState(self,left_of(fork,plate))"),
+    ("is the knife on the right side of the plate", "queryState(self,right_of(knife,plate))"),
+    ("make sure the fork is to the left side of the plate", "left_of(fork,plate)"),
+])
+def test_a_state_said_with_its_article_is_heard(understander, text, goal):
+    assert understood(understander, text) == P(goal)
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("could you place the knife on the right side of the plate", "placeRightOf(self,knife,plate)"),
+    ("move the fork to the left of the plate", "placeLeftOf(self,fork,plate)"),
+    ("set the fork on the plate", "placeOn(self,fork,plate)"),
+    ("put the cup onto the plate", "placeOn(self,cup,plate)"),
+    ("move the fork left", "moveObj(self,fork,left)"),
+    ("set the table", "setTable(self)"),
+])
+def test_placing_said_with_other_verbs_and_sides(understander, text, goal):
+    assert understood(understander, text) == P(goal)
