@@ -76,3 +76,6 @@ turns:
   - say: "Do you know how to dance with shafer?"
     goal: "knowsHow(self,dance(self,shafer))"
     reply: "^Dempster: No, I do not know how to dance with Shafer\\.$"
+  - say: "Goodbye, Shafer."
+    goal: "greet(self,goodbye)"
+    reply: "^Shafer: Goodbye, Brad\\.$"

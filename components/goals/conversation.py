@@ -350,7 +350,8 @@ class Conversation:
         return self._named_change(goal, rec, "forget")
 
     def _greet(self, goal: Compound, rec: "Goal"):
-        return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name()})
+        farewell = goal.args[1:] == (Const("goodbye"),)          # greet(self,goodbye): taking leave
+        return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name(), "farewell": farewell})
 
     def _thank(self, goal: Compound, rec: "Goal"):
         return self._ok(goal, {"thanked": True})

@@ -831,6 +831,11 @@ def greeting(speaker: str, lexicon: Lexicon | None = None) -> str:
     return f"Hello, {who}." if who else "Hello."
 
 
+def farewell(speaker: str, lexicon: Lexicon | None = None) -> str:
+    who = _speaker_name(speaker, lexicon)
+    return f"Goodbye, {who}." if who else "Goodbye."
+
+
 def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
     return f"You are welcome, {who}." if who else "You are welcome."

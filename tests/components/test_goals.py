@@ -189,6 +189,11 @@ def test_done_with_nothing_open_changes_nothing_and_says_so(bus, parts):
     assert ask(bus, "actiondb", "lookup", {"name": "pass"}).body["version"] == before
 
 
+def test_taking_leave_is_answered_as_a_farewell(bus, parts):
+    assert submit(bus, "greet(self,goodbye)").reply["farewell"] is True
+    assert submit(bus, "greet(self)").reply["farewell"] is False
+
+
 def test_a_skill_already_known_is_not_made_again_like_another(bus, parts):
     before = ask(bus, "actiondb", "lookup", {"name": "handOver"}).body["script"]
     bare = submit(bus, "likeAction(self,handOver(self,brad,fork),pass(self,brad,fork))")

@@ -223,3 +223,8 @@ def test_a_state_said_with_its_article_is_heard(understander, text, goal):
 ])
 def test_placing_said_with_other_verbs_and_sides(understander, text, goal):
     assert understood(understander, text) == P(goal)
+
+
+@pytest.mark.parametrize("text", ["goodbye", "bye shafer", "see you later", "good night, dempster"])
+def test_taking_leave_is_a_greeting_of_its_own(understander, text):
+    assert understood(understander, text) == P("greet(self,goodbye)")
