@@ -76,6 +76,14 @@ turns:
   - say: "Do you know how to dance with shafer?"
     goal: "knowsHow(self,dance(self,shafer))"
     reply: "^Dempster: No, I do not know how to dance with Shafer\\.$"
+  - say: "Dempster, tell shafer to crouch."
+    goal: "crouch(shafer)"
+    reply: "^Dempster: Ok\\.$"
+    world: ["crouching(shafer)", "standing(dempster)"]
+  - say: "Ask shafer to stand up."
+    goal: "standUp(shafer)"
+    reply: "^Dempster: Ok\\.$"
+    world: ["standing(shafer)"]
   - say: "Goodbye, Shafer."
     goal: "greet(self,goodbye)"
     reply: "^Shafer: Goodbye, Brad\\.$"

@@ -155,6 +155,8 @@ _THIRD = frozenset(("him", "her"))
 _REQUESTS = frozenset(("DESCRIBE", "FORGET", "UNDO_TO", "USE_OLD", "REMOVE", "REPLACE", "INSERT", "WHEN", "CAUSE",
                        "MAKE_SURE", "START_LOC", "END_LOC", "AT_ONCE", "TEACH"))
 """What may follow "can you" in a request that is no question of know-how ("can you describe how to ...")."""
+_RELAY = frozenset(("tell", "ask", "get"))
+"""Verbs that pass a request on to someone: "tell shafer to stand up" is having shafer stand up."""
 _WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
 """What "with" may follow inside a verb phrase when a person or robot comes after it ("dance with shafer")."""
 
@@ -402,6 +404,12 @@ class Tokenizer:
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
+            # "tell andy to pick up the ball", "ask shafer to stand up": the same, said as a request to pass on
+            if t.text in _RELAY and nxt is not None and nxt.type == "AGENT" and nxt.form != "speaker" and i + 3 < n \
+                    and toks[i + 2].type == "TO" and toks[i + 3].type == "VERB":
+                out.extend((Tok("CAUSE", "have", t.text, t.pos, end=t.end), nxt))
+                i += 3
+                continue
             out.append(t)
             i += 1
             # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")

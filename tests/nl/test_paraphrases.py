@@ -228,3 +228,11 @@ def test_placing_said_with_other_verbs_and_sides(understander, text, goal):
 @pytest.mark.parametrize("text", ["goodbye", "bye shafer", "see you later", "good night, dempster"])
 def test_taking_leave_is_a_greeting_of_its_own(understander, text):
     assert understood(understander, text) == P("greet(self,goodbye)")
+
+
+@pytest.mark.parametrize("text, goal", [("tell andy to pick up the ball", "pickUp(andy,ball)"),
+                                        ("ask shafer to stand up", "standUp(shafer)"),
+                                        ("get andy to hand me the knife", "handOver(andy,brad,knife)"),
+                                        ("tell me how to do a squat", "describeAction(self,squat(self))")])
+def test_a_request_passed_on_is_the_others_step(understander, text, goal):
+    assert understood(understander, text) == P(goal)
