@@ -151,8 +151,13 @@ class Matcher:
             return self.generic(head, actor, text, learned)
         items = items_with_towards(toks[1:])
         best = (-1, None)
-        for action, frame in self.frames_of(head.value, learned):
-            binding, depth = _match_frame(frame, items, missing_ok)
+        # a frame said in full before one with arguments left out ("how do you set the table": the table
+        # is set, not put on something unsaid)
+        tries = [(a, f, False) for a, f in self.frames_of(head.value, learned)]
+        if missing_ok:
+            tries += [(a, f, True) for a, f, _ in tries]
+        for action, frame, missing in tries:
+            binding, depth = _match_frame(frame, items, missing)
             if binding is not None:
                 args = []
                 for role in action.roles:

@@ -236,3 +236,8 @@ def test_taking_leave_is_a_greeting_of_its_own(understander, text):
                                         ("tell me how to do a squat", "describeAction(self,squat(self))")])
 def test_a_request_passed_on_is_the_others_step(understander, text, goal):
     assert understood(understander, text) == P(goal)
+
+
+def test_an_action_said_in_full_is_described_before_one_with_arguments_unsaid(understander):
+    assert understood(understander, "how do you set the table?") == P("describeAction(self,setTable(self))")
+    assert understood(understander, "how do you pick up") == P("describeAction(self,pickUp(self,?object))")
