@@ -350,8 +350,10 @@ class Conversation:
         return self._named_change(goal, rec, "forget")
 
     def _greet(self, goal: Compound, rec: "Goal"):
-        farewell = goal.args[1:] == (Const("goodbye"),)          # greet(self,goodbye): taking leave
-        return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name(), "farewell": farewell})
+        kind = goal.args[1] if len(goal.args) > 1 and type(goal.args[1]) is Const else None
+        return self._ok(goal, {"greeting": True, "robot": self.manager.agent_name(),
+                               "farewell": kind == Const("goodbye"),       # greet(self,goodbye): taking leave
+                               "social": kind.name if kind is not None else "hello"})
 
     def _thank(self, goal: Compound, rec: "Goal"):
         return self._ok(goal, {"thanked": True})

@@ -32,9 +32,9 @@ from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
-from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain, farewell,
-                         greeting, keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, plain_message, said_plan, you_are_welcome)
+from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain,
+                         keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
+                         offer, plain_message, said_plan, social, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .understanding import DialogueContext, Understander
@@ -298,7 +298,7 @@ class Language(Component):
         if kind == V.FORGET:
             return f"Ok. {said_restore(reply, lex)}"
         if kind == V.GREET:
-            return farewell(speaker, lex) if reply.get("farewell") else greeting(speaker, lex)
+            return social(reply.get("social") or "hello", speaker, lex)
         if kind == V.THANK:
             return you_are_welcome(speaker, lex)
         if kind == V.DESCRIBE:

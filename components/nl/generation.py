@@ -826,14 +826,14 @@ def _speaker_name(speaker: str, lexicon: Lexicon | None) -> str:
     return cap(words)
 
 
-def greeting(speaker: str, lexicon: Lexicon | None = None) -> str:
-    who = _speaker_name(speaker, lexicon)
-    return f"Hello, {who}." if who else "Hello."
+_SOCIAL = {"hello": "Hello{who}.", "goodbye": "Goodbye{who}.", "apology": "That is all right{who}.",
+           "meeting": "Nice to meet you too{who}.", "wellbeing": "I am fine, thank you{who}."}
+"""The answers to the social formulas (greet(self,KIND)): a hello, taking leave, an apology, ..."""
 
 
-def farewell(speaker: str, lexicon: Lexicon | None = None) -> str:
+def social(kind: str, speaker: str, lexicon: Lexicon | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
-    return f"Goodbye, {who}." if who else "Goodbye."
+    return _SOCIAL.get(kind, _SOCIAL["hello"]).format(who=f", {who}" if who else "")
 
 
 def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:

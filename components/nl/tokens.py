@@ -108,7 +108,7 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
     "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
     "use original version of", "use original way of", "go back to old way to", "use old way for",
     "go back to old", "use old", "use original")
-_TEACHERS = ("i will", "i will now", "i am going to", "i am gonna", "i want to", "i would like to", "let me",
+_TEACHERS = ("", "i will", "i will now", "i am going to", "i am gonna", "i want to", "i would like to", "let me",
              "i can", "i shall", "i need to", "we will", "we are going to", "let us", "i will try to",
              "i am about to", "i could")
 """How a person says they are about to teach ("I'm going to", "let me"): with a teaching verb and a way to
@@ -142,7 +142,7 @@ KEYWORD_WORDS = frozenset(w for p in _KEYWORDS for w in p.split())
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
-                  "next", "after that", "and then", "then", "now", "and", "and now")
+                  "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
 AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",

@@ -172,8 +172,9 @@ class Understander:
                 return None
         elif first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
             return None
-        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") for t in toks[1:]):
-            return None
+        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") or
+               (t.type == "WORD" and t.value in AUX_WORDS) for t in toks[1:]):
+            return None                      # an order has no auxiliary: "my name is brad" is none
         if len([t for t in toks if t.type == "WORD"]) > 3:
             return None
         try:
@@ -192,6 +193,11 @@ class Understander:
             social = self.lexicon.phrases.get(normalise_phrase(" ".join(said[:-1])))
             if social is not None and social.functor in (V.GREET, V.THANK):
                 return social
+        whole = [w for w in said if w != ","]
+        if len(whole) <= self._longest_phrase:        # "let us stop" is a phrase before "let us" is a filler
+            fixed = self.lexicon.phrases.get(normalise_phrase(" ".join(whole)))
+            if fixed is not None:
+                return fixed
         words = [w for w, _, _ in self.tokenizer.strip_fillers([s for s in spans if s[0] != "please"])
                  if w != ","]
         if len(words) > self._longest_phrase:
@@ -387,7 +393,8 @@ class _Reading(Interpreter):
             return None
         toks = self.vp_toks(self.trees(step)[0])
         if toks[0].type != "VERB" or len(toks) < 2 or \
-                any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") for t in toks[1:]):
+                any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") or
+                    (t.type == "WORD" and t.value in AUX_WORDS) for t in toks[1:]):
             return None
         if self.u.matcher.reach(toks, self.ctx.learned) > 0:
             return None

@@ -241,3 +241,22 @@ def test_a_request_passed_on_is_the_others_step(understander, text, goal):
 def test_an_action_said_in_full_is_described_before_one_with_arguments_unsaid(understander):
     assert understood(understander, "how do you set the table?") == P("describeAction(self,setTable(self))")
     assert understood(understander, "how do you pick up") == P("describeAction(self,pickUp(self,?object))")
+
+
+@pytest.mark.parametrize("text, goal", [("sorry", "greet(self,apology)"), ("sorry dempster", "greet(self,apology)"),
+                                        ("nice to meet you", "greet(self,meeting)"),
+                                        ("how are you?", "greet(self,wellbeing)")])
+def test_the_social_formulas_are_greetings_of_their_kind(understander, text, goal):
+    assert understood(understander, text) == P(goal)
+
+
+def test_a_sentence_with_an_auxiliary_is_no_order_of_an_unknown_action(understander):
+    with pytest.raises(NotUnderstoodError, match="the word 'name'"):
+        understood(understander, "my name is brad")
+
+
+@pytest.mark.parametrize("text, goal", [("let's dance", "dance(self)"), ("let us do a squat", "squat(self)"),
+                                        ("let us stop", "stopLearning(self)"),       # the fixed phrase first
+                                        ("let go of the knife", "releaseObj(self,knife)")])
+def test_let_us_suggests_doing_it(understander, text, goal):
+    assert understood(understander, text) == P(goal)
