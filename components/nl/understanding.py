@@ -172,9 +172,8 @@ class Understander:
                 return None
         elif first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
             return None
-        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") or
-               (t.type == "WORD" and t.value in AUX_WORDS) for t in toks[1:]):
-            return None                      # an order has no auxiliary: "my name is brad" is none
+        if not _order_items(toks[1:]):
+            return None
         if len([t for t in toks if t.type == "WORD"]) > 3:
             return None
         try:
@@ -246,6 +245,13 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     if len(reason) > MAX_REASON:
         reason = reason[:MAX_REASON - 4] + " ..."
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
+
+
+def _order_items(toks: list[Tok]) -> bool:
+    """Whether the words after an unknown verb can be an order's: noun phrases and plain words, no
+    auxiliary ("walk to the table"; "my name is brad" is no order)."""
+    return all(t.type in NP_TYPES or t.type in ("TOWARD", "TO") or (t.type == "WORD" and t.value not in AUX_WORDS)
+               for t in toks)
 
 
 def _name_words(items: list) -> list[str]:
@@ -392,9 +398,7 @@ class _Reading(Interpreter):
         if step.data != "step_self":
             return None
         toks = self.vp_toks(self.trees(step)[0])
-        if toks[0].type != "VERB" or len(toks) < 2 or \
-                any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD", "TO") or
-                    (t.type == "WORD" and t.value in AUX_WORDS) for t in toks[1:]):
+        if toks[0].type != "VERB" or len(toks) < 2 or not _order_items(toks[1:]):
             return None
         if self.u.matcher.reach(toks, self.ctx.learned) > 0:
             return None
