@@ -348,6 +348,10 @@ class _Reading(Interpreter):
             raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
         return self.goal(self.trees(node)[0], Const(self.speaker))
 
+    def you_step(self, node: Tree) -> Compound:
+        """"(first) you raise your arms", "then you should stand up": an order said as what the robot does."""
+        return self.goal(next(t for t in self.trees(node) if t.data == "vp"), SELF)
+
     def together(self, node: Tree) -> Compound:
         """"at the same time, raise your arms and shafer raise your arms": together(S1,...,Sn)."""
         parts = []
@@ -371,6 +375,9 @@ class _Reading(Interpreter):
         """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
         tree = self.trees(node)[0]
         said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
+        if tree.data == "ins" and self.ctx.differences is None and self.ctx.session.get("learning") \
+                and all(t.data in ("loc_start", "loc_end") for t in said_how):
+            said_how = []                      # in a lesson, "raise your arms first" is the next step
         if tree.data == "ins" and not said_how and (self.ctx.differences is None or self.sub(tree, "seq") is None):
             step = next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused"))
             try:

@@ -260,3 +260,24 @@ def test_a_sentence_with_an_auxiliary_is_no_order_of_an_unknown_action(understan
                                         ("let go of the knife", "releaseObj(self,knife)")])
 def test_let_us_suggests_doing_it(understander, text, goal):
     assert understood(understander, text) == P(goal)
+
+
+@pytest.mark.parametrize("text, goal", [("you raise your arms", "raise(self,arms)"),
+                                        ("first you raise your arms", "raise(self,arms)"),
+                                        ("then you should stand up", "standUp(self)"),
+                                        ("you need to crouch", "crouch(self)")])
+def test_a_step_said_as_what_the_robot_does(understander, text, goal):
+    assert understood(understander, text) == P(goal)
+
+
+def test_a_step_said_as_what_the_robot_does_is_not_a_state(understander):
+    assert understood(understander, "are you holding the knife") == P("queryState(self,holding(self,knife))")
+    assert understood(understander, "you should be holding the knife") == P("holding(self,knife)")
+
+
+def test_in_a_lesson_a_step_with_first_or_last_is_the_next_step(understander):
+    with pytest.raises(NotUnderstoodError, match="which action"):
+        understood(understander, "raise your arms first")
+    ctx = DialogueContext(session={"learning": ["bow(self)"]})
+    assert understood(understander, "raise your arms first", ctx) == P("raise(self,arms)")
+    assert understood(understander, "lower your arms at the end", ctx) == P("lower(self,arms)")
