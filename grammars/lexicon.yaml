@@ -43,7 +43,7 @@ actions:
     params: [actor, object, destination]
     frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}",
              "put {object} on top of {destination}", "place {object} on top of {destination}",
-             "set {object} on {destination}", "set {object} down on {destination}", "lay {object} on {destination}",
+             "lay {object} on {destination}",
              "move {object} onto {destination}", "put {object} onto {destination}", "place {object} onto {destination}"]
   moveObj:
     params: [actor, object, direction]
@@ -97,8 +97,7 @@ actions:
              "lay {object} left of {destination}", "lay {object} to the left of {destination}",
              "put {object} on the left side of {destination}", "put {object} to the left side of {destination}",
              "place {object} on the left side of {destination}", "place {object} to the left side of {destination}",
-             "move {object} to the left of {destination}", "move {object} to the left side of {destination}",
-             "set {object} to the left of {destination}", "set {object} left of {destination}"]
+             "move {object} to the left of {destination}", "move {object} to the left side of {destination}"]
     bare: put things left of others
   placeRightOf:
     params: [actor, object, destination]
@@ -108,8 +107,7 @@ actions:
              "lay {object} right of {destination}", "lay {object} to the right of {destination}",
              "put {object} on the right side of {destination}", "put {object} to the right side of {destination}",
              "place {object} on the right side of {destination}", "place {object} to the right side of {destination}",
-             "move {object} to the right of {destination}", "move {object} to the right side of {destination}",
-             "set {object} to the right of {destination}", "set {object} right of {destination}"]
+             "move {object} to the right of {destination}", "move {object} to the right side of {destination}"]
     bare: put things right of others
   takeOff:
     params: [actor, object, destination]

@@ -73,8 +73,7 @@ turns:
     reply: "^Ok\\.$"
     world: ["not(raised(self,head))"]
   - say: "Jump."
-    goal: "jump(self)"
-    reply: "^Sorry, I do not know how to jump\\. You can teach me"
+    reply: "^Sorry, I don't understand the word 'jump'; if it is something to do, you can teach me: say 'I will teach you how to jump'\\.$"
   - say: "Here is how you jump."
     goal: "beginLearning(self,jump(self))"
     reply: "^Ok\\. Show me how to jump\\.$"

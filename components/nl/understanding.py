@@ -168,8 +168,12 @@ class Understander:
         toks = reading.toks
         first = toks[0]
         if first.type == "NEW":             # a verb never heard ("walk forward"), unless it looks like a slip
-            if self.matcher.suggest(first.text) is not None:
+            if not first.text.isalpha() or self.matcher.suggest(first.text) is not None:
                 return None
+            if len(toks) == 1:              # "jump" or "blorp": maybe no verb at all, so both are said
+                raise NotUnderstoodError(reading.text, f"Sorry, I don't understand the word '{first.text}'; if it "
+                                         f"is something to do, you can teach me: say 'I will teach you how to "
+                                         f"{first.text}'.", first.text, first.pos)
         elif first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
             return None
         if not _order_items(toks[1:]):

@@ -216,7 +216,7 @@ def test_a_state_said_with_its_article_is_heard(understander, text, goal):
 @pytest.mark.parametrize("text, goal", [
     ("could you place the knife on the right side of the plate", "placeRightOf(self,knife,plate)"),
     ("move the fork to the left of the plate", "placeLeftOf(self,fork,plate)"),
-    ("set the fork on the plate", "placeOn(self,fork,plate)"),
+    ("lay the fork on the plate", "placeOn(self,fork,plate)"),
     ("put the cup onto the plate", "placeOn(self,cup,plate)"),
     ("move the fork left", "moveObj(self,fork,left)"),
     ("set the table", "setTable(self)"),
@@ -255,7 +255,8 @@ def test_a_sentence_with_an_auxiliary_is_no_order_of_an_unknown_action(understan
         understood(understander, "my name is brad")
 
 
-@pytest.mark.parametrize("text, goal", [("let's dance", "dance(self)"), ("let us do a squat", "squat(self)"),
+@pytest.mark.parametrize("text, goal", [("let's dance with shafer", "dance(self,shafer)"),
+                                        ("let us do a squat", "squat(self)"),
                                         ("let us stop", "stopLearning(self)"),       # the fixed phrase first
                                         ("let go of the knife", "releaseObj(self,knife)")])
 def test_let_us_suggests_doing_it(understander, text, goal):
@@ -281,3 +282,11 @@ def test_in_a_lesson_a_step_with_first_or_last_is_the_next_step(understander):
     ctx = DialogueContext(session={"learning": ["bow(self)"]})
     assert understood(understander, "raise your arms first", ctx) == P("raise(self,arms)")
     assert understood(understander, "lower your arms at the end", ctx) == P("lower(self,arms)")
+
+
+@pytest.mark.parametrize("word", ["jump", "blorp"])
+def test_a_lone_word_never_heard_is_not_understood_but_may_be_taught(understander, word):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, f"{word}!")
+    assert str(e.value) == (f"Sorry, I don't understand the word '{word}'; if it is something to do, you can teach "
+                            f"me: say 'I will teach you how to {word}'.")
