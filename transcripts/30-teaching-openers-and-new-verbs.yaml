@@ -1,13 +1,12 @@
 # Teaching said the many ways people say it: the opener of a lesson is read from its parts (who, "teach
 # you" or "show you", "how to" or "to"), its end from "that's it" or "that's how you do it"; a verb the
-# robot never heard is an action it does not know, and it says it can be taught, and the verb taught
+# robot never heard is not understood, but the robot says what it would have to be taught; the verb taught
 # afterwards is understood with the body part it moves ("nod your head") or its particle left out.
 robot: nao
 speaker: brad
 turns:
   - say: "Walk forward."
-    goal: "walk(self,forward)"
-    reply: "^Sorry, I do not know how to walk forward\\. You can teach me: say 'I will teach you how to walk forward'\\.$"
+    reply: "^Sorry, I don't understand the word 'walk': I do not know how to walk forward\\. You can teach me: say 'I will teach you how to walk forward'\\.$"
   - say: "Rasie your arms."
     reply: "^Sorry, I don't understand the word 'rasie'\\. Did you mean 'raise'\\?$"
   - say: "Do you know how to bow?"

@@ -13,8 +13,7 @@ turns:
     reply: "^Shafer: Ok\\.$"
     world: ["standing(shafer)"]
   - say: "Please walk forward."
-    goal: "walk(self,forward)"
-    reply: "^Shafer: Sorry, I do not know how to walk forward\\. You can teach me: say 'I will teach you how to walk forward'\\.$"
+    reply: "^Shafer: Sorry, I don't understand the word 'walk': I do not know how to walk forward\\. You can teach me: say 'I will teach you how to walk forward'\\.$"
   - say: "Could you turn right?"
     goal: "turn(self,right)"
     reply: "^Shafer: Sorry, I do not know how to turn right\\.$"
@@ -36,11 +35,9 @@ turns:
     reply: "^Dempster: Ok\\.$"
     world: ["standing(dempster)"]
   - say: "Nod your head."
-    goal: "nod(self,head)"
-    reply: "^Dempster: Sorry, I do not know how to nod my head\\. You can teach me"
+    reply: "^Dempster: Sorry, I don't understand the word 'nod': I do not know how to nod my head\\. You can teach me"
   - say: "Dance with shafer."
-    goal: "dance(self,shafer)"
-    reply: "^Dempster: Sorry, I do not know how to dance with Shafer\\. You can teach me"
+    reply: "^Dempster: Sorry, I don't understand the word 'dance': I do not know how to dance with Shafer\\. You can teach me"
   - say: "Let me show you how to dance with shafer."
     goal: "beginLearning(self,dance(self,shafer))"
     reply: "^Dempster: Ok\\. Show me how to dance with Shafer\\.$"

@@ -22,7 +22,6 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation, parse_term, substitute
 
 from .lexicon import Lexicon, name_words, shipped_lexicon
-from .tokens import KEYWORD_WORDS
 from minidiarc.agent.vocabulary import SELF
 
 from .voice import Voice, cap, join, person_voice, robot_voice
@@ -465,7 +464,7 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
                 if _is_know_how(r):
                     if goal.functor in V.SPECIAL_GOALS:
                         return f"Sorry, I do not know how to {_bare(v, r.args[0].args[1])}."
-                    return f"Sorry, I do not know how to {v.vp(goal)}." + _teachable(v, goal)
+                    return f"Sorry, I do not know how to {v.vp(goal)}."
                 if type(r) is Compound and r.functor == "rejected":
                     return refused_change(v, goal, str(r.args[0]) if r.args else "Error", details or {})
                 if r == V.NO_PLAN:
@@ -481,16 +480,6 @@ def explain(justification: Compound, speaker: str, lexicon: Lexicon | None = Non
     if type(justification) is Compound:
         return f"Sorry, I cannot do that because {_reason(v, justification, None)}."
     return "Sorry, I cannot do that."
-
-
-def _teachable(v: Voice, goal: Compound) -> str:
-    """For an action whose verb the robot had never heard ("walk forward"): that it can be taught, and
-    how to start; nothing for a known word used for an unknown action ("show me the knife")."""
-    shipped = shipped_lexicon()
-    verb = name_words(goal.functor)[:1]
-    if not verb or verb[0] in shipped.words or verb[0] in shipped.verb_forms or verb[0] in KEYWORD_WORDS:
-        return ""
-    return f" You can teach me: say 'I will teach you how to {_person_vp(v, goal)}'."
 
 
 def _request(v: Voice, goal: Compound) -> str:

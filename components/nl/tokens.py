@@ -137,8 +137,6 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
 _kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")    # "lower both (of your) arms"
-KEYWORD_WORDS = frozenset(w for p in _KEYWORDS for w in p.split())
-"""Every word of a structural phrase: words the robot has heard, though they name no action."""
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",

@@ -161,31 +161,44 @@ class Understander:
         return goal
 
     def _unknown_action(self, reading: "_Reading") -> Compound | None:
-        """An order whose verb is no action of the robot's ("show me the knife", "walk forward"): the goal
-        it would be, for the robot to say it does not know how (and can be taught); its phrasing is kept in
-        the context's ``guesses`` for saying so. A word never heard that is close to a known one ("rasie")
-        is refused instead, named with what was meant. None when the utterance is not of that shape."""
+        """An order with a known word that is no action of the robot's ("show me the knife"): the goal it
+        would be, for the robot to say it does not know how; its phrasing is kept in the context's
+        ``guesses`` for saying so. A verb never heard ("walk forward") is refused, named, with what the
+        robot would have to be taught (:meth:`_never_heard`). None when the utterance is not of that shape."""
         toks = reading.toks
         first = toks[0]
-        if first.type == "NEW":             # a verb never heard ("walk forward"), unless it looks like a slip
-            if not first.text.isalpha() or self.matcher.suggest(first.text) is not None:
-                return None
-            if len(toks) == 1:              # "jump" or "blorp": maybe no verb at all, so both are said
-                raise NotUnderstoodError(reading.text, f"Sorry, I don't understand the word '{first.text}'; if it "
-                                         f"is something to do, you can teach me: say 'I will teach you how to "
-                                         f"{first.text}'.", first.text, first.pos)
-        elif first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
+        new = first.type == "NEW"
+        if new and (not first.text.isalpha() or self.matcher.suggest(first.text) is not None):
+            return None                     # no word, or a slip of a known one ("rasie"): said as such
+        if not new and (first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates):
             return None
-        if not _order_items(toks[1:]):
-            return None
-        if len([t for t in toks if t.type == "WORD"]) > 3:
+        if not _order_items(toks[1:]) or len([t for t in toks if t.type == "WORD"]) > 3:
             return None
         try:
             action, goal = reading.new_action(toks)
         except NotUnderstoodError:
             return None
+        if new:
+            raise self._never_heard(reading, action, goal)
         reading.ctx.guesses[action.name] = action
         return goal
+
+    def _never_heard(self, reading: "_Reading", action: Action, goal: Compound) -> NotUnderstoodError:
+        """"walk forward": the word is not understood, but it is said what it would take to be taught it;
+        a lone word may be no verb at all ("blorp"), so that is said conditionally."""
+        first, text = reading.toks[0], reading.text
+        teach = said(reading.toks, text)
+        teach = teach[:1].lower() + teach[1:]             # the verb began the sentence: "Walk forward."
+        if len(reading.toks) == 1:
+            reason = (f"Sorry, I don't understand the word '{first.text}'; if it is something to do, you can teach "
+                      f"me: say 'I will teach you how to {teach}'.")
+        else:
+            from .lexicon import action_entry
+            from .voice import robot_voice
+            voice = robot_voice(reading.speaker, self.lexicon.extended(actions={action.name: action_entry(action)}))
+            reason = (f"Sorry, I don't understand the word '{first.text}': I do not know how to {voice.vp(goal)}. "
+                      f"You can teach me: say 'I will teach you how to {teach}'.")
+        return NotUnderstoodError(text, reason, first.text, first.pos)
 
     def _phrase(self, spans: list[tuple[str, int, int]]) -> Compound | None:
         """The fixed meaning of a whole utterance ("why", "undo that"), from its words (``spans_of``), or

@@ -63,11 +63,22 @@ def test_a_contraction_without_apostrophe_reads_like_the_one_with(understander):
     assert understood(understander, "thats how you nod", ctx) == P("endLearning(self,nod(self))")
 
 
-def test_a_verb_never_heard_is_an_action_not_known(understander):
-    ctx = DialogueContext()
-    assert understood(understander, "walk forward", ctx) == P("walk(self,forward)")
-    assert understood(understander, "wave to andy", ctx) == P("waveTo(self,andy)")
-    assert "walk" in ctx.guesses and ctx.guesses["walk"].bare == "walk"
+@pytest.mark.parametrize("text, reason", [
+    ("walk forward", "Sorry, I don't understand the word 'walk': I do not know how to walk forward. You can teach me: "
+                     "say 'I will teach you how to walk forward'."),
+    ("walk to me", "Sorry, I don't understand the word 'walk': I do not know how to walk to you. You can teach me: "
+                   "say 'I will teach you how to walk to me'."),
+])
+def test_a_verb_never_heard_is_refused_with_what_teaching_it_takes(understander, text, reason):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, text)
+    assert str(e.value) == reason and e.value.word == "walk"
+
+
+def test_a_word_never_heard_that_names_no_order_is_refused_plainly(understander):
+    with pytest.raises(NotUnderstoodError) as e:
+        understood(understander, "walk is fun")
+    assert str(e.value) == "Sorry, I don't understand the word 'walk'."
 
 
 def test_a_slip_of_a_known_word_is_refused_with_what_was_meant(understander):
@@ -255,7 +266,7 @@ def test_a_sentence_with_an_auxiliary_is_no_order_of_an_unknown_action(understan
         understood(understander, "my name is brad")
 
 
-@pytest.mark.parametrize("text, goal", [("let's dance with shafer", "dance(self,shafer)"),
+@pytest.mark.parametrize("text, goal", [("let's crouch down", "crouch(self)"),
                                         ("let us do a squat", "squat(self)"),
                                         ("let us stop", "stopLearning(self)"),       # the fixed phrase first
                                         ("let go of the knife", "releaseObj(self,knife)")])

@@ -1,11 +1,9 @@
 """How refusals are said for the cases held-out dialogues reach: a goal whose own step failed is said
 once, a body without a capability says so, a teammate's failed step is said with the teammate, steps at
-once for one robot and remaking a known skill get their reason, and a verb never heard is offered to be
-taught."""
+once for one robot and remaking a known skill get their reason."""
 
 from minidiarc.agent.terms import parse_term
 from minidiarc.components.nl import explain
-from minidiarc.components.nl.lexicon import shipped_lexicon
 
 P = parse_term
 
@@ -46,14 +44,3 @@ def test_remaking_a_known_skill_says_how_to_change_it_instead():
     text = explain(P("cannot(modifyAction(handOver(self,andy,cup),pass(self,andy,cup),remove(releaseObj(self,cup)),"
                      "step()),because(rejected(AlreadyKnownError)))"), "brad")
     assert text.startswith("Sorry, I already know how to hand Andy the cup,") and "'when you hand Andy the cup" in text
-
-
-def test_a_verb_never_heard_is_offered_to_be_taught_a_known_word_is_not():
-    lex = shipped_lexicon().extended(actions={"walk": {"params": ["actor", "direction"],
-                                                       "frames": ["walk {direction}"], "bare": "walk"}})
-    assert explain(P("cannot(walk(self,forward),because(not(knowHow(self,walk))))"), "brad", lex) == \
-        "Sorry, I do not know how to walk forward. You can teach me: say 'I will teach you how to walk forward'."
-    show = shipped_lexicon().extended(actions={"show": {"params": ["actor", "recipient", "object"],
-                                                        "frames": ["show {recipient} {object}"], "bare": "show"}})
-    assert explain(P("cannot(show(self,brad,knife),because(not(knowHow(self,show))))"), "brad", show) == \
-        "Sorry, I do not know how to show you the knife."
