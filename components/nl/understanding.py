@@ -187,8 +187,8 @@ class Understander:
         """"walk forward": the word is not understood, but it is said what it would take to be taught it;
         a lone word may be no verb at all ("blorp"), so that is said conditionally."""
         first, text = reading.toks[0], reading.text
-        teach = said(reading.toks, text)
-        teach = teach[:1].lower() + teach[1:]             # the verb began the sentence: "Walk forward."
+        rest = reading.toks[1:]                            # the verb as heard: "Walk forward." began a sentence
+        teach = f"{first.text} {said(rest, text)}" if rest else first.text
         if len(reading.toks) == 1:
             reason = (f"Sorry, I don't understand the word '{first.text}'; if it is something to do, you can teach "
                       f"me: say 'I will teach you how to {teach}'.")
