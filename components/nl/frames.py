@@ -76,7 +76,7 @@ def _unknown_name(bad: Tok, wanted: Slot, after: Tok | None, text: str, phrase: 
         return f"Sorry, I don't know anyone called '{word}'."
     if wanted.type == "object":
         return f"Sorry, I don't know anything called '{word}'."
-    return f"Sorry, I don't understand '{word}' in '{phrase}'."
+    return f"Sorry, I don't understand '{bad.text}' in '{phrase}'."
 
 
 def _manner(items: list[Tok]) -> bool:
