@@ -42,7 +42,9 @@ actions:
   placeOn:
     params: [actor, object, destination]
     frames: ["place {object} on {destination}", "put {object} on {destination}", "put {object} down on {destination}",
-             "put {object} on top of {destination}", "place {object} on top of {destination}"]
+             "put {object} on top of {destination}", "place {object} on top of {destination}",
+             "lay {object} on {destination}",
+             "move {object} onto {destination}", "put {object} onto {destination}", "place {object} onto {destination}"]
   moveObj:
     params: [actor, object, direction]
     frames: ["move {object} {direction}"]
@@ -92,14 +94,20 @@ actions:
     frames: ["put {object} left of {destination}", "put {object} to the left of {destination}",
              "put {object} on the left of {destination}", "place {object} left of {destination}",
              "place {object} to the left of {destination}", "place {object} on the left of {destination}",
-             "lay {object} left of {destination}", "lay {object} to the left of {destination}"]
+             "lay {object} left of {destination}", "lay {object} to the left of {destination}",
+             "put {object} on the left side of {destination}", "put {object} to the left side of {destination}",
+             "place {object} on the left side of {destination}", "place {object} to the left side of {destination}",
+             "move {object} to the left of {destination}", "move {object} to the left side of {destination}"]
     bare: put things left of others
   placeRightOf:
     params: [actor, object, destination]
     frames: ["put {object} right of {destination}", "put {object} to the right of {destination}",
              "put {object} on the right of {destination}", "place {object} right of {destination}",
              "place {object} to the right of {destination}", "place {object} on the right of {destination}",
-             "lay {object} right of {destination}", "lay {object} to the right of {destination}"]
+             "lay {object} right of {destination}", "lay {object} to the right of {destination}",
+             "put {object} on the right side of {destination}", "put {object} to the right side of {destination}",
+             "place {object} on the right side of {destination}", "place {object} to the right side of {destination}",
+             "move {object} to the right of {destination}", "move {object} to the right side of {destination}"]
     bare: put things right of others
   takeOff:
     params: [actor, object, destination]
@@ -170,8 +178,10 @@ functions:
 predicates:
   holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
   on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
-  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}"]}
-  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}"]}
+  left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}",
+                                                  "on the left side of {1}", "to the left side of {1}"]}
+  right_of: {args: [object, object], be: ["right of {1}", "to the right of {1}", "on the right of {1}",
+                                                  "on the right side of {1}", "to the right side of {1}"]}
   in: {args: [object, object], be: ["in {1}", "inside {1}"]}
   touching: {args: [thing, thing], be: ["touching {1}"], verb: ["touch {1}"]}
   see: {args: [agent, object], verb: ["see {1}"], be: ["seeing {1}"]}
@@ -187,6 +197,13 @@ phrases:
   what actions do you know: listActions(self)
   which actions do you know: listActions(self)
   list your actions: listActions(self)
+  list everything you can do: listActions(self)
+  tell me what you can do: listActions(self)
+  what else can you do: listActions(self)
+  what are you able to do: listActions(self)
+  what do you know: listActions(self)
+  what skills do you have: listActions(self)
+  what can you do for me: listActions(self)
   what are your actions: listActions(self)
   why: explainFailure(self)
   why not: explainFailure(self)
@@ -197,10 +214,32 @@ phrases:
   why did not that work: explainFailure(self)
   why did not you do it: explainFailure(self)
   what went wrong: explainFailure(self)
+  what happened: explainFailure(self)
+  what is wrong: explainFailure(self)
+  what was the problem: explainFailure(self)
+  why did that not work: explainFailure(self)
+  how come: explainFailure(self)
+  why could not you do it: explainFailure(self)
+  why did you not do it: explainFailure(self)
   what did you change: whatChanged(self)
   what changed: whatChanged(self)
   what have you changed: whatChanged(self)
   what was changed: whatChanged(self)
+  what did i teach you: whatChanged(self)
+  what did i just teach you: whatChanged(self)
+  what have i taught you: whatChanged(self)
+  what have i just taught you: whatChanged(self)
+  what did i show you: whatChanged(self)
+  what did i just show you: whatChanged(self)
+  what did you learn: whatChanged(self)
+  what did you just learn: whatChanged(self)
+  what have you learned: whatChanged(self)
+  what have you learnt: whatChanged(self)
+  what have you just learned: whatChanged(self)
+  what did you learn just now: whatChanged(self)
+  what was the last thing i taught you: whatChanged(self)
+  what was the last thing you learned: whatChanged(self)
+  what is the last thing you learned: whatChanged(self)
   undo: undo(self)
   undo that: undo(self)
   undo it: undo(self)
@@ -240,6 +279,12 @@ phrases:
   we will stop here: stopLearning(self)
   never mind that: stopLearning(self)
   that is all: done(self)
+  that is how you do it: done(self)
+  that is how it is done: done(self)
+  and that is it: done(self)
+  and that is how you do it: done(self)
+  that is the whole thing: done(self)
+  that is all there is to it: done(self)
   that is it: done(self)
   that is everything: done(self)
   that will be all: done(self)
@@ -261,6 +306,13 @@ phrases:
   none: done(self)
   i am done: done(self)
   we are done: done(self)
+  you are done: done(self)
+  we are finished: done(self)
+  i am finished: done(self)
+  that is the end: done(self)
+  the end: done(self)
+  end of lesson: done(self)
+  finished: done(self)
   done: done(self)
   thank you: thank(self)
   thanks: thank(self)
@@ -273,6 +325,16 @@ phrases:
   well done: thank(self)
   nice job: thank(self)
   good work: thank(self)
+  great job: thank(self)
+  great work: thank(self)
+  nicely done: thank(self)
+  cheers: thank(self)
+  perfect: thank(self)
+  excellent: thank(self)
+  awesome: thank(self)
+  very good: thank(self)
+  thank you robot: thank(self)
+  thanks so much: thank(self)
   hello: greet(self)
   hi: greet(self)
   hey: greet(self)
@@ -284,6 +346,28 @@ phrases:
   good evening: greet(self)
   greetings: greet(self)
   howdy: greet(self)
+  goodbye: greet(self,goodbye)
+  good bye: greet(self,goodbye)
+  bye: greet(self,goodbye)
+  bye bye: greet(self,goodbye)
+  see you: greet(self,goodbye)
+  see you later: greet(self,goodbye)
+  see you soon: greet(self,goodbye)
+  good night: greet(self,goodbye)
+  farewell: greet(self,goodbye)
+  talk to you later: greet(self,goodbye)
+  sorry: greet(self,apology)
+  i am sorry: greet(self,apology)
+  oops: greet(self,apology)
+  my bad: greet(self,apology)
+  my mistake: greet(self,apology)
+  sorry about that: greet(self,apology)
+  nice to meet you: greet(self,meeting)
+  pleased to meet you: greet(self,meeting)
+  good to meet you: greet(self,meeting)
+  how are you: greet(self,wellbeing)
+  how are you doing: greet(self,wellbeing)
+  how is it going: greet(self,wellbeing)
   do not: answer(no)
   do not do that: answer(no)
   no cancel that: answer(no)

@@ -32,9 +32,9 @@ from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
-from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain, greeting,
+from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, plain_message, said_plan, you_are_welcome)
+                         offer, plain_message, said_plan, social, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .understanding import DialogueContext, Understander
@@ -286,6 +286,8 @@ class Language(Component):
             return "Ok. Any other differences?"
         if kind in (V.BEGIN_LEARNING, V.STOP_LEARNING) or (reply.get("lesson") or {}).get("begun"):
             return lesson_said(kind, reply, speaker, lex)
+        if kind == V.DONE and "open" in reply and reply["open"] is None:
+            return "Ok. I was not learning anything, so there is nothing to finish."
         if kind in (V.END_LEARNING, V.DONE, V.LIKE) or (kind == V.ANSWER and "decision" in reply):
             if reply.get("pending"):
                 return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
@@ -296,7 +298,7 @@ class Language(Component):
         if kind == V.FORGET:
             return f"Ok. {said_restore(reply, lex)}"
         if kind == V.GREET:
-            return greeting(speaker, lex)
+            return social(reply.get("social") or "hello", speaker, lex)
         if kind == V.THANK:
             return you_are_welcome(speaker, lex)
         if kind == V.DESCRIBE:
@@ -354,9 +356,9 @@ def say_outcome(outcome: dict, speaker: str, lexicon: Lexicon | None = None, con
     result = outcome_result(outcome)
     decision = Decision(outcome["decision"]) if outcome.get("decision") else None
     users, kept = outcome.get("affected") or (), outcome.get("kept") or ()
-    if result.modification is None:   # taught: "Ok. Now I know how to ..."
+    if result.modification is None:   # taught: "Ok. Now I know how to ..."; recalled: "I learned how to ..."
         text = changed_taught(result, speaker, lexicon)
-        return "Ok. " + text if confirming else text
+        return "Ok. " + text if confirming else text.replace("Now I know", "The last thing I learned was", 1)
     if confirming:
         return confirm(result, decision, speaker, lexicon, users=users, kept=kept)
     return changed(result, decision, speaker, lexicon, users=users, kept=kept)

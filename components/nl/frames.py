@@ -62,6 +62,30 @@ def items_with_towards(items: list[Tok]) -> list[Tok]:
     return out
 
 
+_ARTICLES = frozenset(("a", "an", "the"))
+
+
+def _unknown_name(bad: Tok, wanted: Slot, after: Tok | None, text: str, phrase: str) -> str:
+    """A word never heard where a noun phrase goes: a describing word before one the robot knows ("the red
+    cup"), or the name of a thing or person it does not know ("the bottle", "Tom")."""
+    word = text[bad.pos:bad.end] if 0 <= bad.pos < bad.end <= len(text) else bad.text
+    if after is not None and _fits(after, wanted.type):
+        known = ("the " if after.type in ("OBJ", "BODY") else "") + said([after], text)
+        return f"Sorry, I don't understand '{word}' in '{phrase}': I know {known}, but not what '{word}' says about it."
+    if wanted.type == "agent":
+        return f"Sorry, I don't know anyone called '{word}'."
+    if wanted.type == "object":
+        return f"Sorry, I don't know anything called '{word}'."
+    return f"Sorry, I don't understand '{bad.text}' in '{phrase}'."
+
+
+def _manner(items: list[Tok]) -> bool:
+    """Whether the items after a verb only say how its action is done: the body part it moves and a
+    direction, each at most once ("your head", "down", "your head down")."""
+    kinds = [t.type for t in items]
+    return bool(kinds) and len(kinds) <= 2 and set(kinds) <= {"BODY", "DIR"} and len(set(kinds)) == len(kinds)
+
+
 def _match_frame(frame: Frame, items: list[Tok], missing_ok: bool):
     """(binding role -> term, None) on success, or (None, depth reached) on failure."""
     binding: dict[str, Term] = {}
@@ -97,6 +121,9 @@ class Matcher:
     def __post_init__(self):
         # verb -> [(action, frame)] in the lexicon's order: a verb phrase tries only its verb's frames
         # (the lexicon is immutable, so this is made once)
+        self.particles = frozenset(w for typ, words in self.lexicon.constants.values() if typ == "direction"
+                                   for w in words)
+        """The direction words ("up", "down"): after a verb, a particle that may go unsaid ("stand")."""
         self._by_verb: dict[str, list[tuple[Action, Frame]]] = {}
         for action in self.lexicon.actions.values():
             for frame in action.frames:
@@ -124,8 +151,13 @@ class Matcher:
             return self.generic(head, actor, text, learned)
         items = items_with_towards(toks[1:])
         best = (-1, None)
-        for action, frame in self.frames_of(head.value, learned):
-            binding, depth = _match_frame(frame, items, missing_ok)
+        # a frame said in full before one with arguments left out ("how do you set the table": the table
+        # is set, not put on something unsaid)
+        tries = [(a, f, False) for a, f in self.frames_of(head.value, learned)]
+        if missing_ok:
+            tries += [(a, f, True) for a, f, _ in tries]
+        for action, frame, missing in tries:
+            binding, depth = _match_frame(frame, items, missing)
             if binding is not None:
                 args = []
                 for role in action.roles:
@@ -136,6 +168,19 @@ class Matcher:
                 return Compound(action.name, tuple(args))
             if depth > best[0]:
                 best = (depth, frame)
+        if not items:               # "stand", "sit": a verb whose only frame words after it are a particle
+            for action, frame in self.frames_of(head.value, learned):
+                rest = frame.said_items[1:]
+                if len(rest) == 1 and rest[0] in self.particles and len(action.roles) == 1:
+                    return Compound(action.name, (actor,))
+        manner = _manner(items)
+        if manner:                  # "nod your head", "bow down": how an action without arguments is done
+            for action, frame in self.frames_of(head.value, learned):
+                if len(frame.said_items) == 1 and _match_frame(frame, [], False)[0] is not None \
+                        and all(r == "actor" or any(isinstance(i, Slot) and i.role == r for i in frame.items)
+                                for r in action.roles):
+                    binding = _match_frame(frame, [], False)[0]
+                    return Compound(action.name, tuple(actor if r == "actor" else binding[r] for r in action.roles))
         depth, frame = best
         phrase = said(toks, text)
         if frame is None:
@@ -152,8 +197,22 @@ class Matcher:
                 head.text, head.pos)
         bad = items[depth]
         suggestion = self.suggest(bad.text) if bad.type == "NEW" else None
-        raise NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}' in '{phrase}'.", bad.text, bad.pos,
-                                 suggestion)
+        said_items = frame.said_items
+        wanted = said_items[1 + depth] if 1 + depth < len(said_items) else None
+        reason = f"Sorry, I don't understand '{bad.text}' in '{phrase}'."
+        if bad.type == "NEW" and suggestion is None and isinstance(wanted, Slot):
+            reason = _unknown_name(bad, wanted, items[depth + 1] if depth + 1 < len(items) else None, text, phrase)
+        raise NotUnderstoodError(text, reason, bad.text, bad.pos, suggestion)
+
+    def reach(self, toks: list[Tok], learned: Learned | None = None) -> int:
+        """How many of the items after the verb its best frame reads before it stops (all of them when
+        one fits): 0 when no action of the verb fits even how the phrase begins."""
+        items = items_with_towards(toks[1:])
+        best = 0
+        for _, frame in self.frames_of(toks[0].value, learned):
+            binding, depth = _match_frame(frame, items, False)
+            best = max(best, len(items) if binding is not None else depth)
+        return best
 
     def generic(self, tok: Tok, actor: Term, text: str, learned: Learned | None) -> Compound:
         """'do action 0 with the ball and andy': every argument is said, none is implied."""
@@ -255,6 +314,8 @@ class Matcher:
                     return None, k
                 args[it] = term
                 k += 1
+            elif it in _ARTICLES:           # said, but dropped with the other determiners when heard
+                continue
             else:
                 if k >= len(rest):
                     return None, k

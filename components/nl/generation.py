@@ -530,6 +530,7 @@ REFUSALS = {
     "ScriptError": "that would not be a script I could carry out",
     "StoreError": "my action database would not take it",
     "MessageError": "I could not make sense of the request",
+    "MalformedTogether": "steps done at the same time must be two or more, each by a different robot",
 }
 """A refused change's error kind as a reason a person understands (the kernel's message is for programmers)."""
 
@@ -551,6 +552,11 @@ def refused_change(v: Voice, goal: Compound, kind: str, details: dict) -> str:
         said = _no_match(v, goal, details)
         if said is not None:
             return said
+    if kind == "AlreadyKnownError":
+        new = goal.args[1] if goal.functor == V.LIKE and len(goal.args) > 1 else goal.args[0]
+        if type(new) is Compound:
+            return (f"Sorry, I already know how to {v.vp(new)}, so I will not make it again from another action. "
+                    f"To change it, say 'when you {_person_vp(v, new)}, ...'.")
     if kind == "ModificationError":
         return f"Sorry, I cannot {_request(v, goal)}: it would change one of my basic actions."
     if kind in ("StoreError", "NotFoundError"):
@@ -619,19 +625,25 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
             for a in goal.args:
                 if type(a) is Const and v.lexicon.type_of(a.name) == "object":
                     v.last_object = a
-        text = f"I cannot {v.vp(step)}"
-        if len(r.args) > 1:
-            inner = _reason(v, r.args[1], step)
-            text += f": {inner}"
-        return text
+        inner = _reason(v, r.args[1], step) if len(r.args) > 1 else None
+        if step == goal and inner:          # the goal itself failed: its reason, not "I cannot" twice
+            return inner
+        actor = v.actor(step)
+        who = "I" if actor is None or actor == v.me else v.np(actor, "subject")
+        return f"{who} cannot {v.vp(step)}" + (f": {inner}" if inner else "")
     if is_negation(r) and type(r.args[0]) is Compound:
         f = r.args[0]
         if f.functor == "knowHow" and len(f.args) == 2:
             return f"I do not know how to {_bare(v, f.args[1])}"
         if f.functor == "capable" and len(f.args) == 2:
+            if f.args[1] == goal:                           # the step explained: its body cannot
+                owner = "my" if f.args[0] == v.me else f"{v.np(f.args[0], 'subject')}'s"
+                return f"{owner} body has no way to do that"
             who = v.np(f.args[0], "subject")
             be = "am" if who == "I" else ("are" if who == "you" else "is")
-            return f"{who} {be} not able to {_bare(v, f.args[1])}"
+            step = f.args[1]
+            what = v.vp(step) if type(step) is Compound and step.args else _bare(v, step)
+            return f"{who} {be} not able to {what}"
         return v.state(r)
     if r.functor == "violated" and len(r.args) == 1 and type(r.args[0]) is Compound:
         f = r.args[0]
@@ -803,9 +815,14 @@ def _speaker_name(speaker: str, lexicon: Lexicon | None) -> str:
     return cap(words)
 
 
-def greeting(speaker: str, lexicon: Lexicon | None = None) -> str:
+_SOCIAL = {"hello": "Hello{who}.", "goodbye": "Goodbye{who}.", "apology": "That is all right{who}.",
+           "meeting": "Nice to meet you too{who}.", "wellbeing": "I am fine, thank you{who}."}
+"""The answers to the social formulas (greet(self,KIND)): a hello, taking leave, an apology, ..."""
+
+
+def social(kind: str, speaker: str, lexicon: Lexicon | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
-    return f"Hello, {who}." if who else "Hello."
+    return _SOCIAL.get(kind, _SOCIAL["hello"]).format(who=f", {who}" if who else "")
 
 
 def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:

@@ -91,7 +91,8 @@ _kw("END_LOC", "at end", "finally", "last", "lastly", "in end", "at last", "afte
 _kw("DESCRIBE", "describe how to", "describe how you", "explain how to", "explain how you", "tell me how to",
     "tell me how you", "show me how to", "show me how you", "how do you", "how would you", "how to",
     "how can you", "how will you", "describe", "explain", "what do you do to", "what steps do you take to",
-    "what are steps to", "what are steps of")
+    "what are steps to", "what are steps of", "explain what you do to", "tell me what you do to",
+    "describe what you do to", "what do you do when you")
 _kw("CONDKIND", "pre condition", "precondition", "pre conditions", "preconditions", "requirement",
     "condition before", value="pre")
 _kw("CONDKIND", "operating condition", "operating conditions", "condition while", "overall condition",
@@ -107,13 +108,20 @@ _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go bac
     "go back to old version of", "use previous version of", "use previous way of", "revert to old way of",
     "use original version of", "use original way of", "go back to old way to", "use old way for",
     "go back to old", "use old", "use original")
-_kw("TEACH", "i will teach you how to", "i am going to teach you how to", "let me teach you how to",
-    "i want to teach you how to", "i would like to teach you how to", "i will teach you to", "i will teach you",
-    "i will show you how to", "i am going to show you how to", "let me show you how to", "i want to show you how to",
-    "i am going to teach you", "i will now teach you how to", "i will teach you how", "learn how to",
-    "i am teaching you how to", "i will explain how to", "here is how to", "here is how you")
+_TEACHERS = ("", "i will", "i will now", "i am going to", "i am gonna", "i want to", "i would like to", "let me",
+             "i can", "i shall", "i need to", "we will", "we are going to", "let us", "i will try to",
+             "i am about to", "i could")
+"""How a person says they are about to teach ("I'm going to", "let me"): with a teaching verb and a way to
+name the action (below) they open a lesson, whatever the combination."""
+_TEACH_VERBS = {"teach you": ("how to", "to", "how you", "how", ""), "show you": ("how to", "how you", "how")}
+_kw("TEACH", *(f"{who} {verb} {how}".strip() for who in _TEACHERS for verb, hows in _TEACH_VERBS.items()
+               for how in hows))
+_kw("TEACH", "learn how to", "learn to", "here is how to", "here is how you", "you will learn how to",
+    "you will learn to", "you are going to learn how to", "you are going to learn to", "watch how to",
+    "time to learn how to", "let us learn how to", "now learn how to", "i am teaching you how to",
+    "i am teaching you to", "i am showing you how to", "i will explain how to", "i will explain to you how to")
 _kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", "and is how you", "and is how to",
-    "is how you do", "now you know how to", "is how you can", "are steps to", "are steps of", "were steps to",
+    "is how you do", "now you know how to", "you know how to", "you now know how to", "is how you can", "are steps to", "are steps of", "were steps to",
     "was how to", "was how you")
 _kw("KNOWHOW", "do you know how to", "do you know how", "can you", "are you able to", "do you know to",
     "are you capable of", "is it possible for you to", "do you understand how to", "do you remember how to")
@@ -128,10 +136,11 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 # fillers
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
+_kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")    # "lower both (of your) arms"
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
-                  "next", "after that", "and then", "then", "now", "and", "and now")
+                  "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now")
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
 AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
@@ -141,19 +150,31 @@ AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would"
 _OBJ_PRONOUNS = frozenset(("it", "them", "object", "thing", "one", "objects", "things"))
 _SPEAKER = frozenset(("me", "i", "myself"))
 _THIRD = frozenset(("him", "her"))
+_REQUESTS = frozenset(("DESCRIBE", "FORGET", "UNDO_TO", "USE_OLD", "REMOVE", "REPLACE", "INSERT", "WHEN", "CAUSE",
+                       "MAKE_SURE", "START_LOC", "END_LOC", "AT_ONCE", "TEACH"))
+"""What may follow "can you" in a request that is no question of know-how ("can you describe how to ...")."""
+_RELAY = frozenset(("tell", "ask", "get"))
+"""Verbs that pass a request on to someone: "tell shafer to stand up" is having shafer stand up."""
 _WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
 """What "with" may follow inside a verb phrase when a person or robot comes after it ("dance with shafer")."""
 
 _CONTRACTIONS = {"can't": ["can", "not"], "cannot": ["can", "not"], "won't": ["will", "not"],
                  "shan't": ["shall", "not"], "let's": ["let", "us"]}
+_UNMARKED = {"cannot": ("can", "not"), "thats": ("that", "is"), "whats": ("what", "is"), "dont": ("do", "not"),
+             "doesnt": ("does", "not"), "didnt": ("did", "not"), "cant": ("can", "not"), "wont": ("will", "not"),
+             "isnt": ("is", "not"), "arent": ("are", "not"), "im": ("i", "am"), "youre": ("you", "are"),
+             "ive": ("i", "have"), "lets": ("let", "us"), "theres": ("there", "is"), "heres": ("here", "is"),
+             "wasnt": ("was", "not"), "shouldnt": ("should", "not"), "couldnt": ("could", "not"),
+             "wouldnt": ("would", "not"), "havent": ("have", "not"), "youll": ("you", "will")}
+"""Words that open without an apostrophe, as people type them ("thats it", "dont"): none is a word itself."""
 _IS_S = frozenset(("it's", "what's", "that's", "there's", "he's", "she's", "who's", "where's", "here's"))
 
 
 def _split_word(w: str) -> list[str]:
     """One matched word (letters, digits, '_' and apostrophes) as the words it stands for, lower case."""
-    if w and "'" not in w:                  # the common case: only "cannot" opens without an apostrophe
+    if w and "'" not in w:                  # the common case: only the unmarked contractions open
         w = w.lower()
-        return ["can", "not"] if w == "cannot" else [w]
+        return list(_UNMARKED[w]) if w in _UNMARKED else [w]
     return _split_apostrophe(w)
 
 
@@ -170,6 +191,8 @@ def _split_apostrophe(w: str) -> list[str]:
     if w.endswith("'s"):
         return [w[:-2], "is"] if w in _IS_S else [w[:-2]]
     w = w.replace("'", "")
+    if w in _UNMARKED:
+        return list(_UNMARKED[w])
     return [w] if w else []
 
 
@@ -191,9 +214,9 @@ def spans_of(text: str) -> list[tuple[str, int, int]]:
         g = m.group()
         if "'" not in g:                    # the fast path of _split_word, inlined
             w = g.lower()
-            if w == "cannot":
-                append(("can", m.start(), m.end()))
-                append(("not", m.start(), m.end()))
+            if w in _UNMARKED:
+                for part in _UNMARKED[w]:
+                    append((part, m.start(), m.end()))
             else:
                 append((w, m.start(), m.end()))
         else:
@@ -379,12 +402,18 @@ class Tokenizer:
             # "have andy pick up the ball": a causative
             if t.type == "HAVE" and nxt is not None and nxt.type == "AGENT" and i + 2 < n and toks[i + 2].type == "VERB":
                 t = Tok("CAUSE", "have", t.text, t.pos, end=t.end)
+            # "tell andy to pick up the ball", "ask shafer to stand up": the same, said as a request to pass on
+            if t.text in _RELAY and nxt is not None and nxt.type == "AGENT" and nxt.form != "speaker" and i + 3 < n \
+                    and toks[i + 2].type == "TO" and toks[i + 3].type == "VERB":
+                out.extend((Tok("CAUSE", "have", t.text, t.pos, end=t.end), nxt))
+                i += 3
+                continue
             out.append(t)
             i += 1
             # after "do": verbs are nouns ("do a squat"), unknown words name an action ("do action 0")
             if t.type in ("VERB", "VING") and t.value == "do":
                 verbs = i
-                while i < n and toks[i].type == "VERB":
+                while i < n and toks[i].type == "VERB" and (i == verbs or self._do_prefix(toks[verbs:i + 1])):
                     v = toks[i]
                     out.append(Tok("WORD", v.text, v.text, v.pos, end=v.end))
                     i += 1
@@ -421,6 +450,9 @@ class Tokenizer:
                     last = args[-1] if args else name_toks[-1]
                     out.append(Tok("GENERICING" if t.type == "VING" else "GENERIC", name,
                                    f"{t.text} {said}", t.pos, t.form, tuple(args), last.end, want))
+        # "can you describe how to ...", "can you have andy ...": a polite request, not a question
+        if len(out) > 1 and out[0].type == "KNOWHOW" and out[0].value == "can you" and out[1].type in _REQUESTS:
+            out = out[1:]
         # commas: none at the ends, no doubles
         cleaned: list[Tok] = []
         for t in out:
@@ -434,6 +466,13 @@ class Tokenizer:
                 and cleaned[-2].value == "for" and cleaned[-3].type in NP_TYPES:
             cleaned = cleaned[:-2]
         return cleaned
+
+    def _do_prefix(self, words: list[Tok]) -> bool:
+        """Whether "do" and ``words`` begin a frame said with "do" ("do a squat"): a verb after them that
+        does not ("when you do a squat lower your arms") is the next step's."""
+        said = tuple(w.text for w in words)
+        return any(f.items[:1] == ("do",) and f.literals[1:1 + len(said)] == said
+                   for a in self.lexicon.actions.values() for f in a.frames)
 
     def _groups(self, toks: list[Tok]) -> list[Tok]:
         """Different objects said together ("the fork and the knife", "the knife, the fork and the spoon")

@@ -33,8 +33,8 @@ from minidiarc.agent.vocabulary import SELF
 
 from . import hints
 from .frames import Matcher, items_with_towards, said
-from .lexicon import (Action, Frame, Learned, Lexicon, Slot, name_words, normalise_phrase, shipped_lexicon,
-                      words_name)
+from .lexicon import (Action, Frame, Learned, Lexicon, Slot, bare_of, name_words, normalise_phrase,
+                      shipped_lexicon, words_name)
 from .tokens import AUX_WORDS, NP_TYPES, Tok, Tokenizer, np_term, spans_of
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
@@ -163,22 +163,42 @@ class Understander:
     def _unknown_action(self, reading: "_Reading") -> Compound | None:
         """An order with a known word that is no action of the robot's ("show me the knife"): the goal it
         would be, for the robot to say it does not know how; its phrasing is kept in the context's
-        ``guesses`` for saying so. A word the robot has never heard is refused instead, named. None when
-        the utterance is not of that shape."""
+        ``guesses`` for saying so. A verb never heard ("walk forward") is refused, named, with what the
+        robot would have to be taught (:meth:`_never_heard`). None when the utterance is not of that shape."""
         toks = reading.toks
         first = toks[0]
-        if first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates:
+        new = first.type == "NEW"
+        if new and (not first.text.isalpha() or self.matcher.suggest(first.text) is not None):
+            return None                     # no word, or a slip of a known one ("rasie"): said as such
+        if not new and (first.type != "WORD" or first.value in AUX_WORDS or first.text in self.lexicon.predicates):
             return None
-        if any(t.type not in NP_TYPES and t.type not in ("WORD", "TOWARD") for t in toks[1:]):
-            return None
-        if len([t for t in toks if t.type == "WORD"]) > 3:
+        if not _order_items(toks[1:]) or len([t for t in toks if t.type == "WORD"]) > 3:
             return None
         try:
             action, goal = reading.new_action(toks)
         except NotUnderstoodError:
             return None
+        if new:
+            raise self._never_heard(reading, action, goal)
         reading.ctx.guesses[action.name] = action
         return goal
+
+    def _never_heard(self, reading: "_Reading", action: Action, goal: Compound) -> NotUnderstoodError:
+        """"walk forward": the word is not understood, but it is said what it would take to be taught it;
+        a lone word may be no verb at all ("blorp"), so that is said conditionally."""
+        first, text = reading.toks[0], reading.text
+        rest = reading.toks[1:]                            # the verb as heard: "Walk forward." began a sentence
+        teach = f"{first.text} {said(rest, text)}" if rest else first.text
+        if len(reading.toks) == 1:
+            reason = (f"Sorry, I don't understand the word '{first.text}'; if it is something to do, you can teach "
+                      f"me: say 'I will teach you how to {teach}'.")
+        else:
+            from .lexicon import action_entry
+            from .voice import robot_voice
+            voice = robot_voice(reading.speaker, self.lexicon.extended(actions={action.name: action_entry(action)}))
+            reason = (f"Sorry, I don't understand the word '{first.text}': I do not know how to {voice.vp(goal)}. "
+                      f"You can teach me: say 'I will teach you how to {teach}'.")
+        return NotUnderstoodError(text, reason, first.text, first.pos)
 
     def _phrase(self, spans: list[tuple[str, int, int]]) -> Compound | None:
         """The fixed meaning of a whole utterance ("why", "undo that"), from its words (``spans_of``), or
@@ -189,6 +209,11 @@ class Understander:
             social = self.lexicon.phrases.get(normalise_phrase(" ".join(said[:-1])))
             if social is not None and social.functor in (V.GREET, V.THANK):
                 return social
+        whole = [w for w in said if w != ","]
+        if len(whole) <= self._longest_phrase:        # "let us stop" is a phrase before "let us" is a filler
+            fixed = self.lexicon.phrases.get(normalise_phrase(" ".join(whole)))
+            if fixed is not None:
+                return fixed
         words = [w for w, _, _ in self.tokenizer.strip_fillers([s for s in spans if s[0] != "please"])
                  if w != ","]
         if len(words) > self._longest_phrase:
@@ -237,6 +262,13 @@ def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
     if len(reason) > MAX_REASON:
         reason = reason[:MAX_REASON - 4] + " ..."
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
+
+
+def _order_items(toks: list[Tok]) -> bool:
+    """Whether the words after an unknown verb can be an order's: noun phrases and plain words, no
+    auxiliary ("walk to the table"; "my name is brad" is no order)."""
+    return all(t.type in NP_TYPES or t.type in ("TOWARD", "TO") or (t.type == "WORD" and t.value not in AUX_WORDS)
+               for t in toks)
 
 
 def _name_words(items: list) -> list[str]:
@@ -333,6 +365,10 @@ class _Reading(Interpreter):
             raise self.fail(f"Sorry, I don't understand '{words[0].text}' in '{said(self.toks, self.text)}'.", words[0])
         return self.goal(self.trees(node)[0], Const(self.speaker))
 
+    def you_step(self, node: Tree) -> Compound:
+        """"(first) you raise your arms", "then you should stand up": an order said as what the robot does."""
+        return self.goal(next(t for t in self.trees(node) if t.data == "vp"), SELF)
+
     def together(self, node: Tree) -> Compound:
         """"at the same time, raise your arms and shafer raise your arms": together(S1,...,Sn)."""
         parts = []
@@ -356,8 +392,18 @@ class _Reading(Interpreter):
         """An order; or, while the differences of "X is like Y" are asked for, a change to X."""
         tree = self.trees(node)[0]
         said_how = [t for t in self.trees(tree) if t.data in ("ins_top",) or t.data.startswith("loc_")]
+        if tree.data == "ins" and self.ctx.differences is None and self.ctx.session.get("learning") \
+                and all(t.data in ("loc_start", "loc_end") for t in said_how):
+            said_how = []                      # in a lesson, "raise your arms first" is the next step
         if tree.data == "ins" and not said_how and (self.ctx.differences is None or self.sub(tree, "seq") is None):
-            return self.step(next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused")))
+            step = next(t for t in self.trees(tree) if t.data in ("step_self", "step_caused"))
+            try:
+                return self.step(step)
+            except NotUnderstoodError:
+                goal = self.other_sense(step) if self.sub(tree, "seq") is None else None
+                if goal is None:
+                    raise
+                return goal
         if self.ctx.differences is not None:
             new, base = self.ctx.differences
             seq = self.sub(tree, "seq")
@@ -367,6 +413,27 @@ class _Reading(Interpreter):
             return self.instr(new, tree, loc, base=None, where=base)
         raise self.fail(f"Sorry, I don't understand which action '{said(self.toks, self.text)}' changes; which "
                         f"action do you mean? Say 'when you ...'.")
+
+    def other_sense(self, step: Tree) -> Compound | None:
+        """A known verb said the way none of its actions is, from its first word on ("turn right", when
+        "turn" is only said of tipping a thing over): an action the robot does not know, as for a verb
+        never heard. None when some action of the verb reads part of it (a real mistake, said as such) or
+        when the new action would take the name of one the robot has."""
+        if step.data != "step_self":
+            return None
+        toks = self.vp_toks(self.trees(step)[0])
+        if toks[0].type != "VERB" or len(toks) < 2 or not _order_items(toks[1:]):
+            return None
+        if self.u.matcher.reach(toks, self.ctx.learned) > 0:
+            return None
+        try:
+            action, goal = self.new_action(toks)
+        except NotUnderstoodError:
+            return None
+        if action.name in self.u.lexicon.actions or action.name in self.ctx.learned.actions:
+            return None
+        self.guessed.append(action)
+        return goal
 
     # teaching over several turns, and questions about what the robot knows ---------------------------
 
@@ -570,7 +637,7 @@ class _Reading(Interpreter):
         frame = Frame(name, tuple(items), 0)
         types = tuple(s.type if isinstance(s, Slot) else "agent" for s in
                       [Slot("actor", "agent")] + [i for i in items if isinstance(i, Slot)])
-        return Action(name, tuple(roles), types, (frame,), " ".join(i for i in items if isinstance(i, str))), \
+        return Action(name, tuple(roles), types, (frame,), bare_of(items)), \
             Compound(name, tuple(args))
     # modifying steps ------------------------------------------------------------------------------
 
@@ -587,6 +654,19 @@ class _Reading(Interpreter):
         trees = self.trees(node)
         target = self.clause(trees[1])
         return self.instr(target, trees[0], None, base=None)
+
+    def modify_when_state(self, node: Tree) -> Compound:
+        """"when you hand me the knife, you must be holding it": a pre-condition of the step."""
+        trees = self.trees(node)
+        target = self.clause(trees[0])
+        said_state = trees[1]
+        if said_state.data == "state_must":
+            items = [c if isinstance(c, Tok) else c.children[0] for c in said_state.children[1:]]
+            f, mode = self.u.matcher.state(SELF, items, self.text)
+        else:
+            f, mode = self.state(self.trees(said_state)[0])
+        op = Remove(f) if mode == "unneeded" else Insert(f)
+        return Modification(target, op, ConditionLocation("pre")).to_term()
 
     def sub_clause(self, node: Tree) -> Tree:
         return self.trees(node)[0]
@@ -763,7 +843,7 @@ class _Reading(Interpreter):
         if not NAME_RE.match(name) or name in V.SPECIAL_GOALS:
             raise self.fail(f"Sorry, I cannot use '{' '.join(words)}' as the name of an action.")
         frame = Frame(name, tuple(items), 0)
-        self.learned.append(Action(name, roles, types, (frame,), " ".join(words)))
+        self.learned.append(Action(name, roles, types, (frame,), bare_of(items)))
         return Compound(name, base.args)
 
     def action_of(self, goal: Compound) -> Action | None:
