@@ -119,6 +119,7 @@ class Understander:
         self.tokenizer = Tokenizer(self.lexicon)
         self.matcher = Matcher(self.lexicon)
         self._longest_phrase = max((len(k.split()) for k in self.lexicon.phrases), default=0)
+        self._examples_stopped: dict[str, lark.exceptions.UnexpectedInput] = {}
 
     def understand(self, text: str, speaker: str = "brad", context: DialogueContext | None = None) -> Compound:
         try:
@@ -239,9 +240,18 @@ class Understander:
         return NotUnderstoodError(text, f"Sorry, I don't understand '{bad.text}'{where}{advice}.", bad.text, bad.pos)
 
     def _parse_example(self, text: str) -> Tree:
-        """A hint's example parsed the way an utterance is (for lark's ``match_examples``)."""
+        """A hint's example parsed the way an utterance is (for lark's ``match_examples``). Every refusal
+        compares its error with every example's, and the examples never change: where each one stops
+        the parser (with the terminals it accepts there, which lark computes on first use) is kept."""
+        stopped = self._examples_stopped.get(text)
+        if stopped is not None:
+            raise stopped.with_traceback(None)
         toks = self.tokenizer.tokenize(text, "brad", last_object=Const("knife"), last_agent=Const("andy"))[0]
-        return _PARSER.parse(_stream(toks))
+        try:
+            return _PARSER.parse(_stream(toks))
+        except lark.exceptions.UnexpectedInput as e:
+            self._examples_stopped[text] = e
+            raise
 
 
 MAX_TOKENS = 200
