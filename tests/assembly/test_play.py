@@ -18,9 +18,9 @@ def play(*args, cwd=None):
 ROOT = Path(__file__).resolve().parents[2]
 ONE_PROCESS = {
     "paper-and-trust": "0[1-9]-*",
-    "teaching": "1[0-5]-*",
+    "teaching": "1[0-5]-* 30-*",
     "planning-and-nod": "1[6-8]-* 28-*",
-    "team": "19-* 2[0-3]-* 29-*",
+    "team": "19-* 2[0-3]-* 29-* 31-*",
 }
 """Every transcript played with the whole robot in one process, in groups that parallel workers share out;
 the table tasks (24-27) are played in one process, and checked turn by turn, in
@@ -91,13 +91,13 @@ def test_a_broken_transcript_is_one_error_line(tmp_path):
 
 PROCESSES = {
     "paper": "0[1-4]-*",
-    "teaching": "1[0-5]-*",
+    "teaching": "1[0-5]-* 30-*",
     "planning-and-nod": "1[6-8]-* 28-*",
     "team": "19-* 2[01]-* 29-*",
 }
 """The kinds played with a process per component (each transcript starts a fresh agent): the paper's four
 cases (six processes each); teaching over turns, nested lessons, differences, conditions said DIARC's way,
-who may teach, people by name (10-15); the planned state goals (16-18) and the nod taught step by step
+who may teach, people by name (10-15), teaching opened many ways and verbs never heard (30); the planned state goals (16-18) and the nod taught step by step
 (28); the shared squat change used by the other robot, the dance with the roles swapped, own skills
 (19-21) and the dance taught over turns (29), each robot's components in processes of their own, the
 bodies in one, the action databases in one. The table tasks: tests/sim/test_table_transcripts.py."""
@@ -106,7 +106,7 @@ bodies in one, the action databases in one. The table tasks: tests/sim/test_tabl
 @pytest.mark.parametrize("group", PROCESSES)
 def test_the_transcripts_pass_with_a_process_per_component(group, tmp_path):
     played = transcripts(PROCESSES[group])
-    assert len(played) == {"paper": 4, "teaching": 6, "planning-and-nod": 4, "team": 4}[group], played
+    assert len(played) == {"paper": 4, "teaching": 7, "planning-and-nod": 4, "team": 4}[group], played
     snapshots = ["--snapshots", str(tmp_path)] if group == "paper" else []
     p = play("--processes", *played, "--json", *snapshots, cwd=ROOT)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
