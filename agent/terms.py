@@ -29,11 +29,26 @@ def _check_name(name: str, what: str) -> None:
         raise ValueError(f"invalid {what} name {name!r}: letters, digits, '_' and inner '-' only")
 
 
-class _Atom:
-    """What constants and variables share: a checked name, immutability, and the canonical text with
-    its hash, computed once."""
+class _Term:
+    """What every term shares: immutability, and its canonical text with that text's hash, made once
+    (printing a term is free, and hashing never walks its arguments)."""
 
-    __slots__ = ("name", "_hash", "_text")
+    __slots__ = ("_hash", "_text")
+
+    def __setattr__(self, key, value):
+        raise AttributeError("terms are immutable")
+
+    def __hash__(self):
+        return self._hash
+
+    def __str__(self):
+        return self._text
+
+
+class _Atom(_Term):
+    """What constants and variables share: a checked name."""
+
+    __slots__ = ("name",)
     _PREFIX = ""
     _WHAT = ""
 
@@ -41,17 +56,10 @@ class _Atom:
         _check_name(name, self._WHAT)
         _init_atom(self, name)
 
-    def __setattr__(self, key, value):
-        raise AttributeError("terms are immutable")
-
     def __eq__(self, other):
         return self is other or (type(other) is type(self) and other.name == self.name)
 
-    def __hash__(self):
-        return self._hash
-
-    def __str__(self):
-        return self._text
+    __hash__ = _Term.__hash__        # defining __eq__ would drop the inherited one
 
     def __repr__(self):
         return f"{type(self).__name__}({self.name!r})"
@@ -81,14 +89,14 @@ def _init_atom(atom: _Atom, name: str, _set=object.__setattr__) -> None:
     _set(atom, "_hash", hash(text))
 
 
-class Compound:
+class Compound(_Term):
     """A functor applied to arguments: a predicate, a goal, ``toward(?x)``, ``step()``.
 
     A compound carries its canonical text, made when it is built (or the very text it was parsed
     from), and is equal to another exactly when the texts are (the text is one-to-one: ``parse_term``
     reads it back), so comparing and hashing never walk the arguments, and printing is free."""
 
-    __slots__ = ("functor", "args", "_hash", "_text")
+    __slots__ = ("functor", "args")
 
     def __new__(cls, functor: str, args: tuple = ()):
         _check_name(functor, "functor")
@@ -98,17 +106,10 @@ class Compound:
                 raise TypeError(f"argument {a!r} of {functor} is not a term")
         return _compound(functor, args)
 
-    def __setattr__(self, key, value):
-        raise AttributeError("terms are immutable")
-
     def __eq__(self, other):
         return self is other or (type(other) is Compound and other._text == self._text)
 
-    def __hash__(self):
-        return self._hash
-
-    def __str__(self):
-        return self._text
+    __hash__ = _Term.__hash__
 
     def __repr__(self):
         return f"Compound({self.functor!r}, {self.args!r})"
@@ -121,12 +122,13 @@ class Compound:
         return len(self.args)
 
 
-class _ThawedCompound:
+class _ThawedCompound(_Term):
     """A compound being built: a compound's slots without its guard against assignment. Setting four
     slots through ``object.__setattr__`` costs more than building the rest of a parsed formula, so
     :func:`_compound` fills one of these with plain assignments and then gives it its class."""
 
     __slots__ = Compound.__slots__
+    __setattr__ = object.__setattr__
 
 
 def _compound(functor: str, args: tuple, text: str | None = None) -> Compound:
