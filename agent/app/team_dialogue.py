@@ -96,9 +96,9 @@ class TeamDialogue(Conversation):
             if a.greeting or (not self._understood(listener, text, speaker)
                               and self._understood(listener, a.text, speaker)):
                 return Reply(f"There is no robot called {proper(a.unknown)} here.", None, False, "unknown-robot")
-        elif a.robot and a.trailing and (self._understood(listener, text, speaker)
+        elif a.robot and a.trailing and (self._mentions(listener, text, speaker, a.robot)
                                          or not self._understood(a.robot, a.text, speaker)):
-            pass   # the name is an argument: "do the dance with shafer"
+            pass   # the name is an argument: "do the dance with shafer" (not "thank you shafer")
         elif a.robot and a.robot != listener and a.text and self._teaching.get(speaker) == listener:
             said = f"have {a.robot} {a.text}"   # a teammate's step of the lesson open at the listener
         elif a.robot or a.greeting:
@@ -118,11 +118,20 @@ class TeamDialogue(Conversation):
         return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
 
     def _understood(self, robot: str, text: str, speaker: str) -> bool:
+        return self._goal(robot, text, speaker) is not None
+
+    def _mentions(self, robot: str, text: str, speaker: str, name: str) -> bool:
+        """Whether ``text``, understood by ``robot``, is a goal with ``name`` among its terms: a name the
+        understanding passes over ("thank you shafer" is thank(self)) addresses rather than takes part."""
+        goal = self._goal(robot, text, speaker)
+        return goal is not None and re.search(rf"[(,]{re.escape(name)}[),]", goal) is not None
+
+    def _goal(self, robot: str, text: str, speaker: str) -> str | None:
         try:
-            self.team.agent(robot).call(V.NL, "parse", {"speaker": speaker, "text": text}, timeout=5.0)
-            return True
+            return self.team.agent(robot).call(V.NL, "parse", {"speaker": speaker, "text": text},
+                                               timeout=5.0).body.get("goal")
         except MinidiarcError:
-            return False
+            return None
 
     def cancel(self) -> None:
         for r in self.robots:

@@ -84,6 +84,14 @@ def test_each_speaker_keeps_talking_to_the_robot_they_last_addressed(team):
     assert not team.believes(parse_term("crouching(shafer)"))
 
 
+def test_a_name_said_last_addresses_unless_the_goal_takes_it_as_an_argument(team):
+    assert team.say("dempster, stand up", "brad").robot == "dempster"
+    r = team.say("thank you shafer", "brad")          # thank(self): the name is no part of the goal
+    assert r.robot == "shafer" and r.text == "Shafer: You are welcome, Brad.", r.text
+    r = team.say("dempster, do the dance with shafer", "brad")
+    assert r.robot == "dempster" and "shafer" in str(r.goal), r    # dance(shafer): the name takes part
+
+
 def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_serving(team):
     team.team.kill("shafer", "nl")
     team.team.kill("shafer", "goals")
