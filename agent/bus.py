@@ -386,6 +386,10 @@ class Service(_Entity):
         # the workers wait on the channel itself: a thread inside the queryable's recv() holds it
         # borrowed, and undeclaring it would fail ("Already borrowed") for as long as one waits
         self._channel = self._queryable.handler
+        # one worker at a time waits in the channel, the others on a Python lock: a thread waiting in
+        # zenoh's recv() wakes every few ms to check for signals, and takes the GIL each time (hundreds of
+        # workers in a team's process made every request wait behind those wake-ups)
+        self._receiving = threading.Lock()
         self._threads = [threading.Thread(target=self._run, name=f"serve:{key}#{i}", daemon=True)
                          for i in range(workers)]
         for t in self._threads:
@@ -394,7 +398,8 @@ class Service(_Entity):
     def _run(self) -> None:
         while True:
             try:
-                query = self._channel.recv()
+                with self._receiving:
+                    query = self._channel.recv()
             except zenoh.ZError:          # undeclared, and every query queued before has been taken
                 return
             if self._closing:             # arrived too late: finalise it, never leave a caller waiting

@@ -268,3 +268,39 @@ def test_a_service_with_many_workers_closes_and_joins_them_all(caplog):
         service.close()                 # every worker is waiting in zenoh's channel: all must wake and stop
     assert set(threading.enumerate()) - before == set()
     assert "did not finish" not in caplog.text
+
+
+def test_requests_are_handled_at_once_by_as_many_workers_and_one_waits_in_zenoh():
+    """Eight requests that each wait for all eight are answered: the workers handle them together. Of
+    the idle workers only one waits in zenoh's channel (a thread waiting there wakes every few ms to
+    check for signals, taking the GIL; hundreds did in a team's process), the others on a Python lock."""
+    import inspect
+    import sys
+    from minidiarc.agent.bus import Service
+    together = threading.Barrier(8, timeout=10)
+
+    def handler(msg):
+        together.wait()
+        return {"ok": True}
+
+    with Bus("robot") as b:
+        service = b.serve("together/rpc", handler, workers=8)
+        replies: list = []
+        callers = [threading.Thread(target=lambda: replies.append(b.request("together/rpc", "go", timeout=15)))
+                   for _ in range(8)]
+        for t in callers:
+            t.start()
+        for t in callers:
+            t.join(20)
+        assert len(replies) == 8 and all(r.body["ok"] for r in replies)
+        source, first = inspect.getsourcelines(Service._run)
+        recv_line = first + next(i for i, line in enumerate(source) if "self._channel.recv()" in line)
+        deadline = time.monotonic() + 5
+        while True:                      # the workers go back to waiting after their replies
+            waiting = [f.f_lineno for tid, f in sys._current_frames().items()
+                       if f.f_code is Service._run.__code__ and any(t.ident == tid for t in service._threads)]
+            if len(waiting) == 8 or time.monotonic() > deadline:
+                break
+            time.sleep(0.01)
+        assert len(waiting) == 8
+        assert waiting.count(recv_line) == 1
