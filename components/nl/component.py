@@ -93,21 +93,28 @@ class Language(Component):
             entry = phrasing_entry(script.get("name", ""), params, script.get("say"))
             if entry is not None:
                 entries[script["name"]] = entry
-        with self._lock:
-            if entries == self._entries and not self._phrasing_stale:
-                return False
-        lexicon = self._base.extended(actions=entries) if entries else self._base
-        with self._lock:
-            self.lexicon, self.understander = lexicon, Understander(lexicon)
-            self._phrasing_stale, self._entries = False, entries
-        return True
+        while True:
+            with self._lock:
+                base = self._base
+                if entries == self._entries and not self._phrasing_stale:
+                    return False
+            lexicon = base.extended(actions=entries) if entries else base
+            understander = Understander(lexicon)
+            with self._lock:
+                if self._base is base:        # else a person was met meanwhile: again, with them
+                    self.lexicon, self.understander = lexicon, understander
+                    self._phrasing_stale, self._entries = False, entries
+                    return True
 
     def _know_speaker(self, speaker: str) -> None:
         """A speaker is a person the robot can be told about ("pass the knife to ravenna")."""
         if speaker and NAME_RE.match(speaker) and self.lexicon.type_of(speaker) is None:
-            with self._lock:
-                self._base = self._base.extended(constants={speaker: "agent"})
-                self._phrasing_stale = True
+            with self._lock:                  # the person alone is added: nothing else is read again
+                person = {speaker: "agent"}
+                self._base = self._base.with_constants(person)
+                lexicon = self.lexicon.with_constants(person)
+                if lexicon is not self.lexicon:
+                    self.lexicon, self.understander = lexicon, self.understander.with_constants(lexicon, person)
             try:                              # and the action database types them as agents too
                 self.call(V.ACTIONDB, "meet", {"names": [speaker]}, timeout=2.0)
             except MinidiarcError as e:

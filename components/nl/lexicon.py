@@ -11,6 +11,7 @@ overlay (:class:`Learned`) kept by the dialogue context, never in this object.
 
 from __future__ import annotations
 
+import copy
 import re
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -194,6 +195,8 @@ class Lexicon:
         """A new lexicon that also knows ``actions`` (name -> an action entry, as in the file: ``params``,
         ``types``, ``frames``; each replaces the entry of that name) and ``constants`` (name -> type, said
         by its name: the people and robots of a configuration or scene)."""
+        if not actions:
+            return self.with_constants(constants or {})
         data = dict(self.data)
         data["actions"] = {**(self.data.get("actions") or {}), **(actions or {})}
         known = dict(self.data.get("constants") or {})
@@ -201,6 +204,24 @@ class Lexicon:
             known.setdefault(name, {"type": typ, "words": [" ".join(name_words(name))]})
         data["constants"] = known
         return Lexicon(data)
+
+    def with_constants(self, constants: dict[str, str]) -> "Lexicon":
+        """:meth:`extended` with ``constants`` alone (each name not known yet), without reading the rest
+        again: a new speaker is met at every first utterance, and nothing else a lexicon derives depends
+        on its constants. The lexicon itself when every name is known."""
+        new = {name: typ for name, typ in constants.items() if name not in self.constants}
+        if not new:
+            return self
+        out = copy.copy(self)
+        known = dict(self.data.get("constants") or {})
+        out.constants, out.constant_phrases = dict(self.constants), dict(self.constant_phrases)
+        for name, typ in new.items():
+            words = " ".join(name_words(name))
+            known[name] = {"type": typ, "words": [words]}
+            out.constants[name] = (typ, (words,))
+            out.constant_phrases[tuple(words.split())] = name
+        out.data = {**self.data, "constants": known}
+        return out
 
     # --- morphology ---------------------------------------------------------------------------------
 

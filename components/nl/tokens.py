@@ -12,9 +12,10 @@ with the ball and andy"). Every token remembers where it came from, for error me
 
 from __future__ import annotations
 
+import copy
 import re
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Iterable
 
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.terms import Compound, Const, Term
@@ -266,6 +267,27 @@ class WordTables:
         return v
 
 
+    def with_constants(self, lexicon: Lexicon, names: Iterable[str]) -> "WordTables":
+        """The tables of ``lexicon``, which is this one's lexicon with the constants ``names`` added,
+        without building them anew: only the lists of the new phrases' first words change. Built anew
+        after all when a new phrase is one the tables hold already (the full build settles which wins)."""
+        phrases, entries = dict(self.phrases), dict(self.entries)
+        added: set[str] = set()
+        firsts: set[str] = set()
+        for name in names:
+            typ = lexicon.type_of(name)
+            for words in (tuple(ph.split()) for ph in lexicon.constants[name][1]):
+                if not words or any(w == words for w, _ in phrases.get(words[0], ())):
+                    return WordTables.build(lexicon)
+                lst = sorted([*phrases.get(words[0], ()), (words, [(CATEGORY_OF_TYPE.get(typ, "OBJ"), name)])],
+                             key=lambda e: -len(e[0]))
+                phrases[words[0]] = lst
+                entries[words[0]] = [(len(w), w, " ".join(w), [_emitted(t, v) for t, v in toks]) for w, toks in lst]
+                added.update(words)
+                firsts.add(words[0])
+        return WordTables(lexicon, phrases, self.known | added, entries, self.constant_first | firsts)
+
+
 def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
     if typ not in NP_TYPES:
         return typ, value, False
@@ -287,6 +309,12 @@ class Tokenizer:
         self._fillers_by_first: dict[str, list[tuple[str, ...]]] = {}
         for f in self._start_fillers:                 # longest first within each first word, as above
             self._fillers_by_first.setdefault(f[0], []).append(f)
+
+    def with_constants(self, lexicon: Lexicon, names: Iterable[str]) -> "Tokenizer":
+        """This tokenizer for ``lexicon``: its own lexicon with the constants ``names`` added."""
+        out = copy.copy(self)
+        out.lexicon, out.vocab = lexicon, self.vocab.with_constants(lexicon, names)
+        return out
 
     # --- the steps --------------------------------------------------------------------------------
 

@@ -14,6 +14,7 @@ when an utterance is understood.
 
 from __future__ import annotations
 
+import copy
 import re
 from dataclasses import dataclass, field
 from typing import Callable, Iterable
@@ -120,6 +121,17 @@ class Understander:
         self.matcher = Matcher(self.lexicon)
         self._longest_phrase = max((len(k.split()) for k in self.lexicon.phrases), default=0)
         self._examples_stopped: dict[str, lark.exceptions.UnexpectedInput] = {}
+
+    def with_constants(self, lexicon: Lexicon, names: Iterable[str]) -> "Understander":
+        """This understander for ``lexicon``: its own lexicon with the constants ``names`` added (a
+        person met), made without reading the whole lexicon again."""
+        out = copy.copy(self)
+        out.lexicon, out.tokenizer = lexicon, self.tokenizer.with_constants(lexicon, names)
+        out.matcher = Matcher(lexicon)
+        said = {w for name in names for ph in lexicon.constants[name][1] for w in ph.split()}
+        out._examples_stopped = {text: e for text, e in self._examples_stopped.items()
+                                 if said.isdisjoint(text.lower().split())}
+        return out
 
     def understand(self, text: str, speaker: str = "brad", context: DialogueContext | None = None) -> Compound:
         try:
