@@ -109,6 +109,9 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
             s.stdin.flush()
         results = [json.loads(s.stdout.readline()) for s in speakers]
         wall = time.perf_counter() - t0
+        for s in speakers:                  # all are done: now they may leave
+            s.stdin.write("done\n")
+            s.stdin.flush()
         rss = _rss_mb(up.pid)
         load = max(load, os.getloadavg()[0])
     finally:

@@ -5,7 +5,8 @@ kind loads what it needs once), prints ``ready``, waits for ``go`` on stdin, the
 utterances to the team's front at a fixed rate: a change (insert), a description, a change back (remove),
 a question, each addressed by name to the next robot in turn. Its own script ``drill_K`` is the one it
 changes, so every change it asks for changes something. Latency runs from the *scheduled* moment of
-each utterance to its reply (a late start, behind a slow reply, counts). One JSON line at the end.
+each utterance to its reply (a late start, behind a slow reply, counts). One JSON line at the end; then
+it stays connected until a line on stdin says every speaker is done.
 """
 
 from __future__ import annotations
@@ -78,7 +79,10 @@ def main(argv=None) -> int:
             else:
                 out["failed"].append(reply.get("text", "")[:200])
             out["last"] = done - go
-    print(json.dumps(out), flush=True)
+        print(json.dumps(out), flush=True)
+        sys.stdin.readline()        # connected, and idle, until every speaker is done: a speaker that
+        #                             leaves early (its session closed, its interpreter torn down) takes
+        #                             CPU from the others' last utterances, which is no load of the team's
     return 0
 
 
