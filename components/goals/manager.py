@@ -1,7 +1,8 @@
 """The goal manager: receives goals, keeps the beliefs, decides what to do and says why it could not.
 
 Every goal gets an id (``g1``, ``g2`` ...) and a status published on ``goals/events/status``
-(accepted → running → succeeded | failed | cancelled). Two kinds of goal:
+(accepted → running → succeeded | failed | cancelled; the id, goal, speaker, status and justification,
+not the reply, which the ``result`` request gives). Two kinds of goal:
 
 - **Action goals** (``pass(self,brad,knife)``) and **state goals** (``holding(self,knife)``) change the
   world. They are carried out one at a time, in order, by the manager's runner thread: the action is
@@ -112,9 +113,13 @@ class Goal:
         reply, packed = self.reply, self._packed       # in this order: pack() sets _packed first
         if packed is not None:
             reply = marshal.loads(packed)
+        return {**self.status_event(), "reply": reply}
+
+    def status_event(self) -> dict:
+        """Where the goal is, for ``goals/events/status``: its result without the reply (a listing of
+        skills is kilobytes, and every goal publishes twice)."""
         return {"id": self.id, "goal": str(self.goal), "speaker": self.speaker, "status": self.status.value,
-                "justification": str(self.justification) if self.justification is not None else None,
-                "reply": reply}
+                "justification": str(self.justification) if self.justification is not None else None}
 
     def pack(self) -> None:
         """Keep the reply of a finished goal as bytes, unpacked by :meth:`result`, and let go of its
@@ -250,7 +255,7 @@ class GoalManager(Component):
 
     def _status(self, rec: Goal) -> None:
         try:
-            self.emit("status", "status", rec.result())
+            self.emit("status", "status", rec.status_event())
         except MinidiarcError as e:
             log.debug("goals: status event: %s", e)
 

@@ -55,6 +55,14 @@ def outcome_result(outcome: dict) -> ModResult:
                      tuple(outcome.get("path") or (after.name,)), binding)
 
 
+def phrasing_kept(goal: Compound, reply: dict) -> bool:
+    """Whether a modification kept the changed script's name, parameters and phrasing (a step or a
+    condition changed), so the lexicon needs no reading of the skills again."""
+    before, after = reply.get("before"), reply.get("after")
+    return (goal.functor == V.MODIFY and type(before) is dict and type(after) is dict
+            and all(before.get(k) == after.get(k) for k in ("name", "params", "say")))
+
+
 class Language(Component):
     """Understanding and generation as a component; one dialogue context per speaker."""
 
@@ -191,7 +199,8 @@ class Language(Component):
         ctx.session = session
         ctx.differences = tuple(parse_term(g) for g in session["differences"]) if session.get("differences") \
             else None
-        if ok and (goal.functor in V.ADMIN_GOALS or goal.functor in (V.ANSWER, V.DONE)):
+        if ok and (goal.functor in V.ADMIN_GOALS or goal.functor in (V.ANSWER, V.DONE)) \
+                and not phrasing_kept(goal, reply):
             self.refresh_phrasing()
         if ok:
             words = self.render_success(goal, justification, reply, speaker, ctx)

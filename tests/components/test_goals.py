@@ -46,7 +46,9 @@ def test_beliefs_closed_world():
 
 def test_an_action_goal_gets_an_id_statuses_and_a_justification(bus, parts):
     statuses = []
-    sub = bus.subscribe("goals/events/status", lambda k, m: statuses.append((m.body["id"], m.body["status"])))
+    bodies = []
+    sub = bus.subscribe("goals/events/status", lambda k, m: (statuses.append((m.body["id"], m.body["status"])),
+                                                             bodies.append(m.body)))
     r = submit(bus, "pass(self,brad,knife)")
     assert r.ok and r.justification == P("succeeded(pass(self,brad,knife))") and r.id.startswith("g")
     deadline = time.monotonic() + 2
@@ -55,6 +57,10 @@ def test_an_action_goal_gets_an_id_statuses_and_a_justification(bus, parts):
     sub.close()
     assert [s for i, s in statuses if i == r.id] == ["accepted", "running", "succeeded"]
     assert r.reply["script"] == "pass" and len(r.reply["trace"]) == 5
+    # an event says where the goal is; its reply (a trace, a listing of skills) is the result request's
+    assert {k: bodies[-1][k] for k in ("goal", "speaker", "justification")} == {
+        "goal": "pass(self,brad,knife)", "speaker": "brad", "justification": "succeeded(pass(self,brad,knife))"}
+    assert all("reply" not in b for b in bodies)
 
 
 def test_unknown_and_ill_typed_actions_are_not_known_how(bus, parts, body):
