@@ -25,9 +25,10 @@ as a half-valid value.
 
 from __future__ import annotations
 
+import itertools
 import json
+import os
 import re
-import uuid
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, Mapping
@@ -55,9 +56,19 @@ KIND_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
 _MISSING = object()
 
 
+def _reseed() -> None:
+    global _ID_PREFIX, _ID_COUNT
+    _ID_PREFIX, _ID_COUNT = os.urandom(8).hex(), itertools.count()
+
+
+_reseed()
+os.register_at_fork(after_in_child=_reseed)
+
+
 def new_id() -> str:
-    """A fresh message id (random, 32 hex digits)."""
-    return uuid.uuid4().hex
+    """A fresh message id, 32 hex digits: a random prefix of this process and a count (unique without
+    drawing 16 random bytes and building a UUID for each of the dozen messages an utterance makes)."""
+    return f"{_ID_PREFIX}{next(_ID_COUNT):016x}"
 
 
 @dataclass(frozen=True)

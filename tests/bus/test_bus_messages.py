@@ -123,3 +123,21 @@ def test_messages_cannot_be_built_invalid():
 def test_error_text_is_bounded():
     body = error_message(RuntimeError("x" * 100_000)).body
     assert len(body["message"]) <= 4000 and body["message"].endswith("(truncated)")
+
+
+def test_message_ids_are_32_hex_digits_unique_in_threads_and_across_processes():
+    import subprocess
+    import sys
+    import threading
+    from minidiarc.agent.messages import new_id
+    ids: list[str] = []
+    threads = [threading.Thread(target=lambda: ids.extend(new_id() for _ in range(2000))) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(set(ids)) == len(ids) == 8000
+    assert all(len(i) == 32 and int(i, 16) >= 0 for i in ids)
+    other = subprocess.run([sys.executable, "-c", "from minidiarc.agent.messages import new_id; print(new_id())"],
+                           capture_output=True, text=True, check=True).stdout.strip()
+    assert len(other) == 32 and other[:16] != ids[0][:16]      # another process: another prefix
