@@ -10,7 +10,8 @@ Requests:
 
 =========  ====================================  ==========================================================
 ``hear``   ``speaker``, ``text``, ``timeout``     ``text`` (the robot's reply), ``goal`` (canonical or null),
-                                                 ``status``, ``justification``, ``ok``, ``reply`` (payload)
+                                                 ``status``, ``justification``, ``ok``, ``reply`` (payload);
+                                                 ``orders`` (their goals) when it said several in turn
 ``parse``  ``speaker``, ``text``                  ``goal``; or an error reply (``NotUnderstoodError``)
 =========  ====================================  ==========================================================
 """
@@ -19,7 +20,10 @@ from __future__ import annotations
 
 import difflib
 import logging
+import re
 import threading
+from dataclasses import replace
+from itertools import combinations
 from typing import Any, Iterable
 
 from minidiarc.agent import codec, vocabulary as V
@@ -53,6 +57,16 @@ def outcome_result(outcome: dict) -> ModResult:
     binding = {parse_term(k): parse_term(v) for k, v in (outcome.get("binding") or {}).items()}
     return ModResult(mod, before, after, tuple(change_from_dict(c) for c in outcome.get("changes") or ()),
                      tuple(outcome.get("path") or (after.name,)), binding)
+
+
+_ORDER_START = re.compile(r"(?:\s*,\s*|\s+)(?=(?:and then|then|and|after that|afterwards|next)\b)", re.IGNORECASE)
+"""Where another order may begin in an utterance: before "and", "then", "next" (the tokenizer drops
+them at the start of an order)."""
+
+MAX_ORDER_CUTS = 6
+"""The most places an utterance is tried cut at (every choice of them is tried: 2**6 at most)."""
+MAX_ORDERS_TEXT = 240
+"""The longest utterance tried as several orders (a person says a few in one breath, not a page)."""
 
 
 def phrasing_kept(goal: Compound, reply: dict) -> bool:
@@ -168,6 +182,11 @@ class Language(Component):
         self._know_speaker(speaker)
         if self._phrasing_stale:
             self.refresh_phrasing()
+        return self._hear(text, speaker, timeout, whole=True)
+
+    def _hear(self, text: str, speaker: str, timeout: float, whole: bool = False) -> dict:
+        """One utterance understood, submitted and answered; ``whole``: an utterance not understood as
+        one order may be several said in a row ("raise your arms and then crouch")."""
         ctx = self.context(speaker)
         try:
             try:
@@ -177,6 +196,9 @@ class Language(Component):
                     raise
                 goal = self.understander.understand(text, speaker, ctx)
         except NotUnderstoodError as e:
+            parts = self._orders(text, speaker, ctx) if whole else None
+            if parts:
+                return self._hear_in_turn(parts, speaker, timeout)
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
                     "ok": False, "reply": {}}
         body = {"goal": str(goal), "speaker": speaker, "timeout": timeout, "utterance": text}
@@ -217,6 +239,38 @@ class Language(Component):
         return {"text": words, "goal": str(goal), "status": status,
                 "justification": str(justification) if justification is not None else None, "ok": ok,
                 "reply": reply}
+
+    def _orders(self, text: str, speaker: str, ctx: DialogueContext) -> list[str] | None:
+        """The orders an utterance says one after another, cut where "and", "then" or "next" begins one,
+        when each is understood (in order, on a copy of the context: "pick up the knife and hand it to
+        me"); the fewest cuts that do. None when no cutting does: the utterance is not understood."""
+        if len(text) > MAX_ORDERS_TEXT:
+            return None
+        cuts = [m.start() for m in _ORDER_START.finditer(text)][:MAX_ORDER_CUTS]
+        for k in range(1, len(cuts) + 1):
+            for chosen in combinations(cuts, k):
+                ends = (*chosen, len(text))
+                parts = [text[a:b].strip(" ,") for a, b in zip((0, *chosen), ends)]
+                trial = replace(ctx, learned=ctx.learned.copy(), guesses=dict(ctx.guesses))
+                try:
+                    for part in parts:
+                        self.understander.understand(part, speaker, trial)
+                except NotUnderstoodError:
+                    continue
+                return parts
+        return None
+
+    def _hear_in_turn(self, parts: list[str], speaker: str, timeout: float) -> dict:
+        """Each order heard in turn, until one is not done; the replies said together (one "Ok." for
+        several), the last one's goal and status."""
+        replies = []
+        for part in parts:
+            replies.append(self._hear(part, speaker, timeout))
+            if not replies[-1]["ok"]:
+                break
+        last = replies[-1]
+        return {**last, "text": " ".join(dict.fromkeys(r["text"] for r in replies)),
+                "ok": all(r["ok"] for r in replies), "orders": [r["goal"] for r in replies]}
 
     def _new_phrasing(self, goal: Compound, ctx: DialogueContext) -> list[str]:
         """The frames of a word the utterance itself defined ("offer me the mug is like ..."), by argument

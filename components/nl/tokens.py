@@ -141,7 +141,11 @@ _kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")
 _START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
-                  "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now")
+                  "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now",
+                  "would you mind", "would you mind please", "do you mind", "how about")
+_GERUND_FILLERS = frozenset(tuple(f.split()) for f in ("would you mind", "would you mind please", "do you mind",
+                                                       "how about"))
+"""Fillers after which an order is said with its verb's -ing form ("would you mind standing up")."""
 _DETERMINERS = frozenset(("the", "a", "an", "your", "my", "his", "their", "its", "this", "that", "these",
                           "those", "some", "our"))
 AUX_WORDS = frozenset(("be", "is", "are", "am", "being", "been", "will", "would", "can", "could", "shall",
@@ -347,7 +351,11 @@ class Tokenizer:
         ``spans`` are ``spans_of(text)`` when the caller has them already (so they are made once)."""
         if spans is None:
             spans = spans_of(text)
-        words = [s for s in self.strip_fillers(spans) if s[0] not in _DROPPED]
+        kept = self.strip_fillers(spans)
+        start = len(spans) - len(kept)
+        gerund = any(0 < len(f) <= start and tuple(x[0] for x in spans[start - len(f):start]) == f
+                     for f in _GERUND_FILLERS)
+        words = [s for s in kept if s[0] not in _DROPPED]
         if len(words) > 1:
             words = [s for s in words if s[0] != "that"]
         lex = self.lexicon
@@ -393,6 +401,8 @@ class Tokenizer:
                 append(Tok("AGENT", None, w, pos, "pronoun", end=end))
             elif w in verb_forms:
                 lemma, form = verb_forms[w]
+                if form == "ing" and gerund and not toks:      # "would you mind standing up"
+                    form = "base"
                 append(Tok("VING" if form == "ing" else "VERB", lemma, w, pos, form, end=end))
             elif w in learned_verbs:
                 append(Tok("VERB", w, w, pos, "base", end=end))

@@ -1,0 +1,49 @@
+"""Several orders in one breath ("raise your arms and then crouch"), and orders said politely with the
+verb's -ing form ("would you mind standing up")."""
+
+import pytest
+
+from minidiarc.agent.terms import parse_term as P
+
+from helpers import hear, robot
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("would you mind standing up", "standUp(self)"),
+    ("Would you mind handing me the knife?", "handOver(self,brad,knife)"),
+    ("do you mind picking up the knife", "pickUp(self,knife)"),
+    ("how about crouching", "crouch(self)"),
+])
+def test_a_polite_order_with_the_ing_form_is_the_order(understander, context, text, goal):
+    assert understander.understand(text, "brad", context) == P(goal)
+
+
+@pytest.mark.parametrize("text, done", [
+    ("raise your arms and then crouch", ["raise(self,arms)", "crouch(self)"]),
+    ("Raise your arms, then crouch down.", ["raise(self,arms)", "crouch(self)"]),
+    ("crouch and stand up", ["crouch(self)", "standUp(self)"]),
+    ("raise your arms and lower your arms and crouch", ["raise(self,arms)", "lower(self,arms)", "crouch(self)"]),
+])
+def test_orders_said_in_one_breath_are_done_in_turn(bus, db_dir, text, done):
+    with robot(bus, db_dir) as body:
+        reply = hear(bus, text)
+        assert reply["ok"] and reply["text"] == "Ok.", reply["text"]
+        assert body.performed == done
+        assert reply["orders"] == done
+
+
+def test_an_order_not_understood_leaves_all_undone_and_a_failed_one_stops_the_rest(bus, db_dir):
+    with robot(bus, db_dir) as body:
+        reply = hear(bus, "glorp and then crouch")
+        assert not reply["ok"] and "glorp" in reply["text"] and body.performed == []
+        reply = hear(bus, "hand me the knife and then crouch")
+        assert not reply["ok"] and reply["text"].startswith("Sorry, I cannot hand you the knife because")
+        assert "crouch(self)" not in body.performed
+
+
+def test_steps_taught_in_one_breath_are_two_steps(bus, db_dir):
+    with robot(bus, db_dir):
+        assert hear(bus, "I will teach you how to nod.")["ok"]
+        assert hear(bus, "Raise your head and then lower your head.")["ok"]
+        assert hear(bus, "That is how you nod.")["ok"]
+        assert hear(bus, "Describe how to nod.")["text"] == "To nod I look up and I look down."
