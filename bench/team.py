@@ -26,6 +26,9 @@ from .stats import Summary, percentile
 ROBOTS = 8
 SPEAKERS = 16
 RATE = 100.0
+SMOKE_ROBOTS = 2
+SMOKE_SPEAKERS = 4
+"""A smoke run's team (``--smoke``): enough robots and speakers that every figure has its parts."""
 
 SPECS = (
     Spec("team.change.p50.ms", "ms", f"a change said to a team of {ROBOTS} robots by one of {SPEAKERS} speakers "
@@ -70,15 +73,15 @@ def stop_processes(procs) -> None:
             p.wait()
 
 
-def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict:
+def run_load(ctx: Context, robots: list[str], speakers_n: int, duration: float, tag: str) -> dict:
     """Start the team, drive it, stop it; latencies by kind, the rate, the team process's memory."""
     from minidiarc.agent.store import copy_store, shipped_db_path
     work = ctx.workdir / tag
     db = copy_store(shipped_db_path(), work / "db")
-    _drills(db, SPEAKERS)
+    _drills(db, speakers_n)
     team_file = work / "team.yaml"
     team_file.write_text(json.dumps({"robots": {r: "nao" for r in robots}, "db": str(db),
-                                     "roles": {f"s{k}": "supervisor" for k in range(SPEAKERS)}}))
+                                     "roles": {f"s{k}": "supervisor" for k in range(speakers_n)}}))
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     env = child_env()
     up = subprocess.Popen([PYTHON, "-m", "minidiarc.agent.app.cli", "up", "--team", str(team_file), "--listen",
@@ -91,8 +94,8 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
             line = up.stdout.readline()
             if not line:
                 raise RuntimeError(f"the team did not come up (exit {up.poll()})")
-        per = RATE / SPEAKERS
-        for k in range(SPEAKERS):
+        per = RATE / speakers_n
+        for k in range(speakers_n):
             speakers.append(subprocess.Popen(
                 [PYTHON, "-m", "minidiarc.bench.team_speaker", "--connect", endpoint, "--speaker", f"s{k}",
                  "--index", str(k), "--robots", ",".join(robots), "--rate", str(per),
@@ -101,7 +104,7 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
         for s in speakers:
             if s.stdout.readline().strip() != "ready":
                 raise RuntimeError("a speaker did not connect to the team")
-        ctx.progress(f"  {tag}: {len(robots)} robot(s), {SPEAKERS} speakers, {RATE:g} utterances/s for {duration:g} s")
+        ctx.progress(f"  {tag}: {len(robots)} robot(s), {speakers_n} speakers, {RATE:g} utterances/s for {duration:g} s")
         load = os.getloadavg()[0]
         t0 = time.perf_counter()
         for s in speakers:
@@ -127,8 +130,9 @@ def run_load(ctx: Context, robots: list[str], duration: float, tag: str) -> dict
 
 def measure(ctx: Context) -> dict:
     duration = ctx.reps(12.0, 5.0)
-    team = run_load(ctx, [f"r{i}" for i in range(ROBOTS)], duration, "team")
-    lone = run_load(ctx, ["r0"], duration, "lone")
+    robots, speakers = (SMOKE_ROBOTS, SMOKE_SPEAKERS) if ctx.smoke else (ROBOTS, SPEAKERS)
+    team = run_load(ctx, [f"r{i}" for i in range(robots)], speakers, duration, "team")
+    lone = run_load(ctx, ["r0"], speakers, duration, "lone")
     ms = 1e3
     if not team["lat"]["change"] or not lone["lat"]["change"]:
         why = f"no change was confirmed (failures: {(team['failed'] + lone['failed'])[:2]})"
@@ -149,10 +153,10 @@ def measure(ctx: Context) -> dict:
                                           note=f"max {max(tc) * ms:.1f} ms; one robot's max {max(lc) * ms:.1f} ms"),
         "team.rate.per_s": Measurement(team["rate"], None, team["answered"], RATE,
                                        note=f"one robot sustained {lone['rate']:.1f} /s"),
-        "team.memory.mb": Measurement(team["rss"] / ROBOTS, None, 1, lone["rss"],
-                                      note=f"the {ROBOTS}-robot team's process: {team['rss']:.0f} MB in all "
+        "team.memory.mb": Measurement(team["rss"] / robots, None, 1, lone["rss"],
+                                      note=f"the {robots}-robot team's process: {team['rss']:.0f} MB in all "
                                            f"(one scene, one store); one robot's: {lone['rss']:.0f} MB; "
-                                           f"each robot more costs {(team['rss'] - lone['rss']) / (ROBOTS - 1):.1f} MB"),
+                                           f"each robot more costs {(team['rss'] - lone['rss']) / (robots - 1):.1f} MB"),
     }
 
 

@@ -1,5 +1,5 @@
-"""``python -m minidiarc.bench --smoke --json`` (every family at a tenth of --quick's sizes) runs and reports
-every figure (its speed is not checked)."""
+"""``python -m minidiarc.bench --smoke --json`` (every family at a tenth of --quick's sizes, the team at
+bench.team's smoke size) runs and reports every figure (its speed is not checked)."""
 
 import json
 import math
