@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import math
 
-import pybullet
-
 from minidiarc.agent.terms import Compound, Const, pred
 from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.grip import attach, detach, settle
@@ -21,6 +19,7 @@ from minidiarc.sim.contact import resting_on
 from minidiarc.sim.kitchen import TABLE_TOP, Kitchen, clamp_to_table, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
+from minidiarc.sim.bullet import pybullet
 
 ARM_JOINTS = tuple(range(7))
 FINGERS = (9, 10)

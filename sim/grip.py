@@ -8,7 +8,7 @@ frame (``getLinkState()[0:2]``). Letting go removes the constraint; gravity does
 
 from __future__ import annotations
 
-import pybullet
+from minidiarc.sim.bullet import pybullet
 
 GRIP_FORCE = 500.0
 

@@ -14,13 +14,12 @@ import math
 from dataclasses import dataclass
 from importlib import resources
 
-import pybullet
-
 from minidiarc.agent.terms import Compound, Const, pred
 from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.kitchen import Kitchen
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
+from minidiarc.sim.bullet import pybullet
 
 STAND_HEIGHT = 0.245       # pelvis origin above the soles when the legs are straight
 THIGH = SHIN = 0.10

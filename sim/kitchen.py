@@ -13,8 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import pybullet
-
+from minidiarc.sim.bullet import pybullet
 from minidiarc.sim.physics import Physics
 from minidiarc.sim.scene import SceneSpec
 from minidiarc.sim.tableware import dish_shapes

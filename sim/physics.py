@@ -11,13 +11,9 @@ from __future__ import annotations
 
 import time
 
-import pybullet
-import pybullet_data
-from pybullet_utils.bullet_client import BulletClient
-
-from minidiarc.sim.quiet import silenced_output
-
 from minidiarc.agent.errors import SimulationError
+from minidiarc.sim.bullet import BulletClient, pybullet, pybullet_data
+from minidiarc.sim.quiet import silenced_output
 
 MAX_BEHIND = 0.05
 """Seconds the GUI's clock may fall behind before it stops trying to catch up."""

@@ -11,7 +11,8 @@ import struct
 import zlib
 
 import numpy as np
-import pybullet
+
+from minidiarc.sim.bullet import pybullet
 
 CAMERA_EYE = (-0.4, 2.0, 1.5)        # across the table from the people, above it
 CAMERA_TARGET = (-0.55, -0.2, 0.55)  # between the robot's end of the table and brad

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-import pybullet
+from minidiarc.sim.bullet import pybullet
 
 RIM_SEGMENTS = 14      # even, so a segment faces each way along an axis; with the base, 15 shapes
 #                        (pybullet 3.2.7's createVisualShapeArray crashes the process beyond 16)
