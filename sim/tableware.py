@@ -17,6 +17,7 @@ RIM_SEGMENTS = 14      # even, so a segment faces each way along an axis; with t
 #                        (pybullet 3.2.7's createVisualShapeArray crashes the process beyond 16)
 RIM_THICKNESS = 0.008  # metres: the wall's thickness, what the fingers close across
 BASE_THICKNESS = 0.006
+RIM_LIFT = 0.001       # the wall starts this far above the base's bottom face: the plate stands on its base alone
 
 
 def dish_shapes(client, radius: float, rim_height: float, colour):
@@ -31,8 +32,8 @@ def dish_shapes(client, radius: float, rim_height: float, colour):
     for k in range(RIM_SEGMENTS):
         a = 2 * math.pi * k / RIM_SEGMENTS
         kinds.append(pybullet.GEOM_BOX)
-        sizes.append([RIM_THICKNESS / 2, seg, rim_height / 2])
-        positions.append([r * math.cos(a), r * math.sin(a), rim_height / 2])
+        sizes.append([RIM_THICKNESS / 2, seg, (rim_height - RIM_LIFT) / 2])
+        positions.append([r * math.cos(a), r * math.sin(a), (rim_height + RIM_LIFT) / 2])
         orientations.append(list(client.getQuaternionFromEuler([0, 0, a])))
     n = len(kinds)
     col = client.createCollisionShapeArray(
