@@ -7,6 +7,7 @@ examples every run, so a red CI is reproducible) and tries more of them, without
 shared machine's timing is no property of the code.
 """
 
+import compileall
 import importlib.abc
 import os
 import signal
@@ -55,6 +56,19 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
 settings.register_profile("dev", max_examples=100, deadline=None)
 settings.register_profile("ci", derandomize=True, max_examples=300, deadline=None, print_blob=True)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "dev"))
+
+
+def pytest_configure(config):
+    """Where Python writes no bytecode by itself (``PYTHONDONTWRITEBYTECODE``, a container's default),
+    every process the suite starts -- the workers, each component of a ``--processes`` agent, each
+    ``minidiarc`` command -- would compile the package from source again: the controller compiles the
+    package and the tests once, into their ``__pycache__`` folders (ignored by git), for all of them to
+    read. The installed libraries have their bytecode already."""
+    if not sys.dont_write_bytecode or hasattr(config, "workerinput"):
+        return
+    root = Path(__file__).resolve().parents[1]
+    for folder in [*FOLDERS, "tests"]:
+        compileall.compile_dir(root / folder, quiet=2, workers=1)
 
 
 @pytest.fixture
