@@ -61,14 +61,17 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.enviro
 def pytest_configure(config):
     """Where Python writes no bytecode by itself (``PYTHONDONTWRITEBYTECODE``, a container's default),
     every process the suite starts -- the workers, each component of a ``--processes`` agent, each
-    ``minidiarc`` command -- would compile the package from source again: the controller compiles the
-    package and the tests once, into their ``__pycache__`` folders (ignored by git), for all of them to
-    read. The installed libraries have their bytecode already."""
-    if not sys.dont_write_bytecode or hasattr(config, "workerinput"):
+    ``minidiarc`` command -- would compile the package from source again, and every worker would rewrite
+    every test module's asserts again on every run: the controller compiles the package and the tests
+    once, and the workers keep the test modules pytest rewrote, in their ``__pycache__`` folders (ignored
+    by git), for all of them to read. The installed libraries have their bytecode already."""
+    if not sys.dont_write_bytecode:
         return
-    root = Path(__file__).resolve().parents[1]
-    for folder in [*FOLDERS, "tests"]:
-        compileall.compile_dir(root / folder, quiet=2, workers=1)
+    sys.dont_write_bytecode = False
+    if not hasattr(config, "workerinput"):
+        root = Path(__file__).resolve().parents[1]
+        for folder in [*FOLDERS, "tests"]:
+            compileall.compile_dir(root / folder, quiet=2, workers=1)
 
 
 @pytest.fixture
