@@ -84,9 +84,7 @@ class _ListLexer(Lexer):
         yield from data
 
 
-_PARSER = lark.Lark(load_grammar("utterance.lark"), parser="lalr", lexer=_ListLexer, strict=True, cache=True)
-"""The parser; lark keeps its tables in a cache file of its own (keyed by the grammar, the options and lark's
-version), so a process starting after the first does not build them again."""
+_PARSER = lark.Lark(load_grammar("utterance.lark"), parser="lalr", lexer=_ListLexer, strict=True)
 
 
 class _SyntaxError(Exception):
