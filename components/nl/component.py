@@ -20,10 +20,7 @@ from __future__ import annotations
 
 import difflib
 import logging
-import re
 import threading
-from dataclasses import replace
-from itertools import combinations
 from typing import Any, Iterable
 
 from minidiarc.agent import codec, vocabulary as V
@@ -41,6 +38,7 @@ from .generation import (acknowledge, answer_query, bare_name, changed, confirm,
                          offer, plain_message, said_plan, social, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
+from .orders import orders
 from .understanding import DialogueContext, Understander
 
 log = logging.getLogger(__name__)
@@ -57,16 +55,6 @@ def outcome_result(outcome: dict) -> ModResult:
     binding = {parse_term(k): parse_term(v) for k, v in (outcome.get("binding") or {}).items()}
     return ModResult(mod, before, after, tuple(change_from_dict(c) for c in outcome.get("changes") or ()),
                      tuple(outcome.get("path") or (after.name,)), binding)
-
-
-_ORDER_START = re.compile(r"(?:\s*,\s*|\s+)(?=(?:and then|then|and|after that|afterwards|next)\b)", re.IGNORECASE)
-"""Where another order may begin in an utterance: before "and", "then", "next" (the tokenizer drops
-them at the start of an order)."""
-
-MAX_ORDER_CUTS = 6
-"""The most places an utterance is tried cut at (every choice of them is tried: 2**6 at most)."""
-MAX_ORDERS_TEXT = 240
-"""The longest utterance tried as several orders (a person says a few in one breath, not a page)."""
 
 
 def phrasing_kept(goal: Compound, reply: dict) -> bool:
@@ -196,7 +184,7 @@ class Language(Component):
                     raise
                 goal = self.understander.understand(text, speaker, ctx)
         except NotUnderstoodError as e:
-            parts = self._orders(text, speaker, ctx) if whole else None
+            parts = orders(self.understander, text, speaker, ctx) if whole else None
             if parts:
                 return self._hear_in_turn(parts, speaker, timeout)
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
@@ -239,26 +227,6 @@ class Language(Component):
         return {"text": words, "goal": str(goal), "status": status,
                 "justification": str(justification) if justification is not None else None, "ok": ok,
                 "reply": reply}
-
-    def _orders(self, text: str, speaker: str, ctx: DialogueContext) -> list[str] | None:
-        """The orders an utterance says one after another, cut where "and", "then" or "next" begins one,
-        when each is understood (in order, on a copy of the context: "pick up the knife and hand it to
-        me"); the fewest cuts that do. None when no cutting does: the utterance is not understood."""
-        if len(text) > MAX_ORDERS_TEXT:
-            return None
-        cuts = [m.start() for m in _ORDER_START.finditer(text)][:MAX_ORDER_CUTS]
-        for k in range(1, len(cuts) + 1):
-            for chosen in combinations(cuts, k):
-                ends = (*chosen, len(text))
-                parts = [text[a:b].strip(" ,") for a, b in zip((0, *chosen), ends)]
-                trial = replace(ctx, learned=ctx.learned.copy(), guesses=dict(ctx.guesses))
-                try:
-                    for part in parts:
-                        self.understander.understand(part, speaker, trial)
-                except NotUnderstoodError:
-                    continue
-                return parts
-        return None
 
     def _hear_in_turn(self, parts: list[str], speaker: str, timeout: float) -> dict:
         """Each order heard in turn, until one is not done; the replies said together (one "Ok." for

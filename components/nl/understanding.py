@@ -274,13 +274,18 @@ MAX_REASON = 400
 """The longest reply to an utterance not understood: the words quoted from a very long utterance are
 shortened (its start and end kept), so the reply never echoes the whole of what was said."""
 _QUOTE_KEEP = 28
+_BREAKS = re.compile(r"\s*[\r\n\t\v\f]+\s*")
 
 
 def _bounded(e: NotUnderstoodError) -> NotUnderstoodError:
-    if len(e.reason) <= MAX_REASON:
+    """The refusal said on one line (what is quoted of a pasted text keeps no line breaks) and briefly."""
+    if len(e.reason) <= MAX_REASON and not _BREAKS.search(e.reason):
         return e
+    reason = _BREAKS.sub(" ", e.reason)
+    if len(reason) <= MAX_REASON:
+        return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)
     reason = re.sub(r"'([^']{%d,})'" % (2 * _QUOTE_KEEP + 6),
-                    lambda m: f"'{m.group(1)[:_QUOTE_KEEP]} ... {m.group(1)[-_QUOTE_KEEP:]}'", e.reason)
+                    lambda m: f"'{m.group(1)[:_QUOTE_KEEP]} ... {m.group(1)[-_QUOTE_KEEP:]}'", reason)
     if len(reason) > MAX_REASON:
         reason = reason[:MAX_REASON - 4] + " ..."
     return NotUnderstoodError(e.text, reason, e.word, e.position, e.suggestion)

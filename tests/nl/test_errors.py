@@ -97,3 +97,10 @@ def test_never_a_traceback(u):
             assert str(e).startswith("Sorry, I")
             refused += 1
     assert refused > 0 and understood + refused == 600
+
+
+@pytest.mark.parametrize("text", ["tHAT:KNIFE\n0", "THAT(KNIFE\r\n0", "glorp\tthe\n\nknife"])
+def test_a_refusal_is_said_on_one_line_whatever_was_pasted(understander, text):
+    with pytest.raises(NotUnderstoodError) as e:
+        understander.understand(text, "brad")
+    assert not any(c in str(e.value) for c in "\r\n\t"), str(e.value)

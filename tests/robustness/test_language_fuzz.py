@@ -24,6 +24,7 @@ from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import Const, parse_term
 from minidiarc.components.nl import DialogueContext, Understander
 from minidiarc.components.nl.understanding import MAX_REASON
+from minidiarc.components.nl.orders import orders
 
 from language_cases import (SCALE, SCRIPTS, check_understanding, context_state, copy_context, examples, mutated,
                             names_a_word_or_place, primed_context, utterances, word_salad)
@@ -173,11 +174,12 @@ REFUSED_SAMPLE = []
 
 
 def refused_locally(text: str) -> bool:
+    """Refused as one order, and not several orders said in a row either (the agent does those)."""
     ctx = DialogueContext(scripts=SCRIPTS.get, last_object=Const("spoon"))
     try:
         U.understand(text, "fuzz", ctx)
     except NotUnderstoodError:
-        return True
+        return orders(U, text, "fuzz", ctx) is None
     return False
 
 
