@@ -46,10 +46,10 @@ class CondSet:
         check is skipped, nothing else."""
         if not formulas:
             return _EMPTY
-        c = object.__new__(cls)
-        members = frozenset(formulas)
-        object.__setattr__(c, "_items", formulas if len(members) == len(formulas) else tuple(dict.fromkeys(formulas)))
-        object.__setattr__(c, "_set", members)
+        c = _ThawedCondSet()
+        c._set = members = frozenset(formulas)
+        c._items = formulas if len(members) == len(formulas) else tuple(dict.fromkeys(formulas))
+        c.__class__ = cls
         return c
 
     def __setattr__(self, key, value):
@@ -95,6 +95,14 @@ class CondSet:
         if new in self._set:
             return self.remove(old)
         return CondSet(new if x == old else x for x in self._items)
+
+
+class _ThawedCondSet:
+    """A condition set being built: its slots without the guard against assignment (plain assignments
+    cost less than ``object.__setattr__``; the set then takes its class)."""
+
+    __slots__ = CondSet.__slots__
+    __setattr__ = object.__setattr__
 
 
 _EMPTY = CondSet()
