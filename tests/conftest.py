@@ -96,7 +96,8 @@ def store(db_dir):
 
 
 LONGEST_FIRST = (
-    "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py", "sim/test_gui.py",
+    "bench/test_command.py", "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py",
+    "sim/test_gui.py",
     "team/", "robustness/", "planning/test_planner_model.py", "components/test_paper_cases.py", "web/",
 )
 """Where the tests that take longest are (seconds each, where most take milliseconds)."""

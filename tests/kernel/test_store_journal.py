@@ -108,7 +108,8 @@ def test_records_written_during_an_fsync_share_the_next_one(tmp_path, monkeypatc
     assert out == {i: "durable" for i in range(7)}
     assert fsync.calls == 2 and j.fsyncs == 2          # the held one, and one for the six written meanwhile
     j.close()
-    assert [rec["seq"] for _, _, rec in replay(tmp_path / "journal.jsonl", Replay())] == [1] + list(range(10, 16))
+    seqs = [rec["seq"] for _, _, rec in replay(tmp_path / "journal.jsonl", Replay())]
+    assert seqs[0] == 1 and sorted(seqs[1:]) == list(range(10, 16))   # the six in the order their threads ran
 
 
 def test_an_fsync_that_fails_fails_every_waiter_it_covered_and_closes_the_journal(tmp_path, monkeypatch):
