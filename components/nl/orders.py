@@ -3,8 +3,9 @@
 An utterance the understander refuses as one order may be a few said in a row. It is cut where "and",
 "then", "next" or "after that" begins another (the tokenizer drops those words at the start of an
 order), with the fewest cuts whose parts are all understood, in order, on a copy of the dialogue context
-(so "pick up the knife and hand it to me" finds "it"). Nothing is cut otherwise: the utterance stays
-refused.
+(so "pick up the knife and hand it to me" finds "it"). A change of a skill is never one of them: in
+"when you do a squat, raise your arms and then crouch" the clause is about the squat's steps, and doing
+the crouch at once would be wrong. Nothing is cut otherwise: the utterance stays refused.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import re
 from dataclasses import replace
 from itertools import combinations
 
+from minidiarc.agent import vocabulary as V
 from minidiarc.agent.errors import NotUnderstoodError
 
 from .understanding import DialogueContext, Understander
@@ -37,9 +39,10 @@ def orders(understander: Understander, text: str, speaker: str, ctx: DialogueCon
             parts = [text[a:b].strip(" ,") for a, b in zip((0, *chosen), (*chosen, len(text)))]
             trial = replace(ctx, learned=ctx.learned.copy(), guesses=dict(ctx.guesses))
             try:
-                for part in parts:
-                    understander.understand(part, speaker, trial)
+                goals = [understander.understand(part, speaker, trial) for part in parts]
             except NotUnderstoodError:
                 continue
+            if any(g.functor == V.MODIFY for g in goals):
+                continue          # "when you do a squat, raise your arms and then crouch" changes one script
             return parts
     return None

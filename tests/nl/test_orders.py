@@ -47,3 +47,12 @@ def test_steps_taught_in_one_breath_are_two_steps(bus, db_dir):
         assert hear(bus, "Raise your head and then lower your head.")["ok"]
         assert hear(bus, "That is how you nod.")["ok"]
         assert hear(bus, "Describe how to nod.")["text"] == "To nod I look up and I look down."
+
+
+def test_a_change_of_a_skill_is_not_cut_into_a_change_and_an_order(bus, db_dir):
+    """The steps after "when you do a squat" are the squat's: the robot must not crouch now."""
+    with robot(bus, db_dir) as body:
+        reply = hear(bus, "When you do a squat, raise your arms and then crouch.")
+        assert body.performed == [] and not reply["ok"] and reply["status"] == "not-understood", reply
+        assert hear(bus, "Describe how to do a squat.")["text"] == \
+            "To do a squat I raise my arms, I crouch down, and I stand up."
