@@ -158,6 +158,8 @@ _THIRD = frozenset(("him", "her"))
 _REQUESTS = frozenset(("DESCRIBE", "FORGET", "UNDO_TO", "USE_OLD", "REMOVE", "REPLACE", "INSERT", "WHEN", "CAUSE",
                        "MAKE_SURE", "START_LOC", "END_LOC", "AT_ONCE", "TEACH"))
 """What may follow "can you" in a request that is no question of know-how ("can you describe how to ...")."""
+_PERCEIVING = frozenset(("see", "hear", "feel", "smell"))
+"""Verbs of perception: "can you see the knife?" asks whether the robot does, not whether it knows how."""
 _RELAY = frozenset(("tell", "ask", "get"))
 """Verbs that pass a request on to someone: "tell shafer to stand up" is having shafer stand up."""
 _WITH_AFTER = frozenset(("VERB", "VING", "NEW", "WORD", "OBJ", "BODY", "DIR"))
@@ -491,6 +493,11 @@ class Tokenizer:
         # "can you describe how to ...", "can you have andy ...": a polite request, not a question
         if len(out) > 1 and out[0].type == "KNOWHOW" and out[0].value == "can you" and out[1].type in _REQUESTS:
             out = out[1:]
+        # "can you see the knife": with a verb of perception "can" asks what is, as "do" does
+        elif len(out) > 1 and out[0].type == "KNOWHOW" and out[0].value == "can you" and out[1].type == "WORD" \
+                and out[1].value in _PERCEIVING and self._states_said_with(out[1].value):
+            k = out[0]
+            out = [Tok("QAUX", "do", "can", k.pos), Tok("YOU", "you", "you", k.end - 3, end=k.end), *out[1:]]
         # commas: none at the ends, no doubles
         cleaned: list[Tok] = []
         for t in out:
@@ -504,6 +511,11 @@ class Tokenizer:
                 and cleaned[-2].value == "for" and cleaned[-3].type in NP_TYPES:
             cleaned = cleaned[:-2]
         return cleaned
+
+    def _states_said_with(self, verb: str) -> bool:
+        """Whether a predicate of the lexicon is said with ``verb`` ("see {1}")."""
+        return any(t.kind == "verb" and t.items[:1] == (verb,)
+                   for p in self.lexicon.predicates.values() for t in p.templates)
 
     def _do_prefix(self, words: list[Tok]) -> bool:
         """Whether "do" and ``words`` begin a frame said with "do" ("do a squat"): a verb after them that

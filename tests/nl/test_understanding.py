@@ -249,6 +249,8 @@ QUESTIONS = [
     ((), "what is on the table?", "queryState(self,on(?x,table))"),
     ((), "who is holding the knife", "queryState(self,holding(?x,knife))"),
     ((), "are you holding the knife?", "queryState(self,holding(self,knife))"),
+    ((), "can you see the knife?", "queryState(self,see(self,knife))"),      # not "do you know how to see"
+    ((), "Can you see the mug", "queryState(self,see(self,mug))"),
     ((), "is the cup on the table", "queryState(self,on(cup,table))"),
     ((), "why?", "explainFailure(self)"),
     ((), "Why not?", "explainFailure(self)"),
