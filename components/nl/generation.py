@@ -731,9 +731,13 @@ def answer_query(query: Compound, facts: Iterable[Compound], speaker: str, lexic
             v.last_object = None
             parts.append(v.state(fact))
         return cap(join(parts)) + "."
+    if type(f.args[0]) is Var:        # "what is on the table?": nothing is; "who has the knife?": nobody
+        pred = v.lexicon.predicates.get(f.functor)
+        none = "nobody" if pred is not None and pred.types[:1] == ("agent",) else "nothing"
+        filler = Compound(f.functor, (Const(none), *(Const("anything") if type(a) is Var else a for a in f.args[1:])))
+        return cap(v.state(filler)) + "."
     filler = Compound(f.functor, tuple(Const("anything") if type(a) is Var else a for a in f.args))
-    text = v.state(Compound("not", (filler,)))
-    return cap(text.replace("anything", "anything")) + "."
+    return cap(v.state(Compound("not", (filler,)))) + "."
 
 
 # --- lessons, questions about skills, and social replies -------------------------------------------

@@ -294,6 +294,23 @@ class WordTables:
         return WordTables(lexicon, phrases, self.known | added, entries, self.constant_first | firsts)
 
 
+_ANYTHING = frozenset(("anything", "something"))
+_ASKING = frozenset(("are", "is", "am", "do", "does"))
+
+
+def _anything_asked(toks: list[Tok]) -> list[Tok]:
+    """A yes-or-no question about anything ("are you holding anything?", "do you see something?", "is
+    anything on the table?") asks what: the tokens of "what are you holding" (the robot names it, or says
+    there is none)."""
+    if len(toks) < 3 or toks[0].type not in ("WORD", "VERB") or toks[0].value not in _ASKING:
+        return toks
+    at = [i for i, t in enumerate(toks) if t.type in ("WORD", "NEW") and t.value in _ANYTHING]
+    if len(at) != 1 or at[0] == 0:
+        return toks
+    t = toks[at[0]]
+    return [Tok("WH", "what", t.text, t.pos, end=t.end), *toks[:at[0]], *toks[at[0] + 1:]]
+
+
 def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
     if typ not in NP_TYPES:
         return typ, value, False
@@ -412,7 +429,7 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(toks, arity)
+        toks = self._context_rules(_anything_asked(toks), arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
         last_object, last_agent = self._resolve(toks, text, last_object, last_agent)

@@ -142,3 +142,7 @@ def test_short_replies():
     assert answer_query(q, [], "brad") == "I am not holding anything."
     assert answer_query(P("queryState(self,on(cup,table))"), [P("on(cup,table)")], "brad") == "Yes, the cup is on the table."
     assert answer_query(P("queryState(self,holding(self,knife))"), [], "brad") == "No, I am not holding the knife."
+    # asked who or what is: nothing, nobody (not "anything is not on the table")
+    assert answer_query(P("queryState(self,on(?x,table))"), [], "brad") == "Nothing is on the table."
+    assert answer_query(P("queryState(self,holding(?x,knife))"), [], "brad") == "Nobody is holding the knife."
+    assert answer_query(P("queryState(self,on(?x,table))"), [P("on(cup,table)")], "brad") == "The cup is on the table."

@@ -250,6 +250,10 @@ QUESTIONS = [
     ((), "who is holding the knife", "queryState(self,holding(?x,knife))"),
     ((), "are you holding the knife?", "queryState(self,holding(self,knife))"),
     ((), "can you see the knife?", "queryState(self,see(self,knife))"),      # not "do you know how to see"
+    ((), "are you holding anything?", "queryState(self,holding(self,?x))"),   # asks what
+    ((), "Is Andy holding something?", "queryState(self,holding(andy,?x))"),
+    ((), "do you see anything", "queryState(self,see(self,?x))"),
+    ((), "is anything on the table?", "queryState(self,on(?x,table))"),
     ((), "Can you see the mug", "queryState(self,see(self,mug))"),
     ((), "is the cup on the table", "queryState(self,on(cup,table))"),
     ((), "why?", "explainFailure(self)"),

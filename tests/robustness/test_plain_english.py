@@ -31,7 +31,9 @@ _QUOTE = re.compile(r"(?:(?<=\s)|^)(['\"])(.*?)\1(?=[\s,.;:!?)]|$)")
 def robot_words(reply: str, said: str = "") -> str:
     """The reply without what it quotes of the person's own words."""
     low = said.lower()
-    return _QUOTE.sub(lambda m: "" if m.group(2).strip().lower() in low else m.group(0), reply)
+    one_line = re.sub(r"\s*[\r\n\t\v\f]+\s*", " ", low)      # a refusal quotes it on one line
+    return _QUOTE.sub(lambda m: "" if m.group(2).strip().lower() in low or m.group(2).strip().lower() in one_line
+                      else m.group(0), reply)
 
 
 def assert_plain(reply: str, said: str = "") -> None:
