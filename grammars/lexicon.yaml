@@ -192,6 +192,12 @@ predicates:
   capable: {args: [agent, thing], be: ["able to {1}"]}
 
 phrases:
+  what are you doing: whatDoing(self)
+  what are you doing now: whatDoing(self)
+  what are you doing right now: whatDoing(self)
+  what are you up to: whatDoing(self)
+  what are you busy with: whatDoing(self)
+  what are you working on: whatDoing(self)
   what can you do: listActions(self)
   what do you know how to do: listActions(self)
   what actions do you know: listActions(self)

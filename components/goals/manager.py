@@ -288,6 +288,11 @@ class GoalManager(Component):
             out.append(running.id)
         return out
 
+    @property
+    def running(self) -> Goal | None:
+        """The action or state goal being carried out now, if any."""
+        return self._running
+
     # --- action and state goals (the runner thread) ---------------------------------------------
 
     def _run_goals(self) -> None:

@@ -6,9 +6,9 @@ No bus code here. Understanding: :class:`Understander` (``understand(text, speak
 :func:`list_actions`, :func:`answer_query`; (person's voice) :func:`say_modification`.
 """
 
-from .generation import (acknowledge, answer_query, changed, confirm, describe, explain, list_actions,
+from .generation import (acknowledge, answer_query, changed, confirm, describe, doing, explain, list_actions,
                          say_modification)
 from .understanding import DialogueContext, Understander, default_understander, parse_lines
 
 __all__ = ["Understander", "DialogueContext", "default_understander", "parse_lines", "describe", "explain",
-           "confirm", "changed", "acknowledge", "list_actions", "answer_query", "say_modification"]
+           "confirm", "changed", "acknowledge", "list_actions", "answer_query", "say_modification", "doing"]

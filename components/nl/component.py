@@ -33,7 +33,7 @@ from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
-from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, explain,
+from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, doing, explain,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
                          offer, plain_message, said_plan, social, you_are_welcome)
 from .voice import robot_voice
@@ -350,6 +350,8 @@ class Language(Component):
             if reply.get("pending"):          # the consistency check found problems: ask first
                 return keep_question(outcome_result(reply), reply.get("problems") or (), speaker, lex)
             return say_outcome(reply, speaker, lex)
+        if kind == V.WHAT_DOING:
+            return doing(parse_term(reply["doing"]) if reply.get("doing") else None, reply.get("for"), speaker, lex)
         if kind == V.WHAT_CHANGED:
             last = reply.get("change")
             if not last:

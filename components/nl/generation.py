@@ -833,3 +833,16 @@ def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
     return f"You are welcome, {who}." if who else "You are welcome."
 
+
+
+def doing(goal: Compound | None, asker: str | None, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The answer to "what are you doing?": the goal being carried out now, said from the speaker's side
+    ("I am passing you the knife", "I am making sure Andy is holding the cup"), or nothing."""
+    if goal is None:
+        return "I am not doing anything right now."
+    v = robot_voice(speaker, lexicon)
+    lex = v.lexicon
+    said = f"making sure that {v.state(goal)}" if is_negation(goal) or goal.functor in lex.predicates \
+        else v.vp(goal, "ing")
+    who = _speaker_name(asker, lexicon) if asker and asker != speaker else None
+    return f"I am {said}, as {who} asked." if who else f"I am {said}."
