@@ -77,13 +77,17 @@ FORGET = "forgetAction"
 """``forgetAction(self,NAME)``: "forget how to X"."""
 GREET = "greet"
 THANK = "thank"
+WHERE = "whereIs"
+"""``whereIs(self,OBJ)``: "where is the knife?" — what is believed of where it is, or who holds it."""
+LOCATIONS = ("on", "in", "left_of", "right_of")
+"""The relations that say where an object is (the object first)."""
 WHAT_DOING = "whatDoing"
 """``whatDoing(self)``: "what are you doing?" — the action goal being carried out, if any."""
 TOGETHER = "together"
 """A script step ``together(S1,...,Sn)``: its parts (steps for different robots) at the same time."""
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,
                  BEGIN_LEARNING, END_LEARNING, STOP_LEARNING, LIKE, DONE, KNOWS_HOW, FORGET, GREET, THANK,
-                 WHAT_DOING)
+                 WHAT_DOING, WHERE)
 ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD, BEGIN_LEARNING, END_LEARNING, LIKE, FORGET)
 """Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
 YES = Const("yes")

@@ -29,7 +29,7 @@ if TYPE_CHECKING:
     from minidiarc.components.goals.manager import Goal, GoalManager
 
 KEEPS_QUESTION = (V.ANSWER, V.DESCRIBE, V.QUERY, V.EXPLAIN, V.WHAT_CHANGED, V.LIST, V.KNOWS_HOW, V.GREET,
-                  V.THANK, V.WHAT_DOING)
+                  V.THANK, V.WHAT_DOING, V.WHERE)
 """Goals that leave a question asked of the speaker open (asking about things before answering)."""
 
 KEEPS_DIFFERENCES = KEEPS_QUESTION + (V.DONE, V.STOP_LEARNING)
@@ -152,7 +152,7 @@ class Conversation:
                    V.BEGIN_LEARNING: self._begin_learning, V.END_LEARNING: self._end_learning,
                    V.STOP_LEARNING: self._stop_learning, V.LIKE: self._like, V.DONE: self._done,
                    V.KNOWS_HOW: self._knows_how, V.FORGET: self._forget, V.GREET: self._greet,
-                   V.THANK: self._thank, V.WHAT_DOING: self._doing}[goal.functor]
+                   V.THANK: self._thank, V.WHAT_DOING: self._doing, V.WHERE: self._where}[goal.functor]
         roles = self.manager.roles
         if goal.functor in V.ADMIN_GOALS and not roles.may_change(rec.speaker):
             return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
@@ -403,6 +403,13 @@ class Conversation:
         if last is None:
             return self._ok(goal, {"failure": None})
         return V.Status.SUCCEEDED, parse_term(last["justification"]), {"failure": last}
+
+    def _where(self, goal: Compound, rec: "Goal"):
+        """What is believed of where an object is: on, in, beside something, or held by someone."""
+        obj = goal.args[-1]
+        beliefs = self.manager.beliefs
+        patterns = [Compound(p, (obj, Var("x"))) for p in V.LOCATIONS] + [Compound("holding", (Var("a"), obj))]
+        return self._ok(goal, {"object": str(obj), "facts": [str(f) for p in patterns for f in beliefs.query(p)]})
 
     def _doing(self, goal: Compound, rec: "Goal"):
         """The action goal the runner is carrying out now (asked while it runs), and who asked for it."""

@@ -846,3 +846,17 @@ def doing(goal: Compound | None, asker: str | None, speaker: str, lexicon: Lexic
         else v.vp(goal, "ing")
     who = _speaker_name(asker, lexicon) if asker and asker != speaker else None
     return f"I am {said}, as {who} asked." if who else f"I am {said}."
+
+
+def where(obj: Term, facts: Iterable[Compound], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The answer to "where is the knife?": what is believed of where it is ("The knife is on the table.",
+    "You are holding the knife."), or that the robot does not know."""
+    v = robot_voice(speaker, lexicon)
+    parts = []
+    for fact in facts:
+        v.last_object = None
+        parts.append(v.state(fact))
+    if parts:
+        return cap(join(parts)) + "."
+    v.last_object = None
+    return f"I do not know where {v.np(obj)} is."

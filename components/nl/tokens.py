@@ -103,6 +103,7 @@ _kw("CONDKIND", "effect", "post condition", "postcondition", "success condition"
 _kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
     "effect of failure", "failure effects", value="failure")
 _kw("WH", "what", "which", "who", "whom")
+_kw("WHERE", "where is", "where are", "where did you put", "where can i find", "do you know where")
 _kw("UNDO_TO", "undo last change to", "undo change to", "undo changes to", "undo last change of",
     "undo your last change to", "revert last change to", "revert change to", "take back last change to")
 _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go back to old way of",

@@ -533,6 +533,13 @@ class _Reading(Interpreter):
         f, _ = self.u.matcher.state(None, items, self.text, query=True)
         return Compound("queryState", (SELF, f))
 
+    def query_where(self, node: Tree) -> Compound:
+        """"where is the knife?", "do you know where the knife is?" (the verb said last)."""
+        obj, *rest = [t for t in node.children if isinstance(t, Tok)][1:]
+        if rest and rest[0].value not in ("is", "are"):
+            raise self.fail(f"Sorry, I don't understand '{rest[0].text}' after '{said(self.toks[:-1], self.text)}'.")
+        return Compound(V.WHERE, (SELF, obj.value))
+
     def query_yn(self, node: Tree) -> Compound:
         state = self.trees(node)[0]
         if not any(t.data == "sitem" for t in self.trees(state)):     # "are you?", "is the knife?"
