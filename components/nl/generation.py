@@ -726,11 +726,7 @@ def answer_query(query: Compound, facts: Iterable[Compound], speaker: str, lexic
             return f"Yes, {v.state(f)}."
         return f"No, {v.state(Compound('not', (f,)))}."
     if facts:
-        parts = []
-        for fact in facts:
-            v.last_object = None
-            parts.append(v.state(fact))
-        return cap(join(parts)) + "."
+        return _facts_said(v, facts)
     if type(f.args[0]) is Var:        # "what is on the table?": nothing is; "who has the knife?": nobody
         pred = v.lexicon.predicates.get(f.functor)
         none = "nobody" if pred is not None and pred.types[:1] == ("agent",) else "nothing"
@@ -738,6 +734,15 @@ def answer_query(query: Compound, facts: Iterable[Compound], speaker: str, lexic
         return cap(v.state(filler)) + "."
     filler = Compound(f.functor, tuple(Const("anything") if type(a) is Var else a for a in f.args))
     return cap(v.state(Compound("not", (filler,)))) + "."
+
+
+def _facts_said(v, facts: Iterable[Compound]) -> str:
+    """Believed facts as one sentence, each with its own nouns (no "it" for the object of the one before)."""
+    parts = []
+    for fact in facts:
+        v.last_object = None
+        parts.append(v.state(fact))
+    return cap(join(parts)) + "."
 
 
 # --- lessons, questions about skills, and social replies -------------------------------------------
@@ -834,15 +839,13 @@ def you_are_welcome(speaker: str, lexicon: Lexicon | None = None) -> str:
     return f"You are welcome, {who}." if who else "You are welcome."
 
 
-
 def doing(goal: Compound | None, asker: str | None, speaker: str, lexicon: Lexicon | None = None) -> str:
     """The answer to "what are you doing?": the goal being carried out now, said from the speaker's side
     ("I am passing you the knife", "I am making sure Andy is holding the cup"), or nothing."""
     if goal is None:
         return "I am not doing anything right now."
     v = robot_voice(speaker, lexicon)
-    lex = v.lexicon
-    said = f"making sure that {v.state(goal)}" if is_negation(goal) or goal.functor in lex.predicates \
+    said = f"making sure that {v.state(goal)}" if is_negation(goal) or goal.functor in v.lexicon.predicates \
         else v.vp(goal, "ing")
     who = _speaker_name(asker, lexicon) if asker and asker != speaker else None
     return f"I am {said}, as {who} asked." if who else f"I am {said}."
@@ -852,11 +855,5 @@ def where(obj: Term, facts: Iterable[Compound], speaker: str, lexicon: Lexicon |
     """The answer to "where is the knife?": what is believed of where it is ("The knife is on the table.",
     "You are holding the knife."), or that the robot does not know."""
     v = robot_voice(speaker, lexicon)
-    parts = []
-    for fact in facts:
-        v.last_object = None
-        parts.append(v.state(fact))
-    if parts:
-        return cap(join(parts)) + "."
-    v.last_object = None
-    return f"I do not know where {v.np(obj)} is."
+    facts = list(facts)
+    return _facts_said(v, facts) if facts else f"I do not know where {v.np(obj)} is."

@@ -273,7 +273,6 @@ class WordTables:
         v.known = frozenset(known)
         return v
 
-
     def with_constants(self, lexicon: Lexicon, names: Iterable[str]) -> "WordTables":
         """The tables of ``lexicon``, which is this one's lexicon with the constants ``names`` added,
         without building them anew: only the lists of the new phrases' first words change. Built anew
