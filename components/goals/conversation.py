@@ -405,11 +405,23 @@ class Conversation:
         return V.Status.SUCCEEDED, parse_term(last["justification"]), {"failure": last}
 
     def _where(self, goal: Compound, rec: "Goal"):
-        """What is believed of where an object is: on, in, beside something, or held by someone."""
+        """Where an object is — on, in, beside something, or held by someone — as the world shows it when
+        the body can tell (as a question about a state is answered), else as believed."""
         obj = goal.args[-1]
-        beliefs = self.manager.beliefs
         patterns = [Compound(p, (obj, Var("x"))) for p in V.LOCATIONS] + [Compound("holding", (Var("a"), obj))]
-        return self._ok(goal, {"object": str(obj), "facts": [str(f) for p in patterns for f in beliefs.query(p)]})
+        facts = []
+        try:
+            seen = self._call(V.BODY, "facts", timeout=5.0)["facts"]
+        except (MinidiarcError, KeyError, TypeError):
+            seen = ()                   # a body that cannot tell (or does not answer): what is believed
+        for text in seen:
+            f = parse_term(text)
+            if any(unify(p, f) is not None for p in patterns):
+                facts.append(text)
+        if not facts:
+            beliefs = self.manager.beliefs
+            facts = [str(f) for p in patterns for f in beliefs.query(p)]
+        return self._ok(goal, {"object": str(obj), "facts": facts})
 
     def _doing(self, goal: Compound, rec: "Goal"):
         """The action goal the runner is carrying out now (asked while it runs), and who asked for it."""

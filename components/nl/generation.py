@@ -856,4 +856,20 @@ def where(obj: Term, facts: Iterable[Compound], speaker: str, lexicon: Lexicon |
     "You are holding the knife."), or that the robot does not know."""
     v = robot_voice(speaker, lexicon)
     facts = list(facts)
-    return _facts_said(v, facts) if facts else f"I do not know where {v.np(obj)} is."
+    if not facts:
+        who = v.np(obj, "subject")
+        return f"I do not know where {who} {'am' if who == 'I' else 'are' if who == 'you' else 'is'}."
+    held = [f for f in facts if f.functor == "holding"]
+    if held:                                # in someone's hand: that is where it is
+        return _facts_said(v, held)
+    facts.sort(key=lambda f: f.functor not in _SUPPORTS)        # what holds it up first, then its sides
+    first, *more = facts
+    v.last_object = None
+    text = v.state(first)
+    if more:
+        text += (", " if len(more) > 1 else " and ") + join([v.state(f, "complement") for f in more])
+    return cap(text) + "."
+
+
+_SUPPORTS = ("on", "in")
+"""The relations that say what an object stands on or in, said before where it is beside."""

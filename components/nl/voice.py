@@ -171,7 +171,8 @@ class Voice:
 
     def state(self, formula: Compound, mode: str = "finite", same_subject: Compound | None = None) -> str:
         """A condition in words. mode: finite ("I am holding it"), must ("I must be holding it"), neednot
-        ("I no longer need to be holding it"), gerund ("me holding it", after "instead of")."""
+        ("I no longer need to be holding it"), gerund ("me holding it", after "instead of"), complement
+        (what follows the subject said before: "on the table", "sees the cup")."""
         negative = is_negation(formula) and type(formula.args[0]) is Compound
         f = formula.args[0] if negative else formula
         pred = self.lexicon.predicates.get(f.functor)
@@ -180,7 +181,8 @@ class Voice:
             return text
         tpl = _said_template(pred)
         subject = f.args[0]
-        omit = mode == "gerund" and same_subject is not None and _subject(same_subject) == subject
+        omit = mode == "complement" or (mode == "gerund" and same_subject is not None
+                                        and _subject(same_subject) == subject)
         subj = "" if omit else self.np(subject, "subject")
         rest = []
         for k, item in enumerate(tpl.items):
@@ -191,6 +193,10 @@ class Voice:
                 rest.append(item)
         rest_text = " ".join(rest)
         person = "1" if subj == "I" else ("2" if subj == "you" else "3")
+        if mode == "complement":
+            if tpl.kind == "be":
+                return ("not " if negative else "") + rest_text
+            person = "1" if subject == self.me else ("2" if subject == self.you else "3")
         if tpl.kind == "be":
             be = {"1": "am", "2": "are", "3": "is"}[person]
             if mode == "must":
