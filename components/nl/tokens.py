@@ -103,7 +103,8 @@ _kw("CONDKIND", "effect", "post condition", "postcondition", "success condition"
 _kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
     "effect of failure", "failure effects", value="failure")
 _kw("WH", "what", "which", "who", "whom")
-_kw("WHERE", "where is", "where are", "where did you put", "where can i find", "do you know where")
+_kw("WHERE", "where is", "where are", "where am", "where have you put", "where did you leave",
+    "where did you put", "where can i find", "do you know where")
 _kw("UNDO_TO", "undo last change to", "undo change to", "undo changes to", "undo last change of",
     "undo your last change to", "revert last change to", "revert change to", "take back last change to")
 _kw("USE_OLD", "use old way of", "use old way to", "use old version of", "go back to old way of",
@@ -311,6 +312,16 @@ def _anything_asked(toks: list[Tok]) -> list[Tok]:
     return [Tok("WH", "what", t.text, t.pos, end=t.end), *toks[:at[0]], *toks[at[0] + 1:]]
 
 
+def _there_dropped(toks: list[Tok]) -> list[Tok]:
+    """"Is there a knife on the table?", "what is there on the table?": the same questions without "there"
+    ("is a knife on the table?", "what is on the table?")."""
+    start = 1 if toks and toks[0].type == "WH" else 0
+    if len(toks) > start + 2 and toks[start].value in ("is", "are") and toks[start + 1].value == "there" \
+            and toks[start + 1].type in ("WORD", "NEW"):
+        return toks[:start + 1] + toks[start + 2:]
+    return toks
+
+
 def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
     if typ not in NP_TYPES:
         return typ, value, False
@@ -429,7 +440,7 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(_anything_asked(toks), arity)
+        toks = self._context_rules(_anything_asked(_there_dropped(toks)), arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
         last_object, last_agent = self._resolve(toks, text, last_object, last_agent)

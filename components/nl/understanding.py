@@ -534,11 +534,13 @@ class _Reading(Interpreter):
         return Compound("queryState", (SELF, f))
 
     def query_where(self, node: Tree) -> Compound:
-        """"where is the knife?", "do you know where the knife is?" (the verb said last)."""
+        """"where is the knife?", "do you know where the knife is?" (the verb said last), "where is Andy?",
+        "where am I?", "where are you?"."""
         obj, *rest = [t for t in node.children if isinstance(t, Tok)][1:]
-        if rest and rest[0].value not in ("is", "are"):
+        if rest and rest[0].value not in ("is", "are", "am"):
             raise self.fail(f"Sorry, I don't understand '{rest[0].text}' after '{said(self.toks[:-1], self.text)}'.")
-        return Compound(V.WHERE, (SELF, obj.value))
+        what = SELF if obj.type == "YOU" else Const(self.speaker) if obj.type == "I" else obj.value
+        return Compound(V.WHERE, (SELF, what))
 
     def query_yn(self, node: Tree) -> Compound:
         state = self.trees(node)[0]
