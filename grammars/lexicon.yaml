@@ -176,7 +176,8 @@ functions:
   toward: {args: [agent], words: [toward, towards]}
 
 predicates:
-  holding: {args: [agent, object], be: ["holding {1}"], verb: ["hold {1}", "have {1}"]}
+  holding: {args: [agent, object], be: ["holding {1}", "carrying {1}", "holding on to {1}"],
+            verb: ["hold {1}", "have {1}", "carry {1}"]}
   on: {args: [object, object], be: ["on {1}", "on top of {1}", "lying on {1}"]}
   left_of: {args: [object, object], be: ["left of {1}", "to the left of {1}", "on the left of {1}",
                                                   "on the left side of {1}", "to the left side of {1}"]}
@@ -227,6 +228,16 @@ phrases:
   how come: explainFailure(self)
   why could not you do it: explainFailure(self)
   why did you not do it: explainFailure(self)
+  what is in your hand: queryState(self,holding(self,?x))
+  what is in your hands: queryState(self,holding(self,?x))
+  what is in your gripper: queryState(self,holding(self,?x))
+  what do you have in your hand: queryState(self,holding(self,?x))
+  what do you have in your hands: queryState(self,holding(self,?x))
+  what are you holding in your hand: queryState(self,holding(self,?x))
+  what are you holding in your hands: queryState(self,holding(self,?x))
+  what have you got: queryState(self,holding(self,?x))
+  what have you got in your hand: queryState(self,holding(self,?x))
+  what have you got in your hands: queryState(self,holding(self,?x))
   what did you change: whatChanged(self)
   what changed: whatChanged(self)
   what have you changed: whatChanged(self)

@@ -103,7 +103,7 @@ _kw("CONDKIND", "effect", "post condition", "postcondition", "success condition"
 _kw("CONDKIND", "failure condition", "failure effect", "failure post condition", "failure postcondition",
     "effect of failure", "failure effects", value="failure")
 _kw("WH", "what", "which", "who", "whom")
-_kw("WHERE", "where is", "where are", "where am", "where have you put", "where did you leave",
+_kw("WHERE", "where", "where is", "where are", "where am", "where have you put", "where did you leave",
     "where did you put", "where can i find", "do you know where")
 _kw("UNDO_TO", "undo last change to", "undo change to", "undo changes to", "undo last change of",
     "undo your last change to", "revert last change to", "revert change to", "take back last change to")
@@ -145,6 +145,12 @@ _START_FILLERS = ("can you please", "could you", "would you", "will you", "would
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
                   "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now",
                   "would you mind", "would you mind please", "do you mind", "how about")
+_ASKING_FILLERS = frozenset(tuple(f.split()) for f in (
+    "tell me", "please tell me", "can you tell me", "could you tell me", "could you please tell me",
+    "would you tell me", "do you know", "i wonder", "i want to know", "i would like to know"))
+"""Openers of a question said as a request ("tell me what you see", "I wonder who is holding the knife"):
+fillers only before a question word."""
+_QUESTION_WORDS = frozenset(("what", "who", "which", "whom", "where"))
 _GERUND_FILLERS = frozenset(tuple(f.split()) for f in ("would you mind", "would you mind please", "do you mind",
                                                        "how about"))
 """Fillers after which an order is said with its verb's -ing form ("would you mind standing up")."""
@@ -373,6 +379,16 @@ class Tokenizer:
                 break
         return words[start:]
 
+    @staticmethod
+    def _asking_stripped(words: list[tuple]) -> list[tuple]:
+        """``words`` without an opener of a question said as a request ("tell me", "I wonder") when a
+        question word follows it."""
+        for n in (5, 4, 3, 2):
+            if len(words) > n and words[n][0] in _QUESTION_WORDS and \
+                    tuple(w[0] for w in words[:n]) in _ASKING_FILLERS:
+                return words[n:]
+        return words
+
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
                  last_agent: Term | None = None, learned: Learned | None = None,
                  arity: Callable[[str], int | None] | None = None,
@@ -383,6 +399,7 @@ class Tokenizer:
             spans = spans_of(text)
         kept = self.strip_fillers(spans)
         start = len(spans) - len(kept)
+        kept = self._asking_stripped(kept)
         gerund = any(0 < len(f) <= start and tuple(x[0] for x in spans[start - len(f):start]) == f
                      for f in _GERUND_FILLERS)
         words = [s for s in kept if s[0] not in _DROPPED]

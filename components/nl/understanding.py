@@ -200,8 +200,11 @@ class Understander:
         """"walk forward": the word is not understood, but it is said what it would take to be taught it;
         a lone word may be no verb at all ("blorp"), so that is said conditionally."""
         first, text = reading.toks[0], reading.text
-        rest = reading.toks[1:]                            # the verb as heard: "Walk forward." began a sentence
-        teach = f"{first.text} {said(rest, text)}" if rest else first.text
+        # the words as said, from the verb to the last one understood ("fetch the knife"), the verb as
+        # heard: "Walk forward." began a sentence
+        last = reading.toks[-1]
+        teach = first.text + (text[first.end:last.end] if 0 <= first.end <= last.end <= len(text)
+                              else "".join(" " + t.text for t in reading.toks[1:]))
         if len(reading.toks) == 1:
             reason = (f"Sorry, I don't understand the word '{first.text}'; if it is something to do, you can teach "
                       f"me: say 'I will teach you how to {teach}'.")

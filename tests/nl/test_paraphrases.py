@@ -68,6 +68,8 @@ def test_a_contraction_without_apostrophe_reads_like_the_one_with(understander):
                      "say 'I will teach you how to walk forward'."),
     ("walk to me", "Sorry, I don't understand the word 'walk': I do not know how to walk to you. You can teach me: "
                    "say 'I will teach you how to walk to me'."),
+    ("could you walk the ball for me?", "Sorry, I don't understand the word 'walk': I do not know how to walk the "
+                                        "ball. You can teach me: say 'I will teach you how to walk the ball'."),
 ])
 def test_a_verb_never_heard_is_refused_with_what_teaching_it_takes(understander, text, reason):
     with pytest.raises(NotUnderstoodError) as e:
@@ -301,3 +303,27 @@ def test_a_lone_word_never_heard_is_not_understood_but_may_be_taught(understande
         understood(understander, f"{word}!")
     assert str(e.value) == (f"Sorry, I don't understand the word '{word}'; if it is something to do, you can teach "
                             f"me: say 'I will teach you how to {word}'.")
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("tell me what you see", "queryState(self,see(self,?x))"),
+    ("Can you tell me what you are holding?", "queryState(self,holding(self,?x))"),
+    ("could you please tell me who is holding the knife", "queryState(self,holding(?x,knife))"),
+    ("I wonder what is on the table.", "queryState(self,on(?x,table))"),
+    ("tell me where the cup is", "whereIs(self,cup)"),
+    ("please tell me what you can do", "listActions(self)"),
+    ("what have you got?", "queryState(self,holding(self,?x))"),
+    ("What's in your hands?", "queryState(self,holding(self,?x))"),
+    ("are you carrying anything?", "queryState(self,holding(self,?x))"),
+    ("is Andy carrying the cup?", "queryState(self,holding(andy,cup))"),
+    ("Is there a knife on the table?", "queryState(self,on(knife,table))"),
+    ("is there anything in the trash bin?", "queryState(self,in(?x,trash_bin))"),
+    ("what is there on the table?", "queryState(self,on(?x,table))"),
+])
+def test_a_question_put_as_a_request_or_in_other_words(understander, text, goal):
+    assert understood(understander, text) == P(goal)
+
+
+def test_tell_me_is_no_filler_before_what_is_not_a_question(understander):
+    with pytest.raises(NotUnderstoodError):
+        understood(understander, "tell me a story")
