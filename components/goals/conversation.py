@@ -235,6 +235,10 @@ class Conversation:
         _, head = self._args(goal, (2,))
         if type(head) is not Compound:
             raise MessageError(f"beginLearning needs the action to learn, found {head}")
+        open_ = self.sessions.lesson_of(rec.speaker, head.functor)
+        if open_ is not None:           # said again ("I am going to show you how to wave"): the same lesson
+            open_.touched = time.monotonic()
+            return self._ok(goal, {"lesson": {"goal": str(open_.goal), "already": True, "steps": len(open_.steps)}})
         depth = self.sessions.open_lesson(rec.speaker, Lesson(head, rec.meta()))
         outer = self.sessions.outer(rec.speaker)
         return self._ok(goal, {"lesson": {"goal": str(head), "begun": True, "depth": depth,

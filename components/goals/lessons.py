@@ -66,6 +66,11 @@ class Sessions:
             stack = self.lessons.get(speaker)
             return stack[-1] if stack else None
 
+    def lesson_of(self, speaker: str, name: str) -> Lesson | None:
+        """The open lesson of ``speaker`` on the action ``name``, if any (the innermost)."""
+        with self._lock:
+            return next((x for x in reversed(self.lessons.get(speaker) or ()) if x.goal.functor == name), None)
+
     def outer(self, speaker: str) -> Lesson | None:
         with self._lock:
             stack = self.lessons.get(speaker) or []

@@ -758,6 +758,11 @@ def lesson_said(kind: str, reply: dict, speaker: str, lexicon: Lexicon | None = 
     """The reply to opening or dropping a lesson (or the differences being asked for)."""
     v = robot_voice(speaker, lexicon)
     lesson = reply.get("lesson") or {}
+    if lesson.get("already"):
+        steps = lesson.get("steps") or 0
+        return (f"We are already on how to {v.vp(parse_term(lesson['goal']))}: "
+                + (f"{'one step' if steps == 1 else f'{steps} steps'} so far; what comes next?" if steps
+                   else "show me what to do first."))
     if lesson.get("begun"):
         text = f"Ok. Show me how to {v.vp(parse_term(lesson['goal']))}"
         if lesson.get("outer"):

@@ -168,6 +168,13 @@ class Lexicon:
 
         # verb forms of action verbs: form -> (lemma, "base" | "s" | "ing")
         self.verbs: set[str] = {f.verb for a in self.actions.values() for f in a.frames}
+        # verbs whose first noun phrase is always a body part ("lower it": it is the arm raised before)
+        first_types: dict[str, set[str]] = {}
+        for a in self.actions.values():
+            for f in a.frames:
+                if len(f.items) > 1 and isinstance(f.items[1], Slot) and f.items[1].value is None:
+                    first_types.setdefault(f.verb, set()).add(f.items[1].type)
+        self.part_verbs = frozenset(v for v, types in first_types.items() if types == {"bodypart"})
         self.verb_forms: dict[str, tuple[str, str]] = {}
         for v in sorted(self.verbs):
             for form, kind in ((v, "base"), (self.s_form(v), "s"), (self.ing_form(v), "ing")):

@@ -328,6 +328,34 @@ def _there_dropped(toks: list[Tok]) -> list[Tok]:
     return toks
 
 
+_LESSON_KINDS = frozenset(("trick", "skill", "action", "task", "behavior", "behaviour", "move", "thing",
+                           "game", "exercise", "routine", "dance", "gesture"))
+_NAMING = frozenset(("called", "named", "known"))
+
+
+def _lesson_named(toks: list[Tok]) -> list[Tok]:
+    """"Let me teach you a new trick called wave", "I will show you a skill named bow": the lesson is
+    on what the name names ("how to wave"); the words that say it is a trick go."""
+    for i, t in enumerate(toks[:-2]):
+        if t.type != "TEACH":
+            continue
+        j = i + 1
+        while j < len(toks) and toks[j].value in ("new", "another", "little", "simple", "cool", "nice"):
+            j += 1
+        if j + 1 < len(toks) and toks[j].value in _LESSON_KINDS:
+            k = j + 1
+            if toks[k].value in _NAMING:
+                k += 1 + (k + 1 < len(toks) and toks[k + 1].value == "as")
+            elif toks[k].type == "COMMA":
+                k += 1
+            else:
+                return toks
+            if k < len(toks):
+                return toks[:i + 1] + toks[k:]
+        return toks
+    return toks
+
+
 def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
     if typ not in NP_TYPES:
         return typ, value, False
@@ -390,7 +418,7 @@ class Tokenizer:
         return words
 
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
-                 last_agent: Term | None = None, learned: Learned | None = None,
+                 last_agent: Term | None = None, last_part: Term | None = None, learned: Learned | None = None,
                  arity: Callable[[str], int | None] | None = None,
                  spans: list[tuple[str, int, int]] | None = None) -> tuple[list[Tok], Term | None, Term | None]:
         """The tokens, and the object and the person last mentioned once they are said (for the context).
@@ -457,11 +485,11 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(_anything_asked(_there_dropped(toks)), arity)
+        toks = self._context_rules(_lesson_named(_anything_asked(_there_dropped(toks))), arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
-        last_object, last_agent = self._resolve(toks, text, last_object, last_agent)
-        return toks, last_object, last_agent
+        last_object, last_agent, last_part = self._resolve(toks, text, last_object, last_agent, last_part)
+        return toks, last_object, last_agent, last_part
 
     def _context_rules(self, toks: list[Tok], arity) -> list[Tok]:
         out: list[Tok] = []
@@ -590,14 +618,22 @@ class Tokenizer:
             i += 1
         return out
 
-    def _resolve(self, toks: list[Tok], text: str, last_object, last_agent):
-        """Pronouns, left to right: "it" is the object mentioned last (in this utterance or before)."""
-        obj, agent = last_object, last_agent
+    def _resolve(self, toks: list[Tok], text: str, last_object, last_agent, last_part):
+        """Pronouns, left to right: "it" is the object mentioned last (in this utterance or before), or
+        the body part mentioned last after a verb that moves only body parts ("raise your arm; now lower
+        it")."""
+        obj, agent, part = last_object, last_agent, last_part
+        part_verbs = self.lexicon.part_verbs
 
         def visit(t: Tok):
-            nonlocal obj, agent
-            if t.type == "OBJ":
-                if t.form == "pronoun":
+            nonlocal obj, agent, part
+            if t.type == "BODY":
+                part = t.value
+            elif t.type == "OBJ":
+                if t.form == "pronoun" and part is not None and prev is not None and prev.type == "VERB" \
+                        and prev.value in part_verbs:
+                    t.type, t.value = "BODY", part
+                elif t.form == "pronoun":
                     if obj is None:
                         raise NotUnderstoodError(
                             text, f"Sorry, I don't understand: I don't know what '{t.text}' refers to.",
@@ -619,11 +655,12 @@ class Tokenizer:
             for a in t.args:
                 visit(a)
 
-        prev_on = False
+        prev_on, prev = False, None
         for t in toks:
             visit(t)
             prev_on = t.type == "WORD" and t.value in NOT_SALIENT_AFTER
-        return obj, agent
+            prev = t
+        return obj, agent, part
 
 
 def _list_end(toks: list[Tok], i: int) -> int:

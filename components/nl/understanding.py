@@ -29,7 +29,7 @@ from minidiarc.agent.modification import (ConditionLocation, Insert, Modificatio
                                           StepLocation)
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent import vocabulary as V
-from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, load_grammar, substitute
+from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, is_negation, load_grammar, substitute
 from minidiarc.agent.vocabulary import SELF
 
 from . import hints
@@ -37,6 +37,9 @@ from .frames import Matcher, items_with_towards, said
 from .lexicon import (Action, Frame, Learned, Lexicon, Slot, bare_of, name_words, normalise_phrase,
                       shipped_lexicon, words_name)
 from .tokens import AUX_WORDS, NP_TYPES, Tok, Tokenizer, np_term, spans_of
+
+AGAIN = "doAgain"
+"""The meaning of the phrases that ask for the last order again ("do it again", "once more")."""
 
 ScriptLookup = Callable[[str], "ActionScript | None"]
 
@@ -59,6 +62,10 @@ class DialogueContext:
     """What the goal manager said was open for this speaker at the last turn (lessons, differences)."""
     differences: tuple[Compound, Compound] | None = None
     """(new, base) while the differences of "new is like base" are asked for: a change said alone is to new."""
+    last_part: Term | None = None
+    """The body part mentioned last: "it" after a verb that moves only body parts ("lower it")."""
+    last_order: Compound | None = None
+    """The last action asked for: what "do it again" asks for."""
 
     def note_failure(self, justification: Compound) -> None:
         """The goal manager's last justification, for "why?"."""
@@ -144,12 +151,18 @@ class Understander:
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
         spans = spans_of(text)
-        fixed = self._phrase(spans)
+        fixed = self._phrase(spans) or _stopped_doing(spans)
+        if fixed is not None and fixed.functor == AGAIN:
+            if ctx.last_order is None:
+                said_ = " ".join(w for w, _, _ in spans if w != ",")
+                raise NotUnderstoodError(text, f"Sorry, I don't understand '{said_}': you have not asked me to do "
+                                               f"anything yet that I could do again.")
+            return ctx.last_order
         if fixed is not None:
             return fixed
-        toks, last_object, last_agent = self.tokenizer.tokenize(
-            text, speaker, last_object=ctx.last_object, last_agent=ctx.last_agent, learned=ctx.learned,
-            arity=ctx.arity, spans=spans)
+        toks, last_object, last_agent, last_part = self.tokenizer.tokenize(
+            text, speaker, last_object=ctx.last_object, last_agent=ctx.last_agent, last_part=ctx.last_part,
+            learned=ctx.learned, arity=ctx.arity, spans=spans)
         if not toks:
             raise NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
         if len(toks) > MAX_TOKENS:
@@ -166,11 +179,14 @@ class Understander:
         else:
             goal = reading.start(tree)
         # only now, when everything was understood, does the context change
-        ctx.last_object, ctx.last_agent = last_object, last_agent
+        ctx.last_object, ctx.last_agent, ctx.last_part = last_object, last_agent, last_part
         for action in reading.learned:
             ctx.learned.add(action)
         for action in reading.guessed:
             ctx.guesses.setdefault(action.name, action)
+        if goal.functor not in V.SPECIAL_GOALS and goal.functor not in self.lexicon.predicates \
+                and not is_negation(goal):
+            ctx.last_order = goal
         return goal
 
     def _unknown_action(self, reading: "_Reading") -> Compound | None:
@@ -321,6 +337,16 @@ class _Loc:
 
 
 _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "failure": "failure"}
+
+
+def _stopped_doing(spans) -> Compound | None:
+    """"Stop waving", "stop moving your arms", "please stop raising it": what the robot is doing stops,
+    whatever it is called (the gerund of a verb, known or not)."""
+    words = [w for w, _, _ in spans if w not in ("please", ",", "now")]
+    if 2 <= len(words) <= 4 and words[0] == "stop" and len(words[1]) > 4 and words[1].endswith("ing") \
+            and words[1].isalpha():
+        return Compound(V.CANCEL, (SELF,))
+    return None
 
 
 class _Reading(Interpreter):

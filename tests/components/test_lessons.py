@@ -46,3 +46,12 @@ def test_dropping_only_the_differences_keeps_the_lesson():
     s.open_differences("brad", Differences(P("offer(self,brad,mug)"), P("pass(self,brad,mug)"), {}))
     s.drop("brad", "interrupted", lessons=False)
     assert s.lesson("brad") is not None and s.current_differences("brad") is None
+
+
+def test_the_open_lesson_on_an_action_is_found_by_its_name_innermost_first():
+    s = Sessions()
+    s.open_lesson("brad", Lesson(P("serve(self,brad,knife)"), {}))
+    s.open_lesson("brad", Lesson(P("fetch(self,knife)"), {}))
+    assert s.lesson_of("brad", "serve").goal == P("serve(self,brad,knife)")
+    assert s.lesson_of("brad", "fetch") is s.lesson("brad")
+    assert s.lesson_of("brad", "nod") is None and s.lesson_of("andy", "serve") is None

@@ -152,11 +152,13 @@ def primed_context(u: Understander) -> DialogueContext:
 
 
 def copy_context(ctx: DialogueContext) -> DialogueContext:
-    return DialogueContext(ctx.last_object, ctx.last_agent, ctx.last_failure, ctx.learned.copy(), ctx.scripts)
+    return DialogueContext(ctx.last_object, ctx.last_agent, ctx.last_failure, ctx.learned.copy(), ctx.scripts,
+                           last_part=ctx.last_part, last_order=ctx.last_order)
 
 
 def context_state(ctx: DialogueContext):
-    return (ctx.last_object, ctx.last_agent, ctx.last_failure, sorted(ctx.learned.actions.items()))
+    return (ctx.last_object, ctx.last_agent, ctx.last_failure, sorted(ctx.learned.actions.items()), ctx.last_part,
+            ctx.last_order)
 
 
 _FILLER_WORDS = ({w for p, toks in _KEYWORDS.items() if not toks for w in p.split()}

@@ -52,6 +52,7 @@ def run(text: str, test: str) -> None:
 def test_the_primed_context_has_something_in_every_part():
     assert PRIMED.last_object == Const("cup") and PRIMED.last_agent == Const("andy")
     assert "wave" in PRIMED.learned.actions and PRIMED.last_failure is not None
+    assert PRIMED.last_part == Const("right_arm") and str(PRIMED.last_order) == "findObj(self,cup)"
 
 
 @settings(max_examples=examples(4500), **FUZZ)

@@ -1,0 +1,54 @@
+"""Teaching said the way people say it: a lesson on "a new trick called wave", the opener said again
+inside it, "lower it" for the arm just raised, then the skill done, "do it again" and "stop waving"."""
+
+import pytest
+
+from minidiarc.agent.errors import NotUnderstoodError
+from minidiarc.agent.terms import parse_term as P
+from minidiarc.components.nl import DialogueContext
+
+from helpers import current, hear, robot
+
+
+@pytest.mark.parametrize("text", ["Let me teach you a new trick called wave.", "I'll teach you a skill named wave",
+                                  "I am going to teach you a new move, wave", "let me teach you a dance known as wave"])
+def test_a_lesson_on_a_trick_called_by_its_name(understander, text):
+    assert understander.understand(text, "brad", DialogueContext()) == P("beginLearning(self,wave(self))")
+
+
+def test_it_after_a_verb_that_moves_body_parts_is_the_part_said_last(understander):
+    ctx = DialogueContext()
+    understander.understand("pick up the cup", "brad", ctx)
+    assert understander.understand("raise your right arm", "brad", ctx) == P("raise(self,right_arm)")
+    assert understander.understand("now lower it", "brad", ctx) == P("lower(self,right_arm)")
+    assert understander.understand("hand it to me", "brad", ctx) == P("handOver(self,brad,cup)")
+
+
+def test_again_is_the_last_order_and_nothing_before_one(understander):
+    ctx = DialogueContext()
+    with pytest.raises(NotUnderstoodError, match="not asked me to do anything yet"):
+        understander.understand("do it again", "brad", ctx)
+    understander.understand("crouch down", "brad", ctx)
+    understander.understand("what are you holding?", "brad", ctx)        # a question is no order
+    for text in ("do it again", "Once more, please.", "repeat that"):
+        assert understander.understand(text, "brad", ctx) == P("crouch(self)")
+
+
+@pytest.mark.parametrize("text", ["Stop waving.", "please stop moving your arms", "stop doing that", "freeze"])
+def test_stopping_what_is_being_done_however_it_is_called(understander, text):
+    assert understander.understand(text, "brad", DialogueContext()) == P("cancel(self)")
+
+
+def test_a_lesson_said_as_people_say_it(bus, db_dir):
+    with robot(bus, db_dir):
+        assert hear(bus, "Let me teach you a new trick called wave.")["text"] == "Ok. Show me how to wave."
+        assert hear(bus, "I'm going to show you how to wave.")["text"] == \
+            "We are already on how to wave: show me what to do first."
+        assert hear(bus, "First raise your right arm.")["ok"]
+        assert hear(bus, "I will teach you to wave")["text"] == \
+            "We are already on how to wave: one step so far; what comes next?"
+        assert hear(bus, "Then lower it.")["goal"] == "lower(self,right_arm)"
+        assert hear(bus, "That's all.")["text"] == "Ok. Now I know how to wave."
+        assert [str(s) for s in current(bus, "wave").steps] == ["raise(?act,right_arm)", "lower(?act,right_arm)"]
+        assert hear(bus, "Now wave.")["goal"] == "wave(self)"
+        assert hear(bus, "Do it again.")["goal"] == "wave(self)"
