@@ -83,11 +83,16 @@ LOCATIONS = ("on", "in", "left_of", "right_of")
 """The relations that say where an object is (the object first)."""
 WHAT_DOING = "whatDoing"
 """``whatDoing(self)``: "what are you doing?" — the action goal being carried out, if any."""
+TOLD = "toldThat"
+"""``toldThat(self,F)``: "the knife is on the table", "you are holding the knife" — a fact a person tells the
+robot, believed at once; ``toldThat(self,not(F))`` ("forget that ...") is no longer believing F."""
+TRUSTS = "trustsMe"
+"""``trustsMe(self)``: "do you trust me?" — whether the robot believes the speaker, and may be changed by them."""
 TOGETHER = "together"
 """A script step ``together(S1,...,Sn)``: its parts (steps for different robots) at the same time."""
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,
                  BEGIN_LEARNING, END_LEARNING, STOP_LEARNING, LIKE, DONE, KNOWS_HOW, FORGET, GREET, THANK,
-                 WHAT_DOING, WHERE)
+                 WHAT_DOING, WHERE, TOLD, TRUSTS)
 ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD, BEGIN_LEARNING, END_LEARNING, LIKE, FORGET)
 """Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
 YES = Const("yes")

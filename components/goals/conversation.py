@@ -152,7 +152,8 @@ class Conversation:
                    V.BEGIN_LEARNING: self._begin_learning, V.END_LEARNING: self._end_learning,
                    V.STOP_LEARNING: self._stop_learning, V.LIKE: self._like, V.DONE: self._done,
                    V.KNOWS_HOW: self._knows_how, V.FORGET: self._forget, V.GREET: self._greet,
-                   V.THANK: self._thank, V.WHAT_DOING: self._doing, V.WHERE: self._where}[goal.functor]
+                   V.THANK: self._thank, V.WHAT_DOING: self._doing, V.WHERE: self._where, V.TOLD: self._told,
+                   V.TRUSTS: self._trusts}[goal.functor]
         roles = self.manager.roles
         if goal.functor in V.ADMIN_GOALS and not roles.may_change(rec.speaker):
             return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
@@ -426,6 +427,25 @@ class Conversation:
             beliefs = self.manager.beliefs
             facts = [str(f) for p in patterns for f in beliefs.query(p)]
         return self._ok(goal, {"object": str(obj), "facts": facts})
+
+    def _told(self, goal: Compound, rec: "Goal"):
+        """A fact a person tells the robot, believed at once: what the robot acts on, checks its
+        pre-conditions against and explains its failures by (the world is what it sees when asked)."""
+        _, f = self._args(goal, (2,))
+        if type(f) is not Compound or not is_ground(f):
+            raise MessageError(f"toldThat needs a fact without variables, found {f}")
+        added, removed = self.manager.beliefs.assert_all([f])
+        try:                            # what the robot sees of it, when its body can tell
+            seen = self._call(V.BODY, "holds", {"formula": str(f)}, timeout=2.0).get("value")
+        except MinidiarcError:
+            seen = None
+        return self._ok(goal, {"told": str(f), "added": [str(x) for x in added],
+                               "retracted": [str(x) for x in removed], "seen": seen if type(seen) is bool else None})
+
+    def _trusts(self, goal: Compound, rec: "Goal"):
+        """Whether the robot believes the speaker (it believes whoever tells it something) and whether
+        the speaker may change its skills (a supervisor)."""
+        return self._ok(goal, {"trusts": True, "may_change": self.manager.roles.may_change(rec.speaker)})
 
     def _doing(self, goal: Compound, rec: "Goal"):
         """The action goal the runner is carrying out now (asked while it runs), and who asked for it."""

@@ -35,7 +35,7 @@ from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
 
 from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, doing, explain,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, plain_message, said_plan, social, where, you_are_welcome)
+                         offer, plain_message, said_plan, social, told, trusted, where, you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .orders import orders
@@ -352,6 +352,11 @@ class Language(Component):
             return say_outcome(reply, speaker, lex)
         if kind == V.WHERE:
             return where(parse_term(reply["object"]), [parse_term(f) for f in reply.get("facts") or ()], speaker, lex)
+        if kind == V.TOLD:
+            return told(parse_term(reply["told"]), bool(reply.get("added") or reply.get("retracted")), speaker, lex,
+                        seen=reply.get("seen"))
+        if kind == V.TRUSTS:
+            return trusted(bool(reply.get("may_change")), speaker, lex)
         if kind == V.WHAT_DOING:
             return doing(parse_term(reply["doing"]) if reply.get("doing") else None, reply.get("for"), speaker, lex)
         if kind == V.WHAT_CHANGED:

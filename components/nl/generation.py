@@ -876,5 +876,27 @@ def where(obj: Term, facts: Iterable[Compound], speaker: str, lexicon: Lexicon |
     return cap(text) + "."
 
 
+def told(fact: Compound, changed: bool, speaker: str, lexicon: Lexicon | None = None,
+         seen: bool | None = None) -> str:
+    """The reply to a fact told: "Ok, now I know that the knife is on the table.", "Ok, I no longer believe
+    that ...", or that it was believed already; ``seen`` False: the robot believes it though its body
+    sees otherwise, and says so."""
+    v = robot_voice(speaker, lexicon)
+    if seen is False:
+        return f"Ok, I believe you that {v.state(fact)}, though that is not what I see."
+    if changed and is_negation(fact):
+        return f"Ok, I no longer believe that {v.state(fact.args[0])}."
+    return f"Ok, {'now I know' if changed else 'I already believed'} that {v.state(fact)}."
+
+
+def trusted(may_change: bool, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The answer to "do you trust me?": the robot believes what anyone tells it; only a supervisor may
+    change what it knows how to do."""
+    v = robot_voice(speaker, lexicon)
+    name = f", {' '.join(w.capitalize() for w in name_words(speaker))}" if speaker and speaker[0].isalpha() else ""
+    text = f"Yes{name}: I believe what you tell me"
+    return text + ("." if may_change else ", but only a supervisor may change what I know how to do.")
+
+
 _SUPPORTS = ("on", "in")
 """The relations that say what an object stands on or in, said before where it is beside."""

@@ -128,6 +128,8 @@ _kw("TAUGHT", "is how you", "is how to", "is how i", "is way you", "is way to", 
     "was how to", "was how you")
 _kw("KNOWHOW", "do you know how to", "do you know how", "can you", "are you able to", "do you know to",
     "are you capable of", "is it possible for you to", "do you understand how to", "do you remember how to")
+_kw("FORGET_THAT", "forget", "you can forget", "it is no longer true", "it is not true", "it is not the case",
+    "do not believe", "no longer believe")      # "that" after them is dropped as a determiner
 _kw("FORGET", "forget how to", "forget how you", "forget about how to", "unlearn", "stop knowing how to",
     "forget what you do to", "forget how")
 _kw("FROM", "from")

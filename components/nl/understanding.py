@@ -237,9 +237,9 @@ class Understander:
         None. Each word is at least one word of the normalised key, so an utterance with more words than
         the longest fixed phrase is none of them, and no key is made for it."""
         said = [w for w, _, _ in spans if w not in ("please", ",")]
-        if 2 <= len(said) <= 4 and said[-1] not in self.lexicon.verb_forms:    # "hello dempster", "thanks nao"
+        if 2 <= len(said) <= self._longest_phrase + 1 and said[-1] not in self.lexicon.verb_forms:  # "hello dempster"
             social = self.lexicon.phrases.get(normalise_phrase(" ".join(said[:-1])))
-            if social is not None and social.functor in (V.GREET, V.THANK):
+            if social is not None and social.functor in (V.GREET, V.THANK, V.TRUSTS):
                 return social
         whole = [w for w in said if w != ","]
         if len(whole) <= self._longest_phrase:        # "let us stop" is a phrase before "let us" is a filler
@@ -594,18 +594,16 @@ class _Reading(Interpreter):
         else:
             state = self.trees(node)[0]
             said_items = [t.children[0] for t in self.trees(state) if t.data == "sitem"]
-            if kind == "goal_should" and not any(t.type == "MODAL" for t in said_items):
-                words = self.text.strip().rstrip(".!?")
-                if words[1:2].islower():                  # "The knife is on the plate" -> "the knife ..."
-                    words = words[:1].lower() + words[1:]
-                raise self.fail(f"Sorry, I don't understand '{words}' as something to do. "
-                                f"To have me make it true, say it after 'make sure'.")
             f, mode = self.state(state)
+            if kind == "goal_forget_that":           # "forget that the knife is on the table"
+                return Compound(V.TOLD, (SELF, f.args[0] if is_negation(f) else Compound("not", (f,))))
+            if kind == "goal_should" and not any(t.type == "MODAL" for t in said_items) and mode != "unneeded":
+                return Compound(V.TOLD, (SELF, f))   # "the knife is on the table": a fact told
         if mode == "unneeded":
             raise self.fail(f"Sorry, I don't understand '{said(self.toks, self.text)}': what should be true?")
         return f
 
-    goal_make_sure = goal_should = goal_want = goal_want_object = goal_want_to = state_goal
+    goal_make_sure = goal_should = goal_want = goal_want_object = goal_want_to = goal_forget_that = state_goal
 
     # states ---------------------------------------------------------------------------------------
 
