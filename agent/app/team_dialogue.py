@@ -33,8 +33,35 @@ from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
 from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
-_EVERY = re.compile(r"\s*(both|all)\s+of\s+you\s*,?\s+(.+?)\s*[.!]*\s*\Z", re.I | re.S)
-"""'both of you raise your arms' (a team of two), 'all of you ...': the listener and its teammates at once."""
+_EVERY = re.compile(r"\s*(both\s+of\s+you|you\s+both|you\s+two|all\s+of\s+you|you\s+all|everyone|everybody|"
+                    r"every\s+robot|all\s+robots|robots|team)\s*,?\s+(.+?)\s*[.!]*\s*\Z", re.I | re.S)
+"""'both of you raise your arms' (a team of two), 'all of you ...', 'everyone, ...': the listener and its
+teammates at once."""
+_PAIR = ("both of you", "you both", "you two")
+_NAMES = re.compile(r"\s*([A-Za-z][A-Za-z0-9_]*(?:\s*,\s*[A-Za-z][A-Za-z0-9_]*)*\s*,?\s+and\s+[A-Za-z][A-Za-z0-9_]*)"
+                    r"\s*,\s*(.+?)\s*[.!]*\s*\Z", re.S)
+"""'Dempster and Shafer, crouch': the robots named, at once."""
+
+
+_CAN_NAME = re.compile(r"\s*(can|could|will|would)\s+([A-Za-z][A-Za-z0-9_]*)\s+(.+)", re.I | re.S)
+"""'Can Dempster stand?': asked of Dempster, as 'Dempster, can you stand?'."""
+
+
+def _at_once(order: str, mates: list[str]) -> str:
+    """The order for the listener and each mate at the same time."""
+    return "at the same time, " + " and ".join([order] + [f"have {m} {order}" for m in mates])
+
+
+def _named_robots(text: str, robots: list[str]) -> tuple[list[str], str] | None:
+    """The robots named before the order ("Dempster and Shafer, crouch"), when each is one of the team's and
+    there are two or more; None otherwise."""
+    m = _NAMES.match(text)
+    if m is None:
+        return None
+    names = [n.lower() for n in re.split(r"\s*,\s*|\s+and\s+", m.group(1).strip()) if n]
+    if len(names) < 2 or len(set(names)) != len(names) or any(n not in robots for n in names):
+        return None
+    return names, m.group(2)
 
 
 class TeamDialogue(Conversation):
@@ -81,15 +108,22 @@ class TeamDialogue(Conversation):
         speaker = speaker.lower()
         if robot is not None and robot.lower() not in self.robots:
             return Reply(f"There is no robot called {proper(robot)} here.", None, False, "unknown-robot")
+        asked = _CAN_NAME.match(text)
+        if asked and asked.group(2).lower() in self.robots:
+            text = f"{asked.group(2)}, {asked.group(1)} you {asked.group(3)}"
         a = address(text, self.robots)
         listener = self.current(speaker)
         named = a.robot is not None and not a.trailing
         together = _EVERY.match(a.text if named else text)
-        if together and (together.group(1).lower() == "all" or len(self.robots) == 2):
+        group = _named_robots(text, self.robots) if together is None else None
+        if together and (" ".join(together.group(1).lower().split()) not in _PAIR or len(self.robots) == 2):
             listener = (robot.lower() if robot else None) or (a.robot if named else listener)
             mates = [r for r in self.robots if r != listener]    # "both of you raise your arms": at once
-            text = "at the same time, " + " and ".join([together.group(2)] + [f"have {m} {together.group(2)}"
-                                                                              for m in mates])
+            text = _at_once(together.group(2), mates)
+            a = address(text, ())
+        elif group is not None:                                  # "Dempster and Shafer, crouch"
+            listener, mates, order = group[0][0], group[0][1:], group[1]
+            text = _at_once(order, mates)
             a = address(text, ())
         to, said = None, text
         if a.unknown:

@@ -187,6 +187,28 @@ def test_both_of_you_is_one_step_done_by_the_listener_and_its_teammate_at_once(t
     assert team.believes(parse_term("raised(dempster,arms)"))
 
 
+@pytest.mark.parametrize("text, listener", [("Everyone, raise your arms.", None),
+                                            ("you two raise your arms", None),
+                                            ("Dempster and Shafer, raise your arms!", "dempster"),
+                                            ("shafer and dempster, raise your arms", "shafer")])
+def test_an_order_to_every_robot_or_to_those_named_is_done_by_each_at_once(team, text, listener):
+    r = team.say(text, "brad")
+    assert r.ok and str(r.goal).startswith("together(raise(self,arms),raise(") and r.robot == (listener or r.robot)
+    assert team.holds(parse_term("raised(shafer,arms)")) and team.holds(parse_term("raised(dempster,arms)"))
+
+
+def test_can_a_robot_by_name_is_asked_of_that_robot(team):
+    r = team.say("Can Dempster stand?", "brad")
+    assert (r.robot, str(r.goal), r.text) == ("dempster", "knowsHow(self,standUp(self))",
+                                              "Dempster: Yes, I know how to stand up.")
+    assert team.say("could shafer do a squat?", "brad").robot == "shafer"
+
+
+def test_names_before_an_order_that_are_not_all_robots_here_address_no_group(team):
+    r = team.say("Dempster and Kasper, crouch.", "brad")
+    assert not str(r.goal or "").startswith("together") and team.holds(parse_term("not(crouching(shafer))"))
+
+
 def test_steps_at_once_by_the_same_robot_are_refused_and_nothing_moves(team):
     r = team.say("at the same time raise your arms and lower your arms", "brad")
     assert not r.ok and "together" not in r.text and "(" not in r.text
