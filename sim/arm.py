@@ -2,8 +2,9 @@
 
 Motion is Cartesian and bounded: the gripper (link 11, ``panda_grasptarget``, pointing down with Euler
 ``[pi, 0, yaw]``) follows a straight line in 1 cm waypoints, each solved by null-space IK and tracked by
-position control through physics. A grasp closes the fingers, checks that *both* touch the object, and
-only then fixes the object to the hand (see :mod:`minidiarc.sim.grip`). Directions are in the robot's
+position control through physics. A grasp closes the fingers — across an object's middle, or across a
+dish's rim wall, one finger inside and one outside — checks that *both* touch the object, and only then
+fixes the object to the hand (see :mod:`minidiarc.sim.grip`). Directions are in the robot's
 frame (``forward`` is where its base faces). Failures are :class:`Outcome` values whose reason is the
 formula that did not hold (``not(within_reach(knife,self))``).
 """
@@ -16,9 +17,10 @@ from minidiarc.agent.terms import Compound, Const, pred
 from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.grip import attach, detach, settle
 from minidiarc.sim.contact import resting_on
-from minidiarc.sim.kitchen import TABLE_TOP, Kitchen, clamp_to_table, over_table
+from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, Kitchen, clamp_to_table, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
+from minidiarc.sim.tableware import BASE_THICKNESS, rim_point
 from minidiarc.sim.bullet import pybullet
 
 ARM_JOINTS = tuple(range(7))
@@ -130,7 +132,13 @@ class ArmBody:
         return Outcome.success(f"{name} is at ({x:.2f}, {y:.2f})")
 
     def grasp(self, obj: Const) -> Outcome:
+        """Close the hand on ``obj``: a dish by its rim (one finger inside, one outside), anything else
+        across its middle."""
         name = obj.name
+        model = OBJECT_MODELS.get(name)
+        if model is not None and model.shape == "dish" and self.held is None and self._sees(name) \
+                and self.kitchen.person_holding(name) is None:
+            return self._grasp_rim(name, model.size[0])
         if not self._sees(name):
             return Outcome.failure(pred("not", pred("see", "self", name)), f"I cannot see the {name}")
         if self.held == name:
@@ -157,6 +165,22 @@ class ArmBody:
         above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
         self._move_ee(above)
         self._move_ee((pos[0], pos[1], grasp_z))
+        return self._close_on(name, body, above)
+
+    def _grasp_rim(self, name: str, radius: float) -> Outcome:
+        c = self.client
+        body = self.kitchen.objects[name]
+        if math.dist(self.kitchen.position(name), self.shoulder) > self.reach + radius:
+            return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
+        rx, ry, rz = rim_point(c, body, radius, self.shoulder[:2])
+        px, py, _ = self.kitchen.position(name)
+        # fingers close across the wall, along the line from the plate's centre to the rim
+        self.grip_yaw = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
+        grasp_z = rz + BASE_THICKNESS + 0.002 + FINGERTIP_BELOW   # fingertips just over the base
+        self._open()
+        above = (rx, ry, max(grasp_z + 0.12, self.ee_position()[2] - 0.1))
+        self._move_ee(above)
+        self._move_ee((rx, ry, grasp_z))
         return self._close_on(name, body, above)
 
     def _close_on(self, name: str, body: int, above) -> Outcome:

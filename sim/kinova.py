@@ -5,9 +5,8 @@ On top of the arm's primitives it puts a held object beside another (``placeLeft
 at the first free spot past the other's edge, see :mod:`minidiarc.sim.relations`), takes objects off
 another (``takeOff``, also a group such as the cutlery, each member put down on the table beside it), and
 tips a held container out over another (``tipInto``: carried level over it, rolled over sideways until
-what is on it slides out, turned back and brought back over where it was taken from). A plate is grasped at its rim,
-one finger inside, one outside. Whatever lands where is the physics' doing; each primitive's outcome is
-read back from the world afterwards.
+what is on it slides out, turned back and brought back over where it was taken from). Whatever lands where
+is the physics' doing; each primitive's outcome is read back from the world afterwards.
 """
 
 from __future__ import annotations
@@ -15,11 +14,10 @@ from __future__ import annotations
 import math
 
 from minidiarc.agent.terms import Const, pred
-from minidiarc.sim.arm import EE_LINK, FINGERTIP_BELOW, ArmBody, _half_turn
-from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, over_table
+from minidiarc.sim.arm import EE_LINK, ArmBody
+from minidiarc.sim.kitchen import TABLE_TOP, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.relations import beside, free_spot, inside, members
-from minidiarc.sim.tableware import BASE_THICKNESS, rim_point
 from minidiarc.sim.truth import resting_on
 
 TIP_ANGLE = math.radians(135)   # how far a container is turned to empty it
@@ -54,27 +52,7 @@ class KinovaBody(ArmBody):
         name = obj.name
         if self.held is None and name in self.kitchen.objects:
             self._taken_from = self.kitchen.position(name)[:2]
-        model = OBJECT_MODELS.get(name)
-        if (model is None or model.shape != "dish" or self.held is not None or not self._sees(name)
-                or self.kitchen.person_holding(name) is not None):
-            return super().grasp(obj)      # the arm's grasp, and its reasons when it cannot
-        return self._grasp_rim(name, model.size[0])
-
-    def _grasp_rim(self, name: str, radius: float) -> Outcome:
-        c = self.client
-        body = self.kitchen.objects[name]
-        if math.dist(self.kitchen.position(name), self.shoulder) > self.reach + radius:
-            return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
-        rx, ry, rz = rim_point(c, body, radius, self.shoulder[:2])
-        px, py, _ = self.kitchen.position(name)
-        # fingers close across the wall, along the line from the plate's centre to the rim
-        self.grip_yaw = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
-        grasp_z = rz + BASE_THICKNESS + 0.002 + FINGERTIP_BELOW   # fingertips just over the base
-        self._open()
-        above = (rx, ry, max(grasp_z + 0.12, self.ee_position()[2] - 0.1))
-        self._move_ee(above)
-        self._move_ee((rx, ry, grasp_z))
-        return self._close_on(name, body, above)
+        return super().grasp(obj)
 
     # --- putting a held object beside another -------------------------------------------------------
 

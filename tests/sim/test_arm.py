@@ -89,10 +89,13 @@ def test_a_knife_out_of_reach_cannot_be_grasped(pr2):
     assert not holds(pr2, "holding(self,knife)")
 
 
-def test_a_plate_too_wide_for_the_gripper_is_not_held(pr2):
-    outcome = pr2.perform(P("graspObj(self,plate)"))
-    assert not outcome.ok and outcome.reason == P("not(holding(self,plate))")
-    assert holds(pr2, "on(plate,table)")
+def test_a_plate_too_wide_for_the_gripper_is_held_by_its_rim(pr2):
+    run(pr2, "graspObj(self,plate)")
+    assert holds(pr2, "holding(self,plate)")
+    run(pr2, "moveObj(self,plate,up)")
+    assert holds(pr2, "not(on(plate,table))") and holds(pr2, "holding(self,plate)")
+    run(pr2, "releaseObj(self,plate)")
+    assert holds(pr2, "on(plate,table)") and holds(pr2, "not(holding(self,plate))")
 
 
 def test_grasping_with_a_full_hand_fails(pr2):
