@@ -50,7 +50,8 @@ actions:
     frames: ["move {object} {direction}"]
   releaseObj:
     params: [actor, object]
-    frames: ["release {object}", "let go of {object}", "drop {object}"]
+    frames: ["release {object}", "let go of {object}", "drop {object}", "put down {object}", "put {object} down",
+             "set down {object}", "set {object} down"]
   findObj:
     params: [actor, object]
     frames: ["find {object}", "look for {object}"]
@@ -417,3 +418,8 @@ phrases:
   stop doing it: cancel(self)
   stop what you are doing: cancel(self)
   freeze: cancel(self)
+  wait: cancel(self)
+  wait a moment: cancel(self)
+  wait a second: cancel(self)
+  hold on: cancel(self)
+  hang on: cancel(self)

@@ -34,7 +34,8 @@ def test_again_is_the_last_order_and_nothing_before_one(understander):
         assert understander.understand(text, "brad", ctx) == P("crouch(self)")
 
 
-@pytest.mark.parametrize("text", ["Stop waving.", "please stop moving your arms", "stop doing that", "freeze"])
+@pytest.mark.parametrize("text", ["Stop waving.", "please stop moving your arms", "stop doing that", "freeze", "Wait!",
+                                  "hold on"])
 def test_stopping_what_is_being_done_however_it_is_called(understander, text):
     assert understander.understand(text, "brad", DialogueContext()) == P("cancel(self)")
 
@@ -52,3 +53,11 @@ def test_a_lesson_said_as_people_say_it(bus, db_dir):
         assert [str(s) for s in current(bus, "wave").steps] == ["raise(?act,right_arm)", "lower(?act,right_arm)"]
         assert hear(bus, "Now wave.")["goal"] == "wave(self)"
         assert hear(bus, "Do it again.")["goal"] == "wave(self)"
+
+
+@pytest.mark.parametrize("text", ["put down the knife", "Put the knife down.", "set the knife down"])
+def test_putting_a_thing_down_lets_go_of_it_and_a_body_part_down_lowers_it(understander, text):
+    assert understander.understand(text, "brad", DialogueContext()) == P("releaseObj(self,knife)")
+    assert understander.understand("put your arms down", "brad", DialogueContext()) == P("lower(self,arms)")
+    assert understander.understand("put the knife down on the table", "brad", DialogueContext()) == \
+        P("placeOn(self,knife,table)")
