@@ -335,6 +335,22 @@ _LESSON_KINDS = frozenset(("trick", "skill", "action", "task", "behavior", "beha
 _NAMING = frozenset(("called", "named", "known"))
 
 
+def _condition_to(toks: list[Tok]) -> list[Tok]:
+    """"To pick up the knife(,) you must see it": what must hold before the action, said as "before you pick
+    up the knife you must see it" (a step said after "to X," is still a lesson: "to wave, raise your arms")."""
+    if len(toks) < 5 or toks[0].type != "TO" or toks[1].type not in ("VERB", "GENERIC"):
+        return toks
+    for i in range(2, len(toks) - 2):
+        t = toks[i]
+        if t.type in ("WHEN", "BEFORE", "AFTER", "IF", "WHILE"):
+            return toks
+        if t.type == "YOU" and toks[i + 1].type == "MODAL" and toks[i + 2].value in ("be", "see", "have", "hold"):
+            first = toks[0]
+            return [Tok("BEFORE", "before", first.text, first.pos, end=first.end),
+                    Tok("YOU", "you", first.text, first.pos, end=first.end), *toks[1:]]
+    return toks
+
+
 def _lesson_named(toks: list[Tok]) -> list[Tok]:
     """"Let me teach you a new trick called wave", "I will show you a skill named bow": the lesson is
     on what the name names ("how to wave"); the words that say it is a trick go."""
@@ -487,7 +503,7 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(_lesson_named(_anything_asked(_there_dropped(toks))), arity)
+        toks = self._context_rules(_condition_to(_lesson_named(_anything_asked(_there_dropped(toks)))), arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
         last_object, last_agent, last_part = self._resolve(toks, text, last_object, last_agent, last_part)

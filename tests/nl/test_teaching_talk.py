@@ -61,3 +61,15 @@ def test_putting_a_thing_down_lets_go_of_it_and_a_body_part_down_lowers_it(under
     assert understander.understand("put your arms down", "brad", DialogueContext()) == P("lower(self,arms)")
     assert understander.understand("put the knife down on the table", "brad", DialogueContext()) == \
         P("placeOn(self,knife,table)")
+
+
+@pytest.mark.parametrize("text, goal", [
+    ("To pick up the knife, you must see it.", "modifyAction(pickUp(self,knife),insert(see(self,knife)),pre-condition())"),
+    ("to hand the cup to andy you need to be holding it",
+     "modifyAction(handOver(self,andy,cup),insert(holding(self,cup)),pre-condition())"),
+    ("to crouch you have to be standing", "modifyAction(crouch(self),insert(standing(self)),pre-condition())"),
+    ("to wave, you raise your arms and you lower your arms",          # steps after "to X,": still a lesson
+     "learnAction(self,wave(self),steps(raise(self,arms),lower(self,arms)))"),
+])
+def test_what_must_hold_to_do_something_is_its_pre_condition(understander, text, goal):
+    assert understander.understand(text, "brad", DialogueContext()) == P(goal)
