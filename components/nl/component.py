@@ -404,7 +404,7 @@ def say_outcome(outcome: dict, speaker: str, lexicon: Lexicon | None = None, con
     decision = Decision(outcome["decision"]) if outcome.get("decision") else None
     users, kept = outcome.get("affected") or (), outcome.get("kept") or ()
     if result.modification is None:   # taught: "Ok. Now I know how to ..."; recalled: "I learned how to ..."
-        text = changed_taught(result, speaker, lexicon)
+        text = changed_taught(result, speaker, lexicon, decision if confirming else None)
         return "Ok. " + text if confirming else text.replace("Now I know", "The last thing I learned was", 1)
     if confirming:
         return confirm(result, decision, speaker, lexicon, users=users, kept=kept)
@@ -430,10 +430,16 @@ def said_restore(reply: dict, lexicon: Lexicon | None = None) -> str:
     return f"I went back to the earlier version of {name}."
 
 
-def changed_taught(result: ModResult, speaker: str, lexicon: Lexicon | None = None) -> str:
+def changed_taught(result: ModResult, speaker: str, lexicon: Lexicon | None = None,
+                   decision: Decision | None = None) -> str:
+    """A skill taught; one taught anew over a skill the robot had says what became of the old way."""
     v = robot_voice(speaker, lexicon)
     head = result.script.head
     head = substitute(head, result.binding) if result.binding else head
+    if result.original is not None and decision is Decision.OVERWRITE:
+        return f"Now I {v.vp(head)} the way you showed me, instead of the way I did it before."
+    if result.original is not None and decision is Decision.RETAIN:
+        return f"Now I know a new way to {v.vp(head)}; I kept the old one too."
     return f"Now I know how to {v.vp(head)}."
 
 

@@ -73,3 +73,15 @@ def test_putting_a_thing_down_lets_go_of_it_and_a_body_part_down_lowers_it(under
 ])
 def test_what_must_hold_to_do_something_is_its_pre_condition(understander, text, goal):
     assert understander.understand(text, "brad", DialogueContext()) == P(goal)
+
+
+def test_a_skill_taught_anew_says_what_became_of_the_old_way(bus, db_dir):
+    with robot(bus, db_dir):
+        for text in ("I will teach you how to nod", "raise your head"):
+            hear(bus, text)
+        assert hear(bus, "that's how you nod")["text"] == "Ok. Now I know how to nod."
+        for text in ("I will teach you how to nod", "lower your head"):
+            hear(bus, text)
+        assert hear(bus, "that's how you nod")["text"] == \
+            "Ok. Now I nod the way you showed me, instead of the way I did it before."
+        assert [str(s) for s in current(bus, "nod").steps] == ["lower(?act,head)"]
