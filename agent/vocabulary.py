@@ -86,8 +86,9 @@ WHAT_DOING = "whatDoing"
 TOLD = "toldThat"
 """``toldThat(self,F)``: "the knife is on the table", "you are holding the knife" — a fact a person tells the
 robot, believed at once; ``toldThat(self,not(F))`` ("forget that ...") is no longer believing F."""
-TRUSTS = "trustsMe"
-"""``trustsMe(self)``: "do you trust me?" — whether the robot believes the speaker, and may be changed by them."""
+TRUSTS = "trusts"
+"""``trusts(self)``: "do you trust me?" — whether the robot believes the speaker and may be changed by them;
+``trusts(self,P)``: the same of person P ("do you trust Andy?"); ``trusts(self,?x)``: "who do you trust?"."""
 TOGETHER = "together"
 """A script step ``together(S1,...,Sn)``: its parts (steps for different robots) at the same time."""
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,

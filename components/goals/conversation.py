@@ -24,6 +24,7 @@ from minidiarc.agent.errors import BusTimeoutError, MessageError, MinidiarcError
 from minidiarc.agent.terms import Compound, Const, Var, is_ground, is_negation, parse_term, unify
 from minidiarc.components.goals.justification import error_reply, from_error
 from minidiarc.components.goals.lessons import Differences, Lesson, Sessions
+from minidiarc.components.goals.roles import SUPERVISOR
 
 if TYPE_CHECKING:
     from minidiarc.components.goals.manager import Goal, GoalManager
@@ -443,9 +444,15 @@ class Conversation:
                                "retracted": [str(x) for x in removed], "seen": seen if type(seen) is bool else None})
 
     def _trusts(self, goal: Compound, rec: "Goal"):
-        """Whether the robot believes the speaker (it believes whoever tells it something) and whether
-        the speaker may change its skills (a supervisor)."""
-        return self._ok(goal, {"trusts": True, "may_change": self.manager.roles.may_change(rec.speaker)})
+        """Whether the robot believes the speaker, or the person asked about (it believes whoever tells it
+        something), and whether they may change its skills (a supervisor); asked who: the supervisors."""
+        roles = self.manager.roles
+        who = goal.args[1] if len(goal.args) > 1 else Const(rec.speaker or "someone")
+        if type(who) is Var:
+            return self._ok(goal, {"trusts": "anyone", "supervisors": roles.supervisors(),
+                                   "anyone_may_change": roles.default == SUPERVISOR})
+        name = who.name if type(who) is Const else str(who)
+        return self._ok(goal, {"trusts": True, "person": name, "may_change": roles.may_change(name)})
 
     def _doing(self, goal: Compound, rec: "Goal"):
         """The action goal the runner is carrying out now (asked while it runs), and who asked for it."""

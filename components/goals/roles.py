@@ -63,6 +63,10 @@ class Roles:
     def role(self, speaker: str) -> str:
         return self.assigned.get((speaker or "").lower(), self.default)
 
+    def supervisors(self) -> list[str]:
+        """The speakers named as supervisors, sorted."""
+        return sorted(s for s, role in self.assigned.items() if role == SUPERVISOR)
+
     def may_change(self, speaker: str) -> bool:
         """Whether ``speaker`` may modify, teach, undo or use an old version."""
         return self.role(speaker) == SUPERVISOR

@@ -356,7 +356,7 @@ class Language(Component):
             return told(parse_term(reply["told"]), bool(reply.get("added") or reply.get("retracted")), speaker, lex,
                         seen=reply.get("seen"))
         if kind == V.TRUSTS:
-            return trusted(bool(reply.get("may_change")), speaker, lex)
+            return trusted(reply, speaker, lex)
         if kind == V.WHAT_DOING:
             return doing(parse_term(reply["doing"]) if reply.get("doing") else None, reply.get("for"), speaker, lex)
         if kind == V.WHAT_CHANGED:

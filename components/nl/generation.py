@@ -889,13 +889,24 @@ def told(fact: Compound, changed: bool, speaker: str, lexicon: Lexicon | None = 
     return f"Ok, {'now I know' if changed else 'I already believed'} that {v.state(fact)}."
 
 
-def trusted(may_change: bool, speaker: str, lexicon: Lexicon | None = None) -> str:
-    """The answer to "do you trust me?": the robot believes what anyone tells it; only a supervisor may
-    change what it knows how to do."""
+def trusted(reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The answer to "do you trust me?" / "do you trust Andy?" / "who do you trust?": the robot believes
+    what anyone tells it; only a supervisor may change what it knows how to do."""
     v = robot_voice(speaker, lexicon)
-    name = f", {' '.join(w.capitalize() for w in name_words(speaker))}" if speaker and speaker[0].isalpha() else ""
-    text = f"Yes{name}: I believe what you tell me"
-    return text + ("." if may_change else ", but only a supervisor may change what I know how to do.")
+    if reply.get("trusts") == "anyone":
+        if reply.get("anyone_may_change"):
+            return "I believe what anyone tells me, and anyone may change what I know how to do."
+        names = [v.np(Const(s), "subject") for s in reply.get("supervisors") or () if s and s[0].isalpha()]
+        if not names:
+            return "I believe what anyone tells me; only a supervisor may change what I know how to do."
+        return f"I believe what anyone tells me; only {join(names)} may change what I know how to do."
+    person = reply.get("person") or speaker
+    if person == speaker:
+        name = f", {' '.join(w.capitalize() for w in name_words(speaker))}" if speaker and speaker[0].isalpha() else ""
+        text = f"Yes{name}: I believe what you tell me"
+    else:
+        text = f"Yes: I believe what {v.np(Const(person), 'subject')} tells me"
+    return text + ("." if reply.get("may_change") else ", but only a supervisor may change what I know how to do.")
 
 
 _SUPPORTS = ("on", "in")

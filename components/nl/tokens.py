@@ -73,8 +73,8 @@ _kw("AT_ONCE", "at same time", "at once", "simultaneously", "all at once")
 _kw("INSTEAD_OF", "instead of", "rather than", "in place of")
 _kw("ISLIKE", "is like", "is just like", "is same as", "is exactly like", "is similar to", "is almost like",
     "works like", "is done like")
-_kw("WITHOUT", "without", "but without", "except without")
-_kw("BUT", "but", "except", "except that", "except you")
+_kw("WITHOUT", "without", "but without", "except without", "except", "except for")   # "... except release it"
+_kw("BUT", "but", "except that", "except you")
 _kw("MAKE_SURE", "make sure", "make sure to", "be sure to", "ensure", "remember to", "do not forget to",
     "make certain", "see to it")
 _kw("MODAL", "must", "should", "need to", "needs to", "have to", "has to", "got to", "ought to", "will have to",

@@ -29,7 +29,7 @@ from minidiarc.agent.modification import (ConditionLocation, Insert, Modificatio
                                           StepLocation)
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent import vocabulary as V
-from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, is_negation, load_grammar, substitute
+from minidiarc.agent.terms import NAME_RE, Compound, Const, Term, Var, is_negation, load_grammar, substitute
 from minidiarc.agent.vocabulary import SELF
 
 from . import hints
@@ -151,7 +151,7 @@ class Understander:
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
         spans = spans_of(text)
-        fixed = self._phrase(spans) or _stopped_doing(spans)
+        fixed = self._phrase(spans) or _stopped_doing(spans) or _trust_question(spans, self.lexicon, speaker)
         if fixed is not None and fixed.functor == AGAIN:
             if ctx.last_order is None:
                 said_ = " ".join(w for w, _, _ in spans if w != ",")
@@ -337,6 +337,20 @@ class _Loc:
 
 
 _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "failure": "failure"}
+
+
+def _trust_question(spans, lexicon: Lexicon, speaker: str) -> Compound | None:
+    """"Do you trust Andy?", "who do you trust?" (or believe): trusts(self,andy), trusts(self,?x)."""
+    words = [w for w, _, _ in spans if w not in ("please", ",")]
+    if words[:1] in (["who"], ["whom"]) and words[1:] in (["do", "you", "trust"], ["do", "you", "believe"]):
+        return Compound(V.TRUSTS, (SELF, Var("x")))
+    if len(words) == 4 and words[:2] == ["do", "you"] and words[2] in ("trust", "believe"):
+        who = words[3]
+        if who == "me":
+            return Compound(V.TRUSTS, (SELF,))
+        if lexicon.type_of(who) == "agent" and who != "self":
+            return Compound(V.TRUSTS, (SELF, Const(who)))
+    return None
 
 
 def _stopped_doing(spans) -> Compound | None:

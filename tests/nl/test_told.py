@@ -19,8 +19,10 @@ from helpers import hear, robot
     ("Forget that the knife is on the table.", "toldThat(self,not(on(knife,table)))"),
     ("it is not true that Andy is holding the cup", "toldThat(self,not(holding(andy,cup)))"),
     ("you can forget that the mug is not on the table", "toldThat(self,on(mug,table))"),
-    ("Do you trust me?", "trustsMe(self)"),
-    ("do you believe what I tell you, Shafer?", "trustsMe(self)"),
+    ("Do you trust me?", "trusts(self)"),
+    ("do you believe what I tell you, Shafer?", "trusts(self)"),
+    ("Do you trust Andy?", "trusts(self,andy)"),
+    ("who do you trust?", "trusts(self,?x)"),
     ("the knife should be on the table", "on(knife,table)"),         # a state wanted, not a fact told
 ])
 def test_a_statement_is_a_fact_told(understander, text, goal):
@@ -47,3 +49,7 @@ def test_whom_the_robot_trusts(bus, db_dir):
         assert hear(bus, "do you trust me?", "andy")["text"] == \
             "Yes, Andy: I believe what you tell me, but only a supervisor may change what I know how to do."
         assert hear(bus, "The mug is on the table.", "andy")["text"] == "Ok, now I know that the mug is on the table."
+        assert hear(bus, "Do you trust Andy?")["text"] == \
+            "Yes: I believe what Andy tells me, but only a supervisor may change what I know how to do."
+        assert hear(bus, "Who do you trust?", "andy")["text"] == \
+            "I believe what anyone tells me; only Brad may change what I know how to do."
