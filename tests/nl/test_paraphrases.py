@@ -327,3 +327,12 @@ def test_a_question_put_as_a_request_or_in_other_words(understander, text, goal)
 def test_tell_me_is_no_filler_before_what_is_not_a_question(understander):
     with pytest.raises(NotUnderstoodError):
         understood(understander, "tell me a story")
+
+
+@pytest.mark.parametrize("text", ["show me the knife is like pass me the knife but remove release the knife",
+                                  "show me the knife is like pass me the knife remove release the knife",
+                                  "show me the knife is like pass me the knife except release the knife",
+                                  "show me the knife is like pass me the knife except that you don't release it"])
+def test_a_like_form_without_a_step_said_other_ways(understander, text):
+    assert understood(understander, text) == \
+        P("modifyAction(show(self,brad,knife),pass(self,brad,knife),remove(releaseObj(self,knife)),step())")
