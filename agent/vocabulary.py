@@ -89,11 +89,14 @@ robot, believed at once; ``toldThat(self,not(F))`` ("forget that ...") is no lon
 TRUSTS = "trusts"
 """``trusts(self)``: "do you trust me?" — whether the robot believes the speaker and may be changed by them;
 ``trusts(self,P)``: the same of person P ("do you trust Andy?"); ``trusts(self,?x)``: "who do you trust?"."""
+PERFORM_LEARNING = "performWhileLearning"
+"""``performWhileLearning(self,yes|no)``: "do each step as I teach it" / "just remember the steps" — whether a
+lesson's steps are performed as they are taught (by default) or only recorded."""
 TOGETHER = "together"
 """A script step ``together(S1,...,Sn)``: its parts (steps for different robots) at the same time."""
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,
                  BEGIN_LEARNING, END_LEARNING, STOP_LEARNING, LIKE, DONE, KNOWS_HOW, FORGET, GREET, THANK,
-                 WHAT_DOING, WHERE, TOLD, TRUSTS)
+                 WHAT_DOING, WHERE, TOLD, TRUSTS, PERFORM_LEARNING)
 ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD, BEGIN_LEARNING, END_LEARNING, LIKE, FORGET)
 """Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
 YES = Const("yes")

@@ -97,6 +97,9 @@ class Conversation:
         recorded when it succeeds, like the robot's own."""
         lesson = self.sessions.lesson(rec.speaker)
         goal = rec.goal
+        if lesson is not None and goal.args and goal.args[0] == V.SELF and rec.speaker in self.sessions.unperformed \
+                and not is_conversational(goal):
+            return self._recorded_unperformed(lesson, goal)
         if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF \
                 or goal.functor == V.TOGETHER:
             return None
@@ -105,6 +108,19 @@ class Conversation:
         lesson.steps.append(goal)
         lesson.touched = time.monotonic()
         return {"lesson": {"goal": str(lesson.goal), "recorded": len(lesson.steps), "observed": True}}
+
+    def _recorded_unperformed(self, lesson: Lesson, goal: Compound) -> dict | None:
+        """The robot's own step in a lesson that only records: kept when the action database knows an
+        action it fits; else None, and the step is tried as usual (which says why it cannot be done)."""
+        if goal.functor != V.TOGETHER:
+            try:
+                if not self._call(V.ACTIONDB, "lookup", {"goal": str(goal)}).get("found"):
+                    return None
+            except MinidiarcError:
+                return None
+        lesson.steps.append(goal)
+        lesson.touched = time.monotonic()
+        return {"lesson": {"goal": str(lesson.goal), "recorded": len(lesson.steps), "unperformed": True}}
 
     def _teammates(self) -> list[str]:
         """The robots the body hands steps to (none for a robot alone, or when the body does not say)."""
@@ -154,7 +170,7 @@ class Conversation:
                    V.STOP_LEARNING: self._stop_learning, V.LIKE: self._like, V.DONE: self._done,
                    V.KNOWS_HOW: self._knows_how, V.FORGET: self._forget, V.GREET: self._greet,
                    V.THANK: self._thank, V.WHAT_DOING: self._doing, V.WHERE: self._where, V.TOLD: self._told,
-                   V.TRUSTS: self._trusts}[goal.functor]
+                   V.TRUSTS: self._trusts, V.PERFORM_LEARNING: self._perform_learning}[goal.functor]
         roles = self.manager.roles
         if goal.functor in V.ADMIN_GOALS and not roles.may_change(rec.speaker):
             return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
@@ -442,6 +458,13 @@ class Conversation:
             seen = None
         return self._ok(goal, {"told": str(f), "added": [str(x) for x in added],
                                "retracted": [str(x) for x in removed], "seen": seen if type(seen) is bool else None})
+
+    def _perform_learning(self, goal: Compound, rec: "Goal"):
+        """Whether the speaker's lessons perform each step as it is taught (a demonstration, recorded if it
+        succeeds) or only record it, once it names an action the robot knows."""
+        perform = not (len(goal.args) > 1 and goal.args[1] == V.NO)
+        (self.sessions.unperformed.discard if perform else self.sessions.unperformed.add)(rec.speaker)
+        return self._ok(goal, {"perform": perform, "learning": self.sessions.lesson(rec.speaker) is not None})
 
     def _trusts(self, goal: Compound, rec: "Goal"):
         """Whether the robot believes the speaker, or the person asked about (it believes whoever tells it

@@ -58,6 +58,7 @@ class Sessions:
     def __init__(self):
         self._lock = threading.Lock()
         self.lessons: dict[str, list[Lesson]] = {}
+        self.unperformed: set[str] = set()      # speakers whose lessons' steps are recorded, not performed
         self.differences: dict[str, Differences] = {}
         self._lapsed: dict[str, list[Lapse]] = {}
 

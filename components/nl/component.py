@@ -355,6 +355,9 @@ class Language(Component):
         if kind == V.TOLD:
             return told(parse_term(reply["told"]), bool(reply.get("added") or reply.get("retracted")), speaker, lex,
                         seen=reply.get("seen"))
+        if kind == V.PERFORM_LEARNING:
+            return ("Ok, I will do each step as you teach it." if reply.get("perform") else
+                    "Ok, I will only remember the steps you teach me, without doing them.")
         if kind == V.TRUSTS:
             return trusted(reply, speaker, lex)
         if kind == V.WHAT_DOING:

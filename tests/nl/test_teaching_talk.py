@@ -85,3 +85,25 @@ def test_a_skill_taught_anew_says_what_became_of_the_old_way(bus, db_dir):
         assert hear(bus, "that's how you nod")["text"] == \
             "Ok. Now I nod the way you showed me, instead of the way I did it before."
         assert [str(s) for s in current(bus, "nod").steps] == ["lower(?act,head)"]
+
+
+@pytest.mark.parametrize("text, perform", [("Just remember the steps.", "no"), ("don't execute while learning", "no"),
+                                           ("execute while learning", "yes"), ("do each step as I teach it", "yes")])
+def test_whether_a_lesson_does_its_steps_is_said_in_words(understander, text, perform):
+    assert understander.understand(text, "brad", DialogueContext()) == P(f"performWhileLearning(self,{perform})")
+
+
+def test_a_lesson_that_only_records_does_nothing_and_keeps_only_known_actions(bus, db_dir):
+    with robot(bus, db_dir) as body:
+        assert hear(bus, "Just remember the steps.")["text"] == \
+            "Ok, I will only remember the steps you teach me, without doing them."
+        hear(bus, "I will teach you how to wave")
+        assert hear(bus, "raise your right arm")["ok"] and hear(bus, "lower it")["ok"]
+        assert body.performed == []                                         # nothing was done
+        refused = hear(bus, "show me the knife")                            # no such skill: not a step
+        assert not refused["ok"] and refused["text"].startswith("Sorry, I do not know how to show you the knife")
+        assert hear(bus, "that's how you wave")["text"] == "Ok. Now I know how to wave."
+        assert [str(s) for s in current(bus, "wave").steps] == ["raise(?act,right_arm)", "lower(?act,right_arm)"]
+        assert hear(bus, "Do each step as I teach it.")["text"] == "Ok, I will do each step as you teach it."
+        hear(bus, "wave")
+        assert body.performed == ["raise(self,right_arm)", "lower(self,right_arm)"]
