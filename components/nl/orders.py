@@ -22,6 +22,11 @@ from .understanding import DialogueContext, Understander
 ORDER_START = re.compile(r"(?:\s*,\s*|\s+)(?=(?:and then|then|and|after that|afterwards|next)\b)", re.IGNORECASE)
 """Where another order may begin."""
 
+INTERRUPTION = re.compile(r"\s*(stop|wait|hold on|hang on)\s*[,.!;]\s*(.+?)(?:\s*,?\s+(?:instead|first|now))?"
+                          r"\s*[.!]*\s*\Z", re.IGNORECASE | re.S)
+""""Stop, I want the mug on the plate instead", "wait, pick up the cup first": what is being done stops,
+then the new order."""
+
 MAX_CUTS = 6
 """The most places an utterance is tried cut at (every choice of them is tried: 2**6 at most)."""
 
@@ -33,6 +38,15 @@ def orders(understander: Understander, text: str, speaker: str, ctx: DialogueCon
     """The orders ``text`` says one after another, or None when it cannot be read as several."""
     if len(text) > MAX_TEXT:
         return None
+    interrupted = INTERRUPTION.match(text)
+    if interrupted:
+        trial = replace(ctx, learned=ctx.learned.copy(), guesses=dict(ctx.guesses))
+        try:
+            goal = understander.understand(interrupted.group(2), speaker, trial)
+        except NotUnderstoodError:
+            goal = None
+        if goal is not None and goal.functor != V.MODIFY:
+            return [interrupted.group(1), interrupted.group(2)]
     cuts = [m.start() for m in ORDER_START.finditer(text)][:MAX_CUTS]
     for k in range(1, len(cuts) + 1):
         for chosen in combinations(cuts, k):

@@ -1,6 +1,8 @@
 """Several orders in one breath ("raise your arms and then crouch"), and orders said politely with the
 verb's -ing form ("would you mind standing up")."""
 
+import threading
+
 import pytest
 
 from minidiarc.agent.terms import parse_term as P
@@ -56,3 +58,38 @@ def test_a_change_of_a_skill_is_not_cut_into_a_change_and_an_order(bus, db_dir):
         assert body.performed == [] and not reply["ok"] and reply["status"] == "not-understood", reply
         assert hear(bus, "Describe how to do a squat.")["text"] == \
             "To do a squat I raise my arms, I crouch down, and I stand up."
+
+
+@pytest.mark.parametrize("text, order, done", [
+    ("Stop, crouch down instead.", "crouch(self)", ["crouch(self)"]),
+    ("wait, pick up the cup first", "pickUp(self,cup)", ["findObj(self,cup)", "graspObj(self,cup)",
+                                                          "moveObj(self,cup,up)"]),
+    ("Hold on! Stand up.", "standUp(self)", ["standUp(self)"])])
+def test_an_interruption_stops_what_is_being_done_then_gives_the_new_order(bus, db_dir, text, order, done):
+    with robot(bus, db_dir) as body:
+        reply = hear(bus, text)
+        assert reply["ok"] and reply["text"] == "Ok, I stopped. Ok.", reply["text"]
+        assert body.performed == done and reply["orders"] == ["cancel(self)", order]
+
+
+def test_no_before_an_order_and_a_change_after_stop_are_not_cut_as_an_interruption(bus, db_dir):
+    with robot(bus, db_dir) as body:
+        assert not hear(bus, "No, pick up the cup.")["ok"]
+        assert not hear(bus, "stop, when you squat raise your arms")["ok"]
+        assert body.performed == []
+
+
+def test_an_interruption_while_acting_cancels_the_action_then_does_the_new_order(bus, db_dir):
+    with robot(bus, db_dir) as body:
+        body.hold()
+        first, second = {}, {}
+        acting = threading.Thread(target=lambda: first.update(hear(bus, "raise your arms")))
+        acting.start()
+        assert body.entered.wait(10)
+        interrupting = threading.Thread(target=lambda: second.update(hear(bus, "Stop, crouch down instead.")))
+        interrupting.start()
+        acting.join(20)                         # the raise is cancelled ...
+        body.release()                          # ... and the crouch is let through
+        interrupting.join(20)
+        assert first["status"] == "cancelled" and second["ok"], (first, second)
+        assert body.performed == ["raise(self,arms)", "crouch(self)"]
