@@ -5,19 +5,18 @@ compounds too: a predicate over terms, or ``not(formula)``; goal predicates and 
 are the same values. Terms are immutable and hashable (their hash is computed once), so condition sets
 are plain sets and terms can be dictionary keys. ``parse_term(str(t)) == t`` for every term.
 
-Parsing uses the lark grammar ``grammars/terms.lark`` (LALR, built once, with the tree-to-term
-transformation done inside the parser), and remembers recent texts, because stores and bus messages
-repeat the same formulas many times.
+Parsing remembers recent texts, because stores and bus messages repeat the same formulas many times.
+The lark grammar ``grammars/terms.lark`` defines the language; two hand scanners read the well-formed
+texts, and the LALR parser built from the grammar (on first use, with the tree-to-term transformation done
+inside it) reads the rest and says where an ill-formed text goes wrong. A process that only ever reads
+well-formed texts -- most of the components -- neither imports lark nor builds the parser.
 """
 
 from __future__ import annotations
 
 import re
-from functools import lru_cache
-from importlib import resources
+from functools import cache, lru_cache
 from typing import Iterator, Mapping, Union
-
-import lark
 
 from .errors import FormulaSyntaxError
 
@@ -268,27 +267,32 @@ def _occurs(v: Var, t: Term, theta) -> bool:
 
 # --- parsing ----------------------------------------------------------------------------------------
 
-class _ToTerm(lark.Transformer):
-    def compound(self, items):
-        name, *args = items
-        if args == [None]:
-            args = []
-        return Compound(str(name), tuple(args))
-
-    def var(self, items):
-        return Var(str(items[0]))
-
-    def const(self, items):
-        return Const(str(items[0]))
-
-
 def load_grammar(name: str) -> str:
     """The text of a grammar shipped in ``grammars/``."""
+    from importlib import resources
     return resources.files("minidiarc.grammars").joinpath(name).read_text(encoding="utf-8")
 
 
-_PARSER = lark.Lark(load_grammar("terms.lark"), parser="lalr", transformer=_ToTerm(),
-                    maybe_placeholders=True)
+@cache
+def lark_parser():
+    """The LALR parser of ``grammars/terms.lark``, which makes terms as it parses; built once, when first
+    needed."""
+    import lark
+
+    class ToTerm(lark.Transformer):
+        def compound(self, items):
+            name, *args = items
+            if args == [None]:
+                args = []
+            return Compound(str(name), tuple(args))
+
+        def var(self, items):
+            return Var(str(items[0]))
+
+        def const(self, items):
+            return Const(str(items[0]))
+
+    return lark.Lark(load_grammar("terms.lark"), parser="lalr", transformer=ToTerm(), maybe_placeholders=True)
 
 
 _TOKEN = re.compile(r"\s*(?:(\?)?([A-Za-z0-9_]+(?:-[A-Za-z0-9_]+)*)(\()?|(\))|(,))")
@@ -408,8 +412,14 @@ def parse_term(text: str) -> Term:
     fast = _flat_parse(text) or _fast_parse(text)
     if fast is not None:
         return fast
+    return _lark_parse(text)
+
+
+def _lark_parse(text: str) -> Term:
+    """What the scanners did not read, read by the grammar: a term, or the error saying where and why."""
+    import lark
     try:
-        term = _PARSER.parse(text)
+        term = lark_parser().parse(text)
     except lark.exceptions.UnexpectedCharacters as e:
         raise FormulaSyntaxError(text, e.column, _describe(e.allowed), repr(text[e.pos_in_stream])) from None
     except lark.exceptions.UnexpectedToken as e:

@@ -4,8 +4,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from minidiarc.agent.errors import FormulaSyntaxError
-from minidiarc.agent.terms import (Compound, Const, Var, _PARSER, _fast_parse, _flat_parse, negate, parse_formula,
-                                   parse_term, pred, substitute, unify)
+from minidiarc.agent.terms import (Compound, Const, Var, _fast_parse, _flat_parse, lark_parser, negate,
+                                   parse_formula, parse_term, pred, substitute, unify)
 
 names = st.from_regex(r"[A-Za-z0-9_]{1,6}(-[A-Za-z0-9_]{1,4})?", fullmatch=True)
 terms = st.recursive(
@@ -27,7 +27,7 @@ def test_fast_scanner_agrees_with_the_lark_grammar(t):
     text = str(t)
     spaced = text.replace(",", " , ").replace("(", "( ")
     for s in (text, spaced):
-        assert _fast_parse(s) == _PARSER.parse(s)
+        assert _fast_parse(s) == lark_parser().parse(s)
 
 
 flat_formulas = st.builds(Compound, names, st.lists(st.one_of(names.map(Const), names.map(Var)), max_size=4).map(tuple))
@@ -37,7 +37,7 @@ flat_formulas = st.builds(Compound, names, st.lists(st.one_of(names.map(Const), 
 @settings(max_examples=200)
 def test_a_flat_formula_parsed_keeps_its_text_and_equals_the_one_built(t):
     text = str(t)
-    fast, slow = _flat_parse(text), _PARSER.parse(text)
+    fast, slow = _flat_parse(text), lark_parser().parse(text)
     assert fast == slow == t and hash(fast) == hash(slow) == hash(t)
     assert str(fast) == text and fast.args == slow.args
 
@@ -54,7 +54,7 @@ def test_terms_are_equal_exactly_when_their_texts_are(a, b):
 @settings(max_examples=400)
 def test_fast_scanners_never_accept_what_lark_rejects(text):
     try:
-        slow = _PARSER.parse(text)
+        slow = lark_parser().parse(text)
     except Exception:
         slow = None
     for fast in (_fast_parse(text), _flat_parse(text)):
