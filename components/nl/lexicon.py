@@ -97,8 +97,9 @@ class Predicate:
     templates: tuple[Template, ...]
 
 
-class _Loader(yaml.SafeLoader):
-    """The safe loader without YAML 1.1's word booleans: ``on``, ``yes`` and ``no`` stay words."""
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """The safe loader (libyaml's, where PyYAML has it) without YAML 1.1's word booleans: ``on``, ``yes``
+    and ``no`` stay words."""
 
 
 _Loader.yaml_implicit_resolvers = {
