@@ -10,6 +10,7 @@ the simulated time are exact.
 from __future__ import annotations
 
 import time
+from contextlib import contextmanager
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.sim.bullet import BulletClient, pybullet, pybullet_data
@@ -49,6 +50,20 @@ class Physics:
             c.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0)
         self.steps = 0
         self._wall_start = time.perf_counter()
+
+    @contextmanager
+    def building(self):
+        """A fresh simulation (:meth:`configure`) for the scene's bodies loaded inside the block; with a GUI
+        the window stops drawing until they are all there, as drawing each one as it arrives (on a virtual
+        screen, in software) costs several times the loading itself."""
+        self.configure()
+        if self.gui:
+            self.client.configureDebugVisualizer(pybullet.COV_ENABLE_RENDERING, 0)
+        try:
+            yield
+        finally:
+            if self.gui:
+                self.client.configureDebugVisualizer(pybullet.COV_ENABLE_RENDERING, 1)
 
     def step(self, n: int = 1) -> None:
         c = self.client

@@ -131,13 +131,13 @@ class TeamScene:
         self._build()
 
     def _build(self) -> None:
-        self.physics.configure()
-        self.kitchen = Kitchen(self.physics, self.spec)
-        self.views = {}
-        for name, config in self.configs.items():
-            view = RobotView(self, name, config, self.places[name])
-            view._build()
-            self.views[name] = view
+        with self.physics.building():
+            self.kitchen = Kitchen(self.physics, self.spec)
+            self.views = {}
+            for name, config in self.configs.items():
+                view = RobotView(self, name, config, self.places[name])
+                view._build()
+                self.views[name] = view
         self.physics.step(SETTLE_STEPS)
 
     def reset(self, scene: Mapping[str, Any] | None = None) -> None:

@@ -59,10 +59,10 @@ class World:
     # --- life cycle ---------------------------------------------------------------------------------
 
     def _build(self) -> None:
-        self.physics.configure()
-        self.kitchen = Kitchen(self.physics, self._spec)
-        self.body = self._model(self.physics, self.kitchen, self.config.base)
-        self.truth = GroundTruth(self)
+        with self.physics.building():
+            self.kitchen = Kitchen(self.physics, self._spec)
+            self.body = self._model(self.physics, self.kitchen, self.config.base)
+            self.truth = GroundTruth(self)
         self.physics.step(SETTLE_STEPS)
 
     def reset(self, scene: Mapping[str, Any] | None = None) -> None:
