@@ -386,23 +386,25 @@ def _play(args, json_out) -> int:
     from minidiarc.agent.app.dialogue import Dialogue
     from minidiarc.agent.app.player import play, render
     from minidiarc.agent.app.transcript import load_transcript, transcript_paths
+    from minidiarc.agent.host import Hosts
     transcripts = [load_transcript(p) for p in transcript_paths(args.paths)]
     if not transcripts:
         return fail("no transcripts found in " + ", ".join(args.paths))
     results = []
-    for t in transcripts:
-        def open_session(t=t):
-            if t.team is not None:
-                return _open_team_transcript(t, args.processes)
-            speakers = {t.speaker} | {turn.speaker for turn in t.turns if turn.speaker}
-            return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
-                                 processes=args.processes, fresh=True, roles=t.roles or None,
-                                 people=sorted(s for s in speakers if s))
-        snapshots = Path(args.snapshots) if args.snapshots else None
-        result = play(t, open_session, snapshots)
-        results.append(result)
-        if not args.json:
-            render(console, result, verbose=not args.quiet)
+    with Hosts() as hosts:      # with --processes, each transcript's components in the hosts of the last's
+        for t in transcripts:
+            def open_session(t=t):
+                if t.team is not None:
+                    return _open_team_transcript(t, args.processes)
+                speakers = {t.speaker} | {turn.speaker for turn in t.turns if turn.speaker}
+                return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
+                                     processes=args.processes, fresh=True, roles=t.roles or None,
+                                     people=sorted(s for s in speakers if s), hosts=hosts)
+            snapshots = Path(args.snapshots) if args.snapshots else None
+            result = play(t, open_session, snapshots)
+            results.append(result)
+            if not args.json:
+                render(console, result, verbose=not args.quiet)
     passed = sum(r.ok for r in results)
     if json_out is not None:
         json_out.write(json.dumps({"ok": passed == len(results), "transcripts": [r.to_json() for r in results]},

@@ -95,8 +95,9 @@ PROCESSES = {
     "planning-and-nod": "1[6-8]-* 28-*",
     "team": "19-* 2[01]-* 29-*",
 }
-"""The kinds played with a process per component (each transcript starts a fresh agent): the paper's four
-cases (six processes each); teaching over turns, nested lessons, differences, conditions said DIARC's way,
+"""The kinds played with a process per component (each transcript starts a fresh agent, its six components
+built anew in processes of their own, the processes that ran the last transcript's): the paper's four cases;
+teaching over turns, nested lessons, differences, conditions said DIARC's way,
 who may teach, people by name (10-15), teaching opened many ways and verbs never heard (30); the planned state goals (16-18) and the nod taught step by step
 (28); the shared squat change used by the other robot, the dance with the roles swapped, own skills
 (19-21) and the dance taught over turns (29), each robot's components in processes of their own, the
@@ -105,8 +106,12 @@ bodies in one, the action databases in one. The table tasks: tests/sim/test_tabl
 
 @pytest.mark.parametrize("group", PROCESSES)
 def test_the_transcripts_pass_with_a_process_per_component(group, tmp_path):
+    """The teaching group plays its first transcript again last, in processes that have run six agents'
+    components since: it still finds the robot as new (it does not know how to wave, its arms are down)."""
     played = transcripts(PROCESSES[group])
     assert len(played) == {"paper": 4, "teaching": 7, "planning-and-nod": 4, "team": 4}[group], played
+    if group == "teaching":
+        played.append(played[0])
     snapshots = ["--snapshots", str(tmp_path)] if group == "paper" else []
     p = play("--processes", *played, "--json", *snapshots, cwd=ROOT)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]

@@ -1,11 +1,12 @@
-"""Components run in child processes by the multi-process bus tests (``bus_child:Echo``)."""
+"""Components run in child processes by the multi-process bus tests (``bus_child:Echo``), and what the tests
+ask of them."""
 
 from __future__ import annotations
 
 import threading
 import time
 
-from minidiarc.agent.component import Component, event_key
+from minidiarc.agent.component import Component, event_key, rpc_key
 
 
 class Echo(Component):
@@ -50,3 +51,16 @@ class Echo(Component):
             for i in range(n):
                 pub.publish("out", {"i": i})
         return {"sent": n}
+
+
+def ticks_heard(hub, n: int) -> int:
+    """Publish ``n`` ticks to the echo component and return how many it has heard in all (once it has
+    heard ``n``, or after 3 s)."""
+    with hub.publisher(event_key("tester", "tick")) as pub:
+        assert pub.wait_for_subscribers(2.0)
+        for i in range(n):
+            pub.publish("tick", {"i": i})
+    deadline = time.monotonic() + 3
+    while hub.request(rpc_key("echo"), "count").body["ticks"] < n and time.monotonic() < deadline:
+        time.sleep(0.02)
+    return hub.request(rpc_key("echo"), "count").body["ticks"]

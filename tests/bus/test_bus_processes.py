@@ -17,6 +17,8 @@ from minidiarc.agent.bus import Bus, client_config, free_port, open_router, tcp_
 from minidiarc.agent.component import event_key, rpc_key, run_component_process
 from minidiarc.agent.errors import BusError, BusTimeoutError, RemoteError
 
+from bus_child import ticks_heard
+
 HERE = Path(__file__).parent
 CHILD_ENV = {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE), os.environ.get("PYTHONPATH", "")])}
 
@@ -81,14 +83,7 @@ def test_sigkilled_component_is_seen_gone_within_a_second(hub, echo):
 
 def test_events_to_and_from_a_child_are_delivered(hub, echo):
     n = 500
-    with hub.publisher(event_key("tester", "tick")) as pub:
-        assert pub.wait_for_subscribers(2.0)
-        for i in range(n):
-            pub.publish("tick", {"i": i})
-    deadline = time.monotonic() + 3
-    while hub.request(rpc_key("echo"), "count").body["ticks"] < n and time.monotonic() < deadline:
-        time.sleep(0.02)
-    assert hub.request(rpc_key("echo"), "count").body["ticks"] == n
+    assert ticks_heard(hub, n) == n
 
     got: queue.SimpleQueue = queue.SimpleQueue()
     hub.subscribe(event_key("echo", "out"), lambda key, msg: got.put(msg.body["i"]))
