@@ -386,20 +386,20 @@ def _play(args, json_out) -> int:
     from minidiarc.agent.app.dialogue import Dialogue
     from minidiarc.agent.app.player import play, render
     from minidiarc.agent.app.transcript import load_transcript, transcript_paths
-    from minidiarc.agent.host import Hosts
+    from minidiarc.agent.pool import ComponentPool
     transcripts = [load_transcript(p) for p in transcript_paths(args.paths)]
     if not transcripts:
         return fail("no transcripts found in " + ", ".join(args.paths))
     results = []
-    with Hosts() as hosts:      # with --processes, each transcript's components in the hosts of the last's
+    with ComponentPool() as pool:   # with --processes, each transcript's components in the last one's processes
         for t in transcripts:
             def open_session(t=t):
                 if t.team is not None:
-                    return _open_team_transcript(t, args.processes)
+                    return _open_team_transcript(t, args.processes, pool)
                 speakers = {t.speaker} | {turn.speaker for turn in t.turns if turn.speaker}
                 return Dialogue.open(robot=t.robot, scene=t.scene, scripts=t.scripts, facts=t.facts,
                                      processes=args.processes, fresh=True, roles=t.roles or None,
-                                     people=sorted(s for s in speakers if s), hosts=hosts)
+                                     people=sorted(s for s in speakers if s), pool=pool)
             snapshots = Path(args.snapshots) if args.snapshots else None
             result = play(t, open_session, snapshots)
             results.append(result)
@@ -417,12 +417,12 @@ def _play(args, json_out) -> int:
     return 0 if passed == len(results) else 1
 
 
-def _open_team_transcript(t, processes: bool):
+def _open_team_transcript(t, processes: bool, pool):
     from dataclasses import replace
     from minidiarc.agent.app.team_dialogue import TeamDialogue
     team = replace(t.team, scene=t.scene, speaker=t.speaker)
     return TeamDialogue.open(team, scripts=t.scripts, facts=t.facts, processes=processes, fresh=True,
-                             roles=t.roles or None)
+                             roles=t.roles or None, pool=pool if processes else None)
 
 
 def _open_repl_team(args):

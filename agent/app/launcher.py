@@ -37,7 +37,7 @@ from minidiarc.agent.bus import (Bus, check_loopback_endpoint, config_from_file,
                                  open_router)
 from minidiarc.agent.component import Component, ComponentProcess, rpc_key
 from minidiarc.agent.errors import BusConfigError, BusError, MinidiarcError
-from minidiarc.agent.host import Hosts
+from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.messages import Message
 from minidiarc.agent.terms import NAME_RE, Compound, parse_term
 
@@ -209,11 +209,11 @@ class GoalResult:
 class Agent:
     """A running agent; build it with :meth:`start`."""
 
-    def __init__(self, bus: Bus, config: dict, processes: bool, hosts: Hosts | None = None):
+    def __init__(self, bus: Bus, config: dict, processes: bool, pool: ComponentPool | None = None):
         self.bus = bus
         self.config = config
         self.processes = processes
-        self.hosts = hosts
+        self.pool = pool
         self.components: dict[str, Component] = {}
         self.children: dict[str, ComponentProcess] = {}
         self._lock = threading.Lock()
@@ -224,7 +224,7 @@ class Agent:
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
               agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
               gui: bool = False, roles: Mapping[str, str] | None = None,
-              people: Iterable[str] = (), hosts: Hosts | None = None) -> "Agent":
+              people: Iterable[str] = (), pool: ComponentPool | None = None) -> "Agent":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
@@ -234,8 +234,8 @@ class Agent:
         ``gui`` opens the pybullet window and runs the body at real time; ``roles`` (speaker: role)
         override the robot configuration's roles (only a ``supervisor`` may change skills); ``people``
         are names the robot knows as persons besides those of its scene and roles (a transcript's speakers);
-        ``hosts`` (with ``processes``) runs the components in processes that ran the components of agents
-        started before (:mod:`minidiarc.agent.host`), each built anew from this agent's configuration.
+        ``pool`` (with ``processes``) runs the components in processes that ran the components of agents
+        started before (:mod:`minidiarc.agent.pool`), each built anew from this agent's configuration.
         """
         from minidiarc.components.actiondb import default_db_dir
         db_dir = Path(db) if db is not None else default_db_dir(robot)
@@ -256,7 +256,7 @@ class Agent:
             config["router"] = port
         else:
             bus = Bus(agent, zconf if zconf is not None else loopback_config())
-        self = cls(bus, config, processes, hosts if processes else None)
+        self = cls(bus, config, processes, pool if processes else None)
         try:
             if processes:
                 for name in ORDER:
@@ -281,8 +281,8 @@ class Agent:
 
     def _spawn(self, name: str) -> ComponentProcess:
         config = {CONFIG_ENV: json.dumps({**self.config, "component": name})}
-        start = spawn_component if self.hosts is None else self.hosts.run
-        env = {**os.environ, **config} if self.hosts is None else config
+        start = spawn_component if self.pool is None else self.pool.run
+        env = {**os.environ, **config} if self.pool is None else config
         if self.config.get("zenoh_file"):
             return start(FACTORY, self.bus.agent, name, env, zenoh_file=self.config["zenoh_file"])
         return start(FACTORY, self.bus.agent, name, env, connect=f"tcp/127.0.0.1:{self.config['router']}")

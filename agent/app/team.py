@@ -40,6 +40,7 @@ from minidiarc.agent import vocabulary as V
 from minidiarc.agent.bus import Bus, client_config, config_from_file, free_port, open_router
 from minidiarc.agent.component import Component, ComponentProcess
 from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
+from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
 from minidiarc.agent.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
@@ -262,6 +263,7 @@ class Team:
         self.endpoint: str | None = None
         self.hosts: dict[str, subprocess.Popen] = {}
         self.pace: float | None = None
+        self.pool: ComponentPool | None = None
         self._scene = None
         self._shared: list[SharedStore] = []
         self._stopped = False
@@ -274,13 +276,14 @@ class Team:
     def start(cls, team: TeamConfig, stores: Mapping[str, Path], *, facts: Iterable = (),
               roles: Mapping[str, str] | None = None, processes: bool = False,
               zenoh_config: str | os.PathLike | None = None, listen: str | None = None, bodies: bool = True,
-              pace: float | None = None, ready_timeout: float = 90.0) -> "Team":
+              pace: float | None = None, ready_timeout: float = 90.0, pool: ComponentPool | None = None) -> "Team":
         """Start every robot. ``zenoh_config``: a file every session opens with; else the team's own
         router listens on ``listen`` (a loopback endpoint; default a free port) and every session is its
-        client. ``bodies=False``: the scene runs elsewhere (``minidiarc component bodies``)."""
+        client. ``bodies=False``: the scene runs elsewhere (``minidiarc component bodies``). ``pool`` (with
+        ``processes``): each robot's own components in processes that ran components of teams before."""
         zfile = str(zenoh_config) if zenoh_config is not None else None
         self = cls(team, dict(stores), processes, zfile)
-        self.pace = pace
+        self.pace, self.pool = pace, pool
         facts = list(facts)
         try:
             if zfile is None:
@@ -334,11 +337,12 @@ class Team:
             popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.team", host], env=env,
                                      stdin=subprocess.DEVNULL)
             self.hosts[host] = popen
+        start = spawn_component if self.pool is None else self.pool.run
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
-                env = dict(os.environ)
-                env[CONFIG_ENV] = json.dumps({**configs[r], "component": name})
-                agent.children[name] = spawn_component(FACTORY, r, name, env, **_spawn_where(where))
+                config = {CONFIG_ENV: json.dumps({**configs[r], "component": name})}
+                env = {**os.environ, **config} if self.pool is None else config
+                agent.children[name] = start(FACTORY, r, name, env, **_spawn_where(where))
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
                 agent.children[name].wait_ready(agent.bus, timeout=90.0)

@@ -1,6 +1,7 @@
-"""Hosts: processes that run one component after another, for a caller that starts many agents in a row.
+"""A pool of component processes, each running one component after another, for a caller that starts many
+agents in a row.
 
-A host is ``python -m minidiarc.agent.host FD`` (subprocess, never fork). It reads jobs from its stdin, one
+A pooled process is ``python -m minidiarc.agent.pool FD`` (subprocess, never fork). It reads jobs from its stdin, one
 JSON line each: a component to build with a factory, the agent it belongs to, the zenoh session to open and
 the environment the factory reads. It builds the component anew, opens the session, serves until the line
 ``stop`` (or until SIGTERM, SIGINT or the end of its stdin), stops the component, closes the session, and
@@ -8,12 +9,12 @@ only then writes ``stopped`` to the file descriptor ``FD`` and takes the next jo
 every agent still runs in a process of its own, over zenoh, built from nothing but its configuration --
 as the components of one-process agents built one after another in one process are -- while what a new
 process would pay again each time (the interpreter, the imports, the files the simulator caches) is paid
-once per host. A job that cannot start ends the host with an error on stderr, as a component process
+once per process. A job that cannot start ends the process with an error on stderr, as a component process
 would end.
 
-:class:`Hosts` is the parent's side: ``run`` hands a component to an idle host (or a new one) and returns a
-:class:`HostedComponent`, which the parent waits for, stops and kills as it would a
-:class:`~minidiarc.agent.component.ComponentProcess`; a stopped component gives its host back.
+:class:`ComponentPool` is the parent's side: ``run`` hands a component to an idle process of the pool (or a
+new one) and returns a :class:`PooledComponent`, which the parent waits for, stops and kills as it would a
+:class:`~minidiarc.agent.component.ComponentProcess`; a stopped component gives its process back.
 """
 
 from __future__ import annotations
@@ -40,11 +41,11 @@ STOP = "stop"
 STOPPED = "stopped"
 
 
-# --- the host process -----------------------------------------------------------------------------------
+# --- the pooled process -----------------------------------------------------------------------------------
 
 def _read_jobs(jobs: queue.Queue, quit: threading.Event) -> None:
     """Jobs from stdin, each with the event its ``stop`` line sets; the end of stdin stops the current
-    job and the host."""
+    job and the process."""
     current = threading.Event()
     for line in sys.stdin:
         line = line.strip()
@@ -69,7 +70,7 @@ def _serve_job(job: Mapping, stop: threading.Event) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m minidiarc.agent.host FD``: serve jobs from stdin, one after another."""
+    """``python -m minidiarc.agent.pool FD``: serve jobs from stdin, one after another."""
     argv = sys.argv[1:] if argv is None else argv
     logging.basicConfig(level=os.environ.get("MINIDIARC_LOG", "WARNING"),
                         format="%(asctime)s %(name)s %(levelname)s %(message)s")
@@ -85,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
 
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, on_signal)
-    threading.Thread(target=_read_jobs, args=(jobs, quit), name="host-jobs", daemon=True).start()
+    threading.Thread(target=_read_jobs, args=(jobs, quit), name="pool-jobs", daemon=True).start()
     while not quit.is_set():
         try:
             item = jobs.get(timeout=0.2)    # a timed wait lets signal handlers run promptly
@@ -106,11 +107,11 @@ def main(argv: list[str] | None = None) -> int:
 
 # --- the parent's side ------------------------------------------------------------------------------------
 
-class _Host:
+class _Pooled:
     def __init__(self, name: str, env: Mapping[str, str] | None):
         read, write = os.pipe()
         try:
-            self.popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.host", str(write)],
+            self.popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.pool", str(write)],
                                           stdin=subprocess.PIPE, pass_fds=(write,), text=True,
                                           env=dict(env) if env is not None else None)
         finally:
@@ -130,7 +131,7 @@ class _Host:
             return False
 
     def wait_stopped(self, timeout: float) -> bool:
-        """Whether the host said its component stopped within ``timeout`` s."""
+        """Whether the process said its component stopped within ``timeout`` s."""
         ready, _, _ = select.select([self.done], [], [], timeout)
         return bool(ready) and self.done.readline().strip() == STOPPED
 
@@ -155,13 +156,13 @@ class _Host:
                 pass
 
 
-class HostedComponent(ComponentProcess):
-    """A component running in a host: waited for like a component process; :meth:`stop` stops the
-    component and gives the host back, :meth:`kill` kills the host."""
+class PooledComponent(ComponentProcess):
+    """A component running in a pooled process: waited for like a component process; :meth:`stop` stops
+    the component and gives the process back to the pool, :meth:`kill` kills the process."""
 
-    def __init__(self, host: _Host, hosts: "Hosts", name: str, agent: str):
-        super().__init__(host.popen, name, agent)
-        self.host, self.hosts = host, hosts
+    def __init__(self, proc: _Pooled, pool: "ComponentPool", name: str, agent: str):
+        super().__init__(proc.popen, name, agent)
+        self.proc, self.pool = proc, pool
         self._stopped = False
 
     def running(self) -> bool:
@@ -171,35 +172,35 @@ class HostedComponent(ComponentProcess):
         if self._stopped:
             return 0
         self._stopped = True
-        if self.host.alive() and self.host.send(STOP) and self.host.wait_stopped(timeout):
-            self.hosts._give_back(self.host)
+        if self.proc.alive() and self.proc.send(STOP) and self.proc.wait_stopped(timeout):
+            self.pool._give_back(self.proc)
             return 0
-        self.hosts._forget(self.host)
+        self.pool._forget(self.proc)
         code = ComponentProcess.stop(self, timeout)
-        self.host.close_pipes()
+        self.proc.close_pipes()
         return code
 
     def kill(self) -> int:
         self._stopped = True
-        self.hosts._forget(self.host)
+        self.pool._forget(self.proc)
         code = super().kill()
-        self.host.close_pipes()
+        self.proc.close_pipes()
         return code
 
 
-class Hosts:
-    """The hosts of a caller that starts agents one after another (each host process with ``env``, by
-    default this process's environment); close it (``with Hosts() as hosts:``) to end them."""
+class ComponentPool:
+    """The component processes of a caller that starts agents one after another (each with ``env``, by
+    default this process's environment); close it (``with ComponentPool() as pool:``) to end them."""
 
     def __init__(self, env: Mapping[str, str] | None = None):
         self.env = env
-        self._idle: dict[str, list[_Host]] = {}
-        self._all: list[_Host] = []
+        self._idle: dict[str, list[_Pooled]] = {}
+        self._all: list[_Pooled] = []
         self._lock = threading.Lock()
 
     def run(self, factory: str, agent: str, name: str, env: Mapping[str, str], *, connect: str | None = None,
-            zenoh_file: str | None = None, wait: float = 30.0) -> HostedComponent:
-        """Start component ``name`` of ``agent`` (built by ``factory`` with ``env`` set) in an idle host
+            zenoh_file: str | None = None, wait: float = 30.0) -> "PooledComponent":
+        """Start component ``name`` of ``agent`` (built by ``factory`` with ``env`` set) in an idle process
         that ran a component of that name before, or in a new one."""
         job = {"factory": factory, "agent": agent, "name": name, "env": dict(env), "wait": wait}
         if zenoh_file is not None:
@@ -210,43 +211,43 @@ class Hosts:
             raise BusError(f"component {name}: give the router to connect to or a zenoh config file")
         line = json.dumps(job)
         while True:
-            host = self._take(name)
-            if host.send(line):
-                return HostedComponent(host, self, name, agent)
-            self._forget(host)
+            proc = self._take(name)
+            if proc.send(line):
+                return PooledComponent(proc, self, name, agent)
+            self._forget(proc)
 
-    def _take(self, name: str) -> _Host:
+    def _take(self, name: str) -> _Pooled:
         with self._lock:
             idle = self._idle.get(name, [])
             while idle:
-                host = idle.pop()
-                if host.alive():
-                    return host
-            host = _Host(name, self.env)
-            self._all.append(host)
-            return host
+                proc = idle.pop()
+                if proc.alive():
+                    return proc
+            proc = _Pooled(name, self.env)
+            self._all.append(proc)
+            return proc
 
-    def _give_back(self, host: _Host) -> None:
+    def _give_back(self, proc: _Pooled) -> None:
         with self._lock:
-            self._idle.setdefault(host.name, []).append(host)
+            self._idle.setdefault(proc.name, []).append(proc)
 
-    def _forget(self, host: _Host) -> None:
+    def _forget(self, proc: _Pooled) -> None:
         with self._lock:
-            if host in self._all:
-                self._all.remove(host)
+            if proc in self._all:
+                self._all.remove(proc)
             for idle in self._idle.values():
-                if host in idle:
-                    idle.remove(host)
+                if proc in idle:
+                    idle.remove(proc)
 
     def close(self, timeout: float = 5.0) -> None:
-        """End every host (each finishes the component it runs, if any, first)."""
+        """End every process (each finishes the component it runs, if any, first)."""
         with self._lock:
-            hosts, self._all, self._idle = self._all, [], {}
+            pool, self._all, self._idle = self._all, [], {}
         deadline = time.monotonic() + timeout
-        for host in hosts:
-            host.end(max(0.1, deadline - time.monotonic()))
+        for proc in pool:
+            proc.end(max(0.1, deadline - time.monotonic()))
 
-    def __enter__(self) -> "Hosts":
+    def __enter__(self) -> "ComponentPool":
         return self
 
     def __exit__(self, *exc) -> None:
