@@ -59,8 +59,13 @@ def _read_jobs(jobs: queue.Queue, quit: threading.Event) -> None:
     jobs.put(None)
 
 
+_BASE_ENV = dict(os.environ)
+"""The environment the pooled process started with: each job's is this and its own, none of the last job's."""
+
+
 def _serve_job(job: Mapping, stop: threading.Event) -> None:
-    os.environ.update(job.get("env") or {})
+    os.environ.clear()
+    os.environ.update({**_BASE_ENV, **(job.get("env") or {})})
     factory = load_factory(job["factory"])
     component = factory(job["name"]) if job.get("name") else factory()
     config = (config_from_file(job["zenoh_config"]) if job.get("zenoh_config")
