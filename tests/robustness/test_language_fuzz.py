@@ -55,30 +55,37 @@ def test_the_primed_context_has_something_in_every_part():
     assert PRIMED.last_part == Const("right_arm") and str(PRIMED.last_order) == "findObj(self,cup)"
 
 
-@settings(max_examples=examples(4500), **FUZZ)
-@given(word_salad())
-@example("")
-@example(", , ,")
-@example("are you")                    # once "Sorry, I don't understand '': what is the state?"
-@example("is the knife")
-def test_word_salad(text):
-    run(text, "word salad")
+BATCH = 5
+"""Utterances checked per generated example: Hypothesis's own cost is paid per example, so five to an
+example check as many utterances in about half the time (a failing one still shrinks to itself)."""
 
 
-@settings(max_examples=examples(3500), **FUZZ)
-@given(mutated())
-@example("When you pass me the knife replace move the knife forward with move the knife toward me.")
-def test_mutated_utterances(text):
-    run(text, "mutated")
+def batches(strategy):
+    return st.lists(strategy, min_size=BATCH, max_size=BATCH)
 
 
-@settings(max_examples=examples(2000), **FUZZ)
-@given(st.text(max_size=80))
-@example("\ud800\udfff")
-@example("\x00" * 10)
-@example("\u202epass me the knife")
-def test_arbitrary_unicode(text):
-    run(text, "unicode")
+@settings(max_examples=examples(4500 // BATCH), **FUZZ)
+@given(batches(word_salad()))
+@example(["", ", , ,", "are you", "is the knife"])    # "are you" once: "Sorry, I don't understand '': what is ..."
+def test_word_salad(texts):
+    for text in texts:
+        run(text, "word salad")
+
+
+@settings(max_examples=examples(3500 // BATCH), **FUZZ)
+@given(batches(mutated()))
+@example(["When you pass me the knife replace move the knife forward with move the knife toward me."])
+def test_mutated_utterances(texts):
+    for text in texts:
+        run(text, "mutated")
+
+
+@settings(max_examples=examples(2000 // BATCH), **FUZZ)
+@given(batches(st.text(max_size=80)))
+@example(["\ud800\udfff", "\x00" * 10, "\u202epass me the knife"])
+def test_arbitrary_unicode(texts):
+    for text in texts:
+        run(text, "unicode")
 
 
 @settings(max_examples=examples(300), **FUZZ)
