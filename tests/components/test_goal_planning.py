@@ -178,5 +178,10 @@ def test_a_planner_that_is_missing_times_out_or_crashes_changes_nothing(bus, db_
         assert body.performed == [] and beliefs(bus) == before and current(bus, "pickUp") == pick
 
 
-CRASHING = BadPlanners.make("crashing", _crash)
-SLOW = BadPlanners.make("slow", _slow)
+def __getattr__(name):
+    """``CRASHING`` and ``SLOW``, the engines unified-planning's factory loads by name from this module, made
+    when it first asks (importing unified-planning at collection would cost every test worker ~1.5 s)."""
+    if name in ("CRASHING", "SLOW"):
+        engine = globals()[name] = BadPlanners.make(name.lower(), _crash if name == "CRASHING" else _slow)
+        return engine
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

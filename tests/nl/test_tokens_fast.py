@@ -106,7 +106,7 @@ from minidiarc.components.nl.understanding import _lark_parse, _SyntaxError  # n
 from minidiarc.components.nl.tokens import Tok  # noqa: E402
 
 TRANSCRIPTS = Path(__file__).resolve().parents[2] / "transcripts"
-SAID = sorted({t["say"] for p in TRANSCRIPTS.glob("*.yaml") for t in yaml.safe_load(p.read_text())["turns"]
+SAID = sorted({t["say"] for p in TRANSCRIPTS.glob("*.yaml") for t in yaml.load(p.read_text(), Loader=yaml.CSafeLoader)["turns"]
                if isinstance(t, dict) and isinstance(t.get("say"), str)})
 
 

@@ -51,7 +51,7 @@ def _table_utterances() -> list[str]:
 def _transcript_utterances() -> list[str]:
     out = []
     for p in sorted((ROOT / "transcripts").glob("*.yaml")):
-        data = yaml.safe_load(p.read_text())
+        data = yaml.load(p.read_text(), Loader=yaml.CSafeLoader)      # libyaml: read at every collection
         out += [t["say"] for t in data.get("turns", []) if isinstance(t, dict) and isinstance(t.get("say"), str)]
     return out
 
