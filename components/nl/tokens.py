@@ -351,6 +351,16 @@ def _condition_to(toks: list[Tok]) -> list[Tok]:
     return toks
 
 
+def _not_instead(toks: list[Tok]) -> list[Tok]:
+    """"Move it toward me, not forward": ", not" after an order is "instead of"."""
+    for i in range(1, len(toks) - 2):
+        if toks[i].type == "COMMA" and toks[i + 1].type in ("WORD", "NEW") and toks[i + 1].value == "not" \
+                and any(t.type in ("VERB", "GENERIC") for t in toks[:i]):
+            t = toks[i + 1]
+            return toks[:i] + [Tok("INSTEAD_OF", "instead of", t.text, t.pos, end=t.end)] + toks[i + 2:]
+    return toks
+
+
 def _lesson_named(toks: list[Tok]) -> list[Tok]:
     """"Let me teach you a new trick called wave", "I will show you a skill named bow": the lesson is
     on what the name names ("how to wave"); the words that say it is a trick go."""
@@ -503,7 +513,8 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(_condition_to(_lesson_named(_anything_asked(_there_dropped(toks)))), arity)
+        toks = self._context_rules(_not_instead(_condition_to(_lesson_named(_anything_asked(_there_dropped(toks))))),
+                                   arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
         last_object, last_agent, last_part = self._resolve(toks, text, last_object, last_agent, last_part)

@@ -336,3 +336,11 @@ def test_tell_me_is_no_filler_before_what_is_not_a_question(understander):
 def test_a_like_form_without_a_step_said_other_ways(understander, text):
     assert understood(understander, text) == \
         P("modifyAction(show(self,brad,knife),pass(self,brad,knife),remove(releaseObj(self,knife)),step())")
+
+
+@pytest.mark.parametrize("text", ["When you pass me the knife, move it toward me, not forward.",
+                                  "when passing me the knife, move it towards me rather than forward",
+                                  "When you pass me the knife, don't move it forward, move it toward me."])
+def test_the_first_case_s_replacement_said_other_ways(understander, text):
+    assert understood(understander, text) == P(
+        "modifyAction(pass(self,brad,knife),replace(moveObj(self,knife,toward(brad)),moveObj(self,knife,forward)),step())")
