@@ -2,7 +2,8 @@
 # thanking by name, polite requests and bare verbs ("could you please stand", "stand"), verbs the robots
 # never heard ("walk forward", "turn right", said to be unknown and teachable), a name at the end, both
 # arms, teaching a two-robot skill with another opener and recalling it, steps at once refused with the
-# robot and the reason that refused them, and forgetting. Nothing here is a sentence of those tests.
+# robot and the reason that refused them, and forgetting; a name asked, trust, can-by-name, everyone at
+# once, "lower it" for the arm just raised, "do it again". Nothing here is a sentence of those tests.
 robots: {dempster: nao, shafer: nao}
 speaker: brad
 turns:
@@ -81,6 +82,30 @@ turns:
     goal: "standUp(shafer)"
     reply: "^Dempster: Ok\\.$"
     world: ["standing(shafer)"]
+  - say: "Shafer, what is your name?"
+    goal: "greet(self,name)"
+    reply: "^Shafer: My name is Shafer\\.$"
+  - say: "Do you trust me, Shafer?"
+    goal: "trusts(self)"
+    reply: "^Shafer: Yes, Brad: I believe what you tell me\\.$"
+  - say: "Can Dempster crouch?"
+    goal: "knowsHow(self,crouch(self))"
+    reply: "^Dempster: Yes, I know how to crouch down\\.$"
+  - say: "Everyone, raise your arms."
+    reply: "^Dempster: Ok\\.$"
+    world: ["raised(dempster,arms)", "raised(shafer,arms)"]
+  - say: "Dempster and Shafer, lower your arms."
+    reply: "^Dempster: Ok\\.$"
+    world: ["not(raised(dempster,arms))", "not(raised(shafer,arms))"]
+  - say: "Shafer, raise your right arm."
+    world: ["raised(shafer,right_arm)"]
+  - say: "Now lower it."
+    goal: "lower(self,right_arm)"
+    reply: "^Shafer: Ok\\.$"
+    world: ["not(raised(shafer,right_arm))"]
+  - say: "Do it again, Shafer."
+    goal: "lower(self,right_arm)"
+    reply: "^Shafer: Ok\\.$"
   - say: "Goodbye, Shafer."
     goal: "greet(self,goodbye)"
     reply: "^Shafer: Goodbye, Brad\\.$"

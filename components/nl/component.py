@@ -336,7 +336,7 @@ class Language(Component):
         if kind == V.FORGET:
             return f"Ok. {said_restore(reply, lex)}"
         if kind == V.GREET:
-            return social(reply.get("social") or "hello", speaker, lex)
+            return social(reply.get("social") or "hello", speaker, lex, robot=reply.get("robot"))
         if kind == V.THANK:
             return you_are_welcome(speaker, lex)
         if kind == V.DESCRIBE:

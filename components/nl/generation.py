@@ -834,8 +834,12 @@ _SOCIAL = {"hello": "Hello{who}.", "goodbye": "Goodbye{who}.", "apology": "That 
 """The answers to the social formulas (greet(self,KIND)): a hello, taking leave, an apology, ..."""
 
 
-def social(kind: str, speaker: str, lexicon: Lexicon | None = None) -> str:
+def social(kind: str, speaker: str, lexicon: Lexicon | None = None, robot: str | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
+    if kind == "name":                  # "what is your name?"
+        named = robot and robot != "robot" and robot[0].isalpha()
+        return f"My name is {' '.join(w.capitalize() for w in name_words(robot))}." if named else \
+            "I am the robot here; I have no other name."
     return _SOCIAL.get(kind, _SOCIAL["hello"]).format(who=f", {who}" if who else "")
 
 

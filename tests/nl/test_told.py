@@ -53,3 +53,8 @@ def test_whom_the_robot_trusts(bus, db_dir):
             "Yes: I believe what Andy tells me, but only a supervisor may change what I know how to do."
         assert hear(bus, "Who do you trust?", "andy")["text"] == \
             "I believe what anyone tells me; only Brad may change what I know how to do."
+
+
+@pytest.mark.parametrize("text", ["What is your name?", "who are you?", "What's your name?", "introduce yourself"])
+def test_the_robot_is_asked_its_name(understander, text):
+    assert understander.understand(text, "brad", DialogueContext()) == P("greet(self,name)")
