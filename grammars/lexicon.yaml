@@ -306,6 +306,7 @@ phrases:
   never mind: stopLearning(self)
   nevermind: stopLearning(self)
   forget it: stopLearning(self)
+  forget that: stopLearning(self)
   stop teaching: stopLearning(self)
   stop teaching me: stopLearning(self)
   stop the lesson: stopLearning(self)

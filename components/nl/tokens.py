@@ -142,7 +142,7 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
 _kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")    # "lower both (of your) arms"
-_START_FILLERS = ("can you please", "could you", "would you", "will you", "would you please", "could you please",
+_START_FILLERS = ("everyone", "everybody", "can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
                   "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now",

@@ -342,6 +342,8 @@ _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "fail
 def _trust_question(spans, lexicon: Lexicon, speaker: str) -> Compound | None:
     """"Do you trust Andy?", "who do you trust?" (or believe): trusts(self,andy), trusts(self,?x)."""
     words = [w for w, _, _ in spans if w not in ("please", ",")]
+    if len(words) == 5 and lexicon.type_of(words[-1]) == "agent":
+        words = words[:-1]                      # "who do you trust, shafer?": said to shafer
     if words[:1] in (["who"], ["whom"]) and words[1:] in (["do", "you", "trust"], ["do", "you", "believe"]):
         return Compound(V.TRUSTS, (SELF, Var("x")))
     if len(words) == 4 and words[:2] == ["do", "you"] and words[2] in ("trust", "believe"):

@@ -107,3 +107,10 @@ def test_a_lesson_that_only_records_does_nothing_and_keeps_only_known_actions(bu
         assert hear(bus, "Do each step as I teach it.")["text"] == "Ok, I will do each step as you teach it."
         hear(bus, "wave")
         assert body.performed == ["raise(self,right_arm)", "lower(self,right_arm)"]
+
+
+@pytest.mark.parametrize("text, goal", [("Everyone, raise your arms.", "raise(self,arms)"),
+                                        ("everybody stand up", "standUp(self)"),
+                                        ("forget that", "stopLearning(self)")])
+def test_an_order_to_everyone_is_the_robot_s_own_when_it_is_alone(understander, text, goal):
+    assert understander.understand(text, "brad", DialogueContext()) == P(goal)

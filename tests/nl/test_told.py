@@ -23,6 +23,8 @@ from helpers import hear, robot
     ("do you believe what I tell you, Shafer?", "trusts(self)"),
     ("Do you trust Andy?", "trusts(self,andy)"),
     ("who do you trust?", "trusts(self,?x)"),
+    ("Who do you trust, Shafer?", "trusts(self,?x)"),
+    ("do you trust Andy, Shafer?", "trusts(self,andy)"),
     ("the knife should be on the table", "on(knife,table)"),         # a state wanted, not a fact told
 ])
 def test_a_statement_is_a_fact_told(understander, text, goal):
