@@ -168,8 +168,8 @@ constants:
   right: {type: direction, words: [right]}
   forward: {type: direction, words: [forward, forwards, ahead]}
   arms: {type: bodypart, words: [arms, hands]}
-  left_arm: {type: bodypart, words: [left arm]}
-  right_arm: {type: bodypart, words: [right arm]}
+  left_arm: {type: bodypart, words: [left arm, left hand]}
+  right_arm: {type: bodypart, words: [right arm, right hand]}
   legs: {type: bodypart, words: [legs]}
   head: {type: bodypart, words: [head]}
 

@@ -94,6 +94,9 @@ turns:
   - say: "Everyone, raise your arms."
     reply: "^Dempster: Ok\\.$"
     world: ["raised(dempster,arms)", "raised(shafer,arms)"]
+  - say: "Shafer, are your hands up?"
+    goal: "queryState(self,raised(self,arms))"
+    reply: "^Shafer: Yes\\.$"
   - say: "Dempster and Shafer, lower your arms."
     reply: "^Dempster: Ok\\.$"
     world: ["not(raised(dempster,arms))", "not(raised(shafer,arms))"]

@@ -151,7 +151,8 @@ class Understander:
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
         spans = spans_of(text)
-        fixed = self._phrase(spans) or _stopped_doing(spans) or _trust_question(spans, self.lexicon, speaker)
+        fixed = (self._phrase(spans) or _stopped_doing(spans) or _trust_question(spans, self.lexicon, speaker)
+                 or _part_question(spans, self.lexicon))
         if fixed is not None and fixed.functor == AGAIN:
             if ctx.last_order is None:
                 said_ = " ".join(w for w, _, _ in spans if w != ",")
@@ -353,6 +354,22 @@ def _trust_question(spans, lexicon: Lexicon, speaker: str) -> Compound | None:
         if lexicon.type_of(who) == "agent" and who != "self":
             return Compound(V.TRUSTS, (SELF, Const(who)))
     return None
+
+
+_PART_UP = {"up": True, "raised": True, "lifted": True, "down": False, "lowered": False}
+
+
+def _part_question(spans, lexicon: Lexicon) -> Compound | None:
+    """"Are your arms up?", "is your right arm raised?", "are your hands down?": whether the robot's body
+    part is raised (the body part is the subject, so the lexicon's "have {1} up" does not read it)."""
+    words = [w for w, _, _ in spans if w not in ("please", ",", "still")]
+    if len(words) < 4 or words[0] not in ("are", "is") or words[1] != "your" or words[-1] not in _PART_UP:
+        return None
+    part = lexicon.constant_phrases.get(tuple(words[2:-1]))
+    if part is None or lexicon.type_of(part) != "bodypart":
+        return None
+    raised = Compound("raised", (SELF, Const(part)))
+    return Compound("queryState", (SELF, raised if _PART_UP[words[-1]] else Compound("not", (raised,))))
 
 
 def _stopped_doing(spans) -> Compound | None:

@@ -60,3 +60,10 @@ def test_whom_the_robot_trusts(bus, db_dir):
 @pytest.mark.parametrize("text", ["What is your name?", "who are you?", "What's your name?", "introduce yourself"])
 def test_the_robot_is_asked_its_name(understander, text):
     assert understander.understand(text, "brad", DialogueContext()) == P("greet(self,name)")
+
+
+@pytest.mark.parametrize("text, goal", [("Are your arms up?", "queryState(self,raised(self,arms))"),
+                                        ("is your right hand raised?", "queryState(self,raised(self,right_arm))"),
+                                        ("are your hands still down?", "queryState(self,not(raised(self,arms)))")])
+def test_a_body_part_asked_about_as_the_subject(understander, text, goal):
+    assert understander.understand(text, "brad", DialogueContext()) == P(goal)
