@@ -616,6 +616,13 @@ def _is_know_how(r) -> bool:
     return type(r) is Compound and is_negation(r) and type(r.args[0]) is Compound and r.args[0].functor == "knowHow"
 
 
+def _grip_not_taken(step: Compound, why: Term) -> bool:
+    """A grasp that failed for want of its own effect (the hand closed, nothing held): "I cannot grab it:
+    I am not holding it" says nothing, so this is said as a grip not taken."""
+    return (step.functor == "graspObj" and len(step.args) == 2 and type(why) is Compound and is_negation(why)
+            and why.args[0] == Compound("holding", step.args))
+
+
 def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
     if type(r) is not Compound:
         return f"of {' '.join(name_words(str(getattr(r, 'name', r))))}" if type(r) is Const else "something went wrong"
@@ -625,6 +632,9 @@ def _reason(v: Voice, r: Term, goal: Compound | None) -> str:
             for a in goal.args:
                 if type(a) is Const and v.lexicon.type_of(a.name) == "object":
                     v.last_object = a
+        if len(r.args) > 1 and _grip_not_taken(step, r.args[1]):
+            who = "I" if v.actor(step) in (None, v.me) else v.np(v.actor(step), "subject")
+            return f"{who} could not get a grip on {v.np(step.args[1], 'object')}"
         inner = _reason(v, r.args[1], step) if len(r.args) > 1 else None
         if step == goal and inner:          # the goal itself failed: its reason, not "I cannot" twice
             return inner

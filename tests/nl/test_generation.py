@@ -146,3 +146,11 @@ def test_short_replies():
     assert answer_query(P("queryState(self,on(?x,table))"), [], "brad") == "Nothing is on the table."
     assert answer_query(P("queryState(self,holding(?x,knife))"), [], "brad") == "Nobody is holding the knife."
     assert answer_query(P("queryState(self,on(?x,table))"), [P("on(cup,table)")], "brad") == "The cup is on the table."
+
+
+def test_a_grasp_that_closed_on_nothing_is_said_as_a_grip_not_taken():
+    why = parse_term("cannot(pickUp(self,trash_bin),because(failed(graspObj(self,trash_bin),"
+                     "not(holding(self,trash_bin)))))")
+    assert explain(why, "brad") == "Sorry, I cannot pick up the trash bin because I could not get a grip on it."
+    other = parse_term("cannot(pickUp(self,knife),because(failed(graspObj(self,knife),not(see(self,knife)))))")
+    assert explain(other, "brad") == "Sorry, I cannot pick up the knife because I cannot grab it: I cannot see it."
