@@ -97,7 +97,7 @@ class Conversation:
         recorded when it succeeds, like the robot's own."""
         lesson = self.sessions.lesson(rec.speaker)
         goal = rec.goal
-        if lesson is not None and goal.args and goal.args[0] == V.SELF and rec.speaker in self.sessions.unperformed \
+        if lesson is not None and goal.args and goal.args[0] == V.SELF and not self.sessions.performing(rec.speaker) \
                 and not is_conversational(goal):
             return self._recorded_unperformed(lesson, goal)
         if lesson is None or is_conversational(goal) or not goal.args or goal.args[0] == V.SELF \
@@ -463,7 +463,7 @@ class Conversation:
         """Whether the speaker's lessons perform each step as it is taught (a demonstration, recorded if it
         succeeds) or only record it, once it names an action the robot knows."""
         perform = not (len(goal.args) > 1 and goal.args[1] == V.NO)
-        (self.sessions.unperformed.discard if perform else self.sessions.unperformed.add)(rec.speaker)
+        self.sessions.set_performing(rec.speaker, perform)
         return self._ok(goal, {"perform": perform, "learning": self.sessions.lesson(rec.speaker) is not None})
 
     def _trusts(self, goal: Compound, rec: "Goal"):

@@ -58,7 +58,7 @@ class Sessions:
     def __init__(self):
         self._lock = threading.Lock()
         self.lessons: dict[str, list[Lesson]] = {}
-        self.unperformed: set[str] = set()      # speakers whose lessons' steps are recorded, not performed
+        self._unperformed: set[str] = set()     # speakers whose lessons' steps are recorded, not performed
         self.differences: dict[str, Differences] = {}
         self._lapsed: dict[str, list[Lapse]] = {}
 
@@ -66,6 +66,15 @@ class Sessions:
         with self._lock:
             stack = self.lessons.get(speaker)
             return stack[-1] if stack else None
+
+    def set_performing(self, speaker: str, perform: bool) -> None:
+        """Whether ``speaker``'s lessons perform each step as it is taught (the default) or only record it."""
+        with self._lock:
+            (self._unperformed.discard if perform else self._unperformed.add)(speaker)
+
+    def performing(self, speaker: str) -> bool:
+        with self._lock:
+            return speaker not in self._unperformed
 
     def lesson_of(self, speaker: str, name: str) -> Lesson | None:
         """The open lesson of ``speaker`` on the action ``name``, if any (the innermost)."""

@@ -847,9 +847,8 @@ _SOCIAL = {"hello": "Hello{who}.", "goodbye": "Goodbye{who}.", "apology": "That 
 def social(kind: str, speaker: str, lexicon: Lexicon | None = None, robot: str | None = None) -> str:
     who = _speaker_name(speaker, lexicon)
     if kind == "name":                  # "what is your name?"
-        named = robot and robot != "robot" and robot[0].isalpha()
-        return f"My name is {' '.join(w.capitalize() for w in name_words(robot))}." if named else \
-            "I am the robot here; I have no other name."
+        name = _speaker_name(robot, lexicon) if robot != "robot" else ""
+        return f"My name is {name}." if name else "I am the robot here; I have no other name."
     return _SOCIAL.get(kind, _SOCIAL["hello"]).format(who=f", {who}" if who else "")
 
 
@@ -916,8 +915,8 @@ def trusted(reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
         return f"I believe what anyone tells me; only {join(names)} may change what I know how to do."
     person = reply.get("person") or speaker
     if person == speaker:
-        name = f", {' '.join(w.capitalize() for w in name_words(speaker))}" if speaker and speaker[0].isalpha() else ""
-        text = f"Yes{name}: I believe what you tell me"
+        name = _speaker_name(speaker, lexicon)
+        text = f"Yes{', ' + name if name else ''}: I believe what you tell me"
     else:
         text = f"Yes: I believe what {v.np(Const(person), 'subject')} tells me"
     return text + ("." if reply.get("may_change") else ", but only a supervisor may change what I know how to do.")

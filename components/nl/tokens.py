@@ -142,7 +142,8 @@ _kw("NOLONGER", "no longer", "not anymore", "not any more", "no more")
 _kw(None, "please", "also", "then", "just", "always", "actually", "kindly", "now", "from now on", "again",
     "next time", "in future", "each time you do it")
 _kw(None, "both", "both of", "all", "all of", "each", "each of", "every one of")    # "lower both (of your) arms"
-_START_FILLERS = ("everyone", "everybody", "can you please", "could you", "would you", "will you", "would you please", "could you please",
+_START_FILLERS = ("everyone", "everybody",
+                  "can you please", "could you", "would you", "will you", "would you please", "could you please",
                   "can you please", "i want you to", "i would like you to", "i need you to", "robot", "hey",
                   "ok", "okay", "so", "well", "alright", "right so", "oh", "hi", "hello", "ok so", "now then",
                   "next", "after that", "and then", "then", "now", "and", "and now", "let us", "shall we", "let us now",
@@ -384,6 +385,10 @@ def _lesson_named(toks: list[Tok]) -> list[Tok]:
     return toks
 
 
+_REWRITES = (_there_dropped, _anything_asked, _lesson_named, _condition_to, _not_instead)
+"""The sentences said another way, in turn, before the context rules: each a function of the tokens."""
+
+
 def _emitted(typ: str, value: str) -> tuple[str, object, bool]:
     if typ not in NP_TYPES:
         return typ, value, False
@@ -513,8 +518,9 @@ class Tokenizer:
                 append(Tok("WORD", w, w, pos, end=end))
             else:
                 append(Tok("NEW", w, w, pos, end=end))
-        toks = self._context_rules(_not_instead(_condition_to(_lesson_named(_anything_asked(_there_dropped(toks))))),
-                                   arity)
+        for rewrite in _REWRITES:
+            toks = rewrite(toks)
+        toks = self._context_rules(toks, arity)
         if self.lexicon.groups:
             toks = self._groups(toks)
         last_object, last_agent, last_part = self._resolve(toks, text, last_object, last_agent, last_part)

@@ -151,13 +151,13 @@ class Understander:
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         ctx = context if context is not None else DialogueContext()
         spans = spans_of(text)
-        fixed = (self._phrase(spans) or _stopped_doing(spans) or _trust_question(spans, self.lexicon, speaker)
-                 or _part_question(spans, self.lexicon))
+        words = [w for w, _, _ in spans if w not in ("please", ",")]
+        fixed = (self._phrase(spans) or _stopped_doing(words) or _trust_question(words, self.lexicon)
+                 or _part_question(words, self.lexicon))
         if fixed is not None and fixed.functor == AGAIN:
             if ctx.last_order is None:
-                said_ = " ".join(w for w, _, _ in spans if w != ",")
-                raise NotUnderstoodError(text, f"Sorry, I don't understand '{said_}': you have not asked me to do "
-                                               f"anything yet that I could do again.")
+                raise NotUnderstoodError(text, f"Sorry, I don't understand '{' '.join(words)}': you have not asked "
+                                               f"me to do anything yet that I could do again.")
             return ctx.last_order
         if fixed is not None:
             return fixed
@@ -340,9 +340,9 @@ class _Loc:
 _CONDITION_KIND = {"pre": "pre", "operating": "operating", "post": "post", "failure": "failure"}
 
 
-def _trust_question(spans, lexicon: Lexicon, speaker: str) -> Compound | None:
-    """"Do you trust Andy?", "who do you trust?" (or believe): trusts(self,andy), trusts(self,?x)."""
-    words = [w for w, _, _ in spans if w not in ("please", ",")]
+def _trust_question(words: list[str], lexicon: Lexicon) -> Compound | None:
+    """"Do you trust Andy?", "who do you trust?" (or believe): trusts(self,andy), trusts(self,?x). ``words``:
+    the utterance's words without "please" and commas."""
     if len(words) == 5 and lexicon.type_of(words[-1]) == "agent":
         words = words[:-1]                      # "who do you trust, shafer?": said to shafer
     if words[:1] in (["who"], ["whom"]) and words[1:] in (["do", "you", "trust"], ["do", "you", "believe"]):
@@ -359,10 +359,10 @@ def _trust_question(spans, lexicon: Lexicon, speaker: str) -> Compound | None:
 _PART_UP = {"up": True, "raised": True, "lifted": True, "down": False, "lowered": False}
 
 
-def _part_question(spans, lexicon: Lexicon) -> Compound | None:
+def _part_question(words: list[str], lexicon: Lexicon) -> Compound | None:
     """"Are your arms up?", "is your right arm raised?", "are your hands down?": whether the robot's body
     part is raised (the body part is the subject, so the lexicon's "have {1} up" does not read it)."""
-    words = [w for w, _, _ in spans if w not in ("please", ",", "still")]
+    words = [w for w in words if w != "still"]
     if len(words) < 4 or words[0] not in ("are", "is") or words[1] != "your" or words[-1] not in _PART_UP:
         return None
     part = lexicon.constant_phrases.get(tuple(words[2:-1]))
@@ -372,10 +372,10 @@ def _part_question(spans, lexicon: Lexicon) -> Compound | None:
     return Compound("queryState", (SELF, raised if _PART_UP[words[-1]] else Compound("not", (raised,))))
 
 
-def _stopped_doing(spans) -> Compound | None:
+def _stopped_doing(words: list[str]) -> Compound | None:
     """"Stop waving", "stop moving your arms", "please stop raising it": what the robot is doing stops,
     whatever it is called (the gerund of a verb, known or not)."""
-    words = [w for w, _, _ in spans if w not in ("please", ",", "now")]
+    words = [w for w in words if w != "now"]
     if 2 <= len(words) <= 4 and words[0] == "stop" and len(words[1]) > 4 and words[1].endswith("ing") \
             and words[1].isalpha():
         return Compound(V.CANCEL, (SELF,))
