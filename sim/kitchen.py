@@ -19,6 +19,10 @@ from minidiarc.sim.scene import SceneSpec
 from minidiarc.sim.tableware import dish_shapes
 
 TABLE_TOP = 0.625
+SLEEPS = pybullet.ACTIVATION_STATE_ENABLE_SLEEPING
+"""Objects may sleep: once one has rested for two simulated seconds Bullet stops solving its contacts
+until something touches it (nine resting objects cost more per step than the robot). A grip wakes what
+it takes and what it lets go (:mod:`~minidiarc.sim.grip`)."""
 TABLE_HALF = (0.75, 0.5)   # half extents of the table top in x and y, centred on the origin
 HAND_HEIGHT = 0.80         # a person's hand above the floor
 HAND_OUT = 0.25            # how far the hand is held out from the body, toward the table
@@ -95,6 +99,16 @@ class Kitchen:
         self.undetectable = spec.undetectable
         self.person_grips: dict[str, tuple[str, int]] = {}   # object -> (person, constraint)
 
+    def rest(self, physics: Physics) -> None:
+        """Put the objects to sleep as they lie once the scene has settled, rather than after Bullet's two
+        seconds at rest. Bullet wakes a body again in the step after it was first put to sleep on a
+        contact; asked once more after that step, it sleeps (measured: tests/sim/test_world.py)."""
+        c = self.client
+        for _ in range(2):
+            for body in self.objects.values():
+                c.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_SLEEP)
+            physics.step(1)
+
     # --- building -----------------------------------------------------------------------------------
 
     def _build_object(self, model: ObjectModel, pose: tuple[float, float, float]) -> int:
@@ -108,7 +122,7 @@ class Kitchen:
             bottom = c.getAABB(body)[0][2]
             c.resetBasePositionAndOrientation(body, [x, y, ground + 0.5 - bottom + ground + 0.001], orn)
             if model.mass > 0:
-                c.changeDynamics(body, -1, mass=model.mass)
+                c.changeDynamics(body, -1, mass=model.mass, activationState=SLEEPS)
             return body
         if model.shape == "box":
             col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=model.size)
@@ -127,7 +141,8 @@ class Kitchen:
             vis = c.createVisualShape(pybullet.GEOM_SPHERE, radius=model.size[0], rgbaColor=model.colour)
             half_height = model.size[0]
         body = c.createMultiBody(model.mass, col, vis, [x, y, ground + half_height + 0.0005], orn)
-        c.changeDynamics(body, -1, lateralFriction=0.9, rollingFriction=0.002, spinningFriction=0.002)
+        c.changeDynamics(body, -1, lateralFriction=0.9, rollingFriction=0.002, spinningFriction=0.002,
+                         activationState=SLEEPS)
         return body
 
     def _ground(self, x: float, y: float) -> float:

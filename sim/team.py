@@ -139,6 +139,7 @@ class TeamScene:
                 view._build()
                 self.views[name] = view
         self.physics.step(SETTLE_STEPS)
+        self.kitchen.rest(self.physics)
 
     def reset(self, scene: Mapping[str, Any] | None = None) -> None:
         if scene is not None:

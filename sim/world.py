@@ -64,6 +64,7 @@ class World:
             self.body = self._model(self.physics, self.kitchen, self.config.base)
             self.truth = GroundTruth(self)
         self.physics.step(SETTLE_STEPS)
+        self.kitchen.rest(self.physics)
 
     def reset(self, scene: Mapping[str, Any] | None = None) -> None:
         """Rebuild the scene from scratch (not ``restoreState``); with ``scene``, use those overrides now."""

@@ -163,3 +163,22 @@ def test_a_pick_and_place_takes_seconds_of_simulated_time(pr2):
     steps = pr2.steps_simulated
     run(pr2, *PASS)
     assert (pr2.steps_simulated - steps) / 240.0 > 2.0
+
+
+def test_objects_at_rest_sleep_until_touched(pr2):
+    """Resting objects sleep (Bullet solves no contacts for them): stepping leaves them exactly where they
+    lie, and a touch still moves them (the pass)."""
+    lying = {name: pose for name, pose in pr2.poses().items() if name in pr2.kitchen.objects}
+    pr2.physics.step(240)
+    assert {name: pr2.poses()[name] for name in lying} == lying
+    run(pr2, *PASS[:3])
+    assert pr2.poses()["knife"] != lying["knife"]
+
+
+def test_an_object_a_person_lets_go_falls_even_after_resting_in_the_hand(pr2):
+    """A person's hand is static: the object it held still has gone to sleep, and letting go wakes it."""
+    run(pr2, *PASS[:4], "graspObj(brad,knife)", "releaseObj(self,knife)")
+    pr2.physics.step(720)                 # longer than Bullet's two seconds at rest before sleeping
+    held_at = pr2.kitchen.position("knife")[2]
+    run(pr2, "releaseObj(brad,knife)")
+    assert pr2.kitchen.position("knife")[2] < held_at - 0.1
