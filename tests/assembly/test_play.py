@@ -46,7 +46,8 @@ def check_paper_cases(out):
 
 def check_snapshots(out, folder):
     pngs = sorted(folder.glob("*.png"))
-    assert len(pngs) == sum(len(t["turns"]) for t in out["transcripts"])
+    played = {t["path"]: t for t in out["transcripts"]}         # one played twice has its pictures once
+    assert len(pngs) == sum(len(t["turns"]) for t in played.values())
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
 
 
@@ -91,26 +92,24 @@ def test_a_broken_transcript_is_one_error_line(tmp_path):
 
 PROCESSES = {
     "paper": "0[1-4]-*",
-    "teaching": "1[0-5]-* 30-*",
-    "planning-and-nod": "1[6-8]-* 28-*",
     "team": "19-* 2[01]-* 29-*",
 }
-"""The kinds played with a process per component (each transcript starts a fresh agent, its six components
-built anew in processes of their own, the processes that ran the last transcript's): the paper's four cases;
-teaching over turns, nested lessons, differences, conditions said DIARC's way,
-who may teach, people by name (10-15), teaching opened many ways and verbs never heard (30); the planned state goals (16-18) and the nod taught step by step
-(28); the shared squat change used by the other robot, the dance with the roles swapped, own skills
-(19-21) and the dance taught over turns (29), each robot's components in processes of their own, the
-bodies in one, the action databases in one. The table tasks: tests/sim/test_table_transcripts.py."""
+"""The kinds played with a process per component as well (each transcript starts a fresh agent, its six
+components built anew in processes of their own, the processes that ran the last transcript's): the paper's
+four cases, and the team's shared squat change used by the other robot, the dance with the roles swapped,
+own skills (19-21) and the dance taught over turns (29), each robot's components in processes of their own,
+the bodies in one, the action databases in one. Every transcript is played in one process above; the
+components do the same work either way, so the rest are not played twice. The table tasks:
+tests/sim/test_table_transcripts.py."""
 
 
 @pytest.mark.parametrize("group", PROCESSES)
 def test_the_transcripts_pass_with_a_process_per_component(group, tmp_path):
-    """The teaching group plays its first transcript again last, in processes that have run six agents'
-    components since: it still finds the robot as new (it does not know how to wave, its arms are down)."""
+    """The paper group plays its first case again last, in processes that have run four agents' components
+    since: it still finds the robot as new (the knife on the table, the pass not yet changed)."""
     played = transcripts(PROCESSES[group])
-    assert len(played) == {"paper": 4, "teaching": 7, "planning-and-nod": 4, "team": 4}[group], played
-    if group == "teaching":
+    assert len(played) == {"paper": 4, "team": 4}[group], played
+    if group == "paper":
         played.append(played[0])
     snapshots = ["--snapshots", str(tmp_path)] if group == "paper" else []
     p = play("--processes", *played, "--json", *snapshots, cwd=ROOT)
