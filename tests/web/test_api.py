@@ -34,33 +34,44 @@ def assert_refused(answer, status, words):
     assert "Traceback" not in answer.body.decode() and "Error:" not in body["error"]
 
 
+@pytest.fixture(scope="module")
+def unchanged(tmp_path_factory):
+    """One agent for the tests that only look, or ask what is refused or not understood: none of them changes
+    what it knows, so they need no agent of their own."""
+    s = serve(tmp_path_factory.mktemp("unchanged"))
+    try:
+        yield s
+    finally:
+        close(s)
+
+
 # --- the page ------------------------------------------------------------------------------------
 
-def test_the_page_and_its_files_are_served_with_a_strict_policy(served):
-    page = served.client.get("/")
+def test_the_page_and_its_files_are_served_with_a_strict_policy(unchanged):
+    page = unchanged.client.get("/")
     assert page.status == 200 and page.headers["Content-Type"].startswith("text/html")
     assert "script-src" not in page.headers["Content-Security-Policy"]   # default-src 'self': no inline code
     assert "default-src 'self'" in page.headers["Content-Security-Policy"]
     assert b'<script src="/static/console.js"' in page.body
-    js = served.client.get("/static/console.js")
+    js = unchanged.client.get("/static/console.js")
     assert js.status == 200 and b"textContent" in js.body and b"innerHTML" not in js.body
-    assert served.client.get("/static/console.css").status == 200
-    assert_refused(served.client.get("/static/..%2Fserver.py"), 404, "no such file")
-    assert_refused(served.client.get("/static/secrets.txt"), 404, "no such file")
+    assert unchanged.client.get("/static/console.css").status == 200
+    assert_refused(unchanged.client.get("/static/..%2Fserver.py"), 404, "no such file")
+    assert_refused(unchanged.client.get("/static/secrets.txt"), 404, "no such file")
 
 
-def test_info_names_the_agent(served):
-    info = served.client.get("/api/info").json
+def test_info_names_the_agent(unchanged):
+    info = unchanged.client.get("/api/info").json
     assert info == {"agent": "robot", "title": "minidiarc — robot", "speaker": "brad", "token_required": False}
 
 
 # --- roles ----------------------------------------------------------------------------------------
 
-def test_roles_come_from_the_goal_manager(served):
-    assert served.client.get("/api/role?speaker=Brad").json == {"speaker": "brad", "role": "supervisor",
+def test_roles_come_from_the_goal_manager(unchanged):
+    assert unchanged.client.get("/api/role?speaker=Brad").json == {"speaker": "brad", "role": "supervisor",
                                                                 "may_change": True}
-    assert served.client.get("/api/role?speaker=andy").json["may_change"] is False
-    assert_refused(served.client.get("/api/role?speaker=" + urllib.parse.quote("<b>x</b>")), 400, "speaker")
+    assert unchanged.client.get("/api/role?speaker=andy").json["may_change"] is False
+    assert_refused(unchanged.client.get("/api/role?speaker=" + urllib.parse.quote("<b>x</b>")), 400, "speaker")
 
 
 # --- the paper's first case, and undo ----------------------------------------------------------------
@@ -110,30 +121,30 @@ def test_the_first_case_its_history_diff_and_undo(served):
     assert_refused(c.post("/api/use-old", {"speaker": "andy", "name": "pass"}), 403, "andy is a user")
 
 
-def test_a_user_cannot_change_a_skill_by_saying_it_either(served):
-    c = served.client
+def test_a_user_cannot_change_a_skill_by_saying_it_either(unchanged):
+    c = unchanged.client
     answer = c.post("/api/say", {"speaker": "andy", "text": CHANGE})
     assert answer.status == 403
     assert answer.json["ok"] is False and answer.json["text"].startswith("Sorry")
     assert TOWARD not in steps(c)
 
 
-def test_undo_with_nothing_to_undo_says_so(served):
-    answer = served.client.post("/api/undo", {"speaker": "brad", "name": "pass"})
+def test_undo_with_nothing_to_undo_says_so(unchanged):
+    answer = unchanged.client.post("/api/undo", {"speaker": "brad", "name": "pass"})
     assert answer.status == 200 and answer.json["ok"] is False
     assert answer.json["text"].startswith("Sorry")
 
 
-def test_not_understood_is_an_answer_not_an_error(served):
-    answer = served.client.post("/api/say", {"speaker": "brad", "text": "Florp the zibble."})
+def test_not_understood_is_an_answer_not_an_error(unchanged):
+    answer = unchanged.client.post("/api/say", {"speaker": "brad", "text": "Florp the zibble."})
     assert answer.status == 200 and answer.json["ok"] is False and answer.json["goal"] is None
     assert answer.json["text"]
 
 
 # --- looking ----------------------------------------------------------------------------------------
 
-def test_scripts_and_one_script_laid_out_like_the_papers_tables(served):
-    c = served.client
+def test_scripts_and_one_script_laid_out_like_the_papers_tables(unchanged):
+    c = unchanged.client
     names = {s["name"]: s for s in c.get("/api/scripts").json["scripts"]}
     assert {"pass", "handOver", "pickUp", "moveObj"} <= set(names)
     assert names["moveObj"]["primitive"] and not names["pass"]["primitive"]
@@ -165,8 +176,8 @@ def test_a_step_that_calls_a_script_can_be_expanded(tmp_path):
         close(s)
 
 
-def test_script_versions_and_names_that_do_not_exist(served):
-    c = served.client
+def test_script_versions_and_names_that_do_not_exist(unchanged):
+    c = unchanged.client
     assert_refused(c.get("/api/scripts/pass?version=7"), 404, "no version 7")
     assert_refused(c.get("/api/scripts/pass?version=abc"), 400, "whole number")
     assert_refused(c.get("/api/scripts/pass?version=-1"), 400, "whole number")
@@ -285,9 +296,9 @@ def test_a_component_that_is_gone_is_a_503_with_a_sentence(served):
     assert served.client.get("/api/scripts").status == 200
 
 
-def test_the_host_header_must_name_this_console(served):
-    assert_refused(served.client.get("/api/info", headers={"Host": "evil.example:80"}), 421, "its own address")
-    assert served.client.get("/api/info", headers={"Host": f"localhost:{served.server.port}"}).status == 200
+def test_the_host_header_must_name_this_console(unchanged):
+    assert_refused(unchanged.client.get("/api/info", headers={"Host": "evil.example:80"}), 421, "its own address")
+    assert unchanged.client.get("/api/info", headers={"Host": f"localhost:{unchanged.server.port}"}).status == 200
 
 
 # --- the token ------------------------------------------------------------------------------------
