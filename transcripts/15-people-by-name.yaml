@@ -1,5 +1,6 @@
 # People are known by name from the robot configuration, the scene and the transcript, not a fixed list:
-# Ravenna stands at the table in this scene and is spoken of; Quinn only speaks.
+# Ravenna stands at the table in this scene and is spoken of; Quinn only speaks. Asked how to do something
+# for nobody named, the robot says "someone" and "something".
 robot: pr2
 speaker: brad
 scene:
@@ -18,3 +19,8 @@ turns:
     speaker: quinn
     goal: "knowsHow(self,pass(self,quinn,cup))"
     reply: "^Yes, I know how to pass you the cup\\.$"
+  - say: "Tell me how to hand over the knife."
+    speaker: quinn
+    reply: "^To hand someone the knife, I locate that person, I move it toward that person, that person grabs it, and I release it\\. Before I start, I must be holding the knife\\."
+  - say: "Describe passing."
+    reply: "^To pass someone something, I find it, I grab it, I move it up, I move it forward, and I release it\\.$"

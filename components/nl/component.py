@@ -31,7 +31,7 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.modification import Insert, parse_modification
 from minidiarc.agent.operators import ModResult, change_from_dict
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import NAME_RE, Compound, Var, parse_term, substitute
+from minidiarc.agent.terms import NAME_RE, Compound, parse_term, substitute
 
 from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, doing, explain,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
@@ -342,9 +342,6 @@ class Language(Component):
         if kind == V.DESCRIBE:
             script = codec.from_dict(reply["script"])
             target = parse_term(reply["goal"]) if reply.get("goal") else None
-            if target is not None and type(target) is Compound and target.functor == script.name \
-                    and any(type(a) is Var for a in target.args):
-                target = None
             return describe(script, target if type(target) is Compound else None, speaker, lex)
         if kind in (V.MODIFY, V.LEARN):
             if reply.get("pending"):          # the consistency check found problems: ask first

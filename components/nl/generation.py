@@ -39,10 +39,15 @@ def describe(script: ActionScript, goal: Compound | None, speaker: str, lexicon:
     v = robot_voice(speaker, lexicon)
     if goal is None or goal.functor != script.name or len(goal.args) != len(script.params):
         goal = script.head
+    if script.params and script.params[0].type == "agent" and type(goal.args[0]) is Var:
+        goal = Compound(goal.functor, (SELF, *goal.args[1:]))    # how the robot does it: "I ..."
     binding = script.binding(goal)
+    v.unnamed = _unnamed(script, goal)
+    v.introducing = True
     intro = v.vp(goal, "base")
     if script.primitive:
         return f"{cap(v.clause(goal))} directly; it is one of my basic actions."
+    v.introducing = False
     steps = [substitute(s, binding) for s in script.steps]
     if not steps:
         return f"I know the name of {intro}, but it has no steps yet."
@@ -60,6 +65,16 @@ def describe(script: ActionScript, goal: Compound | None, speaker: str, lexicon:
             v.last_object = None
             extra.append(f"{lead} {join([v.state(c, mode) for c in conds])}.")
     return " ".join([text] + extra)
+
+
+def _unnamed(script: ActionScript, goal: Compound) -> dict:
+    """The goal's variables (parameters it leaves open), each with its type and how many of that type
+    come before it."""
+    out: dict = {}
+    for p, a in zip(script.params, goal.args):
+        if type(a) is Var and a not in out:
+            out[a] = (p.type, sum(1 for typ, _ in out.values() if typ == p.type))
+    return out
 
 
 def _step_clause(v: Voice, step: Compound) -> str:

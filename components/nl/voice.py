@@ -11,7 +11,7 @@ phrases (descriptions, confirmations, explanations ...) are in :mod:`.generation
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from minidiarc.agent.terms import Compound, Const, Term, Var, is_negation
 from minidiarc.agent.vocabulary import SELF
@@ -28,6 +28,11 @@ class Voice:
     lexicon: Lexicon
     last_object: Term | None = None
     robot: bool = True
+    unnamed: dict[Var, tuple[str, int]] = field(default_factory=dict)
+    """Parameters a description leaves open: their type, and how many of that type come before them. While
+    ``introducing``, one is "someone" or "something" (the next "someone else"); after, "that person", "it"
+    ("the other person"): never its variable's name."""
+    introducing: bool = False
 
     # --- noun phrases -----------------------------------------------------------------------------
 
@@ -45,6 +50,8 @@ class Voice:
                 return f"{word} {self.np(t.args[0], 'object')}"
             return str(t)
         if type(t) is Var:
+            if t in self.unnamed:
+                return self._unnamed(t, salient)
             return "the " + " ".join(name_words(t.name))
         typ = self.lexicon.type_of(t.name)
         words = self.lexicon.constant_words(t.name)
@@ -66,6 +73,21 @@ class Voice:
         if t.name in self.lexicon.actions:
             return self.lexicon.actions[t.name].bare
         return words
+
+    def _unnamed(self, t: Var, salient: bool) -> str:
+        typ, other = self.unnamed[t]
+        if typ == "agent":
+            return ("someone else" if other else "someone") if self.introducing else \
+                ("the other person" if other else "that person")
+        if typ == "object":
+            said = ("something else" if other else "something") if self.introducing else \
+                "it" if self.last_object == t else ("the other thing" if other else "that thing")
+            if salient:
+                self.last_object = t
+            return said
+        words = " ".join(name_words(typ))
+        return (f"another {words}" if other else f"a {words}") if self.introducing else \
+            (f"the other {words}" if other else f"that {words}")
 
     # --- verb phrases -----------------------------------------------------------------------------
 

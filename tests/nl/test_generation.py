@@ -6,12 +6,13 @@ import pytest
 from minidiarc.agent.decision import Decision, decide
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import apply_modification
-from minidiarc.agent.store import MemoryCatalog
+from minidiarc.agent.codec import load
+from minidiarc.agent.store import MemoryCatalog, shipped_db_path
 from minidiarc.agent.terms import parse_term, substitute
 from minidiarc.agent.types import load_types, shipped_types_path
 from minidiarc.components.nl import (DialogueContext, Understander, acknowledge, answer_query, changed, confirm,
                                      describe, explain, list_actions)
-from minidiarc.components.nl.lexicon import phrasing_entry, shipped_lexicon
+from minidiarc.components.nl.lexicon import name_words, phrasing_entry, shipped_lexicon
 from minidiarc.components.nl.voice import person_voice
 
 P = parse_term
@@ -39,6 +40,28 @@ def test_descriptions_follow_the_speaker_and_say_conditions(shipped_scripts):
     assert "Afterwards, I am not holding the knife and you are holding it." in text
     assert describe(shipped_scripts["crouch"], P("crouch(self)"), "brad") == \
         "I crouch down directly; it is one of my basic actions."
+
+
+def test_a_description_asked_of_an_open_goal_says_someone_and_something(shipped_scripts):
+    """"Tell me how to pass the knife": who to is left open; "describe passing": what too. The open ones are
+    said as a person would, never by their variable's name."""
+    assert describe(shipped_scripts["pass"], P("pass(self,?recipient,knife)"), "brad") == \
+        "To pass someone the knife, I find it, I grab it, I move it up, I move it forward, and I release it."
+    assert describe(shipped_scripts["pass"], None, "brad").startswith("To pass someone something, I find it, ")
+    text = describe(shipped_scripts["handOver"], P("handOver(?who,?to,knife)"), "brad")
+    assert text.startswith("To hand someone the knife, I locate that person, I move it toward that person, "
+                           "that person grabs it, and I release it.")
+    assert text.endswith("Afterwards, I am not holding the knife and that person is holding it.")
+    assert describe(shipped_scripts["placeOn"], None, "brad") == \
+        "I place something on something else directly; it is one of my basic actions."
+
+
+def test_no_description_says_a_variable(shipped_scripts):
+    kinova = {p.stem: load(p) for p in (shipped_db_path() / "kinova").glob("*.yaml") if p.stem != "types"}
+    for script in [*shipped_scripts.values(), *kinova.values()]:
+        text = describe(script, None, "brad")
+        named = [f"the {' '.join(name_words(p.name))} " for p in script.params]
+        assert "?" not in text and not any(n in text + " " for n in named), (script.name, text)
 
 
 @pytest.mark.parametrize("justification,text", [
