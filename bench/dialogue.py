@@ -2,7 +2,7 @@
 
 One iteration: the first case's instruction ("When you pass me the knife replace move the knife forward
 with move the knife toward me.") is understood by the language library, submitted to the running agent
-(:class:`~minidiarc.agent.app.launcher.Agent`) and waited for until the goal manager confirms it — by then the
+(:class:`~minidiarc.app.launcher.Agent`) and waited for until the goal manager confirms it — by then the
 modifier has fetched, applied, compared and committed, and the action database has journalled (fsync)
 the new version. Iterations alternate the instruction and its reverse, so each one changes the script.
 
@@ -93,7 +93,7 @@ def _fsync_seconds(directory, n: int) -> float:
 
 def measure(ctx: Context) -> dict:
     try:
-        from minidiarc.agent.app.launcher import Agent
+        from minidiarc.app.launcher import Agent
         from minidiarc.components.nl import Understander  # noqa: F401 (the path needs it)
     except ImportError as e:
         reason = f"not available yet: the launcher or the language library does not import ({e})"

@@ -33,7 +33,7 @@ SPECS = (
 
 def measure(ctx: Context) -> dict:
     try:
-        from minidiarc.agent.app.launcher import Agent
+        from minidiarc.app.launcher import Agent
     except ImportError as e:
         return {s.name: f"not available yet: the launcher does not import ({e})" for s in SPECS}
     rng = random.Random(ctx.seed)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping
 
-from minidiarc.agent.app.stdio import stdout_to_stderr
+from minidiarc.app.stdio import stdout_to_stderr
 
 from .figures import Figure, Measurement, Spec, figure
 

@@ -30,7 +30,7 @@ SPECS = (
 def _once(db) -> float:
     master, slave = os.openpty()
     t0 = time.perf_counter()
-    p = subprocess.Popen([PYTHON, "-m", "minidiarc.agent.app.cli", "repl", "--db", str(db)], stdin=slave,
+    p = subprocess.Popen([PYTHON, "-m", "minidiarc.app.cli", "repl", "--db", str(db)], stdin=slave,
                          stdout=slave, stderr=slave, env=child_env(), close_fds=True)
     os.close(slave)
     seen = b""

@@ -84,7 +84,7 @@ def run_load(ctx: Context, robots: list[str], speakers_n: int, duration: float, 
                                      "roles": {f"s{k}": "supervisor" for k in range(speakers_n)}}))
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     env = child_env()
-    up = subprocess.Popen([PYTHON, "-m", "minidiarc.agent.app.cli", "up", "--team", str(team_file), "--listen",
+    up = subprocess.Popen([PYTHON, "-m", "minidiarc.app.cli", "up", "--team", str(team_file), "--listen",
                            endpoint], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                           text=True, env=env)
     speakers: list[subprocess.Popen] = []

@@ -16,7 +16,7 @@ import json
 import sys
 import time
 
-from minidiarc.agent.app.team import FRONT, TEAM_AGENT
+from minidiarc.app.team import FRONT, TEAM_AGENT
 from minidiarc.agent.bus import Bus, client_config
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import MinidiarcError

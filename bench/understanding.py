@@ -33,7 +33,7 @@ def transcripts_dir() -> Path | None:
 
 def paper_dialogues() -> list[tuple[str, list[tuple[str, str]]]]:
     """(transcript name, [(speaker, utterance)]) for the transcripts numbered 01-04."""
-    from minidiarc.agent.app.transcript import load_transcript
+    from minidiarc.app.transcript import load_transcript
     d = transcripts_dir()
     if d is None:
         raise FileNotFoundError("no transcripts/ directory next to the package")

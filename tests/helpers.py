@@ -13,7 +13,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from minidiarc.agent import codec
-from minidiarc.agent.app.launcher import GoalResult
+from minidiarc.app.launcher import GoalResult
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.store import ScriptStore
 from minidiarc.components.actiondb import ActionDB

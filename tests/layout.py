@@ -15,6 +15,7 @@ from pathlib import Path
 #: the package folders at the root and the dotted names they import as
 FOLDERS = {
     "agent": "minidiarc.agent",
+    "app": "minidiarc.app",
     "components": "minidiarc.components",
     "grammars": "minidiarc.grammars",
     "scripts_db": "minidiarc.scripts_db",
@@ -65,9 +66,7 @@ def imports_of(path: Path, name: str) -> list[tuple[int, str]]:
 
 def _layer(name: str) -> str:
     """The row of DESIGN.md's table a module belongs to."""
-    if name.startswith("minidiarc.agent.app"):
-        return "app"
-    for layer in ("agent", "components", "sim", "bench"):
+    for layer in ("agent", "app", "components", "sim", "bench"):
         if name == f"minidiarc.{layer}" or name.startswith(f"minidiarc.{layer}."):
             return layer
     return "data"

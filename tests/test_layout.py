@@ -42,22 +42,22 @@ def _tree(tmp_path, files):
 def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
     root = _tree(tmp_path, {
         "agent/terms.py": "from minidiarc.components.nl import understanding\n",
-        "agent/store.py": "from .app.cli import main\n",
+        "agent/store.py": "from minidiarc.app.cli import main\n",
         "agent/codec.py": "import zenoh\n",
         "components/nl/frames.py": "from minidiarc.components.goals import manager\n",
         "components/nl/lexicon.py": "from minidiarc.components.nl import frames\n",  # its own package: fine
         "components/modifier.py": "from minidiarc.components import actiondb\n",
-        "sim/arm.py": "from minidiarc.agent.app import launcher\n",
+        "sim/arm.py": "from minidiarc.app import launcher\n",
         "sim/world.py": "import pybullet\n",  # fine
         "components/sequencer.py": "import pybullet_data\n",
     })
     found = "\n".join(import_violations(root))
     assert "agent/terms.py:1: the kernel imports minidiarc.components.nl" in found
-    assert "agent/store.py:1: the kernel imports minidiarc.agent.app.cli" in found
+    assert "agent/store.py:1: the kernel imports minidiarc.app.cli" in found
     assert "agent/codec.py:1: zenoh may be imported only by minidiarc.agent.bus" in found
     assert "components/nl/frames.py:1: minidiarc.components.nl imports another component" in found
     assert "components/modifier.py:1: minidiarc.components.modifier imports another component" in found
-    assert "sim/arm.py:1: the simulator imports minidiarc.agent.app" in found
+    assert "sim/arm.py:1: the simulator imports minidiarc.app" in found
     assert "components/sequencer.py:1: pybullet_data may be imported only by minidiarc.sim" in found
     assert "lexicon.py" not in found and "sim/world.py" not in found
 

@@ -16,7 +16,7 @@ def test_a_missing_or_empty_store_is_seeded_once_with_the_shipped_scripts(tmp_pa
         db.mkdir(parents=True)
     env = dict(os.environ, XDG_STATE_HOME=str(tmp_path / "state"), COLUMNS="200", TERM="dumb")
     for run in (1, 2):
-        t = Terminal([sys.executable, "-m", "minidiarc.agent.app.cli", "repl", "--db", str(db)], env)
+        t = Terminal([sys.executable, "-m", "minidiarc.app.cli", "repl", "--db", str(db)], env)
         try:
             screen = t.read_until(r"brad> ")
             assert ("now holds the robot's" in screen) == (run == 1), screen

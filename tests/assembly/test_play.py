@@ -11,7 +11,7 @@ import pytest
 
 
 def play(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "minidiarc.app.cli", "play", *args], capture_output=True,
                           text=True, timeout=600, cwd=cwd)
 
 

@@ -95,7 +95,7 @@ class Terminal:
 def repl(tmp_path):
     db = copy_store(shipped_db_path(), tmp_path / "db")
     env = dict(os.environ, XDG_STATE_HOME=str(tmp_path / "state"), COLUMNS="200", TERM="dumb")
-    t = Terminal([sys.executable, "-m", "minidiarc.agent.app.cli", "repl", "--db", str(db)], env)
+    t = Terminal([sys.executable, "-m", "minidiarc.app.cli", "repl", "--db", str(db)], env)
     try:
         t.read_until(r"brad> ")
         yield t

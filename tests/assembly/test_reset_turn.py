@@ -3,8 +3,8 @@
 import pytest
 
 from minidiarc.agent.errors import ScriptFileError
-from minidiarc.agent.app.dialogue import Dialogue
-from minidiarc.agent.app.transcript import load_transcript
+from minidiarc.app.dialogue import Dialogue
+from minidiarc.app.transcript import load_transcript
 
 
 def test_reset_is_read_and_defaults_to_false(tmp_path):

@@ -1,7 +1,7 @@
 import pytest
 
 from minidiarc.agent.errors import ScriptFileError
-from minidiarc.agent.app.transcript import load_transcript, transcript_paths
+from minidiarc.app.transcript import load_transcript, transcript_paths
 
 
 def test_the_four_cases_load():

@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from minidiarc.agent.app.launcher import GoalResult
+from minidiarc.app.launcher import GoalResult
 from minidiarc.agent.terms import parse_term
 from minidiarc.components.actiondb import ActionDB
 from minidiarc.components.goals import GoalManager

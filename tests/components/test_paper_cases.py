@@ -3,7 +3,7 @@ first and fourth also with every component in its own process, with identical re
 
 from __future__ import annotations
 
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 import paper_dialogues as cases

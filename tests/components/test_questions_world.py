@@ -2,7 +2,7 @@
 knife?" tells what the world shows (on the table, beside what), then that the robot holds it; "is there
 ... on the table?" is the question without "there"."""
 
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 

@@ -11,7 +11,7 @@ import pytest
 
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import RemoteError
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 from minidiarc.agent import vocabulary as V

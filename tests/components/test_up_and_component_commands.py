@@ -11,7 +11,7 @@ from minidiarc.agent.bus import free_port, open_router
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.store import copy_store, shipped_db_path
 
-CLI = [sys.executable, "-m", "minidiarc.agent.app.cli"]
+CLI = [sys.executable, "-m", "minidiarc.app.cli"]
 
 
 def test_component_joins_an_agent_through_its_router_and_stops_on_sigterm(tmp_path):

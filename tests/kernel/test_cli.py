@@ -9,7 +9,7 @@ from zoo import PAPER_MODS
 
 
 def run(*args, check=True):
-    p = subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", *args], capture_output=True, text=True,
+    p = subprocess.run([sys.executable, "-m", "minidiarc.app.cli", *args], capture_output=True, text=True,
                        timeout=120)
     if check:
         assert p.returncode == 0, p.stderr
@@ -70,7 +70,7 @@ def test_eval_reports_a_mismatch_and_exits_non_zero(monkeypatch, capsys):
     """A broken operator (insert appends even with an anchor) must be caught by the comparison."""
     from dataclasses import replace as dc_replace
 
-    from minidiarc.agent.app import cli
+    from minidiarc.app import cli
     from minidiarc.agent.evaluation import run as eval_run
     from minidiarc.agent.modification import Insert, StepLocation
 

@@ -22,7 +22,7 @@ from minidiarc.agent import errors as E
 from minidiarc.agent import vocabulary as V
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import FormulaSyntaxError, RemoteError
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.messages import KIND_RE, MAX_MESSAGE_BYTES
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term

@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from minidiarc.agent import codec
 from minidiarc.agent.errors import ScriptFileError
 from minidiarc.agent.store import shipped_db_path
-from minidiarc.agent.app.transcript import load_transcript
+from minidiarc.app.transcript import load_transcript
 
 from language_cases import examples
 

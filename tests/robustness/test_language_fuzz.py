@@ -19,7 +19,7 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings, strategies as st
 
 from minidiarc.agent.errors import NotUnderstoodError
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import Const, parse_term
 from minidiarc.components.nl import DialogueContext, Understander

@@ -26,7 +26,7 @@ from pathlib import Path
 import pytest
 
 from minidiarc.agent import codec
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 

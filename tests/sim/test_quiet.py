@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_play_json_output_is_json_alone_without_the_banner():
-    out = subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", "--json",
+    out = subprocess.run([sys.executable, "-m", "minidiarc.app.cli", "play", "--json",
                           str(ROOT / "transcripts" / "02-squat.yaml")], capture_output=True, text=True, timeout=300)
     for stream in (out.stdout, out.stderr):
         assert "pybullet build time" not in stream and "argv[0]=" not in stream

@@ -16,7 +16,7 @@ TRANSCRIPTS = sorted((ROOT / "transcripts").glob("2[4-7]-*.yaml"))
 def test_the_table_tasks_pass(mode, tmp_path):
     assert [p.name for p in TRANSCRIPTS] == ["24-set-the-table.yaml", "25-clear-the-plate.yaml",
                                              "26-set-the-table-wordings.yaml", "27-clear-the-plate-wordings.yaml"]
-    p = subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "play", *map(str, TRANSCRIPTS), "--json",
+    p = subprocess.run([sys.executable, "-m", "minidiarc.app.cli", "play", *map(str, TRANSCRIPTS), "--json",
                         "--snapshots", str(tmp_path), *mode], capture_output=True, text=True, timeout=900, cwd=ROOT)
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     out = json.loads(p.stdout)

@@ -2,7 +2,7 @@
 
 import pytest
 
-from minidiarc.agent.app.addressing import address
+from minidiarc.app.addressing import address
 
 TEAM = ("dempster", "shafer")
 

@@ -15,13 +15,13 @@ from test_repl import Terminal  # noqa: E402
 
 
 def cli(*args, **kw):
-    return subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "minidiarc.app.cli", *args], capture_output=True, text=True,
                           timeout=120, **kw)
 
 
 def up(*args):
     """``minidiarc up ARGS`` in a process of its own, returned once it says it is up."""
-    proc = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", "up", *args], stdin=subprocess.DEVNULL,
+    proc = subprocess.Popen([sys.executable, "-m", "minidiarc.app.cli", "up", *args], stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     line = ""
     while "is up" not in line:
@@ -66,7 +66,7 @@ def test_up_a_team_and_say_to_it(team_file, tmp_path):
 
 def test_the_repl_talks_to_a_team(team_file, tmp_path):
     env = dict(os.environ, XDG_STATE_HOME=str(tmp_path / "state"), COLUMNS="200", TERM="dumb")
-    t = Terminal([sys.executable, "-m", "minidiarc.agent.app.cli", "repl", "--team", str(team_file)], env)
+    t = Terminal([sys.executable, "-m", "minidiarc.app.cli", "repl", "--team", str(team_file)], env)
     try:
         t.read_until(r"brad> ")
         for line, seen in (("hello shafer", "Shafer: Hello, Brad."), ("do a squat", "Shafer: Ok."),

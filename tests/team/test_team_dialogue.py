@@ -5,8 +5,8 @@ import threading
 
 import pytest
 
-from minidiarc.agent.app.team import TeamConfig
-from minidiarc.agent.app.team_dialogue import TeamDialogue
+from minidiarc.app.team import TeamConfig
+from minidiarc.app.team_dialogue import TeamDialogue
 from minidiarc.agent.terms import parse_term
 
 NAOS = TeamConfig({"dempster": "nao", "shafer": "nao"})
@@ -103,7 +103,7 @@ def test_a_robot_whose_components_die_is_reported_by_name_and_the_others_keep_se
 
 
 def dance():
-    from minidiarc.agent.app.transcript import load_transcript
+    from minidiarc.app.transcript import load_transcript
     from pathlib import Path
     return load_transcript(Path(__file__).resolve().parents[2] / "transcripts" / "20-team-dance.yaml").scripts
 

@@ -2,8 +2,8 @@
 
 import pytest
 
-from minidiarc.agent.app.team import as_robot, load_team, names_in, team_config
-from minidiarc.agent.app.transcript import load_transcript
+from minidiarc.app.team import as_robot, load_team, names_in, team_config
+from minidiarc.app.transcript import load_transcript
 from minidiarc.agent.errors import ScriptFileError
 from minidiarc.agent.terms import parse_term
 

@@ -9,11 +9,11 @@ import threading
 import time
 from pathlib import Path
 
-from minidiarc.agent.app.launcher import Agent
-from minidiarc.agent.app.player import play
-from minidiarc.agent.app.team import TeamConfig
-from minidiarc.agent.app.team_dialogue import TeamDialogue
-from minidiarc.agent.app.transcript import load_transcript
+from minidiarc.app.launcher import Agent
+from minidiarc.app.player import play
+from minidiarc.app.team import TeamConfig
+from minidiarc.app.team_dialogue import TeamDialogue
+from minidiarc.app.transcript import load_transcript
 from minidiarc.agent.bus import free_port
 from minidiarc.agent.terms import parse_term
 from minidiarc.bench.team import stop_processes
@@ -24,7 +24,7 @@ LOWER = "When you do a squat make sure you lower your arms after you stand up."
 
 
 def cli(*args, **kw):
-    return subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.cli", *args], stdin=subprocess.DEVNULL,
+    return subprocess.Popen([sys.executable, "-m", "minidiarc.app.cli", *args], stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
 
 

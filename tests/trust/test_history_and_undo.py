@@ -11,7 +11,7 @@ import time
 import pytest
 
 from minidiarc.agent import codec
-from minidiarc.agent.app.dialogue import Dialogue
+from minidiarc.app.dialogue import Dialogue
 from minidiarc.agent.errors import NotFoundError
 from minidiarc.agent.store import ScriptStore
 from minidiarc.agent.terms import parse_term as P
@@ -142,7 +142,7 @@ def test_the_store_forgets_with_an_empty_live_list_and_remembers_that_when_reope
 def test_scripts_show_all_versions_lists_a_retained_change(bus, db_dir):
     with robot(bus, db_dir):
         assert hear(bus, "After you pick up the knife successfully you are holding the knife.")["ok"]
-    out = subprocess.run([sys.executable, "-m", "minidiarc.agent.app.cli", "scripts", "show", "pickUp",
+    out = subprocess.run([sys.executable, "-m", "minidiarc.app.cli", "scripts", "show", "pickUp",
                           "--all-versions", "--format", "yaml",
                           "--db", str(db_dir)], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr

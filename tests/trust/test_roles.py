@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from minidiarc.agent.app.dialogue import Dialogue
+from minidiarc.app.dialogue import Dialogue
 from minidiarc.agent.errors import MessageError
-from minidiarc.agent.app.launcher import initial_roles
+from minidiarc.app.launcher import initial_roles
 from minidiarc.agent.terms import parse_term as P
 from minidiarc.components.goals.roles import SUPERVISOR, Roles
 from minidiarc.components.nl.generation import explain
@@ -73,7 +73,7 @@ def test_a_role_given_at_start_up_lets_that_speaker_change_skills(tmp_path):
 
 
 def test_a_goal_manager_built_from_a_configuration_without_roles_reads_the_robots():
-    from minidiarc.agent.app.launcher import build_component
+    from minidiarc.app.launcher import build_component
     goals = build_component("goals", {"robot": "nao", "facts": []})
     assert goals.roles.may_change("brad") and not goals.roles.may_change("andy")
     goals = build_component("goals", {"robot": "nao", "roles": {"assigned": {"andy": SUPERVISOR}, "default": "user"}})

@@ -12,7 +12,7 @@ import urllib.parse
 import pytest
 
 from minidiarc.agent import vocabulary as V
-from minidiarc.agent.app.web.server import MAX_BODY, WebServer, is_loopback
+from minidiarc.app.web.server import MAX_BODY, WebServer, is_loopback
 
 from web_helpers import Client, close, serve, wait_until
 

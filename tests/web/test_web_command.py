@@ -13,13 +13,13 @@ from pathlib import Path
 
 import pytest
 
-from minidiarc.agent.app.cli import main
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.cli import main
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 from web_helpers import Client
 
-MINIDIARC = [sys.executable, "-m", "minidiarc.agent.app.cli"]
+MINIDIARC = [sys.executable, "-m", "minidiarc.app.cli"]
 
 
 def test_help_names_the_safe_defaults(capsys):

@@ -10,9 +10,9 @@ import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 
-from minidiarc.agent.app.launcher import Agent
-from minidiarc.agent.app.web.console import Console
-from minidiarc.agent.app.web.server import WebServer
+from minidiarc.app.launcher import Agent
+from minidiarc.app.web.console import Console
+from minidiarc.app.web.server import WebServer
 from minidiarc.agent import codec
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 

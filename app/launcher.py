@@ -46,7 +46,7 @@ log = logging.getLogger(__name__)
 CONFIG_ENV = "MINIDIARC_COMPONENT_CONFIG"
 """The environment variable carrying a child component's configuration (JSON)."""
 
-FACTORY = "minidiarc.agent.app.launcher:component_from_env"
+FACTORY = "minidiarc.app.launcher:component_from_env"
 
 ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL)
 """The order components start in (and stop in reverse)."""

@@ -14,7 +14,7 @@ from typing import Callable, Protocol
 from minidiarc.agent import codec
 from minidiarc.agent.script import CONDITION_KINDS, ActionScript
 from minidiarc.agent.terms import Compound
-from minidiarc.agent.app.transcript import Transcript, Turn
+from minidiarc.app.transcript import Transcript, Turn
 
 
 class Reply(Protocol):

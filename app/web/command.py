@@ -25,8 +25,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args, out) -> int:
     """Serve until interrupted; ``out`` is the rich console the command line prints on."""
-    from minidiarc.agent.app.interrupt import wait_for_interrupt
-    from minidiarc.agent.app.launcher import Agent
+    from minidiarc.app.interrupt import wait_for_interrupt
+    from minidiarc.app.launcher import Agent
     from minidiarc.agent.bus import Bus, config_from_file
     from minidiarc.agent import vocabulary as V
     from .console import Console
@@ -41,8 +41,8 @@ def run(args, out) -> int:
     agent = team = console = server = None
     try:
         if args.team:
-            from minidiarc.agent.app.team import load_team
-            from minidiarc.agent.app.team_dialogue import TeamDialogue
+            from minidiarc.app.team import load_team
+            from minidiarc.app.team_dialogue import TeamDialogue
             if args.zenoh_config:
                 raise MinidiarcError("--team starts a team: join a running one's robot with --zenoh-config "
                                      "and --agent NAME instead")

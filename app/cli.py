@@ -13,7 +13,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from minidiarc.agent.app.interrupt import wait_for_interrupt
+from minidiarc.app.interrupt import wait_for_interrupt
 from minidiarc.agent.errors import MinidiarcError
 
 console = Console(highlight=False)
@@ -28,7 +28,7 @@ def fail(message: str) -> int:
 # --- modify -----------------------------------------------------------------------------------------
 
 def cmd_modify(args) -> int:
-    from minidiarc.agent.app.describe import change_line
+    from minidiarc.app.describe import change_line
     from minidiarc.agent.modification import parse_modification
     from minidiarc.agent.store import ScriptStore
     predicates = list(args.predicates)
@@ -61,7 +61,7 @@ def _lines(path: str) -> list[str]:
 
 def cmd_scripts(args) -> int:
     from minidiarc.agent import codec
-    from minidiarc.agent.app.describe import script_table
+    from minidiarc.app.describe import script_table
     from minidiarc.agent.store import ScriptStore, shipped_db_path
     db = args.db or shipped_db_path()
     if args.action == "export":
@@ -163,7 +163,7 @@ def cmd_eval(args) -> int:
 # --- up / component -----------------------------------------------------------------------------------
 
 def cmd_up(args) -> int:
-    from minidiarc.agent.app.launcher import Agent
+    from minidiarc.app.launcher import Agent
     if args.team:
         return _up_team(args)
     if args.no_bodies:
@@ -201,8 +201,8 @@ def _stop_on_signals():
 
 def _up_team(args) -> int:
     from minidiarc.agent.bus import Bus, config_from_file
-    from minidiarc.agent.app.team import TEAM_AGENT, load_team
-    from minidiarc.agent.app.team_dialogue import TeamDialogue, TeamFront
+    from minidiarc.app.team import TEAM_AGENT, load_team
+    from minidiarc.app.team_dialogue import TeamDialogue, TeamFront
     team = load_team(args.team)
     if args.listen and args.zenoh_config:
         return fail("give --listen (the team's own router) or --zenoh-config FILE, not both")
@@ -232,7 +232,7 @@ def _up_team(args) -> int:
 
 
 def _component_host(args) -> int:
-    from minidiarc.agent.app.team import load_team, serve_host
+    from minidiarc.app.team import load_team, serve_host
     if not args.team:
         return fail(f"the component {args.name} is a team's: give --team FILE")
     if bool(args.connect) == bool(args.zenoh_config):
@@ -240,7 +240,7 @@ def _component_host(args) -> int:
     team = load_team(args.team)
     dbs = {}
     if args.name == "store":
-        from minidiarc.agent.app.team import prepare_stores
+        from minidiarc.app.team import prepare_stores
         base = Path(args.db) if args.db else (Path(team.db) if team.db else None)
         dbs = {r: str(d) for r, d in prepare_stores(team, base, None).items()}
     where = {"file": args.zenoh_config} if args.zenoh_config else {"connect": args.connect}
@@ -289,7 +289,7 @@ def cmd_say(args) -> int:
     from minidiarc.agent.bus import Bus, client_config, config_from_file
     from minidiarc.agent.component import rpc_key
     from minidiarc.agent.errors import BusError, BusTimeoutError
-    from minidiarc.agent.app.team import FRONT, TEAM_AGENT
+    from minidiarc.app.team import FRONT, TEAM_AGENT
 
     def zconf():
         return config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
@@ -329,8 +329,8 @@ def cmd_component(args) -> int:
     import threading
     from minidiarc.agent.bus import Bus, client_config, config_from_file
     from minidiarc.agent.component import serve_component
-    from minidiarc.agent.app.launcher import BUILDERS, build_component, initial_facts
-    from minidiarc.agent.app.team import HOSTS
+    from minidiarc.app.launcher import BUILDERS, build_component, initial_facts
+    from minidiarc.app.team import HOSTS
     if args.name in HOSTS:
         return _component_host(args)
     if args.name not in BUILDERS:
@@ -376,16 +376,16 @@ def cmd_parse(args) -> int:
 def cmd_play(args) -> int:
     if not args.json:
         return _play(args, None)
-    from minidiarc.agent.app.stdio import stdout_to_stderr
+    from minidiarc.app.stdio import stdout_to_stderr
     with stdout_to_stderr() as out:
         return _play(args, out)
 
 
 def _play(args, json_out) -> int:
     import json
-    from minidiarc.agent.app.dialogue import Dialogue
-    from minidiarc.agent.app.player import play, render
-    from minidiarc.agent.app.transcript import load_transcript, transcript_paths
+    from minidiarc.app.dialogue import Dialogue
+    from minidiarc.app.player import play, render
+    from minidiarc.app.transcript import load_transcript, transcript_paths
     from minidiarc.agent.pool import ComponentPool
     transcripts = [load_transcript(p) for p in transcript_paths(args.paths)]
     if not transcripts:
@@ -419,15 +419,15 @@ def _play(args, json_out) -> int:
 
 def _open_team_transcript(t, processes: bool, pool):
     from dataclasses import replace
-    from minidiarc.agent.app.team_dialogue import TeamDialogue
+    from minidiarc.app.team_dialogue import TeamDialogue
     team = replace(t.team, scene=t.scene, speaker=t.speaker)
     return TeamDialogue.open(team, scripts=t.scripts, facts=t.facts, processes=processes, fresh=True,
                              roles=t.roles or None, pool=pool if processes else None)
 
 
 def _open_repl_team(args):
-    from minidiarc.agent.app.team import load_team
-    from minidiarc.agent.app.team_dialogue import TeamDialogue
+    from minidiarc.app.team import load_team
+    from minidiarc.app.team_dialogue import TeamDialogue
     if args.gui:
         raise MinidiarcError("--gui shows one robot's scene; a team's repl runs headless")
     return TeamDialogue.open(load_team(args.team), db=args.db, processes=args.processes)
@@ -447,8 +447,8 @@ def seed_store(db: Path) -> int:
 
 def cmd_repl(args) -> int:
     import signal
-    from minidiarc.agent.app.dialogue import Dialogue
-    from minidiarc.agent.app.repl import THEME, Repl
+    from minidiarc.app.dialogue import Dialogue
+    from minidiarc.app.repl import THEME, Repl
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
@@ -470,7 +470,7 @@ def cmd_repl(args) -> int:
 
 def cmd_web(args) -> int:
     """The web console: starts the agent (or joins a running one) and serves the page until Ctrl-C."""
-    from minidiarc.agent.app.web.command import run
+    from minidiarc.app.web.command import run
     return run(args, console)
 
 
@@ -559,7 +559,7 @@ def build_parser() -> argparse.ArgumentParser:
     pa.add_argument("--from", dest="from_file", metavar="FILE", help="one utterance a line, one dialogue")
 
     w = sub.add_parser("web", help="the web console: chat, camera, skills and goals in a browser")
-    from minidiarc.agent.app.web.command import add_arguments as add_web_arguments
+    from minidiarc.app.web.command import add_arguments as add_web_arguments
     add_web_arguments(w)
 
     b = sub.add_parser("bench", help="the benchmarks")

@@ -1,6 +1,6 @@
 """A conversation with a running robot: what the REPL and the transcript player talk to.
 
-:class:`Dialogue` owns an :class:`~minidiarc.agent.app.launcher.Agent` (all components, in one process or
+:class:`Dialogue` owns an :class:`~minidiarc.app.launcher.Agent` (all components, in one process or
 many) and a store directory, and offers the person's side of it: :meth:`say` (text in, English out,
 through the language component on the bus) and read-only views (scripts, versions, the last change,
 beliefs, the world, a picture). It adds nothing to the architecture: every answer comes from a component.
@@ -16,7 +16,7 @@ from typing import Iterable, Mapping
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.errors import MinidiarcError
-from minidiarc.agent.app.launcher import Agent
+from minidiarc.app.launcher import Agent
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, parse_term

@@ -28,9 +28,9 @@ from minidiarc.agent.errors import MinidiarcError
 from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound
-from minidiarc.agent.app.addressing import address, proper
-from minidiarc.agent.app.dialogue import Conversation, Dialogue, Reply
-from minidiarc.agent.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
+from minidiarc.app.addressing import address, proper
+from minidiarc.app.dialogue import Conversation, Dialogue, Reply
+from minidiarc.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
 _EVERY = re.compile(r"\s*(both\s+of\s+you|you\s+both|you\s+two|all\s+of\s+you|you\s+all|everyone|everybody|"

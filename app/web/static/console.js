@@ -1,4 +1,4 @@
-// The minidiarc web console: a page over the JSON API of agent/app/web/server.py.
+// The minidiarc web console: a page over the JSON API of app/web/server.py.
 // Every text from the robot, the store or a person is put in the page with textContent, never as HTML.
 "use strict";
 

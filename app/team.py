@@ -43,7 +43,7 @@ from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
-from minidiarc.agent.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
+from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
                                           initial_roles, spawn_component)
 from minidiarc.components.actiondb import ActionDB
 
@@ -334,7 +334,7 @@ class Team:
             env[CONFIG_ENV] = json.dumps({"team": self.team.to_json(), "host": host, "zenoh": where,
                                           "dbs": {r: c["db"] for r, c in configs.items()},
                                           "pace": self.pace})
-            popen = subprocess.Popen([sys.executable, "-m", "minidiarc.agent.app.team", host], env=env,
+            popen = subprocess.Popen([sys.executable, "-m", "minidiarc.app.team", host], env=env,
                                      stdin=subprocess.DEVNULL)
             self.hosts[host] = popen
         start = spawn_component if self.pool is None else self.pool.run
@@ -467,13 +467,13 @@ def serve_host(host: str, config: Mapping, stop: threading.Event) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m minidiarc.agent.app.team bodies|store``: a team's host, configured by the environment."""
+    """``python -m minidiarc.app.team bodies|store``: a team's host, configured by the environment."""
     import signal
     argv = sys.argv[1:] if argv is None else argv
     logging.basicConfig(level=os.environ.get("MINIDIARC_LOG", "WARNING"),
                         format="%(asctime)s %(name)s %(levelname)s %(message)s")
     if len(argv) != 1 or argv[0] not in HOSTS:
-        print(f"usage: python -m minidiarc.agent.app.team {'|'.join(HOSTS)}", file=sys.stderr)
+        print(f"usage: python -m minidiarc.app.team {'|'.join(HOSTS)}", file=sys.stderr)
         return 2
     stop = threading.Event()
     for sig in (signal.SIGTERM, signal.SIGINT):

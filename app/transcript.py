@@ -2,7 +2,7 @@
 
 A transcript is read once, checked completely (keys, types, regular expressions, formulas, script
 excerpts), and turned into immutable :class:`Transcript` / :class:`Turn` values; every error names the
-file and the line. Running them is :mod:`minidiarc.agent.app.player`'s job.
+file and the line. Running them is :mod:`minidiarc.app.player`'s job.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound, parse_formula, parse_term
 
 if TYPE_CHECKING:
-    from minidiarc.agent.app.team import TeamConfig
+    from minidiarc.app.team import TeamConfig
 
 TOP_KEYS = ("robot", "robots", "skills", "speaker", "scene", "scripts", "facts", "roles", "turns")
 TURN_KEYS = ("say", "speaker", "goal", "reply", "script", "world", "belief", "reset")
@@ -141,7 +141,7 @@ def load_transcript(path: str | Path) -> Transcript:
 
 def _team(top: dict, path: str):
     """``robots: {dempster: nao, shafer: nao}`` and ``skills: shared|own`` as a team, or None."""
-    from minidiarc.agent.app.team import team_config
+    from minidiarc.app.team import team_config
     if "robots" not in top:
         if "skills" in top:
             raise ScriptFileError(path, _line(top["skills"][0]), "skills: only a team (robots:) has skills to share")

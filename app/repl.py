@@ -6,7 +6,7 @@ for looking at the robot (its scripts, one script as a table, the last change as
 world, a picture); anything else is said to the robot. Whatever is typed gets an answer and the session
 goes on; Ctrl-C cancels the goal that is running (or the line being typed), Ctrl-D quits.
 
-The REPL drives a dialogue object (:class:`minidiarc.agent.app.dialogue.Dialogue`) and never a component.
+The REPL drives a dialogue object (:class:`minidiarc.app.dialogue.Dialogue`) and never a component.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.theme import Theme
 
-from minidiarc.agent.app.describe import diff, script_table
+from minidiarc.app.describe import diff, script_table
 from minidiarc.agent.errors import MinidiarcError
 
 THEME = Theme({"person": "bold cyan", "robot": "magenta", "robot.fail": "bold red", "hint": "dim",

@@ -23,7 +23,7 @@ from collections import OrderedDict
 from typing import Any, Callable, Mapping
 
 from minidiarc.agent import codec, vocabulary as V
-from minidiarc.agent.app.describe import diff, script_rows
+from minidiarc.app.describe import diff, script_rows
 from minidiarc.agent.bus import Bus
 from minidiarc.agent.component import event_key, rpc_key
 from minidiarc.agent.errors import MinidiarcError, NotFoundError, RemoteError
