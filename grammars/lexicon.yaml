@@ -128,6 +128,76 @@ actions:
     frames: ["tip {object} out over {destination}", "turn {object} over above {destination}"]
     bare: tip things out over others
 
+
+# synonyms: the words people use for the lexicon's own when they correct a step ("you stacked the forks" is
+# putting one on the other). Only the robust reader of corrections (components/nl/ground.py) reads them;
+# the robot never says them, and the strict grammar does not know them.
+#   verbs:     a verb (its lemma) -> the lexicon verb it stands for, the first word of that action's frames
+#   relations: where a thing is put relative to another -> the words between {object} and {destination} of
+#              the frames that put it there; next_to is "the free side" of the other thing
+#   toward:    words that, before a person, mean "toward them"; away: words that mean the robot's forward
+#   people:    words for the other person of the task (the recipient): "him", "the man"
+#   perceive:  actions that only look (a step inserted "first" goes after them, before the first that acts)
+synonyms:
+  verbs:
+    bring: move
+    push: move
+    shove: move
+    slide: move
+    carry: move
+    extend: move
+    reach: move
+    hold: move
+    send: move
+    swing: move
+    offer: move
+    stack: put
+    pile: put
+    set: put
+    lay: put
+    leave: put
+    position: put
+    arrange: put
+    rest: put
+    place: put
+    go: put
+    land: put
+    end: put
+    belong: put
+    dump: empty
+    tip: empty
+    throw: empty
+    toss: empty
+    pour: empty
+    chuck: empty
+    trash: empty
+    bin: empty
+    discard: empty
+    remove: take
+    pull: take
+    grab: take
+    get: take
+    clear: take
+    separate: take
+    lift: take
+    bend: crouch
+    kneel: crouch
+    squat: crouch
+    drop: lower
+    relax: lower
+  relations:
+    left of: [left of, to the left of, on the left of, on the left side of, to the left side of, left side of, at the left of]
+    right of: [right of, to the right of, on the right of, on the right side of, to the right side of, right side of, at the right of]
+    next_to: [next to, beside, besides, alongside, by, near, close to, adjacent to, nearby, beside of, at the side of,
+              to the side of, next by, side by side with, by the side of, with]
+    "on": [on top of, on, onto, atop, over, upon]
+    "off": [off of, off, from, out of, away from]
+    into: [into, in, inside]
+  toward: [toward, towards, to, closer to, near, nearer to, over to, in front of, at, within reach of, in reach of, where]
+  away: [forward, forwards, ahead, away, out, straight, far, further, farther, front, in front of you, in front of yourself]
+  people: [him, her, them, person, man, woman, human, guy, lady, user, partner, someone, somebody]
+  perceive: [findObj, locate]
+
 verbs:
   do: {s: does, ing: doing}
   grab: {ing: grabbing}
