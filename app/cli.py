@@ -357,7 +357,7 @@ def cmd_component(args) -> int:
 # --- parse, play, repl, bench ------------------------------------------------------------------------
 
 def cmd_parse(args) -> int:
-    from minidiarc.components.nl import parse_lines
+    from minidiarc.components.nl import parse_dialogue
     lines = list(args.utterances)
     if args.from_file:
         try:
@@ -367,7 +367,7 @@ def cmd_parse(args) -> int:
     if not lines:
         return fail("no utterance given (as arguments or with --from FILE)")
     lines = [ln for ln in lines if ln.strip()]
-    out = parse_lines(lines, speaker=args.speaker.lower())
+    out = parse_dialogue(lines, robot=args.robot, speaker=args.speaker.lower())
     for line in out:
         console.print(line, markup=False, soft_wrap=True)
     return 1 if any(line.startswith("error:") for line in out) else 0
@@ -553,9 +553,11 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
     pl.add_argument("--quiet", action="store_true", help="show only failed checks")
 
-    pa = sub.add_parser("parse", help="print the goal predicate of each utterance")
+    pa = sub.add_parser("parse", help="print the goal predicate of each utterance (confirm: a reading the robot "
+                                      "would ask about first; error: a refusal)")
     pa.add_argument("utterances", nargs="*", metavar="UTTERANCE")
     pa.add_argument("--speaker", default="brad")
+    pa.add_argument("--robot", default="pr2", help="whose scripts a correction is grounded in (pr2, nao, kinova)")
     pa.add_argument("--from", dest="from_file", metavar="FILE", help="one utterance a line, one dialogue")
 
     w = sub.add_parser("web", help="the web console: chat, camera, skills and goals in a browser")

@@ -9,6 +9,7 @@ No bus code here. Understanding: :class:`Understander` (``understand(text, speak
 from .generation import (acknowledge, answer_query, changed, confirm, describe, doing, explain, list_actions,
                          say_modification)
 from .understanding import DialogueContext, Understander, default_understander, parse_lines
+from .pipeline import Pipeline, Reading, default_pipeline, parse_dialogue
 
-__all__ = ["Understander", "DialogueContext", "default_understander", "parse_lines", "describe", "explain",
+__all__ = ["Pipeline", "Reading", "default_pipeline", "parse_dialogue", "Understander", "DialogueContext", "default_understander", "parse_lines", "describe", "explain",
            "confirm", "changed", "acknowledge", "list_actions", "answer_query", "say_modification", "doing"]

@@ -35,10 +35,12 @@ from minidiarc.agent.terms import NAME_RE, Compound, parse_term, substitute
 
 from .generation import (acknowledge, answer_query, bare_name, changed, confirm, describe, doing, explain,
                          keep_question, kept_as_it_was, knows_how, lapsed_lesson, lesson_said, list_actions,
-                         offer, plain_message, said_plan, social, told, trusted, where, you_are_welcome)
+                         offer, plain_message, proposal, said_plan, social, told, trusted, where,
+                         you_are_welcome)
 from .voice import robot_voice
 from .lexicon import Lexicon, Slot, action_entry, phrasing_entry, shipped_lexicon
 from .orders import orders
+from .pipeline import Pipeline, Reading
 from .understanding import DialogueContext, Understander
 
 log = logging.getLogger(__name__)
@@ -83,6 +85,20 @@ class Language(Component):
         self._entries: dict = {}
         self._speech: dict[tuple, Lexicon] = {}
         """Lexicons extended with a dialogue's own words, by (lexicon, words): made once, not per reply."""
+        self._pipeline: Pipeline | None = None
+
+    @property
+    def pipeline(self) -> Pipeline:
+        """The understanding pipeline over the current understander (made anew when that changes)."""
+        p = self._pipeline
+        if p is None or p.u is not self.understander:
+            p = self._pipeline = Pipeline(self.understander)
+        return p
+
+    def start(self, bus) -> None:
+        super().start(bus)
+        from .wordforms import warm
+        threading.Thread(target=warm, name="nl-wordforms", daemon=True).start()
 
     # --- the words of the robot's skills ------------------------------------------------------------
 
@@ -155,13 +171,19 @@ class Language(Component):
         speaker = msg.field("speaker", str, "brad") or "brad"
         if self._phrasing_stale:
             self.refresh_phrasing()
+        reading = self._read(msg.text("text"), speaker, self.context(speaker))
+        out: dict[str, Any] = {"goal": str(reading.goals[0]), "goals": [str(g) for g in reading.goals]}
+        if reading.confirm:
+            out["confirm"] = True
+        return out
+
+    def _read(self, text: str, speaker: str, ctx: DialogueContext) -> Reading:
         try:
-            goal = self.understander.understand(msg.text("text"), speaker, self.context(speaker))
+            return self.pipeline.read(text, speaker, ctx)
         except NotUnderstoodError:
             if not self.refresh_phrasing():
                 raise
-            goal = self.understander.understand(msg.text("text"), speaker, self.context(speaker))
-        return {"goal": str(goal)}
+            return self.pipeline.read(text, speaker, ctx)
 
     def hear(self, msg: Message) -> dict:
         speaker = (msg.field("speaker", str, "brad") or "brad").lower()
@@ -176,19 +198,44 @@ class Language(Component):
         """One utterance understood, submitted and answered; ``whole``: an utterance not understood as
         one order may be several said in a row ("raise your arms and then crouch")."""
         ctx = self.context(speaker)
+        pending, ctx.proposal = ctx.proposal, None
         try:
-            try:
-                goal = self.understander.understand(text, speaker, ctx)
-            except NotUnderstoodError:
-                if not self.refresh_phrasing():
-                    raise
-                goal = self.understander.understand(text, speaker, ctx)
+            reading = self._read(text, speaker, ctx)
         except NotUnderstoodError as e:
             parts = orders(self.understander, text, speaker, ctx) if whole else None
             if parts:
                 return self._hear_in_turn(parts, speaker, timeout)
             return {"text": str(e), "goal": None, "status": "not-understood", "justification": None,
                     "ok": False, "reply": {}}
+        first = reading.goals[0]
+        if pending is not None and len(reading.goals) == 1 and first.functor == V.ANSWER:
+            if first.args and first.args[0] == V.YES:          # "yes": what was proposed, as one change
+                return self._in_turn([str(g) for g in pending], speaker, timeout, text)
+            return {"text": "Ok, I will leave it as it is.", "goal": str(first), "status": "succeeded",
+                    "justification": None, "ok": True, "reply": {"declined": [str(g) for g in pending]}}
+        if reading.confirm:                                    # a guess: said back and asked, nothing done
+            ctx.proposal = reading.goals
+            return {"text": proposal(reading.goals, speaker, self.lexicon_for(ctx)), "goal": str(first),
+                    "status": "asked", "justification": None, "ok": True,
+                    "reply": {"proposal": [str(g) for g in reading.goals]}}
+        if len(reading.goals) > 1:
+            return self._in_turn([str(g) for g in reading.goals], speaker, timeout, text)
+        return self._submit(first, text, speaker, timeout, ctx)
+
+    def _in_turn(self, goals: list[str], speaker: str, timeout: float, text: str) -> dict:
+        """Goals already understood, submitted in turn until one is not done."""
+        ctx = self.context(speaker)
+        replies = []
+        for g in goals:
+            replies.append(self._submit(parse_term(g), text, speaker, timeout, ctx))
+            if not replies[-1]["ok"]:
+                break
+        last = replies[-1]
+        return {**last, "text": " ".join(dict.fromkeys(r["text"] for r in replies)),
+                "ok": all(r["ok"] for r in replies), "orders": [r["goal"] for r in replies]}
+
+    def _submit(self, goal: Compound, text: str, speaker: str, timeout: float, ctx: DialogueContext) -> dict:
+        """One goal understood: submitted to the goal manager, its outcome said in English."""
         body = {"goal": str(goal), "speaker": speaker, "timeout": timeout, "utterance": text}
         say = self._new_phrasing(goal, ctx)
         if say:

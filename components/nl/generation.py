@@ -939,3 +939,36 @@ def trusted(reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
 
 _SUPPORTS = ("on", "in")
 """The relations that say what an object stands on or in, said before where it is beside."""
+
+
+def proposal(goals: Iterable[Compound], speaker: str, lexicon: Lexicon | None = None) -> str:
+    """The question the robot asks about a reading it had to guess: "When I pass you the knife, should I
+    move it toward you instead of forward?"; an order read from a corrected word: "Do you want me to pass
+    you the fork?". Nothing is done until the person says yes."""
+    goals = list(goals)
+    v = robot_voice(speaker, lexicon)
+    parts = []
+    for g in goals:
+        if g.functor != V.MODIFY:
+            return f"Do you want me to {v.vp(g)}?"
+        mod = parse_modification(g)
+        op, loc = mod.op, mod.location
+        if mod.is_like or not isinstance(loc, StepLocation):
+            return f"Do you mean: {say_modification(mod, speaker, lexicon)}"
+        if isinstance(op, Insert):
+            what = v.vp(op.item)
+            if loc.anchor is not None:
+                what += f" {loc.side} {v.clause(loc.anchor)}"
+            else:
+                what += " at the end"
+        elif isinstance(op, Remove):
+            what = f"no longer {v.vp(op.item)}"
+        else:
+            new, old = op.new, op.old
+            gone = _ellipsis(old, new)
+            what = f"{v.vp(new)} instead of " + (v.np(gone) if gone is not None else v.vp(old, "ing"))
+        parts.append(what)
+    target = parse_modification(goals[0]).target
+    v.last_object = None
+    head = v.clause(target)
+    return f"When {head}, should I {join(parts, oxford=False)}?"

@@ -65,7 +65,10 @@ class DialogueContext:
     last_part: Term | None = None
     """The body part mentioned last: "it" after a verb that moves only body parts ("lower it")."""
     last_order: Compound | None = None
-    """The last action asked for: what "do it again" asks for."""
+    """The last action asked for: what "do it again" asks for, and the task a correction is of."""
+    proposal: tuple[Compound, ...] | None = None
+    """What the robot proposed and asked about (a reading it had to guess): done on "yes", dropped on "no"
+    or anything else."""
 
     def note_failure(self, justification: Compound) -> None:
         """The goal manager's last justification, for "why?"."""

@@ -1,0 +1,274 @@
+"""Stage 3 of understanding, the robust reader: an instruction the grammar does not cover, read by its cues.
+
+The lark grammar reads the sentences it covers exactly (the pipeline tries it first). What it does not cover
+is read here into a :class:`Draft`, split at the operator's cue words:
+
+- replace: "instead of", "rather than", "in place of", "replace X with Y", "X, not Y", "not X but Y",
+  "don't X, Y" (a negated phrase and a positive one);
+- insert: "before", "after", "once", "then", "first", "finally", "at the end", "also", "make sure ... before";
+- remove: "don't", "never", "skip", "no longer", "no need to", "stop", "without", "the part where you ...";
+- the task: "when you X", "while X-ing", "whenever", "each time you X".
+
+Each piece is a phrase with a role: ``new`` (what to do), ``old`` (what not to do), ``anchor`` (before or
+after what), ``when`` (the task, or a step to anchor on). Grounding (:mod:`.ground`) decides what each names.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .segment import Clause
+
+# cue -> (role of the phrase after it, side for anchors)
+CUES: dict[tuple[str, ...], tuple[str, str | None]] = {}
+
+
+def _cue(role: str, side: str | None, *phrases: str) -> None:
+    for p in phrases:
+        CUES[tuple(p.split())] = (role, side)
+
+
+_cue("old", None, "instead of", "rather than", "in place of", "as opposed to", "and not", "but not", "not",
+     "do not", "never", "no longer", "stop", "skip", "avoid", "without", "no need to", "not to", "dont",
+     "should not", "must not", "need not", "shouldnt", "instead of just", "rather than just")
+_cue("new", None, "but", "but rather", "but instead", "instead", "with", "by", "and instead", "so", "and")
+_cue("anchor", "before", "before", "prior to", "until", "ahead of", "before you", "first before")
+_cue("anchor", "after", "after", "once", "as soon as", "following", "when done", "after you",
+     "once you", "when you are done", "when you have finished", "when you finish", "after you have")
+_cue("when", None, "when", "while", "whenever", "each time", "every time", "if", "during", "as")
+_cue("then", None, "then", "and then", "after that", "afterwards", "afterward", "and after that")
+_cue("drop", None, "so that", "because", "since", "so i can", "so that i can", "as i", "or else")
+
+#: words that open an instruction and carry no content of its own
+OPENERS = tuple(tuple(p.split()) for p in sorted((
+    "next time", "from now on", "in future", "in the future", "going forward", "always", "please", "ok", "okay",
+    "so", "also", "hey", "robot", "well", "and", "make sure that you", "make sure you", "make sure to",
+    "make sure that", "make sure", "be sure to", "try to", "remember to", "you should have", "you should",
+    "you need to", "you have to", "you must", "you ought to", "you are supposed to", "you are meant to",
+    "it should have", "it should", "it needs to", "it has to", "it must", "it ought to", "the robot should have",
+    "the robot should", "the robot needs to", "the robot has to", "the robot must", "the robot ought to",
+    "he should", "she should", "i want you to", "i would like you to", "i need you to", "can you",
+    "could you", "would you", "will you", "you could", "you can", "you would", "you might", "just", "simply",
+    "you", "it", "to", "the robot", "better", "you had better", "please just", "first of all", "actually",
+    "rather", "instead", "let us", "you will", "it will", "do", "go", "ought to", "should", "need to",
+    "have to", "must", "would be better to", "would be better if you", "it would be better if you",
+    "it would be better to", "i think", "i think you should", "maybe", "perhaps"), key=len, reverse=True))
+
+#: the positions a new step may be said to take, without an anchor
+FIRST = frozenset(("first", "firstly", "beforehand", "start"))
+LAST = frozenset(("finally", "lastly", "end", "last", "afterwards", "afterward"))
+ALSO = frozenset(("also", "too", "additionally", "well"))
+
+
+@dataclass
+class Phrase:
+    role: str                        # new | old | anchor | when
+    words: tuple[str, ...]
+    side: str | None = None          # anchors: before | after
+
+
+@dataclass
+class Draft:
+    phrases: list[Phrase] = field(default_factory=list)
+    evidence: list[tuple[str, ...]] = field(default_factory=list)    # descriptions: what went wrong
+    first: bool = False
+    last: bool = False
+    also: bool = False
+    replace_cue: bool = False
+
+    def of(self, role: str) -> list[Phrase]:
+        return [p for p in self.phrases if p.role == role]
+
+
+def strip_openers(words: tuple[str, ...]) -> tuple[str, ...]:
+    changed = True
+    while changed and words:
+        changed = False
+        if words[0] == ",":
+            words, changed = words[1:], True
+            continue
+        for op in OPENERS:
+            if words[:len(op)] == op and len(words) > len(op):
+                words, changed = words[len(op):], True
+                break
+    return words
+
+
+def read(clauses: list[Clause]) -> Draft:
+    d = Draft()
+    for c in clauses:
+        if c.kind == "description":
+            d.evidence.append(c.words)
+            continue
+        if c.kind != "instruction":
+            continue
+        _read_clause(c.words, d)
+    return d
+
+
+#: words that mark an instruction wherever they stand, and say nothing of what to do
+MARKERS = tuple(tuple(p.split()) for p in ("next time", "from now on", "in future", "in the future",
+                                           "going forward", "in the next time", "the next time"))
+
+
+def _without_markers(words: tuple[str, ...]) -> list[str]:
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for m in MARKERS:
+            if tuple(words[i:i + len(m)]) == m:
+                i += len(m)
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def _pieces(words: tuple[str, ...]) -> list[tuple[str, ...]]:
+    out, cur = [], []
+    for w in words:
+        if w == ",":
+            if cur:
+                out.append(tuple(cur))
+            cur = []
+        else:
+            cur.append(w)
+    if cur:
+        out.append(tuple(cur))
+    return out
+
+
+def _read_clause(words: tuple[str, ...], d: Draft) -> None:
+    from .segment import kind_of
+    kept = []
+    for piece in _pieces(words):          # "the robot moved the knife forward, it should have ...": evidence first
+        if kind_of(piece, False, _VERBISH) == "description" and not set(piece) & _INSTRUCTING:
+            d.evidence.append(piece)
+        else:
+            kept.extend(piece + (",",))
+    ws = _without_markers(tuple(kept[:-1]))
+    lower = set(ws)
+    d.first |= bool(lower & FIRST) or _has(ws, ("at", "the", "start")) or _has(ws, ("at", "the", "beginning"))
+    d.last |= bool(lower & LAST) or _has(ws, ("at", "the", "end"))
+    d.also |= bool(lower & ALSO)
+    # "replace X with Y" / "swap X for Y" / "change X to Y"
+    for verb, joint in (("replace", ("with", "by", "for")), ("swap", ("for", "with")), ("substitute", ("for",)),
+                        ("change", ("to", "into"))):
+        if verb in ws:
+            i = ws.index(verb)
+            j = next((k for k in range(i + 1, len(ws)) if ws[k] in joint), None)
+            if j is not None:
+                head = tuple(ws[:i])
+                old = _clean(tuple(w for w in ws[i + 1:j] if w not in ("that", "it", "this")))
+                if not old and head:                # "the part where you move it forward, change that to ..."
+                    old, head = _clean(tuple(w for w in head if w not in ("the", "part", "where", "bit"))), ()
+                if head:
+                    _split(head, d)
+                d.phrases.append(Phrase("old", old))
+                d.phrases.append(Phrase("new", _clean(tuple(ws[j + 1:]))))
+                d.replace_cue = True
+                return
+    _split(tuple(ws), d)
+
+
+def _split(ws: tuple[str, ...], d: Draft) -> None:
+    role, side = "new", None
+    cur: list[str] = []
+    pieces: list[Phrase] = []
+    i = 0
+    while i < len(ws):
+        hit = None
+        for n in (5, 4, 3, 2, 1):
+            key = tuple(ws[i:i + n])
+            if len(key) == n and key in CUES:
+                hit = (key, CUES[key])
+                break
+        if ws[i] == ",":
+            if cur:
+                pieces.append(Phrase(role, tuple(cur), side))
+            cur = []
+            role, side = ("new" if role in ("old", "anchor", "when", "drop") else role), None
+            i += 1
+            continue
+        if hit is not None and not _inside_name(ws, i, hit[0]):
+            key, (new_role, new_side) = hit
+            if key == ("and",) and not _starts_vp(ws, i + 1):
+                cur.append(ws[i])
+                i += 1
+                continue
+            if key in (("with",), ("by",)) and role != "old":
+                cur.append(ws[i])
+                i += 1
+                continue
+            if key == ("not",) and cur and cur[-1] in ("do", "does", "did", "should", "must", "can", "will", "would"):
+                cur.pop()
+            if cur:
+                pieces.append(Phrase(role, tuple(cur), side))
+            cur = []
+            if new_role == "then":
+                if pieces:
+                    prev = pieces[-1]
+                    pieces[-1] = Phrase(prev.role if prev.role != "new" else "then_first", prev.words, prev.side)
+                role, side = "then_second", None
+            else:
+                role, side = new_role, new_side
+                if key in (("instead",), ("rather",)) or new_role == "old" and key in (("instead", "of"), ("rather", "than")):
+                    d.replace_cue = True
+            i += len(key)
+            continue
+        cur.append(ws[i])
+        i += 1
+    if cur:
+        pieces.append(Phrase(role, tuple(cur), side))
+    for p in pieces:
+        words = _clean(p.words)
+        if not words or p.role == "drop":
+            continue
+        d.phrases.append(Phrase(p.role, words, p.side))
+
+
+def _inside_name(ws, i, key) -> bool:
+    """"left of", "next to", "in front of": cue-looking words that belong to a place ("by the plate")."""
+    return key == ("by",) and i + 1 < len(ws) and ws[i + 1] in ("the", "a")
+
+
+def _starts_vp(ws, i) -> bool:
+    from .wordforms import verb_lemma
+    if i >= len(ws):
+        return False
+    w = ws[i]
+    if w in ("the", "a", "an", "my", "your", "his", "her", "it", "then", "me"):
+        return w == "then"
+    base = verb_lemma(w)
+    return base != w or w in _VERBISH
+
+
+_INSTRUCTING = frozenset(("should", "must", "need", "needs", "have", "has", "ought", "instead", "rather",
+                         "not", "never", "please", "sure", "always", "better", "supposed"))
+
+_VERBISH = frozenset("put place set lay move bring push take pick lower raise lift drop hold grab stand crouch "
+                     "squat tip dump empty throw pull remove leave give hand pass carry slide release let find "
+                     "locate get clear turn go keep make do".split())
+
+
+def _clean(words: tuple[str, ...]) -> tuple[str, ...]:
+    words = strip_openers(tuple(w for w in words if w != ","))
+    while words and words[-1] in ("please", "thanks", "too", "also", "instead", "again", "then", "first",
+                                  "finally", "next", "time", "as", "well", "ok", "okay", "and", "just",
+                                  "lol", "now", "on"):
+        if words[-1] == "on" and len(words) >= 3 and words[-3:] != ("from", "now", "on"):
+            break
+        if words[-3:] == ("from", "now", "on"):
+            words = words[:-3]
+            continue
+        if words[-2:] == ("next", "time"):
+            words = words[:-2]
+            continue
+        words = words[:-1]
+    return words
+
+
+def _has(ws, cue) -> bool:
+    n = len(cue)
+    return any(tuple(ws[i:i + n]) == cue for i in range(len(ws) - n + 1))
