@@ -129,6 +129,28 @@ actions:
     bare: tip things out over others
 
 
+# asks: the ways people ask for a description of a skill, or whether the robot knows one; X is the skill,
+# said as an order ("pass me the knife") or a gerund ("passing me the knife"). Read by the pipeline
+# (components/nl/pipeline.py) when the grammar does not read the sentence.
+asks:
+  describe: ["talk me through how you X", "talk me through X", "walk me through how you X", "walk me through X",
+             "which steps do you take to X", "what steps do you take to X", "what steps do you go through to X",
+             "which steps do you go through to X", "what do you do to X", "what do you do when you X",
+             "how exactly do you X", "how do you X exactly", "how would you go about X", "how do you go about X",
+             "how would you X", "tell me what you do to X", "tell me what you do when you X", "tell me how you X",
+             "tell me how to X", "explain how you X", "explain to me how you X", "explain how to X",
+             "explain X", "tell me the steps for X", "tell me the steps to X", "what are the steps for X",
+             "what are the steps to X", "what are your steps for X", "the steps for X", "steps for X",
+             "what does X involve", "what does X involve for you", "what is involved in X",
+             "what is the procedure for X", "how does X work", "how do you do X", "show me how you X",
+             "describe how you X", "describe X", "give me the steps for X", "list the steps for X",
+             "list the steps of X", "what is your process for X", "what is the process for X",
+             "break down X", "break down how you X", "explain the steps of X", "how is X done"]
+  knows_how: ["is X something you know how to do", "is X something you can do", "do you know how to X",
+              "are you able to X", "do you know X",
+              "is X something you are able to do", "do you have a way to X", "are you capable of X",
+              "can you do X", "do you know the way to X"]
+
 # synonyms: the words people use for the lexicon's own when they correct a step ("you stacked the forks" is
 # putting one on the other). Only the robust reader of corrections (components/nl/ground.py) reads them;
 # the robot never says them, and the strict grammar does not know them.
@@ -185,6 +207,35 @@ synonyms:
     squat: crouch
     drop: lower
     relax: lower
+    rise: stand
+  phrasal:                 # two or three words that are one verb of the lexicon
+    get up: stand
+    get back up: stand
+    come up: stand
+    come back up: stand
+    stand back up: stand
+    straighten up: stand
+    be upright: stand
+    bring down: lower
+    take down: lower
+    put down: lower
+    let down: lower
+    go down: lower
+    come down: lower
+    put up: raise
+    throw away: empty
+    throw out: empty
+    toss out: empty
+    chuck out: empty
+    dump out: empty
+    tip out: empty
+    empty out: empty
+    clear away: empty
+    get rid of: empty
+    put aside: take
+    set aside: take
+    move aside: take
+    take out: take
   relations:
     left of: [left of, to the left of, on the left of, on the left side of, to the left side of, left side of, at the left of]
     right of: [right of, to the right of, on the right of, on the right side of, to the right side of, right side of, at the right of]
@@ -193,7 +244,14 @@ synonyms:
     "on": [on top of, on, onto, atop, over, upon]
     "off": [off of, off, from, out of, away from]
     into: [into, in, inside]
-  toward: [toward, towards, to, closer to, near, nearer to, over to, in front of, at, within reach of, in reach of, where]
+  toward: [toward, towards, to, closer to, near, nearer to, over to, in front of, at, within reach of, in reach of, where,
+           in the direction of, in direction of, for, up to]
+  # said with no person after them, these mean toward the one speaking ("bring it over here"); with a
+  # possessive, toward that person ("in Brad's direction", "my way")
+  toward_me: [over here, here, this way, my way, my direction, in my direction, to my hand, into my hand, to my side,
+              closer, nearer, to where i am, to where i stand, where i am, where i can reach it, within my reach,
+              in my reach, so i can reach it, so i can grab it, so that i can reach it, so that i can grab it]
+  toward_possessive: [direction, way, side, hand, hands, reach]
   away: [forward, forwards, ahead, away, out, straight, far, further, farther, front, in front of you, in front of yourself]
   people: [him, her, them, person, man, woman, human, guy, lady, user, partner, someone, somebody]
   perceive: [findObj, locate]

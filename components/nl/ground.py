@@ -47,6 +47,7 @@ class Sense:
     bodypart: Term | None = None
     state: str | None = None                                # "up" / "down" said of a body part
     strict: Compound | None = None                          # the grammar's reading of the phrase as an order
+    pronouns: set = field(default_factory=set)              # things named only by "it", "them"
 
     @property
     def empty(self) -> bool:
@@ -86,6 +87,16 @@ class Vocabulary:
         self.toward = sorted((tuple(p.split()) for p in syn.get("toward") or ()), key=len, reverse=True)
         self.away = sorted((tuple(p.split()) for p in syn.get("away") or ()), key=len, reverse=True)
         self.people = frozenset(syn.get("people") or ())
+        self.toward_me = sorted((tuple(p.split()) for p in syn.get("toward_me") or ()), key=len, reverse=True)
+        self.possessive = frozenset(syn.get("toward_possessive") or ())
+        self.phrasal = sorted(((tuple(k.split()), v) for k, v in (syn.get("phrasal") or {}).items()),
+                              key=lambda kv: -len(kv[0]))
+        self.particles: dict[str, set[str]] = {}
+        """verb -> the words its frames put after it ("stand up": up): not a direction when said with it"""
+        for action in lexicon.actions.values():
+            for frame in action.frames:
+                words = [i for i in frame.items if isinstance(i, str)]
+                self.particles.setdefault(frame.verb, set()).update(words[1:])
         self.perceive = frozenset(syn.get("perceive") or ())
         self.phrases = sorted(lexicon.constant_phrases.items(), key=lambda kv: -len(kv[0]))
         self.max_phrase = max((len(k) for k, _ in self.phrases), default=1)
@@ -143,7 +154,26 @@ class Grounder:
         pending_toward = False
         while i < n:
             w = words[i]
+            phr = self._phrasal(words, i)
+            if phr is not None:                    # "get back up" is standing up; "put down" a body part lowers it
+                verb, ln = phr
+                if verb == "lower" or verb == "raise":
+                    s.state = "down" if verb == "lower" else "up"
+                s.verbs.append(verb)
+                i += ln
+                continue
             # a relation ("to the left of", "next to", "on top of") or a direction phrase
+            mine = self._longest_plain(words, i, v.toward_me)
+            if mine is not None and s.direction is None:      # "over here", "in my direction", "my way"
+                s.direction = Compound("toward", (Const(speaker),))
+                i += mine
+                continue
+            if i + 2 < n and words[i + 1] == "'s" and words[i + 2] in v.possessive:   # "in Brad's direction"
+                who = self._peek_np(words, i, speaker, recipient)
+                if who is not None and who[0] is not None and v.type_of(_name(who[0])) == "agent":
+                    s.direction = Compound("toward", (who[0],))
+                    i += 3
+                    continue
             tow = self._longest_plain(words, i, v.toward)
             if tow is None and w == "over" and i + 1 < n:
                 tow2 = self._longest_plain(words, i + 1, v.toward)
@@ -180,8 +210,11 @@ class Grounder:
             np = self._peek_np(words, i, speaker, recipient, self._kind_of(last_obj))
             if np is not None:
                 term, ln = np
+                pronoun = term is None
                 if term is None:                       # a pronoun for a thing
                     term = last_obj
+                    if term is not None:
+                        s.pronouns.add(term)
                 if term is not None:
                     typ = v.type_of(_name(term))
                     if typ == "agent":
@@ -193,7 +226,10 @@ class Grounder:
                     elif typ == "bodypart":
                         s.bodypart = term
                     elif typ == "direction":
-                        if term.name in VERTICAL and s.bodypart is not None:
+                        if any(term.name in v.particles.get(vb, ()) for vb in s.verbs[-1:]) \
+                                and not (s.verbs[-1:] == ["move"]):
+                            pass                       # "stand up", "pick up": a particle, not a direction
+                        elif term.name in VERTICAL and s.bodypart is not None:
                             s.state = term.name
                         elif term.name in VERTICAL and i + 1 < n and words[i + 1] in ("your", "my", "the") \
                                 and self._peek_np(words, i + 2, speaker, recipient) is not None:
@@ -201,8 +237,15 @@ class Grounder:
                         else:
                             s.direction = term
                     else:
-                        if pending_rel is not None:
-                            if term == (s.objects[0] if s.objects else it) or words[i:i + 2] == ("each", "other"):
+                        if pending_rel == "off" and not s.objects and not pronoun:
+                            s.objects.append(term)     # "take off the utensils": what is taken, off the task's thing
+                            s.relation = "off"
+                            pending_rel = None
+                            last_obj = term
+                        elif pending_rel is not None:
+                            if pronoun and pending_rel == "off":
+                                term = None            # "take them off it": off the task's thing
+                            elif term == (s.objects[0] if s.objects else it) or words[i:i + 2] == ("each", "other"):
                                 term = self._other(term) or term        # "next to it", "next to each other"
                             s.relation, s.landmark = pending_rel, term
                             pending_rel = None
@@ -238,6 +281,14 @@ class Grounder:
         members = self.kinds().get(kind or "", [])
         if len(members) == 2 and type(t) is Const:
             return Const(members[1] if members[0] == t.name else members[0])
+        return None
+
+    def _phrasal(self, words, i) -> tuple[str, int] | None:
+        for phrase, verb in self.v.phrasal:
+            k = len(phrase)
+            got = words[i:i + k]
+            if len(got) == k and verb_lemma(got[0]) == phrase[0] and tuple(got[1:]) == phrase[1:]:
+                return verb, k
         return None
 
     def _longest(self, words, i, table):
@@ -349,7 +400,7 @@ class Grounder:
                 score += 1.5
             elif type(o) is Const and any(type(a) is Const and o.name in groups.get(a.name, ()) for a in args):
                 score += 1
-            else:
+            elif o not in s.pronouns:           # "empty it": "it" may not be what the phrase is about
                 score -= 1
         if s.landmark is not None:
             score += 2 if s.landmark in args else -0.5

@@ -107,7 +107,8 @@ class Speller:
 
         A word the robot knows, in any form ("forks"), stays. A word English knows stays too, unless one of
         the robot's words one letter off is far more common ("pas" -> "pass"). A word nobody knows goes to
-        the robot's nearest word (two edits from five letters on), else to English's most frequent near
+        the robot's nearest word (two edits from five letters on: "twords" -> "towards", though "words" is
+        one edit away), unless English has a word two edits nearer; else to English's most frequent near
         word."""
         if word in self._cache:
             return self._cache[word]
@@ -119,10 +120,15 @@ class Speller:
                 if near is not None and freq[near] >= 20 * freq[word]:
                     out = near
             else:
-                out = self._domain_near(word, 2 if len(word) >= 5 else 1)
-                if out is None:
-                    fix = self.general().correction(word)
-                    out = fix if fix and fix != word else None
+                mine = self._domain_near(word, 2 if len(word) >= 5 else 1)
+                fix = self.general().correction(word)
+                fix = fix if fix and fix != word else None
+                if mine is not None and fix is not None and fix != mine:
+                    from rapidfuzz.distance import OSA
+                    # the robot's own word wins unless English has one two edits nearer
+                    out = fix if OSA.distance(word, fix) + 1 < OSA.distance(word, mine) else mine
+                else:
+                    out = mine or fix
         self._cache[word] = out
         return out
 

@@ -47,7 +47,9 @@ CORRECTION_CUES = frozenset(("instead", "rather", "not", "never", "should", "nex
 #: grammar refuses it: "walk forward" is a word not known, not a change of a skill)
 CHANGE_CUES = CORRECTION_CUES | frozenset(("when", "while", "whenever", "before", "after", "first", "then",
                                            "once", "replace", "change", "skip", "without", "also", "too",
-                                           "finally", "end", "beforehand", "afterwards", "stop", "until"))
+                                           "finally", "end", "beforehand", "afterwards", "stop", "until",
+                                           "finish", "forgot", "forget", "missing", "add", "fix", "remember",
+                                           "lastly", "last", "afterward", "didnt", "again"))
 
 
 @dataclass(frozen=True)
@@ -70,7 +72,7 @@ class Pipeline:
     def __init__(self, understander: Understander, extra_words: Iterable[str] = ()):
         self.u = understander
         lexicon = understander.lexicon
-        vocab, content = lexicon_vocabulary(lexicon, extra_words)
+        vocab, content = lexicon_vocabulary(lexicon, [*extra_words, *R.cue_words()])
         self.normalize = Normalizer(vocab, content)
         self.vocab = Vocabulary(lexicon)
         self.grounder = Grounder(self.vocab)
@@ -115,7 +117,69 @@ class Pipeline:
                 except NotUnderstoodError:
                     pass
             return Reading((goal,), bool(guessed), guessed)
+        asked = self._asks(norm, speaker, ctx)
+        if asked is not None:
+            return asked
         return self._robust(norm, speaker, ctx, task, strict_error)
+
+    # --- questions the grammar does not read ----------------------------------------------------
+
+    def _asks(self, norm: Normalized, speaker: str, ctx: DialogueContext) -> Reading | None:
+        """A sentence that asks how the robot does a skill, or whether it knows one, said in one of the
+        lexicon's ``asks`` ways ("talk me through how you pass the knife"); or the one sentence of several
+        that is not politeness, read by the grammar alone ("Thanks, that's great." is thanks)."""
+        clauses = [c for c in segment(norm, self.verbs) if c.kind != "filler"]
+        for c in clauses:
+            words = tuple(w for w in c.words if w != ",")
+            while words and words[0] in ("please", "ok", "okay", "so", "hey", "and", "now", "robot"):
+                words = words[1:]
+            for kind, pattern in self._ask_patterns:
+                x = _slot(words, pattern)
+                if x is None:
+                    continue
+                goal = self._skill(x, speaker, ctx)
+                if goal is not None:
+                    functor = V.DESCRIBE if kind == "describe" else V.KNOWS_HOW
+                    return Reading((Compound(functor, (V.SELF, goal)),), bool(norm.corrections),
+                                   tuple(f"{a} -> {b}" for a, b in norm.corrections))
+        if len(clauses) == 1 and len(segment(norm, self.verbs)) > 1:     # the rest was politeness
+            for c in clauses:
+                text = " ".join(w for w in c.words if w != ",")
+                try:
+                    goal = self.u.understand(text, speaker, _scratch(ctx))
+                except NotUnderstoodError:
+                    continue
+                if goal.functor == V.MODIFY:
+                    return None
+                return Reading((goal,), bool(norm.corrections) or goal.functor not in V.SPECIAL_GOALS,
+                               tuple(f"{a} -> {b}" for a, b in norm.corrections))
+        return None
+
+    @property
+    def _ask_patterns(self) -> list[tuple[str, tuple[str, ...]]]:
+        if not hasattr(self, "_asks_cache"):
+            asks = self.lexicon.data.get("asks") or {}
+            pats = [(kind, tuple(p.split())) for kind, ps in asks.items() for p in ps]
+            self._asks_cache = sorted(pats, key=lambda kp: -len(kp[1]))
+        return self._asks_cache
+
+    def _skill(self, words: tuple[str, ...], speaker: str, ctx: DialogueContext) -> Compound | None:
+        """A skill said as an order or a gerund, with what follows it dropped if need be ("handing over
+        the cup you are holding")."""
+        for n in range(len(words), 0, -1):
+            goal = self._order(words[:n], speaker, ctx, None)
+            if goal is not None:
+                return goal
+        return None
+
+    def _places(self, words: tuple[str, ...]) -> bool:
+        """The words say a direction or a place ("towards me!!", "left of the plate"): after a task, a
+        fragment like that corrects it."""
+        v = self.vocab
+        tables = [v.toward_me, v.away, v.toward, [r for r, _ in v.relations]]
+        return any(tuple(words[i:i + len(p)]) == p for t in tables for p in t for i in range(len(words))
+                   if len(p) > 1 or p[0] not in ("to", "in", "on", "by", "at", "with", "for", "from", "out",
+                                                  "off", "where", "over", "near", "up"))
 
     def _task_done(self, ctx: DialogueContext) -> Compound | None:
         self._scripts = ctx.scripts or (lambda name: None)
@@ -140,7 +204,8 @@ class Pipeline:
                 strict_error: NotUnderstoodError | None = None) -> Reading:
         clauses = segment(norm, self.verbs)
         said_change = bool(CHANGE_CUES & set(norm.words)) or (
-            task is not None and any(c.kind == "description" for c in clauses) and len(clauses) > 1)
+            task is not None and any(c.kind == "description" for c in clauses) and len(clauses) > 1) or (
+            task is not None and self._places(norm.words))
         if not said_change or (ctx.session or {}).get("learning"):
             if strict_error is not None:
                 raise strict_error
@@ -222,7 +287,9 @@ class Pipeline:
             return None
         if goal.functor in V.SPECIAL_GOALS or goal.functor in self.lexicon.predicates:
             return None
-        return goal
+        known = goal.functor in self.lexicon.actions or goal.functor in ctx.learned.actions or (
+            ctx.scripts is not None and ctx.scripts(goal.functor) is not None)
+        return goal if known else None          # a word guessed to be an action is no skill to ground in
 
     def _plan(self, d: R.Draft, target: Compound, speaker: str, ctx: DialogueContext,
               scripts: ScriptLookup) -> tuple[float, list[Compound]]:
@@ -239,6 +306,7 @@ class Pipeline:
         if it is None:                       # "take them off", "put them down": what the person spoke of before
             for words in [*d.evidence, *(p.words for p in d.phrases)]:
                 said = self.grounder.sense(words, speaker, recipient, None)
+                self._complete(said, None)
                 found = [o for o in said.objects if o != container] or ([said.bodypart] if said.bodypart else [])
                 if found:
                     it = found[0]
@@ -281,6 +349,10 @@ class Pipeline:
         seconds = [sense(p) for p in d.of("then_second")]
         news = [s for s in news if not s.empty]
         olds = [s for s in olds if not s.empty]
+        states = [s for s in olds if s.state is not None or not (s.verbs or s.strict is not None or s.direction
+                                                                    or s.relation)]
+        olds = [s for s in olds if s not in states]      # "don't keep your arms up": what went wrong, not a step
+        evidence = evidence + states
         if len(news) > 1 and any(s.verbs for s in news):
             news = [s for s in news if s.verbs or s.strict is not None]
         own = [r for r in refs if r.depth == 0]
@@ -315,6 +387,10 @@ class Pipeline:
                 a_sense, side = anchors[0]
                 a_ref, sc = best(a_sense, refs)
                 new = build(s_new, None)
+                siblings = [r for r in refs if r.path == a_ref.path]
+                k = a_ref.index + (1 if side == "after" else -1)
+                if any(r.index == k and r.step == new for r in siblings):
+                    raise _Unread("that is what I do already")
                 loc = Compound("step", (Compound(side, (a_ref.step,)),))
                 mods.append(_mod(target, Compound("insert", (new,)), loc))
                 score += sc
@@ -420,7 +496,8 @@ class Pipeline:
         if any(r.step == new for r in refs):
             raise _Unread("what you said to do is what I do already")
         loc = Compound("step", ())
-        if d.first or evidence:
+        evidence = [e for e in evidence if e.verbs]          # a step blamed is one the person said was done
+        if (d.first or evidence) and not d.last:
             acting = [r for r in own if r.step.functor not in self.vocab.perceive]
             shared = [r for r in acting if set(new.args[1:]) & set(r.step.args[1:])]
             blamed = sorted(((sum(self.grounder.match(e, r, groups) for e in evidence), i)
@@ -474,7 +551,7 @@ class Pipeline:
             reason = (f"Sorry, I understood that you want me to change how I go about {task}, but {problem or 'not what to do'}."
                       " Could you say it another way, for example 'instead of ..., ...' or '... before ...'?")
             return NotUnderstoodError(text, reason)
-        if no_task and draft.phrases:
+        if no_task and draft.phrases and not (strict_error is not None and _plain(str(strict_error))):
             return NotUnderstoodError(text, "Sorry, I understood that you want me to change something, but not which "
                                             "task; say 'when you ...' with the task.")
         if draft.evidence and not draft.phrases:
@@ -485,9 +562,9 @@ class Pipeline:
         return NotUnderstoodError(text, "Sorry, I didn't hear anything I could understand.")
 
 
-UNREAD = ("Sorry, I did not understand that. You can tell me to do something ('pass me the knife'), change how "
-          "I do it ('when you pass me the knife, move it toward me instead of forward'), or ask me what I know "
-          "('what can you do?').")
+UNREAD = ("Sorry, I did not understand that. You can tell me to do something, as in 'pass me the knife'; change "
+          "how I do it, as in 'when you pass me the knife, move it toward me instead of forward'; or ask me what "
+          "I can do.")
 
 
 def _plain(reason: str) -> bool:
@@ -503,6 +580,17 @@ class _Unread(Exception):
 
 def _mod(target: Compound, op: Compound, loc: Compound) -> Compound:
     return Compound(V.MODIFY, (target, op, loc))
+
+
+def _slot(words: tuple[str, ...], pattern: tuple[str, ...]) -> tuple[str, ...] | None:
+    """The words standing for X when ``words`` fit ``pattern`` (one X), else None."""
+    k = pattern.index("X")
+    head, tail = pattern[:k], pattern[k + 1:]
+    if len(words) <= len(head) + len(tail) or words[:len(head)] != head:
+        return None
+    if tail and words[len(words) - len(tail):] != tail:
+        return None
+    return words[len(head):len(words) - len(tail)]
 
 
 def _vars(t: Term) -> bool:

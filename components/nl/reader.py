@@ -52,11 +52,13 @@ OPENERS = tuple(tuple(p.split()) for p in sorted((
     "you", "it", "to", "the robot", "better", "you had better", "please just", "first of all", "actually",
     "rather", "instead", "let us", "you will", "it will", "do", "go", "ought to", "should", "need to",
     "have to", "must", "would be better to", "would be better if you", "it would be better if you",
-    "it would be better to", "i think", "i think you should", "maybe", "perhaps"), key=len, reverse=True))
+    "it would be better to", "i think", "i think you should", "maybe", "perhaps", "add a step to",
+    "add a step that", "add", "finish by", "end by", "finish with", "end with", "you forgot to", "forgot to",
+    "remember to", "please remember to", "fix that", "fix it"), key=len, reverse=True))
 
 #: the positions a new step may be said to take, without an anchor
 FIRST = frozenset(("first", "firstly", "beforehand", "start"))
-LAST = frozenset(("finally", "lastly", "end", "last", "afterwards", "afterward"))
+LAST = frozenset(("finally", "lastly", "end", "last", "afterwards", "afterward", "finish"))
 ALSO = frozenset(("also", "too", "additionally", "well"))
 
 
@@ -80,6 +82,13 @@ class Draft:
         return [p for p in self.phrases if p.role == role]
 
 
+def cue_words() -> set[str]:
+    """Every word the reader looks for: the speller's vocabulary includes them ("affter" is "after")."""
+    from .segment import INSTRUCTION_CUES
+    out = {w for key in CUES for w in key} | {w for op in OPENERS for w in op} | {w for c in INSTRUCTION_CUES for w in c}
+    return out | FIRST | LAST | ALSO
+
+
 def strip_openers(words: tuple[str, ...]) -> tuple[str, ...]:
     changed = True
     while changed and words:
@@ -94,11 +103,35 @@ def strip_openers(words: tuple[str, ...]) -> tuple[str, ...]:
     return words
 
 
+#: what went wrong said as what was left out: "you forgot to lower your arms" asks to lower them
+MISSED = tuple(tuple(p.split()) for p in ("forgot to", "forget to", "did not", "didnt", "never", "failed to",
+                                          "forgot the", "is missing", "was missing", "missed"))
+
+
+def _missed(words: tuple[str, ...]) -> tuple[str, ...]:
+    for i in range(len(words)):
+        for m in MISSED:
+            if tuple(words[i:i + len(m)]) == m:
+                rest = words[i + len(m):]
+                from .wordforms import verb_lemma
+                if rest and m[-1] in ("the",):
+                    rest = tuple(w for w in rest if w not in ("part", "step", "bit"))
+                if m in (("is", "missing"), ("was", "missing")):
+                    rest = tuple(w for w in words[:i] if w not in ("the", "final", "last", "step", "part"))
+                if rest:
+                    return (verb_lemma(rest[0]),) + tuple(rest[1:])
+    return ()
+
+
 def read(clauses: list[Clause]) -> Draft:
     d = Draft()
     for c in clauses:
         if c.kind == "description":
-            d.evidence.append(c.words)
+            missed = _missed(c.words)
+            if missed:
+                _read_clause(missed, d)
+            else:
+                d.evidence.append(c.words)
             continue
         if c.kind != "instruction":
             continue
@@ -144,7 +177,11 @@ def _read_clause(words: tuple[str, ...], d: Draft) -> None:
     kept = []
     for piece in _pieces(words):          # "the robot moved the knife forward, it should have ...": evidence first
         if kind_of(piece, False, _VERBISH) == "description" and not set(piece) & _INSTRUCTING:
-            d.evidence.append(piece)
+            missed = _missed(piece)
+            if missed:
+                kept.extend(missed + (",",))
+            else:
+                d.evidence.append(piece)
         else:
             kept.extend(piece + (",",))
     ws = _without_markers(tuple(kept[:-1]))
@@ -240,8 +277,7 @@ def _starts_vp(ws, i) -> bool:
     w = ws[i]
     if w in ("the", "a", "an", "my", "your", "his", "her", "it", "then", "me"):
         return w == "then"
-    base = verb_lemma(w)
-    return base != w or w in _VERBISH
+    return w in _VERBISH or verb_lemma(w) in _VERBISH
 
 
 _INSTRUCTING = frozenset(("should", "must", "need", "needs", "have", "has", "ought", "instead", "rather",

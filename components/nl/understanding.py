@@ -713,6 +713,9 @@ class _Reading(Interpreter):
         ``serve {recipient} {object}``, ``serve(self,brad,plate)``."""
         first = toks[0]
         lead = first.value if first.type == "VERB" else first.text
+        if first.type != "VERB" and lead.endswith("ing") and lead.isalpha():
+            from .wordforms import verb_lemma   # "bending is like squatting": the new verb is "bend"
+            lead = verb_lemma(lead)
         words, items, args, roles = [lead], [lead], [SELF], ["actor"]
         counts: dict[str, int] = {}
         for t in (toks[0].args if generic else items_with_towards(toks[1:])):
@@ -934,8 +937,12 @@ class _Reading(Interpreter):
             elif t.type == "TOWARD":
                 raise self.fail(f"Sorry, I don't understand '{t.text}' in '{said(toks, self.text)}'.", t)
             else:
-                words.append(t.text)
-                items.append(t.text)
+                word = t.text
+                if not words and word.endswith("ing") and word.isalpha() and t.type != "VERB":
+                    from .wordforms import verb_lemma   # "bending is like squatting": the new verb is "bend"
+                    word = verb_lemma(word)
+                words.append(word)
+                items.append(word)
         name = words_name(_name_words(items))
         if name == base.functor:
             raise self.fail("Sorry, I don't understand: an action cannot be like itself.")
