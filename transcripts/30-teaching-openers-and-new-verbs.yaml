@@ -7,8 +7,14 @@ speaker: brad
 turns:
   - say: "Walk forward."
     reply: "^Sorry, I don't understand the word 'walk': I do not know how to walk forward\\. You can teach me: say 'I will teach you how to walk forward'\\.$"
-  - say: "Rasie your arms."
-    reply: "^Sorry, I don't understand the word 'rasie'\\. Did you mean 'raise'\\?$"
+  - say: "Rasie your arms."                # a slip: read as corrected, and asked about before it is done
+    reply: "^Do you want me to raise my arms\\?$"
+    world: ["not(raised(self,arms))"]
+  - say: "yes"
+    reply: "^Ok\\.$"
+    world: ["raised(self,arms)"]
+  - say: "Lower your arms."
+    goal: "lower(self,arms)"
   - say: "Do you know how to bow?"
     goal: "knowsHow(self,bow(self))"
     reply: "^No, I do not know how to bow\\.$"

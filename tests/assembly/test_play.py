@@ -19,6 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 ONE_PROCESS = {
     "paper-and-trust": "0[1-9]-*",
     "teaching": "1[0-5]-* 30-*",
+    "participants": "32-*",
     "planning-and-nod": "1[6-8]-* 28-*",
     "team": "19-* 2[0-3]-* 29-* 31-*",
 }

@@ -22,6 +22,7 @@ from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.app.launcher import Agent
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import Const, parse_term
+from minidiarc.components.nl.pipeline import default_pipeline
 from minidiarc.components.nl import DialogueContext, Understander
 from minidiarc.components.nl.understanding import MAX_REASON
 from minidiarc.components.nl.orders import orders
@@ -185,9 +186,9 @@ def refused_locally(text: str) -> bool:
     """Refused as one order, and not several orders said in a row either (the agent does those)."""
     ctx = DialogueContext(scripts=SCRIPTS.get, last_object=Const("spoon"))
     try:
-        U.understand(text, "fuzz", ctx)
+        default_pipeline().read(text, "fuzz", ctx)      # the whole pipeline: a corrected slip is asked about
     except NotUnderstoodError:
-        return orders(U, text, "fuzz", ctx) is None
+        return orders(U, text, "fuzz", DialogueContext(scripts=SCRIPTS.get, last_object=Const("spoon"))) is None
     return False
 
 
