@@ -163,7 +163,7 @@ def cmd_eval(args) -> int:
 # --- up / component -----------------------------------------------------------------------------------
 
 def cmd_up(args) -> int:
-    from minidiarc.app.launcher import Agent
+    from minidiarc.app.launcher import Robot
     if args.team:
         return _up_team(args)
     if args.no_bodies:
@@ -175,7 +175,7 @@ def cmd_up(args) -> int:
                         "router is on a port of its own)")
         from minidiarc.agent.bus import loopback_config
         zconf = loopback_config("router", listen=[args.listen])
-    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
+    agent = Robot.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
     try:
         where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
                  else f"one process, listening on {args.listen}" if args.listen else

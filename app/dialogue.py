@@ -1,6 +1,6 @@
 """A conversation with a running robot: what the REPL and the transcript player talk to.
 
-:class:`Dialogue` owns an :class:`~minidiarc.app.launcher.Agent` (all components, in one process or
+:class:`Dialogue` owns an :class:`~minidiarc.app.launcher.Robot` (all components, in one process or
 many) and a store directory, and offers the person's side of it: :meth:`say` (text in, English out,
 through the language component on the bus) and read-only views (scripts, versions, the last change,
 beliefs, the world, a picture). It adds nothing to the architecture: every answer comes from a component.
@@ -16,7 +16,7 @@ from typing import Iterable, Mapping
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.errors import MinidiarcError
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, parse_term
@@ -86,7 +86,7 @@ class Conversation:
 
 
 class Dialogue(Conversation):
-    def __init__(self, agent: Agent, db: Path, scratch: Path | None = None):
+    def __init__(self, agent: Robot, db: Path, scratch: Path | None = None):
         self.agent = agent
         self.db = db
         self._scratch = scratch
@@ -108,7 +108,7 @@ class Dialogue(Conversation):
                 for s in scripts:
                     store.add(s, {"source": "transcript"})
         try:
-            agent = Agent.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, roles=roles,
+            agent = Robot.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, roles=roles,
                                 **agent_options)
         except BaseException:
             if scratch is not None:

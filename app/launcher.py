@@ -1,6 +1,9 @@
-"""The agent: every component of the architecture, started together, and a handle to talk to it.
+"""The robot: every component of the architecture, started together, and a handle to talk to it.
 
-``Agent.start()`` builds the five components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer`` and
+The class is :class:`Robot`, the assembled robot; ``minidiarc.agent`` is the kernel it is built on. A robot's
+``agent`` name scopes its bus keys (``minidiarc/<agent>/...``).
+
+``Robot.start()`` builds the five components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer`` and
 ``body`` -- and connects them through zenoh, in one of two ways:
 
 - **one process** (the default): every component on one shared loopback session that listens nowhere;
@@ -12,10 +15,10 @@
   :func:`component_from_env`.
 
 Either way the launcher's own session talks to the components exactly as they talk to each other:
-:meth:`Agent.submit` is a ``submit`` request to the goal manager, :meth:`Agent.world` a ``holds`` request
+:meth:`Robot.submit` is a ``submit`` request to the goal manager, :meth:`Robot.world` a ``holds`` request
 to the body. The transcript player, the REPL and the tests build on this and nothing else.
 
-Always stop an agent (``with Agent.start() as agent:`` or ``finally: agent.stop()``): an open zenoh
+Always stop a robot (``with Robot.start() as agent:`` or ``finally: agent.stop()``): an open zenoh
 session can keep a process from exiting.
 """
 
@@ -204,10 +207,10 @@ class GoalResult:
                    parse_term(just) if just else None, dict(body.get("reply") or {}), body.get("speaker", ""))
 
 
-# --- the agent -------------------------------------------------------------------------------------------
+# --- the robot -------------------------------------------------------------------------------------------
 
-class Agent:
-    """A running agent; build it with :meth:`start`."""
+class Robot:
+    """A running robot (every component, one process or many); build it with :meth:`start`."""
 
     def __init__(self, bus: Bus, config: dict, processes: bool, pool: ComponentPool | None = None):
         self.bus = bus
@@ -224,7 +227,7 @@ class Agent:
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
               agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
               gui: bool = False, roles: Mapping[str, str] | None = None,
-              people: Iterable[str] = (), pool: ComponentPool | None = None) -> "Agent":
+              people: Iterable[str] = (), pool: ComponentPool | None = None) -> "Robot":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
@@ -391,7 +394,7 @@ class Agent:
         finally:
             self.bus.close()
 
-    def __enter__(self) -> "Agent":
+    def __enter__(self) -> "Robot":
         return self
 
     def __exit__(self, *exc) -> None:

@@ -43,7 +43,7 @@ from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
-from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
+from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Robot, build_component, initial_facts,
                                           initial_roles, spawn_component)
 from minidiarc.components.actiondb import ActionDB
 
@@ -258,7 +258,7 @@ class Team:
 
     def __init__(self, team: TeamConfig, stores: dict[str, Path], processes: bool, zenoh_file: str | None):
         self.team, self.stores, self.processes, self.zenoh_file = team, stores, processes, zenoh_file
-        self.agents: dict[str, Agent] = {}
+        self.agents: dict[str, Robot] = {}
         self.hub: Bus | None = None
         self.endpoint: str | None = None
         self.hosts: dict[str, subprocess.Popen] = {}
@@ -292,7 +292,7 @@ class Team:
             roles = {**team.roles, **(roles or {})} or None
             configs = {r: _robot_config(team, r, self.stores[r], facts, roles, pace) for r in team.robots}
             for r in team.robots:
-                self.agents[r] = Agent(self._bus(r), configs[r], processes)
+                self.agents[r] = Robot(self._bus(r), configs[r], processes)
             if processes:
                 self._spawn_all(configs, bodies)
             else:
@@ -351,7 +351,7 @@ class Team:
 
     # --- control ------------------------------------------------------------------------------------
 
-    def agent(self, robot: str) -> Agent:
+    def agent(self, robot: str) -> Robot:
         try:
             return self.agents[robot]
         except KeyError:

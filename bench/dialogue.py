@@ -2,7 +2,7 @@
 
 One iteration: the first case's instruction ("When you pass me the knife replace move the knife forward
 with move the knife toward me.") is understood by the language library, submitted to the running agent
-(:class:`~minidiarc.app.launcher.Agent`) and waited for until the goal manager confirms it — by then the
+(:class:`~minidiarc.app.launcher.Robot`) and waited for until the goal manager confirms it — by then the
 modifier has fetched, applied, compared and committed, and the action database has journalled (fsync)
 the new version. Iterations alternate the instruction and its reverse, so each one changes the script.
 
@@ -93,7 +93,7 @@ def _fsync_seconds(directory, n: int) -> float:
 
 def measure(ctx: Context) -> dict:
     try:
-        from minidiarc.app.launcher import Agent
+        from minidiarc.app.launcher import Robot
         from minidiarc.components.nl import Understander  # noqa: F401 (the path needs it)
     except ImportError as e:
         reason = f"not available yet: the launcher or the language library does not import ({e})"
@@ -105,7 +105,7 @@ def measure(ctx: Context) -> dict:
     out: dict = {}
     db = copy_store(shipped_db_path(), ctx.workdir / "db-local")
     fsync = _fsync_seconds(ctx.workdir, ctx.reps(100, 20))
-    agent = Agent.start("pr2", db=db)
+    agent = Robot.start("pr2", db=db)
     try:
         # the baseline on the agent's own session, between the path's iterations: same topology, same moment
         service, queryable = bus_rtt.serve_echo(agent.bus)
@@ -139,7 +139,7 @@ def measure(ctx: Context) -> dict:
     relay = bus_rtt.relay_rtts(half)
     db = copy_store(shipped_db_path(), ctx.workdir / "db-processes")
     ctx.progress("  starting one process per component ...")
-    agent = Agent.start("pr2", db=db, processes=True)
+    agent = Robot.start("pr2", db=db, processes=True)
     try:
         times, _ = _path_times(agent, n)
     finally:

@@ -33,12 +33,12 @@ SPECS = (
 
 def measure(ctx: Context) -> dict:
     try:
-        from minidiarc.app.launcher import Agent
+        from minidiarc.app.launcher import Robot
     except ImportError as e:
         return {s.name: f"not available yet: the launcher does not import ({e})" for s in SPECS}
     rng = random.Random(ctx.seed)
     db = copy_store(shipped_db_path(), ctx.workdir / "db")
-    agent = Agent.start("pr2", db=db)
+    agent = Robot.start("pr2", db=db)
     body_t, caller_t, period = [], [], []
     try:
         every = agent.call("body", "configure", {}).body.get("check_every", 4)

@@ -26,7 +26,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args, out) -> int:
     """Serve until interrupted; ``out`` is the rich console the command line prints on."""
     from minidiarc.app.interrupt import wait_for_interrupt
-    from minidiarc.app.launcher import Agent
+    from minidiarc.app.launcher import Robot
     from minidiarc.agent.bus import Bus, config_from_file
     from minidiarc.agent import vocabulary as V
     from .console import Console
@@ -68,7 +68,7 @@ def run(args, out) -> int:
             where = f"joined through {args.zenoh_config}"
         else:
             args.agent = args.agent or "robot"
-            agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
+            agent = Robot.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
             console = Console(agent.bus)
             where = (f"{args.robot}, {'one process per component' if args.processes else 'one process'}, "
                      f"store {agent.config['db']}")

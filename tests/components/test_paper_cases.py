@@ -3,7 +3,7 @@ first and fourth also with every component in its own process, with identical re
 
 from __future__ import annotations
 
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 import paper_dialogues as cases
@@ -14,7 +14,7 @@ def fresh_db(tmp_path, tag):
 
 
 def play(tmp_path, case, robot="pr2", scene=None, processes=False):
-    with Agent.start(robot=robot, db=fresh_db(tmp_path, f"{case.__name__}-{processes}"), scene=scene,
+    with Robot.start(robot=robot, db=fresh_db(tmp_path, f"{case.__name__}-{processes}"), scene=scene,
                      processes=processes) as agent:
         return case(agent)
 

@@ -2,12 +2,12 @@
 knife?" tells what the world shows (on the table, beside what), then that the robot holds it; "is there
 ... on the table?" is the question without "there"."""
 
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 
 def test_where_and_is_there_are_answered_from_the_world(tmp_path):
-    with Agent.start(robot="pr2", db=copy_store(shipped_db_path(), tmp_path / "db")) as agent:
+    with Robot.start(robot="pr2", db=copy_store(shipped_db_path(), tmp_path / "db")) as agent:
         said = lambda text: agent.hear(text, "brad")["text"]
         where = said("Where is the knife?")
         assert where.startswith("The knife is on the table, ") and "right of the fork" in where, where

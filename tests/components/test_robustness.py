@@ -11,7 +11,7 @@ import pytest
 
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import RemoteError
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 from minidiarc.agent import vocabulary as V
@@ -31,7 +31,7 @@ steps:
 
 
 def test_a_body_killed_mid_action_fails_the_goal_fast_and_the_agent_serves_again(tmp_path):
-    with Agent.start(db=copy_store(shipped_db_path(), tmp_path / "db"), processes=True) as agent:
+    with Robot.start(db=copy_store(shipped_db_path(), tmp_path / "db"), processes=True) as agent:
         agent.call("body", "configure", {"pace": 1.0})      # real time: a pass takes seconds
         grasping = threading.Event()
         sub = agent.bus.subscribe("sequencer/events/step", lambda k, m: grasping.set()
@@ -61,7 +61,7 @@ def test_a_body_killed_mid_action_fails_the_goal_fast_and_the_agent_serves_again
 
 
 def components_agent(tmp_path):
-    return Agent.start(db=copy_store(shipped_db_path(), tmp_path / "db"))
+    return Robot.start(db=copy_store(shipped_db_path(), tmp_path / "db"))
 
 
 BAD_PAYLOADS = [
@@ -114,7 +114,7 @@ def test_an_operating_condition_violation_stops_the_step_and_the_script(tmp_path
     """How fast (10 ms from the disturbance to the sequencer) is ``minidiarc bench``'s reaction figures."""
     db = copy_store(shipped_db_path(), tmp_path / "db")
     (db / "carry.yaml").write_text(CARRY)
-    with Agent.start(db=db, processes=processes) as agent:
+    with Robot.start(db=db, processes=processes) as agent:
         assert agent.submit("pickUp(self,knife)").ok
         agent.call("body", "inject", {"action": "drop", "object": "knife", "after_steps": 40})
         r = agent.submit("carry(self,knife)")

@@ -22,7 +22,7 @@ from minidiarc.agent import errors as E
 from minidiarc.agent import vocabulary as V
 from minidiarc.agent.component import rpc_key
 from minidiarc.agent.errors import FormulaSyntaxError, RemoteError
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.messages import KIND_RE, MAX_MESSAGE_BYTES
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
@@ -101,7 +101,7 @@ PREDICATE_FIELDS = [
 @pytest.fixture(scope="module")
 def agent(tmp_path_factory):
     db = copy_store(shipped_db_path(), tmp_path_factory.mktemp("busfuzz") / "db")
-    a = Agent.start(db=db)
+    a = Robot.start(db=db)
     try:
         a.kinds = {name: a.call(name, "ping").body["kinds"] for name in V.COMPONENTS}
         a.history_at_start = len(a.call("actiondb", "history").body["records"])

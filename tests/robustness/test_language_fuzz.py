@@ -19,7 +19,7 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings, strategies as st
 
 from minidiarc.agent.errors import NotUnderstoodError
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import copy_store, shipped_db_path
 from minidiarc.agent.terms import Const, parse_term
 from minidiarc.components.nl import DialogueContext, Understander
@@ -163,7 +163,7 @@ def test_a_non_string_is_refused_with_a_reason():
 @pytest.fixture(scope="module")
 def agent(tmp_path_factory):
     db = copy_store(shipped_db_path(), tmp_path_factory.mktemp("fuzz") / "db")
-    a = Agent.start(db=db)
+    a = Robot.start(db=db)
     try:
         yield a
     finally:

@@ -26,7 +26,7 @@ from pathlib import Path
 import pytest
 
 from minidiarc.agent import codec
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import parse_term
 
@@ -42,7 +42,7 @@ P = parse_term
 @pytest.fixture(scope="module")
 def agent(tmp_path_factory):
     db = copy_store(shipped_db_path(), tmp_path_factory.mktemp("procs") / "db")
-    a = Agent.start(db=db, processes=True)
+    a = Robot.start(db=db, processes=True)
     try:
         yield a
     finally:

@@ -9,7 +9,7 @@ import threading
 import time
 from pathlib import Path
 
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.app.player import play
 from minidiarc.app.team import TeamConfig
 from minidiarc.app.team_dialogue import TeamDialogue
@@ -52,7 +52,7 @@ def test_the_zenoh_config_reaches_every_spawned_component(tmp_path, db_dir):
     hub = router(port)
     conf = client_file(tmp_path, "client", port)
     try:
-        with Agent.start(robot="nao", db=db_dir, processes=True, zenoh_config=conf, agent="lone") as agent:
+        with Robot.start(robot="nao", db=db_dir, processes=True, zenoh_config=conf, agent="lone") as agent:
             assert agent.hear("do a squat", "brad")["ok"]
             for name, child in agent.children.items():
                 argv = cmdline(child.pid)

@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from minidiarc.app.cli import main
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.store import copy_store, shipped_db_path
 
 from web_helpers import Client
@@ -107,7 +107,7 @@ def test_web_serves_one_robot_of_a_team_it_starts(tmp_path):
 
 def test_web_joins_an_agent_running_in_processes(tmp_path):
     db = copy_store(shipped_db_path(), tmp_path / "db")
-    agent = Agent.start(db=db, processes=True)
+    agent = Robot.start(db=db, processes=True)
     try:
         config = tmp_path / "zenoh.json5"
         config.write_text(json.dumps({

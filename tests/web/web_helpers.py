@@ -10,7 +10,7 @@ import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.app.web.console import Console
 from minidiarc.app.web.server import WebServer
 from minidiarc.agent import codec
@@ -66,7 +66,7 @@ class NoRedirect(urllib.request.HTTPRedirectHandler):
 
 @dataclass
 class Served:
-    agent: Agent
+    agent: Robot
     console: Console
     server: WebServer
     client: Client
@@ -78,7 +78,7 @@ def serve(tmp_path, token: str | None = None, scripts=(), **agent_options) -> Se
         with ScriptStore.open(db) as store:
             for d in scripts:
                 store.add(codec.from_dict(d), {"source": "test"})
-    agent = Agent.start(db=db, **agent_options)
+    agent = Robot.start(db=db, **agent_options)
     console = server = None
     try:
         console = Console(agent.bus)
