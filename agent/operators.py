@@ -23,8 +23,9 @@ from .typecheck import check_formula, check_step
 from .types import TypeSystem
 
 
-class Catalog(Protocol):
-    """What the operators need to know of the rest of the store."""
+class ScriptSource(Protocol):
+    """What the operators need to know of the rest of the store: the current script of a name, the names,
+    the types. A store's :class:`~.store.catalog.Catalog` is one; so is anything with these three."""
     types: TypeSystem
 
     def lookup(self, name: str) -> ActionScript | None: ...
@@ -178,63 +179,63 @@ class _Frame:
 
 # --- the matching layer -----------------------------------------------------------------------------
 
-def apply_modification(mod: Modification, catalog: Catalog, *, recursive: bool = True) -> ModResult:
-    """Apply ``mod`` to the current scripts of ``catalog``; the catalog itself is never changed."""
+def apply_modification(mod: Modification, source: ScriptSource, *, recursive: bool = True) -> ModResult:
+    """Apply ``mod`` to the current scripts of ``source``; the source itself is never changed."""
     if mod.is_like:
-        return _apply_like(mod, catalog, recursive)
-    script = _lookup(mod.target.functor, catalog)
+        return _apply_like(mod, source, recursive)
+    script = _lookup(mod.target.functor, source)
     if script.primitive and mod.on_steps:
         raise ScriptError(f"{script.name} is a primitive: it has no steps to change")
     frame = _Frame(script, script.binding(mod.target))
-    return _apply(mod, frame, catalog, recursive, path=(script.name,))
+    return _apply(mod, frame, source, recursive, path=(script.name,))
 
 
-def _lookup(name: str, catalog: Catalog) -> ActionScript:
-    script = catalog.lookup(name)
+def _lookup(name: str, source: ScriptSource) -> ActionScript:
+    script = source.lookup(name)
     if script is None:
-        raise UnknownActionError(name, tuple(catalog.names()))
+        raise UnknownActionError(name, tuple(source.names()))
     return script
 
 
-def _apply_like(mod: Modification, catalog: Catalog, recursive: bool) -> ModResult:
-    base = _lookup(mod.base.functor, catalog)
+def _apply_like(mod: Modification, source: ScriptSource, recursive: bool) -> ModResult:
+    base = _lookup(mod.base.functor, source)
     new_name = mod.target.functor
     if new_name == base.name:
         raise MalformedModificationError(f"a script cannot be made like itself ({new_name})")
     if len(mod.target.args) != len(base.params):
         raise ArityError("action", new_name, len(base.params), len(mod.target.args),
                          f"the new script made like {base.name}")
-    existing = catalog.lookup(new_name)
+    existing = source.lookup(new_name)
     if existing is not None and existing.primitive:
         raise ScriptError(f"{new_name} is a primitive; a script cannot replace it")
     fresh = ActionScript(name=new_name, params=base.params, pre=base.pre, operating=base.operating,
                          post=base.post, failure=base.failure, steps=base.steps)
     frame = _Frame(fresh, base.binding(mod.base))
-    inner = _apply(mod, frame, catalog, recursive=False, path=(new_name,))
+    inner = _apply(mod, frame, source, recursive=False, path=(new_name,))
     return ModResult(mod, existing, inner.script, inner.changes, inner.path, inner.binding, based_on=base)
 
 
-def _apply(mod: Modification, frame: _Frame, catalog: Catalog, recursive: bool, path: tuple) -> ModResult:
+def _apply(mod: Modification, frame: _Frame, source: ScriptSource, recursive: bool, path: tuple) -> ModResult:
     try:
         if mod.on_steps:
-            return _apply_steps(mod, frame, catalog, path)
-        return _apply_conditions(mod, frame, catalog, path)
+            return _apply_steps(mod, frame, source, path)
+        return _apply_conditions(mod, frame, source, path)
     except NoMatchError as miss:
         if not recursive or (isinstance(mod.op, Insert) and (not mod.on_steps or mod.location.anchor is None)):
             raise
         for step in frame.script.steps:
-            callee = catalog.lookup(step.functor)
+            callee = source.lookup(step.functor)
             if callee is None or callee.primitive or callee.name in path:
                 continue
             sub = _Frame(callee, {p.var: frame.ground(a) for p, a in zip(callee.params, step.args)})
             try:
-                return _apply(mod, sub, catalog, recursive, path + (callee.name,))
+                return _apply(mod, sub, source, recursive, path + (callee.name,))
             except NoMatchError:
                 continue
         raise miss from None
 
 
-def _apply_steps(mod: Modification, frame: _Frame, catalog: Catalog, path: tuple) -> ModResult:
+def _apply_steps(mod: Modification, frame: _Frame, source: ScriptSource, path: tuple) -> ModResult:
     script, loc, op = frame.script, mod.location, mod.op
     anchor_at = None
     if loc.anchor is not None:
@@ -256,7 +257,7 @@ def _apply_steps(mod: Modification, frame: _Frame, catalog: Catalog, path: tuple
         return at
 
     if isinstance(op, Insert):
-        gamma = _checked_step(frame.store(op.item), script, catalog)
+        gamma = _checked_step(frame.store(op.item), script, source)
         if anchor_at is None:
             new, index = append_step(script, gamma), len(script.steps)
         else:
@@ -270,14 +271,14 @@ def _apply_steps(mod: Modification, frame: _Frame, catalog: Catalog, path: tuple
                         loc.anchor and frame.store(loc.anchor), loc.side)
     else:
         at = locate(op.old)
-        gamma = _checked_step(frame.store(op.new), script, catalog)
+        gamma = _checked_step(frame.store(op.new), script, source)
         new = replace_step(script, gamma, at)
         change = Change("replace", "steps", script.name, at, script.steps[at], gamma,
                         loc.anchor and frame.store(loc.anchor), loc.side)
     return ModResult(mod, script, new, (change,) if new != script else (), path, frame.binding)
 
 
-def _apply_conditions(mod: Modification, frame: _Frame, catalog: Catalog, path: tuple) -> ModResult:
+def _apply_conditions(mod: Modification, frame: _Frame, source: ScriptSource, path: tuple) -> ModResult:
     script, kind, op = frame.script, mod.location.kind, mod.op
     conds = script.conditions(kind)
 
@@ -289,7 +290,7 @@ def _apply_conditions(mod: Modification, frame: _Frame, catalog: Catalog, path: 
         raise NoMatchError(_KIND_WORDS[kind], str(target), script.name, tuple(str(frame.ground(f)) for f in conds))
 
     if isinstance(op, Insert):
-        gamma = _checked_condition(frame.store(op.item), script, catalog, kind)
+        gamma = _checked_condition(frame.store(op.item), script, source, kind)
         if gamma in conds:
             return ModResult(mod, script, script, (), path, frame.binding)
         new = insert_condition(script, gamma, kind)
@@ -300,7 +301,7 @@ def _apply_conditions(mod: Modification, frame: _Frame, catalog: Catalog, path: 
         change = Change("remove", kind, script.name, conds.items.index(beta), beta, None)
     else:
         beta = locate(op.old)
-        gamma = _checked_condition(frame.store(op.new), script, catalog, kind)
+        gamma = _checked_condition(frame.store(op.new), script, source, kind)
         new = replace_condition(script, gamma, beta, kind)
         change = Change("replace", kind, script.name, conds.items.index(beta), beta, gamma)
     return ModResult(mod, script, new, (change,) if new != script else (), path, frame.binding)
@@ -310,38 +311,38 @@ _KIND_WORDS = {"pre": "pre-condition", "operating": "operating condition",
                "post": "success post-condition", "failure": "failure post-condition"}
 
 
-def _checked_step(step: Compound, script: ActionScript, catalog: Catalog) -> Compound:
+def _checked_step(step: Compound, script: ActionScript, source: ScriptSource) -> Compound:
     # the known names only matter for the "did you mean" of an unknown action; listing them is O(store)
-    known = tuple(catalog.names()) if catalog.lookup(step.functor) is None else ()
-    check_step(step, script, catalog.types, catalog.lookup, known)
-    if calls(step.functor, script.name, catalog):
+    known = tuple(source.names()) if source.lookup(step.functor) is None else ()
+    check_step(step, script, source.types, source.lookup, known)
+    if calls(step.functor, script.name, source):
         raise ScriptError(f"{step} would make {script.name} call itself")
     return step
 
 
-def _checked_condition(f: Compound, script: ActionScript, catalog: Catalog, kind: str) -> Compound:
-    check_formula(catalog.types, f, script.param_types, where=f"{_KIND_WORDS[kind]} {f} of {script.name}")
+def _checked_condition(f: Compound, script: ActionScript, source: ScriptSource, kind: str) -> Compound:
+    check_formula(source.types, f, script.param_types, where=f"{_KIND_WORDS[kind]} {f} of {script.name}")
     return f
 
 
-def calls(caller: str, callee: str, catalog: Catalog) -> bool:
+def calls(caller: str, callee: str, source: ScriptSource) -> bool:
     """Does ``caller`` (or anything it calls, through current versions) call ``callee``?
 
-    With a catalog that indexes its callers (``callers_of``), the search runs from both ends at once
+    With a source that indexes its callers (``callers_of``), the search runs from both ends at once
     (down from ``caller``, up from ``callee``), one node each in turn, and stops when they meet or
     either side has nothing left: it costs about twice the smaller side, not the caller's whole call
     graph, which grows with the pool of scripts."""
-    first = catalog.lookup(caller)
+    first = source.lookup(caller)
     if caller == callee:
         return True
     if first is None or first.primitive:
         return False
-    callers_of = getattr(catalog, "callers_of", None)
+    callers_of = getattr(source, "callers_of", None)
     if callers_of is None or callers_of(callee) is None:
-        return _calls_down(caller, callee, catalog)
+        return _calls_down(caller, callee, source)
     down_seen, down = {caller}, [caller]
     up_seen, up = {callee}, [callee]
-    lookup = catalog.lookup
+    lookup = source.lookup
     while down and up:
         s = lookup(down.pop())
         if s is not None and not s.primitive:
@@ -361,13 +362,13 @@ def calls(caller: str, callee: str, catalog: Catalog) -> bool:
     return False
 
 
-def _calls_down(caller: str, callee: str, catalog: Catalog) -> bool:
+def _calls_down(caller: str, callee: str, source: ScriptSource) -> bool:
     seen, stack = {caller}, [caller]
     while stack:
         name = stack.pop()
         if name == callee:
             return True
-        s = catalog.lookup(name)
+        s = source.lookup(name)
         if s is None or s.primitive:
             continue
         for step in s.steps:
