@@ -62,9 +62,10 @@ class VersionInfo:
         return self.meta.get("time")
 
 
-class Conversation:
-    """What a conversation owns: what it started (``_stop``) and a scratch directory, both ended by
-    :meth:`close`."""
+class DialogueBase:
+    """What a dialogue (one robot's or a team's) owns: what it started (``_stop``) and a scratch directory,
+    both ended by :meth:`close`. (The goal manager's :class:`~minidiarc.components.goals.conversation.Conversation`
+    is another thing: what the robot keeps of its talk with each speaker.)"""
 
     _scratch: Path | None = None
 
@@ -85,7 +86,7 @@ class Conversation:
         self.close()
 
 
-class Dialogue(Conversation):
+class Dialogue(DialogueBase):
     def __init__(self, agent: Robot, db: Path, scratch: Path | None = None):
         self.agent = agent
         self.db = db

@@ -29,7 +29,7 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound
 from minidiarc.app.addressing import address, proper
-from minidiarc.app.dialogue import Conversation, Dialogue, Reply
+from minidiarc.app.dialogue import DialogueBase, Dialogue, Reply
 from minidiarc.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
@@ -64,7 +64,7 @@ def _named_robots(text: str, robots: list[str]) -> tuple[list[str], str] | None:
     return names, m.group(2)
 
 
-class TeamDialogue(Conversation):
+class TeamDialogue(DialogueBase):
     def __init__(self, team: Team, scratch: Path | None = None):
         self.team = team
         self._scratch = scratch
