@@ -20,17 +20,7 @@ from minidiarc.app.launcher import Robot
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, parse_term
-
-
-@dataclass(frozen=True)
-class Reply:
-    text: str
-    goal: Compound | None
-    ok: bool
-    status: str
-    justification: Compound | None = None
-    robot: str | None = None          # in a team: the robot that answered
-    session: dict | None = None       # what is open for the speaker after this turn (a lesson: "learning")
+from minidiarc.app.reply import Reply
 
 
 @dataclass(frozen=True)

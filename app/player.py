@@ -14,12 +14,8 @@ from typing import Callable, Protocol
 from minidiarc.agent import codec
 from minidiarc.agent.script import CONDITION_KINDS, ActionScript
 from minidiarc.agent.terms import Compound
+from minidiarc.app.reply import Reply
 from minidiarc.app.transcript import Transcript, Turn
-
-
-class Reply(Protocol):
-    text: str
-    goal: Compound | None
 
 
 class Session(Protocol):

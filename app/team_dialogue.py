@@ -29,7 +29,8 @@ from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.terms import Compound
 from minidiarc.app.addressing import address, proper
-from minidiarc.app.dialogue import DialogueBase, Dialogue, Reply
+from minidiarc.app.dialogue import DialogueBase, Dialogue
+from minidiarc.app.reply import Reply
 from minidiarc.app.team import FRONT, Team, TeamConfig, as_robot, names_in, prepare_stores
 
 
