@@ -121,8 +121,10 @@ class ModResult:
     recursive match), or a new script (the "like" form). ``original`` is that script before the change
     (``None`` when the like-form creates a new name). ``path`` names the scripts from the target down to
     the changed one. ``binding`` grounds ``script``'s parameters the way the person spoke of them.
+    ``modification`` is what was applied, or ``None`` for a script that no modification made (one taught
+    step by step, or an exact copy of another).
     """
-    modification: Modification
+    modification: Modification | None
     original: ActionScript | None
     script: ActionScript
     changes: tuple[Change, ...]

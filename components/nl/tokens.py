@@ -453,7 +453,7 @@ class Tokenizer:
     def tokenize(self, text: str, speaker: str, *, last_object: Term | None = None,
                  last_agent: Term | None = None, last_part: Term | None = None, learned: Learned | None = None,
                  arity: Callable[[str], int | None] | None = None,
-                 spans: list[tuple[str, int, int]] | None = None) -> tuple[list[Tok], Term | None, Term | None]:
+                 spans: list[tuple[str, int, int]] | None = None) -> tuple[list[Tok], Term | None, Term | None, Term | None]:
         """The tokens, and the object and the person last mentioned once they are said (for the context).
         ``spans`` are ``spans_of(text)`` when the caller has them already (so they are made once)."""
         if spans is None:
