@@ -36,7 +36,7 @@ from typing import Any, Iterable, Mapping
 
 import yaml
 
-from minidiarc.agent import vocabulary as V
+from minidiarc.agent import vocabulary as V, yamlsafe
 from minidiarc.agent.bus import Bus, client_config, config_from_file, free_port, open_router
 from minidiarc.agent.component import Component, ComponentProcess
 from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
@@ -139,14 +139,7 @@ def team_config(data: Any, where: str) -> TeamConfig:
 
 def load_team(path: str | os.PathLike) -> TeamConfig:
     p = Path(path)
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise ScriptFileError(str(p), None, f"cannot read the team file: {e.strerror}") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        raise ScriptFileError(str(p), mark.line + 1 if mark else None, f"not valid YAML: {e}") from None
-    return team_config(data, str(p))
+    return team_config(yamlsafe.load(yamlsafe.read(p), str(p)), str(p))
 
 
 def as_robot(formula: Compound, robot: str) -> Compound:

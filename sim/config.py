@@ -1,6 +1,7 @@
 """Robot configurations: which body, where, in which default scene, able to perform which primitives.
 
-A configuration is a YAML file ``sim/robots/<robot>.yaml`` read with YAML's safe loader and checked when
+A configuration is a YAML file ``sim/robots/<robot>.yaml`` read with the kernel's YAML reader
+(:mod:`minidiarc.agent.yamlsafe`: plain YAML, YAML 1.2 booleans) and checked when
 loaded into a frozen :class:`RobotConfig`; keys this module does not use (``roles``, ``speakers``, ...) are
 kept in ``extra`` for the parts of the project that do. The two robots of the paper differ only in their
 body and their primitive set.
@@ -12,13 +13,9 @@ from dataclasses import dataclass, field
 from importlib import resources
 from typing import Any, Mapping
 
-import yaml
-
-from minidiarc.agent.errors import SimulationError
+from minidiarc.agent import yamlsafe
+from minidiarc.agent.errors import ScriptFileError, SimulationError
 from minidiarc.agent.terms import NAME_RE
-
-_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-"""libyaml's safe loader where PyYAML has it (the same documents, several times faster)."""
 
 REQUIRED_KEYS = ("name", "body", "primitives")
 KNOWN_KEYS = ("name", "description", "body", "base", "scene", "primitives")
@@ -51,9 +48,9 @@ def load_robot(robot: str) -> RobotConfig:
     if not path.is_file():
         raise SimulationError(f"unknown robot {robot!r}; known robots: {', '.join(available_robots())}")
     try:
-        data = yaml.load(path.read_text(encoding="utf-8"), Loader=_SAFE_LOADER)
-    except yaml.YAMLError as e:
-        raise SimulationError(f"robots/{robot}.yaml is not valid YAML: {e}") from None
+        data = yamlsafe.load(path.read_text(encoding="utf-8"), f"robots/{robot}.yaml")
+    except ScriptFileError as e:
+        raise SimulationError(str(e)) from None
     return parse_robot(data, f"robots/{robot}.yaml")
 
 

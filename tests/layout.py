@@ -108,6 +108,31 @@ def import_violations(root: Path) -> list[str]:
     return problems
 
 
+YAML_READERS = frozenset({"load", "safe_load", "full_load", "unsafe_load", "load_all", "safe_load_all",
+                          "compose", "compose_all", "parse"})
+"""PyYAML's readers: only :mod:`minidiarc.agent.yamlsafe` calls them (plain YAML, YAML 1.2 booleans)."""
+
+YAML_MODULE = "minidiarc.agent.yamlsafe"
+
+
+def yaml_reads(root: Path) -> list[str]:
+    """One line per call of a PyYAML reader (``yaml.safe_load(...)``, ``yaml.load(...)``, ...) outside the
+    kernel's one YAML reader."""
+    found: list[str] = []
+    for folder in FOLDERS:
+        for path in sorted((root / folder).rglob("*.py")):
+            if module_name(root, path) == YAML_MODULE:
+                continue
+            tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+            for node in ast.walk(tree):
+                if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                        and isinstance(node.func.value, ast.Name) and node.func.value.id == "yaml"
+                        and node.func.attr in YAML_READERS):
+                    found.append(f"{path.relative_to(root)}:{node.lineno}: yaml.{node.func.attr} "
+                                 f"(read YAML with {YAML_MODULE})")
+    return found
+
+
 def twice_loaded(modules: dict, root: Path) -> dict[str, list[str]]:
     """Files of the package folders that ``modules`` (``sys.modules``) holds under more than one name."""
     names: dict[str, list[str]] = {}

@@ -8,7 +8,7 @@ import textwrap
 from pathlib import Path
 
 import minidiarc.agent
-from layout import FOLDERS, import_cycles, import_violations, twice_loaded
+from layout import FOLDERS, import_cycles, import_violations, twice_loaded, yaml_reads
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -60,6 +60,30 @@ def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
     assert "sim/arm.py:1: the simulator imports minidiarc.app" in found
     assert "components/sequencer.py:1: pybullet_data may be imported only by minidiarc.sim" in found
     assert "lexicon.py" not in found and "sim/world.py" not in found
+
+
+YAML_PENDING = {"components/nl/lexicon.py"}
+"""Files still reading YAML their own way, each until its owner moves it to the one reader (the language
+component is being rewritten; its lexicon reads the same data through ``yamlsafe.load``)."""
+
+
+def test_yaml_is_read_one_way():
+    found = yaml_reads(ROOT)
+    files = {line.split(":")[0] for line in found}
+    assert files - YAML_PENDING == set(), found
+    assert YAML_PENDING <= files, f"{YAML_PENDING - files} reads YAML with yamlsafe now: take it off YAML_PENDING"
+
+
+def test_the_yaml_check_finds_each_reader(tmp_path):
+    root = _tree(tmp_path, {
+        "agent/yamlsafe.py": "import yaml\nyaml.compose(t, Loader=L)\n",                 # the reader itself
+        "app/team.py": "import yaml\ndata = yaml.safe_load(text)\nyaml.safe_dump(data)\n",  # dump: fine
+        "sim/config.py": "import yaml\ndef f(t):\n    return yaml.load(t, Loader=yaml.CSafeLoader)\n",
+    })
+    assert yaml_reads(root) == [
+        "app/team.py:2: yaml.safe_load (read YAML with minidiarc.agent.yamlsafe)",
+        "sim/config.py:3: yaml.load (read YAML with minidiarc.agent.yamlsafe)",
+    ]
 
 
 def test_the_kernel_and_the_simulator_import_without_circles():

@@ -100,13 +100,13 @@ def test_the_phrase_lookup_skipped_for_long_utterances_finds_what_the_full_looku
 
 from pathlib import Path  # noqa: E402
 
-import yaml  # noqa: E402
+from minidiarc.agent import yamlsafe  # noqa: E402
 
 from minidiarc.components.nl.understanding import _lark_parse, _SyntaxError  # noqa: E402
 from minidiarc.components.nl.tokens import Tok  # noqa: E402
 
 TRANSCRIPTS = Path(__file__).resolve().parents[2] / "transcripts"
-SAID = sorted({t["say"] for p in TRANSCRIPTS.glob("*.yaml") for t in yaml.load(p.read_text(), Loader=yaml.CSafeLoader)["turns"]
+SAID = sorted({t["say"] for p in TRANSCRIPTS.glob("*.yaml") for t in yamlsafe.load(p.read_text(encoding="utf-8"), str(p))["turns"]
                if isinstance(t, dict) and isinstance(t.get("say"), str)})
 
 

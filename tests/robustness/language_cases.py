@@ -12,10 +12,9 @@ import os
 import re
 from pathlib import Path
 
-import yaml
 from hypothesis import strategies as st
 
-from minidiarc.agent import codec
+from minidiarc.agent import codec, yamlsafe
 from minidiarc.agent.errors import NotUnderstoodError
 from minidiarc.agent.store import shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
@@ -51,7 +50,7 @@ def _table_utterances() -> list[str]:
 def _transcript_utterances() -> list[str]:
     out = []
     for p in sorted((ROOT / "transcripts").glob("*.yaml")):
-        data = yaml.load(p.read_text(), Loader=yaml.CSafeLoader)      # libyaml: read at every collection
+        data = yamlsafe.load(p.read_text(encoding="utf-8"), str(p))
         out += [t["say"] for t in data.get("turns", []) if isinstance(t, dict) and isinstance(t.get("say"), str)]
     return out
 

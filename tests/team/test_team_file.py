@@ -16,6 +16,18 @@ def test_a_team_file(tmp_path):
     assert t.places == {"arm": (-0.65, 0.4, 0.0)}
 
 
+def test_a_team_file_is_read_as_every_file_is(tmp_path):
+    """The kernel's one YAML reader: ``on`` and ``no`` stay names (YAML 1.2), a broken file names its line."""
+    p = tmp_path / "team.yaml"
+    p.write_text("robots:\n  on: nao\n  no: nao\n")
+    assert dict(load_team(p).robots) == {"on": "nao", "no": "nao"}
+    p.write_text("robots:\n  dempster: nao\n  shafer: [nao\n")
+    with pytest.raises(ScriptFileError, match=r"team.yaml:\d+: not valid YAML"):
+        load_team(p)
+    with pytest.raises(ScriptFileError, match="cannot read"):
+        load_team(tmp_path / "missing.yaml")
+
+
 @pytest.mark.parametrize("data, words", [
     ({"robots": {}}, "robots: expected a mapping"),
     ({"robots": {"shafer": "r2d2"}}, "unknown kind 'r2d2'"),
