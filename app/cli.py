@@ -122,7 +122,7 @@ def _ground_truth(robot: str, types, scripts) -> list:
     """The simulator's ground truth of ``robot``'s default scene, as facts over what the store can name
     (predicates its scripts or types use, constants its types know): the initial state "on request"."""
     from minidiarc.agent.planning.model import known_predicates
-    from minidiarc.sim import World
+    from minidiarc.sim.world import World
     from minidiarc.sim.quiet import silenced_output
     with silenced_output():
         world = World(robot)

@@ -3,7 +3,7 @@
 The step sequences are those the transcripts make the body perform (before and after each change):
 pass forward then pass toward Brad (PR2); squat, then squat with lowered arms (Nao); show the knife
 with the knife undetectable, as in the third case (PR2); pick up and hand over (PR2). Each case runs in
-a freshly built :class:`~minidiarc.sim.World`. The real-time factor is simulated seconds over the wall
+a freshly built :class:`~minidiarc.sim.world.World`. The real-time factor is simulated seconds over the wall
 seconds of ``perform`` alone; its baseline is the same world stepping bare physics (no primitive logic,
 no IK), the ceiling the primitives' factor can approach. The total time includes building the worlds,
 whose time alone is that figure's baseline.
@@ -43,7 +43,7 @@ SPECS = (
 
 def run_cases() -> dict:
     """One pass over the four cases: wall and simulated seconds, and the outcomes."""
-    from minidiarc.sim import World
+    from minidiarc.sim.world import World
     res = {"build": 0.0, "perform": 0.0, "sim": 0.0, "raw_wall": 0.0, "raw_sim": 0.0, "failed": [],
            "steps": 0, "pr2": [], "nao": []}
     steps = {name: [parse_formula(s) for s in seq] for name, _, _, seq in CASES}

@@ -21,6 +21,7 @@ about a second, and the REPL's first prompt must not wait for it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cache
 from typing import Iterable
 
 from ..errors import UnknownNameError
@@ -39,17 +40,12 @@ ACTS = "may-act"
 """The static predicate naming who may be the actor of a planned action (hyphenated: no script's or
 types file's predicate is read as one, as the kernel's names keep ``-`` for locations)."""
 
-_up = None
-
-
+@cache
 def up():
     """unified_planning.shortcuts, imported on first use (and its credits banner silenced)."""
-    global _up
-    if _up is None:
-        import unified_planning.shortcuts as shortcuts
-        shortcuts.get_environment().credits_stream = None
-        _up = shortcuts
-    return _up
+    import unified_planning.shortcuts as shortcuts
+    shortcuts.get_environment().credits_stream = None
+    return shortcuts
 
 
 @dataclass

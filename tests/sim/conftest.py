@@ -2,7 +2,7 @@
 
 import pytest
 
-from minidiarc.sim import World
+from minidiarc.sim.world import World
 
 
 def _robot_fixtures(robot: str):

@@ -9,7 +9,7 @@ import pytest
 
 CHILD = """
 import time
-from minidiarc.sim import World
+from minidiarc.sim.world import World
 from minidiarc.agent.terms import parse_term
 w = World("pr2", gui=True)
 t = time.perf_counter()

@@ -6,7 +6,7 @@ import pytest
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import parse_formula
-from minidiarc.sim import SimThread
+from minidiarc.sim.simthread import SimThread
 
 P = parse_formula
 

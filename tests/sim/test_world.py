@@ -7,7 +7,8 @@ import pytest
 
 from minidiarc.agent.errors import SimulationError
 from minidiarc.agent.terms import parse_formula
-from minidiarc.sim import Outcome, World
+from minidiarc.sim.outcome import Outcome
+from minidiarc.sim.world import World
 from sim_steps import holds, run
 
 P = parse_formula
