@@ -205,6 +205,30 @@ def load_factory(path: str) -> Callable[[], Component]:
     return factory
 
 
+def make_component(factory: Callable[..., Component], name: str | None = None,
+                   config: Mapping[str, Any] | None = None) -> Component:
+    """What ``factory`` builds: given a configuration, ``factory(name, config)``; else ``factory(name)``,
+    or ``factory()`` without a name (a Component class). The configuration travels as an argument, never
+    through the process's environment."""
+    if config is not None:
+        if not name:
+            raise BusError("a component's configuration needs its name")
+        return factory(name, config)
+    return factory(name) if name else factory()
+
+
+def read_config(text: str) -> dict:
+    """A component's configuration from its JSON text (``--config``), or an error that says what is wrong."""
+    import json
+    try:
+        config = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise BusError(f"the component's configuration is not JSON: {e}") from None
+    if not isinstance(config, dict):
+        raise BusError(f"the component's configuration must be a JSON object, found {type(config).__name__}")
+    return config
+
+
 def serve_component(component: Component, bus: Bus, stop: threading.Event) -> None:
     """Start ``component`` on ``bus``, wait for ``stop``, stop it. Blocking; the bus stays open."""
     component.start(bus)
@@ -301,12 +325,15 @@ def _factory_name(path: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m minidiarc.agent.component FACTORY --agent A (--connect ENDPOINT | --zenoh-config FILE)``."""
+    """``python -m minidiarc.agent.component FACTORY --agent A [--name N [--config JSON|-]]
+    (--connect ENDPOINT | --zenoh-config FILE)``."""
     parser = argparse.ArgumentParser(prog="python -m minidiarc.agent.component",
                                      description="Run one minidiarc component in this process.")
     parser.add_argument("factory", help="package.module:name of a Component class or factory")
     parser.add_argument("--agent", default="robot")
     parser.add_argument("--name", help="the component's name (passed to the factory)")
+    parser.add_argument("--config", help="the component's configuration as JSON, passed to the factory with "
+                                         "the name ('-': read it from stdin)")
     where = parser.add_mutually_exclusive_group(required=True)
     where.add_argument("--connect", help="the hub's loopback endpoint, tcp/127.0.0.1:PORT")
     where.add_argument("--zenoh-config", help="a zenoh config file of your own")
@@ -320,7 +347,10 @@ def main(argv: list[str] | None = None) -> int:
         signal.signal(sig, lambda *_: stop.set())
     try:
         factory = load_factory(args.factory)
-        component = factory(args.name) if args.name else factory()
+        config = None
+        if args.config is not None:
+            config = read_config(sys.stdin.read() if args.config == "-" else args.config)
+        component = make_component(factory, args.name, config)
         config = (config_from_file(args.zenoh_config) if args.zenoh_config
                   else client_config(args.connect, args.namespace, wait=args.wait))
         with Bus(args.agent, config) as bus:

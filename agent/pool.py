@@ -3,7 +3,8 @@ agents in a row.
 
 A pooled process is ``python -m minidiarc.agent.pool FD`` (subprocess, never fork). It reads jobs from its stdin, one
 JSON line each: a component to build with a factory, the agent it belongs to, the zenoh session to open and
-the environment the factory reads. It builds the component anew, opens the session, serves until the line
+the configuration the factory is given (:func:`~minidiarc.agent.component.make_component`; the process's
+environment is never touched, so nothing of one job reaches the next). It builds the component anew, opens the session, serves until the line
 ``stop`` (or until SIGTERM, SIGINT or the end of its stdin), stops the component, closes the session, and
 only then writes ``stopped`` to the file descriptor ``FD`` and takes the next job. So every component of
 every agent still runs in a process of its own, over zenoh, built from nothing but its configuration --
@@ -32,7 +33,7 @@ import time
 from typing import Mapping
 
 from .bus import Bus, check_loopback_endpoint, client_config, config_from_file
-from .component import ComponentProcess, load_factory, serve_component
+from .component import ComponentProcess, load_factory, make_component, serve_component
 from .errors import BusError
 
 log = logging.getLogger(__name__)
@@ -59,15 +60,8 @@ def _read_jobs(jobs: queue.Queue, quit: threading.Event) -> None:
     jobs.put(None)
 
 
-_BASE_ENV = dict(os.environ)
-"""The environment the pooled process started with: each job's is this and its own, none of the last job's."""
-
-
 def _serve_job(job: Mapping, stop: threading.Event) -> None:
-    os.environ.clear()
-    os.environ.update({**_BASE_ENV, **(job.get("env") or {})})
-    factory = load_factory(job["factory"])
-    component = factory(job["name"]) if job.get("name") else factory()
+    component = make_component(load_factory(job["factory"]), job.get("name"), job.get("config"))
     config = (config_from_file(job["zenoh_config"]) if job.get("zenoh_config")
               else client_config(check_loopback_endpoint(job["connect"]), wait=float(job.get("wait", 10.0))))
     with Bus(job["agent"], config) as bus:
@@ -203,11 +197,13 @@ class ComponentPool:
         self._all: list[_Pooled] = []
         self._lock = threading.Lock()
 
-    def run(self, factory: str, agent: str, name: str, env: Mapping[str, str], *, connect: str | None = None,
-            zenoh_file: str | None = None, wait: float = 30.0) -> "PooledComponent":
-        """Start component ``name`` of ``agent`` (built by ``factory`` with ``env`` set) in an idle process
-        that ran a component of that name before, or in a new one."""
-        job = {"factory": factory, "agent": agent, "name": name, "env": dict(env), "wait": wait}
+    def run(self, factory: str, agent: str, name: str, config: Mapping | None = None, *,
+            connect: str | None = None, zenoh_file: str | None = None, wait: float = 30.0) -> "PooledComponent":
+        """Start component ``name`` of ``agent`` (built by ``factory`` from ``config``, a JSON object, if
+        given) in an idle process that ran a component of that name before, or in a new one."""
+        job = {"factory": factory, "agent": agent, "name": name, "wait": wait}
+        if config is not None:
+            job["config"] = dict(config)
         if zenoh_file is not None:
             job["zenoh_config"] = str(zenoh_file)
         elif connect is not None:

@@ -11,8 +11,8 @@ The class is :class:`Robot`, the assembled robot; ``minidiarc.agent`` is the ker
   ``tcp/127.0.0.1:<free port>`` and spawns each component with :func:`spawn_component` (``subprocess``,
   never fork) as a zenoh client of it -- or, given a zenoh config *file*, opens its own session and every
   child's with that file (a deployment's routers). A component's configuration (robot, store, scene,
-  facts) reaches the child as JSON in the environment variable :data:`CONFIG_ENV`, read by
-  :func:`component_from_env`.
+  facts) is handed to the child explicitly, as JSON on its stdin (``--config -``), and the child builds
+  the component with :data:`FACTORY` from it; the environment carries nothing of it.
 
 Either way the launcher's own session talks to the components exactly as they talk to each other:
 :meth:`Robot.submit` is a ``submit`` request to the goal manager, :meth:`Robot.world` a ``holds`` request
@@ -46,10 +46,8 @@ from minidiarc.agent.terms import NAME_RE, Compound, parse_term
 
 log = logging.getLogger(__name__)
 
-CONFIG_ENV = "MINIDIARC_COMPONENT_CONFIG"
-"""The environment variable carrying a child component's configuration (JSON)."""
-
-FACTORY = "minidiarc.app.launcher:component_from_env"
+FACTORY = "minidiarc.app.launcher:build_component"
+"""The factory a component's process builds it with: ``build_component(name, config)``."""
 
 ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL)
 """The order components start in (and stop in reverse)."""
@@ -104,37 +102,40 @@ BUILDERS = {V.ACTIONDB: _actiondb, V.MODIFIER: _modifier, V.GOALS: _goals, V.SEQ
 
 
 def build_component(name: str, config: Mapping[str, Any]) -> Component:
+    """Component ``name`` built from ``config`` (in this process, or as :data:`FACTORY` in its own)."""
     builder = BUILDERS.get(name)
     if builder is None:
         raise BusError(f"unknown component {name!r}; components: {', '.join(BUILDERS)}")
     return builder(dict(config))
 
 
-def component_from_env(name: str | None = None) -> Component:
-    """The factory a child process runs (``python -m minidiarc.agent.component``)."""
-    raw = os.environ.get(CONFIG_ENV)
-    if raw is None:
-        raise BusError(f"{CONFIG_ENV} is not set: this factory runs in processes the launcher spawns")
-    try:
-        config = json.loads(raw)
-    except json.JSONDecodeError as e:
-        raise BusError(f"{CONFIG_ENV} is not JSON: {e}") from None
-    return build_component(name or config.get("component", ""), config)
-
-
-def spawn_component(factory: str, agent: str, name: str, env: Mapping[str, str], *, connect: str | None = None,
-                    zenoh_file: str | None = None, wait: float = 30.0) -> ComponentProcess:
-    """Start component ``name`` of ``agent`` in a process of its own (subprocess, never fork): a client of
-    the loopback router at ``connect``, or a session opened with the user's ``zenoh_file``."""
-    argv = [sys.executable, "-m", "minidiarc.agent.component", factory, "--agent", agent, "--name", name]
+def spawn_component(factory: str, agent: str, name: str, config: Mapping[str, Any], *,
+                    connect: str | None = None, zenoh_file: str | None = None,
+                    wait: float = 30.0) -> ComponentProcess:
+    """Start component ``name`` of ``agent`` in a process of its own (subprocess, never fork), built by
+    ``factory`` from ``config`` (written to its stdin as JSON): a client of the loopback router at
+    ``connect``, or a session opened with the user's ``zenoh_file``."""
+    argv = [sys.executable, "-m", "minidiarc.agent.component", factory, "--agent", agent, "--name", name,
+            "--config", "-"]
     if zenoh_file is not None:
         argv += ["--zenoh-config", str(zenoh_file)]
     elif connect is not None:
         argv += ["--connect", check_loopback_endpoint(connect), "--wait", str(wait)]
     else:
         raise BusError(f"component {name}: give the router to connect to or a zenoh config file")
-    popen = subprocess.Popen(argv, env=dict(env), stdin=subprocess.DEVNULL)
-    return ComponentProcess(popen, name, agent)
+    return ComponentProcess(popen_with_input(argv, json.dumps(dict(config))), name, agent)
+
+
+def popen_with_input(argv: list[str], text: str) -> subprocess.Popen:
+    """A child process that reads ``text`` on its stdin (then its end): how a child gets its configuration.
+    A child that dies before it has read it is seen when it is waited for, not here."""
+    popen = subprocess.Popen(argv, stdin=subprocess.PIPE, text=True, encoding="utf-8")
+    try:
+        popen.stdin.write(text)
+        popen.stdin.close()
+    except OSError:               # BrokenPipeError: it exited already; its exit code says why
+        pass
+    return popen
 
 
 def zenoh_file_and_config(zenoh_config):
@@ -283,12 +284,10 @@ class Robot:
         self.components[name] = component
 
     def _spawn(self, name: str) -> ComponentProcess:
-        config = {CONFIG_ENV: json.dumps({**self.config, "component": name})}
         start = spawn_component if self.pool is None else self.pool.run
-        env = {**os.environ, **config} if self.pool is None else config
         if self.config.get("zenoh_file"):
-            return start(FACTORY, self.bus.agent, name, env, zenoh_file=self.config["zenoh_file"])
-        return start(FACTORY, self.bus.agent, name, env, connect=f"tcp/127.0.0.1:{self.config['router']}")
+            return start(FACTORY, self.bus.agent, name, self.config, zenoh_file=self.config["zenoh_file"])
+        return start(FACTORY, self.bus.agent, name, self.config, connect=f"tcp/127.0.0.1:{self.config['router']}")
 
     def wait_primitives(self, timeout: float = 30.0) -> list[str]:
         """Wait until the action database knows what the body can perform; return those names."""

@@ -43,8 +43,8 @@ from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
-from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Robot, build_component, initial_facts,
-                                          initial_roles, spawn_component)
+from minidiarc.app.launcher import (FACTORY, ORDER, Robot, build_component, initial_facts, initial_roles,
+                                          popen_with_input, spawn_component)
 from minidiarc.components.actiondb import ActionDB
 
 log = logging.getLogger(__name__)
@@ -323,19 +323,14 @@ class Team:
     def _spawn_all(self, configs: dict, bodies: bool) -> None:
         where = self._where()
         for host in HOSTS if bodies else ("store",):
-            env = dict(os.environ)
-            env[CONFIG_ENV] = json.dumps({"team": self.team.to_json(), "host": host, "zenoh": where,
-                                          "dbs": {r: c["db"] for r, c in configs.items()},
-                                          "pace": self.pace})
-            popen = subprocess.Popen([sys.executable, "-m", "minidiarc.app.team", host], env=env,
-                                     stdin=subprocess.DEVNULL)
-            self.hosts[host] = popen
+            config = {"team": self.team.to_json(), "host": host, "zenoh": where,
+                      "dbs": {r: c["db"] for r, c in configs.items()}, "pace": self.pace}
+            self.hosts[host] = popen_with_input([sys.executable, "-m", "minidiarc.app.team", host],
+                                                json.dumps(config))
         start = spawn_component if self.pool is None else self.pool.run
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
-                config = {CONFIG_ENV: json.dumps({**configs[r], "component": name})}
-                env = {**os.environ, **config} if self.pool is None else config
-                agent.children[name] = start(FACTORY, r, name, env, **_spawn_where(where))
+                agent.children[name] = start(FACTORY, r, name, configs[r], **_spawn_where(where))
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
                 agent.children[name].wait_ready(agent.bus, timeout=90.0)
@@ -460,7 +455,7 @@ def serve_host(host: str, config: Mapping, stop: threading.Event) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m minidiarc.app.team bodies|store``: a team's host, configured by the environment."""
+    """``python -m minidiarc.app.team bodies|store``: a team's host, configured by the JSON on its stdin."""
     import signal
     argv = sys.argv[1:] if argv is None else argv
     logging.basicConfig(level=os.environ.get("MINIDIARC_LOG", "WARNING"),
@@ -472,7 +467,7 @@ def main(argv: list[str] | None = None) -> int:
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
     try:
-        config = json.loads(os.environ[CONFIG_ENV])
+        config = json.loads(sys.stdin.read())
         serve_host(argv[0], config, stop)
     except (MinidiarcError, KeyError, json.JSONDecodeError) as e:
         print(f"error: {e}", file=sys.stderr)

@@ -53,6 +53,25 @@ class Echo(Component):
         return {"sent": n}
 
 
+class Configured(Component):
+    """Says the configuration it was built from, and whether any of it leaked into the environment."""
+
+    def __init__(self, name: str, config: dict):
+        super().__init__(name)
+        self.config = config
+
+    def requests(self):
+        return {"config": self.says}
+
+    def says(self, msg):
+        import os
+        return {"config": self.config, "in_env": sorted(k for k in os.environ if k.startswith("MINIDIARC_COMPONENT"))}
+
+
+def configured(name: str, config: dict) -> Configured:
+    return Configured(name, config)
+
+
 def ticks_heard(hub, n: int) -> int:
     """Publish ``n`` ticks to the echo component and return how many it has heard in all (once it has
     heard ``n``, or after 3 s)."""

@@ -31,7 +31,7 @@ def pool():
 def run_echo(pool, agent: str):
     port = free_port()
     hub = open_router(port, agent=agent)
-    echo = pool.run("bus_child:Echo", agent, "echo", {}, connect=tcp_endpoint(port), wait=10)
+    echo = pool.run("bus_child:Echo", agent, "echo", connect=tcp_endpoint(port), wait=10)
     echo.wait_ready(hub, timeout=10)
     return hub, echo
 
@@ -74,7 +74,7 @@ def test_a_component_that_cannot_start_ends_its_process_saying_why():
     with ComponentPool(env=CHILD_ENV) as pool:
         port = free_port()
         with open_router(port, agent="robot") as hub:
-            job = pool.run("bus_child:Nope", "robot", "echo", {}, connect=tcp_endpoint(port), wait=10)
+            job = pool.run("bus_child:Nope", "robot", "echo", connect=tcp_endpoint(port), wait=10)
             with pytest.raises(BusError, match="exited with code 1 before it was ready"):
                 job.wait_ready(hub, timeout=10)
             job.stop()
@@ -92,3 +92,20 @@ def test_closing_the_pool_ends_its_processes_and_the_components_they_run():
         assert not hub.alive("echo")
     finally:
         hub.close()
+
+
+def test_each_job_is_built_from_its_own_configuration_not_from_the_environment(pool):
+    port = free_port()
+    with open_router(port, agent="robot") as hub:
+        for n, config in enumerate([{"robot": "nao", "facts": ["standing(self)"]}, {"robot": "pr2"}]):
+            job = pool.run("bus_child:configured", "robot", "conf", config, connect=tcp_endpoint(port), wait=10)
+            try:
+                job.wait_ready(hub, timeout=10)
+                body = hub.request(rpc_key("conf"), "config").body
+                assert body == {"config": config, "in_env": []}      # the second: nothing of the first
+                if n:
+                    assert job.pid == first                          # ... in the same process
+                first = job.pid
+            finally:
+                job.stop()
+
