@@ -91,10 +91,10 @@ def import_violations(root: Path) -> list[str]:
                 top = target.split(".")[0]
                 if top in CONFINED and not _inside(name, CONFINED[top]):
                     problems.append(f"{where}: {top} may be imported only by {CONFINED[top]}")
-                if not target.startswith("minidiarc."):
-                    continue
                 if top in FOLDERS:
                     problems.append(f"{where}: imports {target} by its folder name, not minidiarc.{target}")
+                if not target.startswith("minidiarc."):
+                    continue
                 other = _layer(target)
                 if layer == "agent" and other in ("components", "sim", "app", "bench"):
                     problems.append(f"{where}: the kernel imports {target}")

@@ -21,8 +21,9 @@ def test_the_design_cards_folders_are_at_the_root():
 
 
 def test_the_package_imports_from_the_root_folders():
-    # in an editable install; a plain install is checked by .ci/run
-    assert Path(minidiarc.agent.__file__).resolve().parent in (ROOT / "agent", Path(minidiarc.agent.__file__).parent)
+    # the tests run against this checkout (an editable install); a plain install is checked by .ci/run
+    folder = Path(minidiarc.agent.__file__).resolve().parent
+    assert folder == (ROOT / "agent").resolve(), f"the tests import {folder}, not this checkout: pip install -e ."
 
 
 def test_every_module_keeps_to_the_import_table():
@@ -50,6 +51,11 @@ def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
         "sim/arm.py": "from minidiarc.app import launcher\n",
         "sim/world.py": "import pybullet\n",  # fine
         "components/sequencer.py": "import pybullet_data\n",
+        "agent/app/launcher.py": "from minidiarc.components.goals import manager\n",   # the assembly's old home
+        "components/actiondb.py": "from minidiarc.app.launcher import Robot\n",
+        "sim/body.py": "from minidiarc.components.goals import beliefs\n",
+        "app/repl.py": "from agent.terms import parse_term\n",
+        "app/cli.py": "from minidiarc.components.nl import understanding\nfrom minidiarc.sim.world import World\n",
     })
     found = "\n".join(import_violations(root))
     assert "agent/terms.py:1: the kernel imports minidiarc.components.nl" in found
@@ -59,7 +65,15 @@ def test_the_import_table_check_finds_each_kind_of_break(tmp_path):
     assert "components/modifier.py:1: minidiarc.components.modifier imports another component" in found
     assert "sim/arm.py:1: the simulator imports minidiarc.app" in found
     assert "components/sequencer.py:1: pybullet_data may be imported only by minidiarc.sim" in found
-    assert "lexicon.py" not in found and "sim/world.py" not in found
+    assert "agent/app/launcher.py:1: the kernel imports minidiarc.components.goals" in found
+    assert "components/actiondb.py:1: a component imports minidiarc.app.launcher" in found
+    assert "sim/body.py:1: the simulator imports minidiarc.components.goals" in found
+    assert "app/repl.py:1: imports agent.terms by its folder name, not minidiarc.agent.terms" in found
+    assert "lexicon.py" not in found and "sim/world.py" not in found and "app/cli.py" not in found   # the top floor
+    assert {line.split(":")[0] for line in found.splitlines()} == {
+        "agent/terms.py", "agent/store.py", "agent/codec.py", "components/nl/frames.py", "components/modifier.py",
+        "sim/arm.py", "components/sequencer.py", "agent/app/launcher.py", "components/actiondb.py", "sim/body.py",
+        "app/repl.py"}, found
 
 
 YAML_PENDING = {"components/nl/lexicon.py"}

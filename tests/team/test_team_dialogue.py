@@ -187,14 +187,20 @@ def test_both_of_you_is_one_step_done_by_the_listener_and_its_teammate_at_once(t
     assert team.believes(parse_term("raised(dempster,arms)"))
 
 
-@pytest.mark.parametrize("text, listener", [("Everyone, raise your arms.", None),
-                                            ("you two raise your arms", None),
-                                            ("Dempster and Shafer, raise your arms!", "dempster"),
+@pytest.mark.parametrize("text, listener", [("Everyone, raise your arms.", "dempster"),  # nobody addressed: the first
+                                            ("you two raise your arms", "dempster"),
+                                            ("Dempster and Shafer, raise your arms!", "dempster"),  # the first named
                                             ("shafer and dempster, raise your arms", "shafer")])
 def test_an_order_to_every_robot_or_to_those_named_is_done_by_each_at_once(team, text, listener):
     r = team.say(text, "brad")
-    assert r.ok and str(r.goal).startswith("together(raise(self,arms),raise(") and r.robot == (listener or r.robot)
+    assert r.ok and str(r.goal).startswith("together(raise(self,arms),raise(") and r.robot == listener
     assert team.holds(parse_term("raised(shafer,arms)")) and team.holds(parse_term("raised(dempster,arms)"))
+
+
+def test_an_order_to_everyone_is_answered_by_the_robot_last_addressed(team):
+    assert team.say("shafer, crouch", "brad").robot == "shafer"
+    r = team.say("Everyone, raise your arms.", "brad")
+    assert r.ok and r.robot == "shafer" and str(r.goal) == "together(raise(self,arms),raise(dempster,arms))"
 
 
 def test_can_a_robot_by_name_is_asked_of_that_robot(team):
