@@ -32,6 +32,11 @@ class Echo(Component):
         return {"goal": msg.formula("goal")}
 
     def sleep(self, msg):
+        if msg.field("announce", bool, False):      # says "sleeping" first, for a test that acts meanwhile
+            with self.bus.publisher(event_key(self.name, "sleeping")) as pub:
+                if not pub.wait_for_subscribers(2.0):
+                    raise TimeoutError("nobody subscribes to echo/events/sleeping")
+                pub.publish("sleeping", {})
         time.sleep(msg.field("seconds", (int, float)))
         return {}
 

@@ -25,6 +25,7 @@ class Store(Component):
 
     def setup(self):
         self.data = {}
+        self.slept = threading.Event()
 
     def put(self, msg):
         self.data[msg.text("k")] = msg.body.get("v")
@@ -41,6 +42,7 @@ class Store(Component):
 
     def slow(self, msg):
         time.sleep(msg.field("s", float))
+        self.slept.set()
         return {}
 
 
@@ -103,7 +105,7 @@ def test_nobody_serving_fails_without_waiting_for_the_deadline(bus):
 def test_a_slow_service_times_out_at_its_deadline_then_serves_again(bus, store):
     with pytest.raises(BusTimeoutError, match="the service did not answer within 0.2 s"):
         ask(bus, "slow", {"s": 0.6}, timeout=0.2)
-    time.sleep(0.5)  # the one worker finishes the slow request
+    assert store.slept.wait(10)  # the one worker finishes the slow request
     still_serving(bus)
 
 
@@ -155,9 +157,10 @@ def test_publish_subscribe_in_one_process(bus):
     bus.publish(event_key("goals", "result"), "done", {"goal": parse_term("pass(self,brad,knife)")})
     bus._session.put(bus.key("goals/events/junk"), b"not json")  # a malformed event is dropped
     bus.publish("elsewhere", "ignored")
+    bus.publish(event_key("goals", "result"), "last")           # delivered in order: after it, nothing is due
     assert got.get(timeout=1) == ("goals/events/result", "done", {"goal": "pass(self,brad,knife)"})
-    time.sleep(0.05)
-    assert got.empty() and sub.dropped == 1 and sub.received == 2
+    assert got.get(timeout=1)[1] == "last"
+    assert got.empty() and sub.dropped == 1 and sub.received == 3
 
 
 def test_component_events_and_lifecycle(bus):

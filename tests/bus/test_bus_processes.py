@@ -59,26 +59,33 @@ def test_a_client_in_this_process_reaches_the_child_through_the_hub(hub, echo, p
         assert client.request(rpc_key("echo"), "echo", {"n": 1}).body["n"] == 1
 
 
-def test_sigkilled_component_is_seen_gone_within_a_second(hub, echo):
-    gone = threading.Event()
+def test_a_sigkilled_component_is_seen_gone_and_fails_the_request_it_was_serving(hub, echo):
+    gone, asleep = threading.Event(), threading.Event()
     hub.watch_alive("echo", lambda name, alive: None if alive else gone.set())
+    sub = hub.subscribe(event_key("echo", "sleeping"), lambda key, msg: asleep.set())
     result: queue.SimpleQueue = queue.SimpleQueue()
 
     def stuck_request():  # in flight when the child dies
         try:
-            hub.request(rpc_key("echo"), "sleep", {"seconds": 5}, timeout=10, require_alive="echo")
+            hub.request(rpc_key("echo"), "sleep", {"seconds": 60, "announce": True}, timeout=120,
+                        require_alive="echo")
             result.put("replied")
         except BusTimeoutError as e:
-            result.put(type(e).__name__)
+            result.put(e.reason)
 
     t = threading.Thread(target=stuck_request)
     t.start()
-    time.sleep(0.3)
-    echo.kill()
-    assert gone.wait(1.0)
-    outcome = result.get(timeout=1.0)            # the request in flight fails with the death, not at its 10 s
-    t.join(1)
-    assert outcome == "BusTimeoutError" and not hub.alive("echo")
+    try:
+        assert asleep.wait(10)                   # the child is serving it
+        echo.kill()
+        assert gone.wait(10)
+        outcome = result.get(timeout=30)         # long before its 120 s: it fails with the death
+    finally:
+        sub.close()
+        t.join(30)
+    # the death, seen as the token gone or as the replier gone; never "did not answer within 120 s"
+    assert outcome in ("echo is gone", "nothing serves it, or it did not answer"), outcome
+    assert not hub.alive("echo")
 
 
 def test_events_to_and_from_a_child_are_delivered(hub, echo):

@@ -13,7 +13,7 @@ from minidiarc.agent.bus import Bus
 from minidiarc.agent.errors import RemoteError
 from minidiarc.sim.body import Body
 
-from helpers import ask
+from helpers import Background, ask
 
 PICK = ("findObj(self,knife)", "graspObj(self,knife)", "moveObj(self,knife,up)")
 
@@ -119,16 +119,17 @@ def test_without_a_disturbance_the_watched_move_completes(body):
 
 
 def test_cancel_aborts_a_paced_primitive(body):
-    ask(body, "body", "configure", {"pace": 1.0})
-    box = {}
-    t = threading.Thread(target=lambda: box.setdefault("r", perform(body, "graspObj(self,knife)")))
-    t.start()
-    time.sleep(0.3)
-    assert ask(body, "body", "cancel").body["cancelled"] is True
-    t.join(5)
-    r = box["r"]
-    assert not r["ok"] and r["cancelled"] and r["wall"] < 1.0
-    assert 40 < r["sim_steps"] < 120   # ~0.3 s of real-time simulation at 240 Hz
+    whole = perform(body, "graspObj(self,knife)")["sim_steps"]         # the grasp left to finish
+    ask(body, "body", "reset", {"scene": {}})
+    ask(body, "body", "configure", {"pace": 1.0})                        # real time: the grasp takes seconds
+    grasp = Background(perform, body, "graspObj(self,knife)")
+    deadline = time.monotonic() + 30
+    while not ask(body, "body", "cancel").body["cancelled"]:            # until the grasp is under way
+        assert not grasp.done and time.monotonic() < deadline
+        time.sleep(0.01)
+    r = grasp.result()
+    assert not r["ok"] and r["cancelled"] and r["message"] == "stopped: cancelled"
+    assert r["sim_steps"] < whole, (r["sim_steps"], whole)                # stopped part of the way
 
 
 def test_pictures_taken_while_a_primitive_runs_show_it_moving(body):

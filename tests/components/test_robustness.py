@@ -39,8 +39,7 @@ def test_a_body_killed_mid_action_fails_the_goal_fast_and_the_agent_serves_again
         box = {}
         t = threading.Thread(target=lambda: box.setdefault("r", agent.submit("pass(self,brad,knife)", "brad")))
         t.start()
-        assert grasping.wait(10)
-        time.sleep(0.2)                                      # in the middle of the grasp
+        assert grasping.wait(10)                             # the grasp (seconds long) is under way
         killed = time.monotonic()
         agent.kill("body")
         t.join(5)

@@ -159,14 +159,13 @@ def pids(agent) -> dict[str, int]:
     return {name: child.pid for name, child in agent.children.items()}
 
 
-def kill_during(agent, step: str, victim: str, settle: float = 0.0):
-    """Say "pass me the knife", SIGKILL ``victim`` once ``step`` has started (and ``settle`` s more), and
+def kill_during(agent, step: str, victim: str):
+    """Say "pass me the knife", SIGKILL ``victim`` once ``step`` has started, and
     return the robot's reply, the seconds from the kill to the reply, and the other components' pids."""
     started, sub = wait_for_step(agent, step)
     try:
         thread, box = hear_in_background(agent, "pass me the knife")
         assert started.wait(20)
-        time.sleep(settle)
         others = {n: p for n, p in pids(agent).items() if n != victim}
         killed = time.monotonic()
         agent.kill(victim)
@@ -179,7 +178,7 @@ def kill_during(agent, step: str, victim: str, settle: float = 0.0):
 
 def test_the_body_killed_mid_goal_fails_it_in_words_and_the_agent_serves_again(agent):
     agent.call("body", "configure", {"pace": 1.0})            # real time: the grasp takes about two seconds
-    r, took, others = kill_during(agent, "graspObj(self,knife)", "body", settle=0.2)
+    r, took, others = kill_during(agent, "graspObj(self,knife)", "body")
     print(f"\nbody SIGKILLed mid-grasp: the goal failed {took * 1e3:.0f} ms later: {r['text']!r}")
     assert r["status"] == "failed" and not r["ok"]
     assert P(r["justification"]) == P("cannot(pass(self,brad,knife),because(notResponding(body)))")
@@ -217,7 +216,7 @@ def test_a_component_killed_during_a_long_primitive_fails_the_goal_within_a_seco
     agent.call("body", "reset", {})
     agent.call("goals", "believe", {"formulas": ["not(holding(self,knife))"]})
     try:
-        r, took, _ = kill_during(agent, "graspObj(self,knife)", victim, settle=0.2)
+        r, took, _ = kill_during(agent, "graspObj(self,knife)", victim)
     finally:
         agent.restart(victim)
         agent.call("body", "configure", {"pace": None})

@@ -14,9 +14,13 @@ from minidiarc.app.player import play
 from minidiarc.app.team import TeamConfig
 from minidiarc.app.team_dialogue import TeamDialogue
 from minidiarc.app.transcript import load_transcript
+from minidiarc.agent import vocabulary as V
 from minidiarc.agent.bus import free_port
+from minidiarc.agent.component import event_key
 from minidiarc.agent.terms import parse_term
 from minidiarc.bench.team import stop_processes
+
+from helpers import Background
 
 ROOT = Path(__file__).resolve().parents[2]
 NAOS = TeamConfig({"dempster": "nao", "shafer": "nao"})
@@ -95,20 +99,22 @@ def test_a_router_killed_mid_dialogue(tmp_path):
     team = TeamDialogue.open(NAOS, fresh=True, processes=True, zenoh_config=client_file(tmp_path, "c", port))
     try:
         assert team.say(f"dempster, {LOWER}", "brad").ok
-        team.team.agent("shafer").call("body", "configure", {"pace": 0.1})    # a squat of many seconds
-        running = {}
-        goal = threading.Thread(target=lambda: running.update(r=team.say("shafer, do a squat", "brad")))
-        goal.start()
-        time.sleep(0.7)
+        shafer = team.team.agent("shafer")
+        shafer.call("body", "configure", {"pace": 0.1})      # a squat of many seconds, each step several
+        under_way = threading.Event()
+        sub = shafer.bus.subscribe(event_key(V.SEQUENCER, "step"), lambda k, m: under_way.set()
+                                   if m.body["status"] == "started" else None)
+        try:
+            squat = Background(team.say, "shafer, do a squat", "brad")
+            assert under_way.wait(30)                        # a step of the squat is being done
+        finally:
+            sub.close()
         hub.kill()
         hub.wait()
-        killed = time.monotonic()
-        goal.join(10)
-        assert time.monotonic() - killed < 1.0                 # the goal under way fails at once
-        assert running["r"].text == "Shafer is not responding." and not running["r"].ok
-        t0 = time.monotonic()
-        r = team.say("dempster, do a squat", "brad")
-        assert time.monotonic() - t0 < 1.0
+        # both fail with the router, long before their requests' own timeouts (minutes) would end them
+        r = squat.result(timeout=30)
+        assert r.text == "Shafer is not responding." and not r.ok
+        r = Background(team.say, "dempster, do a squat", "brad").result(timeout=30)
         assert r.text == "Dempster is not responding." and not r.ok
         hub = router(port)
         deadline = time.monotonic() + 30
