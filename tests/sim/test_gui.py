@@ -7,6 +7,8 @@ import sys
 
 import pytest
 
+from machine import missing
+
 CHILD = """
 import time
 from minidiarc.sim.world import World
@@ -25,7 +27,11 @@ w.close()
 """
 
 
-NO_SCREEN = pytest.mark.skipif(shutil.which("xvfb-run") is None, reason="no virtual screen (xvfb) on this machine")
+@pytest.fixture
+def screen():
+    """The virtual screen the window opens on (xvfb-run)."""
+    if shutil.which("xvfb-run") is None:
+        missing("a virtual screen (xvfb-run)", "Debian: apt-get install xvfb")
 
 
 def run_in_a_window() -> float:
@@ -37,13 +43,11 @@ def run_in_a_window() -> float:
     return float(line.split()[1])
 
 
-@NO_SCREEN
-def test_the_gui_opens_and_the_robot_works_in_it():
+def test_the_gui_opens_and_the_robot_works_in_it(screen):
     assert run_in_a_window() > 0
 
 
-@NO_SCREEN
 @pytest.mark.perf
-def test_the_gui_runs_the_robot_at_real_time():
+def test_the_gui_runs_the_robot_at_real_time(screen):
     """A wall-clock figure (a loaded machine renders slower): real time with a window, not 20x faster."""
     assert 0.8 < run_in_a_window() < 3.0

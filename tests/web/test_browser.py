@@ -9,13 +9,13 @@ import tempfile
 
 import pytest
 
+from machine import missing
 from web_helpers import ARTIFACTS, close, serve
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 CHROMEDRIVER = shutil.which("chromedriver")
 if CHROMIUM is None or CHROMEDRIVER is None:
-    pytest.skip("headless Chromium is not installed (Debian: apt-get install chromium chromium-driver)",
-                allow_module_level=True)
+    missing("headless Chromium", "Debian: apt-get install chromium chromium-driver")
 
 from selenium import webdriver  # noqa: E402  (only once Chromium is known to be there)
 from selenium.common.exceptions import StaleElementReferenceException  # noqa: E402
