@@ -1,6 +1,9 @@
-"""README's "Where the paper lives" table names real files and real functions, so it stays a true map."""
+"""README's examples: the "Where the paper lives" table names real files and real functions, so it stays a
+true map; the "Use it from Python" block runs and prints what README says it prints."""
 
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,3 +38,28 @@ def test_every_file_and_name_in_the_paper_table_exists():
                 assert re.search(rf"^\s*(def|class) {re.escape(leaf)}\b", source, re.M), f"{name} in {files[0]}"
                 checked += 1
     assert checked >= 25
+
+
+def section(title: str) -> str:
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    return text.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
+
+
+def test_the_python_example_runs_and_prints_what_readme_says(tmp_path):
+    part = section("Use it from Python")
+    code = re.search(r"```python\n(.*?)```", part, re.S).group(1)
+    printed = re.search(r"It prints:\n\n```text\n(.*?)```", part, re.S).group(1)
+    assert "from minidiarc.app import" in code
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert run.stdout == printed, run.stdout
+
+
+def test_every_name_the_python_example_imports_is_the_package_roots():
+    import minidiarc.app
+    code = re.search(r"```python\n(.*?)```", section("Use it from Python"), re.S).group(1)
+    names = re.search(r"from minidiarc\.app import \(?([^)]*?)\)?\n\n", code, re.S).group(1)
+    for name in re.findall(r"\w+", names):
+        assert name in minidiarc.app.__all__, name
+    assert set(minidiarc.app.__all__) <= set(dir(minidiarc.app))
+
