@@ -486,6 +486,12 @@ COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up"
             "repl": cmd_repl, "bench": cmd_bench, "web": cmd_web}
 
 
+def robot_help() -> str:
+    """``--robot``'s help: the robot configurations shipped, read off the package (never a stale list)."""
+    from minidiarc.sim.config import available_robots
+    return f"the robot configuration ({', '.join(available_robots())})"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="minidiarc", description="A robot whose skills you change by telling it.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -513,7 +519,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--seed", type=int, default=0)
 
     u = sub.add_parser("up", help="run the whole agent until Ctrl-C")
-    u.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    u.add_argument("--robot", default="pr2", help=robot_help())
     u.add_argument("--processes", action="store_true", help="each component in its own OS process")
     u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     u.add_argument("--agent", default="robot", help="the agent's name on the bus")
@@ -526,7 +532,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a team's bodies run elsewhere ('minidiarc component bodies --team FILE')")
 
     r = sub.add_parser("repl", help="talk to the robot on the simulated body")
-    r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    r.add_argument("--robot", default="pr2", help=robot_help())
     r.add_argument("--speaker", default="brad", help="who is talking")
     r.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")

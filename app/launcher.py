@@ -3,8 +3,8 @@
 The class is :class:`Robot`, the assembled robot; ``minidiarc.agent`` is the kernel it is built on. A robot's
 ``agent`` name scopes its bus keys (``minidiarc/<agent>/...``).
 
-``Robot.start()`` builds the five components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer`` and
-``body`` -- and connects them through zenoh, in one of two ways:
+``Robot.start()`` builds the six components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer``,
+``body`` and ``nl`` (:data:`ORDER`) -- and connects them through zenoh, in one of two ways:
 
 - **one process** (the default): every component on one shared loopback session that listens nowhere;
 - **one process per component** (``processes=True``): the launcher opens a router session on

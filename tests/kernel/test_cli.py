@@ -133,3 +133,11 @@ def test_scripts_export_takes_the_initial_state_from_the_simulator_on_request(tm
     assert pddl.read(tmp_path / "out" / "domain.pddl", tmp_path / "out" / "problem.pddl").initial_values
     bad = run("scripts", "list", "--world", "pr2", check=False)
     assert bad.returncode == 1 and "go with 'scripts export'" in bad.stderr
+
+
+def test_every_command_that_takes_a_robot_names_every_shipped_one():
+    from minidiarc.sim.config import available_robots
+    assert {"pr2", "nao", "kinova"} <= set(available_robots())
+    for command in ("up", "repl", "web"):
+        text = " ".join(run(command, "--help").stdout.split())
+        assert f"the robot configuration ({', '.join(available_robots())})" in text, (command, text)
