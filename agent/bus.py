@@ -14,7 +14,7 @@ Keys given to :class:`Bus` methods are *relative* to ``minidiarc/<agent>/``; chu
 digits, ``_``, ``-``, ``.``) and subscriptions/watches may use ``*`` and ``**`` chunks. Every payload is
 a :mod:`minidiarc.agent.messages` envelope.
 
-Design choices, each following a measured pitfall of zenoh 1.10 (``/work/shared/notes/zenoh.md``):
+Design choices, each following a measured pitfall of zenoh 1.x (docs/architecture.md "Zenoh on loopback"):
 
 - **Loopback by default.** :func:`loopback_config` turns multicast scouting off, sets explicit
   endpoints that must be on ``127.0.0.1``/``localhost`` or a unix socket (anything else raises

@@ -1,4 +1,4 @@
-"""The script file format (DESIGN.md) to and from :class:`ActionScript`.
+"""The script file format (docs/scripts.md "The script file") to and from :class:`ActionScript`.
 
 Reading never executes code: :mod:`~minidiarc.agent.yamlsafe` composes the YAML into nodes, and the nodes
 are read here one by one, so every error names the file, the line, what was found and what was expected. The

@@ -1,6 +1,6 @@
 """Modification predicates as values.
 
-The goal a person's instruction becomes (DESIGN.md)::
+The goal a person's instruction becomes (docs/scripts.md "Modification predicates")::
 
     modifyAction(TARGET, insert(X), LOCATION)
     modifyAction(TARGET, remove(X), LOCATION)

@@ -2,7 +2,7 @@
 
 Two layers. The *index* layer is the paper's equations (1)–(8) on step positions and condition sets,
 pure functions on :class:`ActionScript` values. The *matching* layer, :func:`apply_modification`, turns
-a :class:`Modification` into index operations by DESIGN.md's rules: the target binds the parameters;
+a :class:`Modification` into index operations by the rules of docs/scripts.md "The operators": the target binds the parameters;
 a step or condition matches when both are equal once grounded with that binding; what is stored is
 lifted (a constant bound to exactly one parameter becomes that parameter); the first match wins, the
 script's own steps before those of its sub-scripts (depth first). Every operator returns a new script;

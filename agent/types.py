@@ -1,6 +1,6 @@
 """The type hierarchy, typed constants, typed functions and predicate signatures.
 
-A :class:`TypeSystem` is an immutable value read from a ``types.yaml`` (DESIGN.md's types file): types
+A :class:`TypeSystem` is an immutable value read from a ``types.yaml`` (docs/scripts.md "The types file"): types
 form a forest (``thing > agent, object``), constants have one type, functions such as ``toward(agent) ->
 direction`` build compound arguments, and predicates optionally fix their argument types so that
 conditions are checked too. It answers ``is_subtype`` and ``type_of``; checking conditions, steps and

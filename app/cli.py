@@ -1,4 +1,4 @@
-"""The ``minidiarc`` command line (DESIGN.md's contract).
+"""The ``minidiarc`` command line (the contract: docs/architecture.md "The command line").
 
 Each subcommand is a function registered in :data:`COMMANDS` (an explicit table) that returns an exit
 code; every :class:`MinidiarcError` becomes one line ``error: ...`` and a non-zero exit, never a traceback.

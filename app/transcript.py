@@ -1,4 +1,4 @@
-"""Transcripts: scripted dialogues with the robot and what must hold after each turn (DESIGN.md).
+"""Transcripts: scripted dialogues with the robot and what must hold after each turn (docs/scripts.md "Transcripts").
 
 A transcript is read once, checked completely (keys, types, regular expressions, formulas, script
 excerpts), and turned into immutable :class:`Transcript` / :class:`Turn` values; every error names the

@@ -344,7 +344,7 @@ NEW = -1
 def reach(result: ModResult, decision: Decision, catalog: Snapshot) -> tuple[list[str], list[str]]:
     """Which scripts will run the new version, and which direct users keep an older one.
 
-    A direct user runs the version its own since-seq resolves to (DESIGN.md): after an overwrite the new
+    A direct user runs the version its own since-seq resolves to (docs/scripts.md "Retain or overwrite"): after an overwrite the new
     version stands where the current one stood, so the users that called the current version call the new
     one; after a retain it is newer than every user, so they keep theirs. A script further up is reached
     when it calls the current version of a reached script. Returns ``(reached, kept)``, nearest first."""

@@ -1,4 +1,4 @@
-# The shipped type hierarchy, constants and predicate signatures (DESIGN.md "Types file").
+# The shipped type hierarchy, constants and predicate signatures (docs/scripts.md "The types file").
 types:
   thing: null
   agent: thing

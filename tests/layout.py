@@ -1,7 +1,7 @@
-"""The layout rules of shared/DESIGN.md as functions a test can run (and break on purpose).
+"""The layout rules of docs/architecture.md "Layout" as functions a test can run (and break on purpose).
 
 ``import_violations(root)`` reads every module of the package folders under ``root`` with :mod:`ast` (no
-code runs) and returns one line per import that the design card's "may import" table forbids.
+code runs) and returns one line per import that the "may import" table forbids.
 ``twice_loaded(modules, root)`` returns the files that ``sys.modules`` holds under two names: with the
 folders at the repository root, ``python -m pytest`` puts the root on ``sys.path``, so ``import sim``
 would load a second copy of ``minidiarc.sim`` beside the first and break every ``type(x) is ...``.
@@ -10,6 +10,7 @@ would load a second copy of ``minidiarc.sim`` beside the first and break every `
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 #: the package folders at the root and the dotted names they import as
@@ -65,7 +66,7 @@ def imports_of(path: Path, name: str) -> list[tuple[int, str]]:
 
 
 def _layer(name: str) -> str:
-    """The row of DESIGN.md's table a module belongs to."""
+    """The row of the layout table a module belongs to."""
     for layer in ("agent", "app", "components", "sim", "bench"):
         if name == f"minidiarc.{layer}" or name.startswith(f"minidiarc.{layer}."):
             return layer
@@ -131,6 +132,39 @@ def yaml_reads(root: Path) -> list[str]:
                     found.append(f"{path.relative_to(root)}:{node.lineno}: yaml.{node.func.attr} "
                                  f"(read YAML with {YAML_MODULE})")
     return found
+
+
+_CITED = re.compile(r'docs/([A-Za-z0-9_-]+\.md)(?:\s+"([^"\n]+)")?')
+_OUTSIDE = re.compile(r"DESIGN\.md|design card|/work/|/home/[A-Za-z]|/Users/[A-Za-z]|[A-Z]:\\\\Users")
+"""A document outside the repository, or a path on someone's machine."""
+
+
+def _cited_files(root: Path) -> list[Path]:
+    own = {root / "tests" / "layout.py", root / "tests" / "test_layout.py"}       # the check and its cases
+    files = [p for folder in [*FOLDERS, "tests"] for p in sorted((root / folder).rglob("*"))
+             if p.suffix in (".py", ".yaml", ".lark", ".toml") and "corpus" not in p.parts and p.is_file()
+             and p not in own]
+    return files + sorted((root / "docs").glob("*.md")) + [root / "pyproject.toml"]
+
+
+def doc_citations(root: Path) -> list[str]:
+    """One line per citation that leads nowhere: a page of ``docs/`` or a section of it that does not
+    exist, a document outside the repository (``DESIGN.md``), a path on a developer's machine."""
+    problems: list[str] = []
+    for path in _cited_files(root):
+        text = path.read_text(encoding="utf-8")
+        where = path.relative_to(root)
+        for m in _OUTSIDE.finditer(text):
+            line = text.count("\n", 0, m.start()) + 1
+            problems.append(f"{where}:{line}: cites {m.group()!r}, outside the repository")
+        for m in _CITED.finditer(text):
+            line = text.count("\n", 0, m.start()) + 1
+            page = root / "docs" / m.group(1)
+            if not page.is_file():
+                problems.append(f"{where}:{line}: cites docs/{m.group(1)}, which does not exist")
+            elif m.group(2) and not re.search(rf"^#+ {re.escape(m.group(2))}\s*$", page.read_text(encoding="utf-8"), re.M):
+                problems.append(f"{where}:{line}: cites docs/{m.group(1)} \"{m.group(2)}\", which has no such section")
+    return problems
 
 
 def twice_loaded(modules: dict, root: Path) -> dict[str, list[str]]:

@@ -1,4 +1,4 @@
-"""The design card's layout holds: the folders at the root, the "may import" table, one name per module."""
+"""The layout of docs/architecture.md holds: the folders at the root, the "may import" table, one name per module."""
 
 import importlib
 import pkgutil
@@ -8,7 +8,7 @@ import textwrap
 from pathlib import Path
 
 import minidiarc.agent
-from layout import FOLDERS, import_cycles, import_violations, twice_loaded, yaml_reads
+from layout import FOLDERS, doc_citations, import_cycles, import_violations, twice_loaded, yaml_reads
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -97,6 +97,33 @@ def test_the_yaml_check_finds_each_reader(tmp_path):
     assert yaml_reads(root) == [
         "app/team.py:2: yaml.safe_load (read YAML with minidiarc.agent.yamlsafe)",
         "sim/config.py:3: yaml.load (read YAML with minidiarc.agent.yamlsafe)",
+    ]
+
+
+CITATION_PENDING = {"grammars/terms.lark:1: cites 'DESIGN.md', outside the repository"}
+"""Citations left to their owner (the grammars are being rewritten with the language component)."""
+
+
+def test_the_code_cites_the_repositorys_own_docs():
+    found = doc_citations(ROOT)
+    assert set(found) - CITATION_PENDING == set(), found
+    assert CITATION_PENDING <= set(found), f"{CITATION_PENDING - set(found)} is fixed: take it off CITATION_PENDING"
+
+
+def test_the_citation_check_finds_each_kind_of_bad_citation(tmp_path):
+    root = _tree(tmp_path, {
+        "docs/scripts.md": "# Scripts\n\n## The operators\n",
+        "agent/operators.py": '"""By the rules of docs/scripts.md "The operators"."""\n',                 # fine
+        "agent/codec.py": '"""The format (docs/scripts.md "The file format")."""\n',
+        "agent/bus.py": "# each pitfall in /work/shared/notes/zenoh.md\n",
+        "sim/world.py": '"""See DESIGN.md and docs/sim.md."""\n',
+    })
+    (root / "pyproject.toml").write_text("")
+    assert sorted(doc_citations(root)) == [
+        'agent/bus.py:1: cites \'/work/\', outside the repository',
+        'agent/codec.py:1: cites docs/scripts.md "The file format", which has no such section',
+        "sim/world.py:1: cites 'DESIGN.md', outside the repository",
+        "sim/world.py:1: cites docs/sim.md, which does not exist",
     ]
 
 

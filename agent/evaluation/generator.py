@@ -12,7 +12,7 @@ modification predicates, applied cumulatively (modification i applies to the res
 i-1); the expected result after each one is computed with the independent
 :mod:`reference` and recorded in the case, so a driver only has to compare.
 
-Everything is plain dicts and canonical strings (the script file format of DESIGN.md).
+Everything is plain dicts and canonical strings (docs/scripts.md "The script file").
 """
 
 from __future__ import annotations

@@ -3,10 +3,10 @@
 This module is the *oracle* of the random evaluation (paper, "Evaluation of the Framework
 Implemented in a Cognitive Robotic Architecture"): the project's operators are checked
 against it.  It is therefore written separately and plainly, straight from the paper's
-equations (1)-(8) and the rules of DESIGN.md ("The operators"), and shares no code with the
+equations (1)-(8) and the rules of docs/scripts.md "The operators", and shares no code with the
 project: it works on plain dicts, lists and strings, with its own tiny term reader.
 
-A script is a dict in the script file format of DESIGN.md::
+A script is a dict in the script file format (docs/scripts.md "The script file")::
 
     {"name": "action_0", "params": [{"actor": "agent"}, {"obj_0": "object"}],
      "pre": [...], "operating": [...], "post": [...], "failure": [...],
@@ -16,7 +16,7 @@ A modification is a canonical predicate string::
 
     modifyAction(TARGET, insert(X) | remove(X) | replace(NEW,OLD), LOCATION)
 
-The rules, as DESIGN.md fixes them:
+The rules, as docs/scripts.md "The operators" fixes them:
 
 * TARGET's arguments bind the script's parameters by position (``pass(self,brad,knife)``
   binds ?act1=self, ?act2=brad, ?obj=knife; the script's own variables bind to themselves).

@@ -276,7 +276,7 @@ class ScriptStore(Catalog):
     # --- changing ---------------------------------------------------------------------------------
 
     def modify(self, mod: Modification, meta: dict | None = None, *, dry_run: bool = False) -> StoredChange:
-        """Apply a modification and store the result by the retain-or-overwrite rule (DESIGN.md)."""
+        """Apply a modification and store the result by the retain-or-overwrite rule (docs/scripts.md "Retain or overwrite")."""
         result = apply_modification(mod, self)
         decision = decide(result.original, result.script)
         replaced = self.current(result.script.name) if result.original is not None else None

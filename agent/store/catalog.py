@@ -1,8 +1,8 @@
 """The catalog: scripts by name, every version of each, the live ones, which one a caller resolves to,
 and who calls whom.
 
-Every name has *live* versions — one, or several after a change that was retained (DESIGN.md "Retain or
-overwrite") — as ``(number, since)`` pairs, oldest first; the newest live version is the name's
+Every name has *live* versions — one, or several after a change that was retained (docs/scripts.md
+"Retain or overwrite") — as ``(number, since)`` pairs, oldest first; the newest live version is the name's
 *current* version. ``since`` is the seq a version counts as written at: a script written at seq ``s``
 calls the newest live version of each name no newer than ``s`` (:func:`resolve`), so callers written
 against a retained original keep it, while a person's new goal gets the current version. An overwrite

@@ -1,4 +1,4 @@
-"""The reference operators reproduce the paper's and DESIGN.md's examples."""
+"""The reference operators reproduce the paper's examples and those of docs/scripts.md "The operators"."""
 
 import copy
 
