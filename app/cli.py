@@ -1,4 +1,4 @@
-"""The ``minidiarc`` command line (DESIGN.md's contract).
+"""The ``minidiarc`` command line (the contract: docs/architecture.md "The command line").
 
 Each subcommand is a function registered in :data:`COMMANDS` (an explicit table) that returns an exit
 code; every :class:`MinidiarcError` becomes one line ``error: ...`` and a non-zero exit, never a traceback.
@@ -122,7 +122,7 @@ def _ground_truth(robot: str, types, scripts) -> list:
     """The simulator's ground truth of ``robot``'s default scene, as facts over what the store can name
     (predicates its scripts or types use, constants its types know): the initial state "on request"."""
     from minidiarc.agent.planning.model import known_predicates
-    from minidiarc.sim import World
+    from minidiarc.sim.world import World
     from minidiarc.sim.quiet import silenced_output
     with silenced_output():
         world = World(robot)
@@ -163,7 +163,7 @@ def cmd_eval(args) -> int:
 # --- up / component -----------------------------------------------------------------------------------
 
 def cmd_up(args) -> int:
-    from minidiarc.app.launcher import Agent
+    from minidiarc.app.launcher import Robot
     if args.team:
         return _up_team(args)
     if args.no_bodies:
@@ -175,7 +175,7 @@ def cmd_up(args) -> int:
                         "router is on a port of its own)")
         from minidiarc.agent.bus import loopback_config
         zconf = loopback_config("router", listen=[args.listen])
-    agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
+    agent = Robot.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
     try:
         where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
                  else f"one process, listening on {args.listen}" if args.listen else
@@ -486,6 +486,12 @@ COMMANDS = {"modify": cmd_modify, "scripts": cmd_scripts, "eval": cmd_eval, "up"
             "repl": cmd_repl, "bench": cmd_bench, "web": cmd_web}
 
 
+def robot_help() -> str:
+    """``--robot``'s help: the robot configurations shipped, read off the package (never a stale list)."""
+    from minidiarc.sim.config import available_robots
+    return f"the robot configuration ({', '.join(available_robots())})"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="minidiarc", description="A robot whose skills you change by telling it.")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -513,7 +519,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--seed", type=int, default=0)
 
     u = sub.add_parser("up", help="run the whole agent until Ctrl-C")
-    u.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    u.add_argument("--robot", default="pr2", help=robot_help())
     u.add_argument("--processes", action="store_true", help="each component in its own OS process")
     u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     u.add_argument("--agent", default="robot", help="the agent's name on the bus")
@@ -526,7 +532,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a team's bodies run elsewhere ('minidiarc component bodies --team FILE')")
 
     r = sub.add_parser("repl", help="talk to the robot on the simulated body")
-    r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    r.add_argument("--robot", default="pr2", help=robot_help())
     r.add_argument("--speaker", default="brad", help="who is talking")
     r.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")

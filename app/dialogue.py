@@ -1,6 +1,6 @@
 """A conversation with a running robot: what the REPL and the transcript player talk to.
 
-:class:`Dialogue` owns an :class:`~minidiarc.app.launcher.Agent` (all components, in one process or
+:class:`Dialogue` owns an :class:`~minidiarc.app.launcher.Robot` (all components, in one process or
 many) and a store directory, and offers the person's side of it: :meth:`say` (text in, English out,
 through the language component on the bus) and read-only views (scripts, versions, the last change,
 beliefs, the world, a picture). It adds nothing to the architecture: every answer comes from a component.
@@ -16,21 +16,11 @@ from typing import Iterable, Mapping
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.agent.errors import MinidiarcError
-from minidiarc.app.launcher import Agent
+from minidiarc.app.launcher import Robot
 from minidiarc.agent.script import ActionScript
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, parse_term
-
-
-@dataclass(frozen=True)
-class Reply:
-    text: str
-    goal: Compound | None
-    ok: bool
-    status: str
-    justification: Compound | None = None
-    robot: str | None = None          # in a team: the robot that answered
-    session: dict | None = None       # what is open for the speaker after this turn (a lesson: "learning")
+from minidiarc.app.reply import Reply
 
 
 @dataclass(frozen=True)
@@ -62,9 +52,10 @@ class VersionInfo:
         return self.meta.get("time")
 
 
-class Conversation:
-    """What a conversation owns: what it started (``_stop``) and a scratch directory, both ended by
-    :meth:`close`."""
+class DialogueBase:
+    """What a dialogue (one robot's or a team's) owns: what it started (``_stop``) and a scratch directory,
+    both ended by :meth:`close`. (The goal manager's :class:`~minidiarc.components.goals.conversation.Conversation`
+    is another thing: what the robot keeps of its talk with each speaker.)"""
 
     _scratch: Path | None = None
 
@@ -85,8 +76,8 @@ class Conversation:
         self.close()
 
 
-class Dialogue(Conversation):
-    def __init__(self, agent: Agent, db: Path, scratch: Path | None = None):
+class Dialogue(DialogueBase):
+    def __init__(self, agent: Robot, db: Path, scratch: Path | None = None):
         self.agent = agent
         self.db = db
         self._scratch = scratch
@@ -108,7 +99,7 @@ class Dialogue(Conversation):
                 for s in scripts:
                     store.add(s, {"source": "transcript"})
         try:
-            agent = Agent.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, roles=roles,
+            agent = Robot.start(robot=robot, db=db, scene=scene, facts=facts, processes=processes, roles=roles,
                                 **agent_options)
         except BaseException:
             if scratch is not None:

@@ -1,21 +1,24 @@
-"""The agent: every component of the architecture, started together, and a handle to talk to it.
+"""The robot: every component of the architecture, started together, and a handle to talk to it.
 
-``Agent.start()`` builds the five components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer`` and
-``body`` -- and connects them through zenoh, in one of two ways:
+The class is :class:`Robot`, the assembled robot; ``minidiarc.agent`` is the kernel it is built on. A robot's
+``agent`` name scopes its bus keys (``minidiarc/<agent>/...``).
+
+``Robot.start()`` builds the six components -- ``actiondb``, ``modifier``, ``goals``, ``sequencer``,
+``body`` and ``nl`` (:data:`ORDER`) -- and connects them through zenoh, in one of two ways:
 
 - **one process** (the default): every component on one shared loopback session that listens nowhere;
 - **one process per component** (``processes=True``): the launcher opens a router session on
   ``tcp/127.0.0.1:<free port>`` and spawns each component with :func:`spawn_component` (``subprocess``,
   never fork) as a zenoh client of it -- or, given a zenoh config *file*, opens its own session and every
   child's with that file (a deployment's routers). A component's configuration (robot, store, scene,
-  facts) reaches the child as JSON in the environment variable :data:`CONFIG_ENV`, read by
-  :func:`component_from_env`.
+  facts) is handed to the child explicitly, as JSON on its stdin (``--config -``), and the child builds
+  the component with :data:`FACTORY` from it; the environment carries nothing of it.
 
 Either way the launcher's own session talks to the components exactly as they talk to each other:
-:meth:`Agent.submit` is a ``submit`` request to the goal manager, :meth:`Agent.world` a ``holds`` request
+:meth:`Robot.submit` is a ``submit`` request to the goal manager, :meth:`Robot.world` a ``holds`` request
 to the body. The transcript player, the REPL and the tests build on this and nothing else.
 
-Always stop an agent (``with Agent.start() as agent:`` or ``finally: agent.stop()``): an open zenoh
+Always stop a robot (``with Robot.start() as agent:`` or ``finally: agent.stop()``): an open zenoh
 session can keep a process from exiting.
 """
 
@@ -43,10 +46,8 @@ from minidiarc.agent.terms import NAME_RE, Compound, parse_term
 
 log = logging.getLogger(__name__)
 
-CONFIG_ENV = "MINIDIARC_COMPONENT_CONFIG"
-"""The environment variable carrying a child component's configuration (JSON)."""
-
-FACTORY = "minidiarc.app.launcher:component_from_env"
+FACTORY = "minidiarc.app.launcher:build_component"
+"""The factory a component's process builds it with: ``build_component(name, config)``."""
 
 ORDER = (V.ACTIONDB, V.MODIFIER, V.GOALS, V.SEQUENCER, V.BODY, V.NL)
 """The order components start in (and stop in reverse)."""
@@ -101,37 +102,40 @@ BUILDERS = {V.ACTIONDB: _actiondb, V.MODIFIER: _modifier, V.GOALS: _goals, V.SEQ
 
 
 def build_component(name: str, config: Mapping[str, Any]) -> Component:
+    """Component ``name`` built from ``config`` (in this process, or as :data:`FACTORY` in its own)."""
     builder = BUILDERS.get(name)
     if builder is None:
         raise BusError(f"unknown component {name!r}; components: {', '.join(BUILDERS)}")
     return builder(dict(config))
 
 
-def component_from_env(name: str | None = None) -> Component:
-    """The factory a child process runs (``python -m minidiarc.agent.component``)."""
-    raw = os.environ.get(CONFIG_ENV)
-    if raw is None:
-        raise BusError(f"{CONFIG_ENV} is not set: this factory runs in processes the launcher spawns")
-    try:
-        config = json.loads(raw)
-    except json.JSONDecodeError as e:
-        raise BusError(f"{CONFIG_ENV} is not JSON: {e}") from None
-    return build_component(name or config.get("component", ""), config)
-
-
-def spawn_component(factory: str, agent: str, name: str, env: Mapping[str, str], *, connect: str | None = None,
-                    zenoh_file: str | None = None, wait: float = 30.0) -> ComponentProcess:
-    """Start component ``name`` of ``agent`` in a process of its own (subprocess, never fork): a client of
-    the loopback router at ``connect``, or a session opened with the user's ``zenoh_file``."""
-    argv = [sys.executable, "-m", "minidiarc.agent.component", factory, "--agent", agent, "--name", name]
+def spawn_component(factory: str, agent: str, name: str, config: Mapping[str, Any], *,
+                    connect: str | None = None, zenoh_file: str | None = None,
+                    wait: float = 30.0) -> ComponentProcess:
+    """Start component ``name`` of ``agent`` in a process of its own (subprocess, never fork), built by
+    ``factory`` from ``config`` (written to its stdin as JSON): a client of the loopback router at
+    ``connect``, or a session opened with the user's ``zenoh_file``."""
+    argv = [sys.executable, "-m", "minidiarc.agent.component", factory, "--agent", agent, "--name", name,
+            "--config", "-"]
     if zenoh_file is not None:
         argv += ["--zenoh-config", str(zenoh_file)]
     elif connect is not None:
         argv += ["--connect", check_loopback_endpoint(connect), "--wait", str(wait)]
     else:
         raise BusError(f"component {name}: give the router to connect to or a zenoh config file")
-    popen = subprocess.Popen(argv, env=dict(env), stdin=subprocess.DEVNULL)
-    return ComponentProcess(popen, name, agent)
+    return ComponentProcess(popen_with_input(argv, json.dumps(dict(config))), name, agent)
+
+
+def popen_with_input(argv: list[str], text: str) -> subprocess.Popen:
+    """A child process that reads ``text`` on its stdin (then its end): how a child gets its configuration.
+    A child that dies before it has read it is seen when it is waited for, not here."""
+    popen = subprocess.Popen(argv, stdin=subprocess.PIPE, text=True, encoding="utf-8")
+    try:
+        popen.stdin.write(text)
+        popen.stdin.close()
+    except OSError:               # BrokenPipeError: it exited already; its exit code says why
+        pass
+    return popen
 
 
 def zenoh_file_and_config(zenoh_config):
@@ -204,10 +208,10 @@ class GoalResult:
                    parse_term(just) if just else None, dict(body.get("reply") or {}), body.get("speaker", ""))
 
 
-# --- the agent -------------------------------------------------------------------------------------------
+# --- the robot -------------------------------------------------------------------------------------------
 
-class Agent:
-    """A running agent; build it with :meth:`start`."""
+class Robot:
+    """A running robot (every component, one process or many); build it with :meth:`start`."""
 
     def __init__(self, bus: Bus, config: dict, processes: bool, pool: ComponentPool | None = None):
         self.bus = bus
@@ -224,7 +228,7 @@ class Agent:
               facts: Iterable[Compound | str] = (), processes: bool = False, zenoh_config=None,
               agent: str = "robot", pace: float | None = None, ready_timeout: float = 60.0,
               gui: bool = False, roles: Mapping[str, str] | None = None,
-              people: Iterable[str] = (), pool: ComponentPool | None = None) -> "Agent":
+              people: Iterable[str] = (), pool: ComponentPool | None = None) -> "Robot":
         """Start every component and wait until they serve and the body's primitives are known.
 
         ``db`` is the store directory (default ``~/.local/share/minidiarc/<robot>/``, seeded from the
@@ -280,12 +284,10 @@ class Agent:
         self.components[name] = component
 
     def _spawn(self, name: str) -> ComponentProcess:
-        config = {CONFIG_ENV: json.dumps({**self.config, "component": name})}
         start = spawn_component if self.pool is None else self.pool.run
-        env = {**os.environ, **config} if self.pool is None else config
         if self.config.get("zenoh_file"):
-            return start(FACTORY, self.bus.agent, name, env, zenoh_file=self.config["zenoh_file"])
-        return start(FACTORY, self.bus.agent, name, env, connect=f"tcp/127.0.0.1:{self.config['router']}")
+            return start(FACTORY, self.bus.agent, name, self.config, zenoh_file=self.config["zenoh_file"])
+        return start(FACTORY, self.bus.agent, name, self.config, connect=f"tcp/127.0.0.1:{self.config['router']}")
 
     def wait_primitives(self, timeout: float = 30.0) -> list[str]:
         """Wait until the action database knows what the body can perform; return those names."""
@@ -391,7 +393,7 @@ class Agent:
         finally:
             self.bus.close()
 
-    def __enter__(self) -> "Agent":
+    def __enter__(self) -> "Robot":
         return self
 
     def __exit__(self, *exc) -> None:

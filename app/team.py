@@ -36,15 +36,15 @@ from typing import Any, Iterable, Mapping
 
 import yaml
 
-from minidiarc.agent import vocabulary as V
+from minidiarc.agent import vocabulary as V, yamlsafe
 from minidiarc.agent.bus import Bus, client_config, config_from_file, free_port, open_router
 from minidiarc.agent.component import Component, ComponentProcess
 from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.pool import ComponentPool
 from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
-from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
-                                          initial_roles, spawn_component)
+from minidiarc.app.launcher import (FACTORY, ORDER, Robot, build_component, initial_facts, initial_roles,
+                                          popen_with_input, spawn_component)
 from minidiarc.components.actiondb import ActionDB
 
 log = logging.getLogger(__name__)
@@ -139,14 +139,7 @@ def team_config(data: Any, where: str) -> TeamConfig:
 
 def load_team(path: str | os.PathLike) -> TeamConfig:
     p = Path(path)
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise ScriptFileError(str(p), None, f"cannot read the team file: {e.strerror}") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        raise ScriptFileError(str(p), mark.line + 1 if mark else None, f"not valid YAML: {e}") from None
-    return team_config(data, str(p))
+    return team_config(yamlsafe.load(yamlsafe.read(p), str(p)), str(p))
 
 
 def as_robot(formula: Compound, robot: str) -> Compound:
@@ -258,7 +251,7 @@ class Team:
 
     def __init__(self, team: TeamConfig, stores: dict[str, Path], processes: bool, zenoh_file: str | None):
         self.team, self.stores, self.processes, self.zenoh_file = team, stores, processes, zenoh_file
-        self.agents: dict[str, Agent] = {}
+        self.agents: dict[str, Robot] = {}
         self.hub: Bus | None = None
         self.endpoint: str | None = None
         self.hosts: dict[str, subprocess.Popen] = {}
@@ -292,7 +285,7 @@ class Team:
             roles = {**team.roles, **(roles or {})} or None
             configs = {r: _robot_config(team, r, self.stores[r], facts, roles, pace) for r in team.robots}
             for r in team.robots:
-                self.agents[r] = Agent(self._bus(r), configs[r], processes)
+                self.agents[r] = Robot(self._bus(r), configs[r], processes)
             if processes:
                 self._spawn_all(configs, bodies)
             else:
@@ -330,19 +323,14 @@ class Team:
     def _spawn_all(self, configs: dict, bodies: bool) -> None:
         where = self._where()
         for host in HOSTS if bodies else ("store",):
-            env = dict(os.environ)
-            env[CONFIG_ENV] = json.dumps({"team": self.team.to_json(), "host": host, "zenoh": where,
-                                          "dbs": {r: c["db"] for r, c in configs.items()},
-                                          "pace": self.pace})
-            popen = subprocess.Popen([sys.executable, "-m", "minidiarc.app.team", host], env=env,
-                                     stdin=subprocess.DEVNULL)
-            self.hosts[host] = popen
+            config = {"team": self.team.to_json(), "host": host, "zenoh": where,
+                      "dbs": {r: c["db"] for r, c in configs.items()}, "pace": self.pace}
+            self.hosts[host] = popen_with_input([sys.executable, "-m", "minidiarc.app.team", host],
+                                                json.dumps(config))
         start = spawn_component if self.pool is None else self.pool.run
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
-                config = {CONFIG_ENV: json.dumps({**configs[r], "component": name})}
-                env = {**os.environ, **config} if self.pool is None else config
-                agent.children[name] = start(FACTORY, r, name, env, **_spawn_where(where))
+                agent.children[name] = start(FACTORY, r, name, configs[r], **_spawn_where(where))
         for r, agent in self.agents.items():
             for name in PER_ROBOT:
                 agent.children[name].wait_ready(agent.bus, timeout=90.0)
@@ -351,7 +339,7 @@ class Team:
 
     # --- control ------------------------------------------------------------------------------------
 
-    def agent(self, robot: str) -> Agent:
+    def agent(self, robot: str) -> Robot:
         try:
             return self.agents[robot]
         except KeyError:
@@ -467,7 +455,7 @@ def serve_host(host: str, config: Mapping, stop: threading.Event) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m minidiarc.app.team bodies|store``: a team's host, configured by the environment."""
+    """``python -m minidiarc.app.team bodies|store``: a team's host, configured by the JSON on its stdin."""
     import signal
     argv = sys.argv[1:] if argv is None else argv
     logging.basicConfig(level=os.environ.get("MINIDIARC_LOG", "WARNING"),
@@ -479,7 +467,7 @@ def main(argv: list[str] | None = None) -> int:
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, lambda *_: stop.set())
     try:
-        config = json.loads(os.environ[CONFIG_ENV])
+        config = json.loads(sys.stdin.read())
         serve_host(argv[0], config, stop)
     except (MinidiarcError, KeyError, json.JSONDecodeError) as e:
         print(f"error: {e}", file=sys.stderr)

@@ -9,7 +9,8 @@ from minidiarc.agent.errors import MinidiarcError
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     which = p.add_mutually_exclusive_group()
-    which.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    from minidiarc.app.cli import robot_help
+    which.add_argument("--robot", default="pr2", help=robot_help())
     which.add_argument("--team", metavar="FILE", help="a team of robots; the page talks to the robot --agent names "
                                                       "(default the team's first)")
     p.add_argument("--port", type=int, default=8765, help="the port to serve on (0: any free one)")
@@ -26,7 +27,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args, out) -> int:
     """Serve until interrupted; ``out`` is the rich console the command line prints on."""
     from minidiarc.app.interrupt import wait_for_interrupt
-    from minidiarc.app.launcher import Agent
+    from minidiarc.app.launcher import Robot
     from minidiarc.agent.bus import Bus, config_from_file
     from minidiarc.agent import vocabulary as V
     from .console import Console
@@ -68,7 +69,7 @@ def run(args, out) -> int:
             where = f"joined through {args.zenoh_config}"
         else:
             args.agent = args.agent or "robot"
-            agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
+            agent = Robot.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
             console = Console(agent.bus)
             where = (f"{args.robot}, {'one process per component' if args.processes else 'one process'}, "
                      f"store {agent.config['db']}")

@@ -32,6 +32,11 @@ class Echo(Component):
         return {"goal": msg.formula("goal")}
 
     def sleep(self, msg):
+        if msg.field("announce", bool, False):      # says "sleeping" first, for a test that acts meanwhile
+            with self.bus.publisher(event_key(self.name, "sleeping")) as pub:
+                if not pub.wait_for_subscribers(2.0):
+                    raise TimeoutError("nobody subscribes to echo/events/sleeping")
+                pub.publish("sleeping", {})
         time.sleep(msg.field("seconds", (int, float)))
         return {}
 
@@ -51,6 +56,25 @@ class Echo(Component):
             for i in range(n):
                 pub.publish("out", {"i": i})
         return {"sent": n}
+
+
+class Configured(Component):
+    """Says the configuration it was built from, and whether any of it leaked into the environment."""
+
+    def __init__(self, name: str, config: dict):
+        super().__init__(name)
+        self.config = config
+
+    def requests(self):
+        return {"config": self.says}
+
+    def says(self, msg):
+        import os
+        return {"config": self.config, "in_env": sorted(k for k in os.environ if k.startswith("MINIDIARC_COMPONENT"))}
+
+
+def configured(name: str, config: dict) -> Configured:
+    return Configured(name, config)
 
 
 def ticks_heard(hub, n: int) -> int:
