@@ -173,8 +173,8 @@ synonyms:
     send: move
     swing: move
     offer: move
-    stack: put
-    pile: put
+    stack: put on
+    pile: put on
     set: put
     lay: put
     leave: put
@@ -242,7 +242,7 @@ synonyms:
     next_to: [next to, beside, besides, alongside, by, near, close to, adjacent to, nearby, beside of, at the side of,
               to the side of, next by, side by side with, by the side of, with]
     "on": [on top of, on, onto, atop, over, upon]
-    "off": [off of, off, from, out of, away from]
+    "off": [off of, off, from, out of, away from, aside, to one side, to the side]
     into: [into, in, inside]
   toward: [toward, towards, to, closer to, near, nearer to, over to, in front of, at, within reach of, in reach of, where,
            in the direction of, in direction of, for, up to]

@@ -112,16 +112,6 @@ class Vocabulary:
                 out.append(syn)
         return out
 
-    def canonical_verb(self, word: str) -> str | None:
-        base = verb_lemma(word)
-        if base in self.verb_actions:
-            return base
-        if base in self.verb_of:
-            return self.verb_of[base]
-        if word in self.verb_of:
-            return self.verb_of[word]
-        return None
-
     def type_of(self, name: str) -> str | None:
         return self.lexicon.type_of(name)
 
@@ -144,14 +134,19 @@ class Grounder:
 
     # --- reading a phrase -----------------------------------------------------------------------
 
-    def sense(self, words: Iterable[str], speaker: str, recipient: Term | None, it: Term | None) -> Sense:
+    def sense(self, words: Iterable[str], speaker: str, recipient: Term | None, it: Term | None,
+              kind: str | None = None) -> Sense:
+        """``kind``: the kind of thing "the second one" is when nothing said before names one (the task's)."""
         words = tuple(words)
+        self._default_kind = kind
         s = Sense(words)
         v = self.v
         i, n = 0, len(words)
         last_obj: Term | None = it
         pending_rel: str | None = None
         pending_toward = False
+        implied_rel: str | None = None
+        verb_at = -2
         while i < n:
             w = words[i]
             phr = self._phrasal(words, i)
@@ -160,6 +155,7 @@ class Grounder:
                 if verb == "lower" or verb == "raise":
                     s.state = "down" if verb == "lower" else "up"
                 s.verbs.append(verb)
+                verb_at = i + ln - 1
                 i += ln
                 continue
             # a relation ("to the left of", "next to", "on top of") or a direction phrase
@@ -198,6 +194,10 @@ class Grounder:
                 continue
             if tow is not None:
                 nxt = self._peek_np(words, i + tow, speaker, recipient)
+                if i + tow < n and words[i + tow] in ("them", "him", "her") and recipient is not None:
+                    s.direction = Compound("toward", (recipient,))     # "move it toward them"
+                    i += tow + 1
+                    continue
                 if nxt is not None and nxt[0] is not None and v.type_of(_name(nxt[0])) == "agent":
                     pending_toward = True
                     i += tow
@@ -207,7 +207,8 @@ class Grounder:
                 s.direction = Const("forward")
                 i += away
                 continue
-            np = self._peek_np(words, i, speaker, recipient, self._kind_of(last_obj))
+            np = self._peek_np(words, i, speaker, recipient, self._kind_of(last_obj) or self._default_kind,
+                               last_obj)
             if np is not None:
                 term, ln = np
                 pronoun = term is None
@@ -226,7 +227,7 @@ class Grounder:
                     elif typ == "bodypart":
                         s.bodypart = term
                     elif typ == "direction":
-                        if any(term.name in v.particles.get(vb, ()) for vb in s.verbs[-1:]) \
+                        if verb_at == i - 1 and any(term.name in v.particles.get(vb, ()) for vb in s.verbs[-1:]) \
                                 and not (s.verbs[-1:] == ["move"]):
                             pass                       # "stand up", "pick up": a particle, not a direction
                         elif term.name in VERTICAL and s.bodypart is not None:
@@ -259,12 +260,20 @@ class Grounder:
             elif w in ("lowered",) and s.bodypart is not None:
                 s.state = "down"
             if w not in DETERMINERS:
-                s.verbs.extend(v.canonical_verbs(w))
+                if v.canonical_verbs(w):
+                    verb_at = i
+                for vb in v.canonical_verbs(w):
+                    verb, _, implied = vb.partition(" ")      # "stack: put on" puts one thing on another
+                    s.verbs.append(verb)
+                    if implied and implied_rel is None:
+                        implied_rel = implied
             i += 1
         if pending_toward and s.direction is None:
             s.direction = Compound("toward", (Const(speaker),))
         if pending_rel == "off" and s.relation is None:      # "take it off": off what the task says
             s.relation = pending_rel
+        if implied_rel is not None and s.relation is None:
+            s.relation = implied_rel
         return s
 
     def _kind_of(self, t: Term | None) -> str | None:
@@ -349,7 +358,8 @@ class Grounder:
                     return Const(members[k - 1]), 2 + extra
         return None
 
-    def _peek_np(self, words, i, speaker, recipient, last_kind: str | None = None) -> tuple[Term | None, int] | None:
+    def _peek_np(self, words, i, speaker, recipient, last_kind: str | None = None,
+                 last_obj: Term | None = None) -> tuple[Term | None, int] | None:
         """A noun phrase at ``i``: (its term, or None for a pronoun standing for a thing; words used)."""
         j = i
         while j < len(words) and words[j] in DETERMINERS and words[j] not in ("it", "that", "this"):
@@ -359,7 +369,10 @@ class Grounder:
         w = words[j]
         hit = self._ordinal(words, j, last_kind)
         if hit is not None:
-            return hit[0], j - i + hit[1]
+            term = hit[0]
+            if words[j] in ("other", "another") and last_obj is not None and term == last_obj:
+                term = self._other(term) or term      # "the other fork" after the second: the first
+            return term, j - i + hit[1]
         if j == i and w in ME:
             return Const(speaker), 1
         if w in ("yourself",):
@@ -412,10 +425,14 @@ class Grounder:
         if s.direction is not None:
             dirs = [a for a in step.args if self.v.type_of(_name(a)) == "direction" or
                     (type(a) is Compound and a.functor == "toward")]
+            own = {w for f in self.v.lexicon.actions[step.functor].frames for w in f.items
+                   if isinstance(w, str)} if step.functor in self.v.lexicon.actions else set()
             if s.direction in step.args:
                 score += 3
             elif dirs:
                 score += 0.5
+            elif type(s.direction) is Const and s.direction.name in own:
+                score += 2.5                    # "once you are back up": the "up" of standing up
             else:
                 score -= 1
         if s.bodypart is not None:

@@ -32,7 +32,7 @@ from . import reader as R
 from .ground import Grounder, Sense, StepRef, Vocabulary, steps_of
 from .lexicon import Lexicon
 from .normalize import Normalized, Normalizer, lexicon_vocabulary
-from .segment import segment
+from .segment import Clause, kind_of, segment
 from .understanding import DialogueContext, Understander
 from .wordforms import verb_lemma
 
@@ -111,6 +111,11 @@ class Pipeline:
                 continue
             if said is not text:
                 _adopt(ctx, scratch)
+            if goal.functor == V.MODIFY and not self._applies(goal, ctx):
+                try:                             # the grammar's reading names no step there: read it again
+                    return self._robust(norm, speaker, ctx, task or goal.args[0], strict_error)
+                except NotUnderstoodError:
+                    pass
             if task is not None and self._is_correction(goal, task, norm):
                 try:
                     return self._robust(norm, speaker, ctx, task)
@@ -129,20 +134,34 @@ class Pipeline:
         lexicon's ``asks`` ways ("talk me through how you pass the knife"); or the one sentence of several
         that is not politeness, read by the grammar alone ("Thanks, that's great." is thanks)."""
         clauses = [c for c in segment(norm, self.verbs) if c.kind != "filler"]
+        pieces = [Clause(p, kind_of(p, False, self.verbs)) for c in clauses for p in R._pieces(c.words)]
+        if len(pieces) > len(clauses):                   # "Thanks, that's great.": the parts between commas
+            kept = [p for p in pieces if p.kind != "filler" and not _pleasantry(p.words)]
+            if len(kept) == 1 and len(pieces) > 1:
+                clauses = kept
+            elif not kept:                                 # only politeness: "thanks, that's great"
+                for p in pieces:
+                    try:
+                        goal = self.u.understand(" ".join(p.words), speaker, _scratch(ctx))
+                    except NotUnderstoodError:
+                        continue
+                    if goal.functor in V.SPECIAL_GOALS:
+                        return Reading((goal,))
         for c in clauses:
             words = tuple(w for w in c.words if w != ",")
             while words and words[0] in ("please", "ok", "okay", "so", "hey", "and", "now", "robot"):
                 words = words[1:]
+            for opener in (("could", "you"), ("can", "you"), ("would", "you"), ("will", "you"), ("please",)):
+                if words[:len(opener)] == opener:
+                    words = words[len(opener):]
             for kind, pattern in self._ask_patterns:
                 x = _slot(words, pattern)
                 if x is None:
                     continue
-                goal = self._skill(x, speaker, ctx)
+                goal = self._skill(x, speaker, ctx, kind)
                 if goal is not None:
-                    functor = V.DESCRIBE if kind == "describe" else V.KNOWS_HOW
-                    return Reading((Compound(functor, (V.SELF, goal)),), bool(norm.corrections),
-                                   tuple(f"{a} -> {b}" for a, b in norm.corrections))
-        if len(clauses) == 1 and len(segment(norm, self.verbs)) > 1:     # the rest was politeness
+                    return Reading((goal,), False, tuple(f"{a} -> {b}" for a, b in norm.corrections))
+        if len(clauses) == 1 and (len(segment(norm, self.verbs)) > 1 or "," in norm.words):   # the rest: politeness
             for c in clauses:
                 text = " ".join(w for w in c.words if w != ",")
                 try:
@@ -163,14 +182,44 @@ class Pipeline:
             self._asks_cache = sorted(pats, key=lambda kp: -len(kp[1]))
         return self._asks_cache
 
-    def _skill(self, words: tuple[str, ...], speaker: str, ctx: DialogueContext) -> Compound | None:
-        """A skill said as an order or a gerund, with what follows it dropped if need be ("handing over
-        the cup you are holding")."""
+    #: the grammar's own form of each kind of ask, the skill said after it
+    ASKED = {"describe": ("describe how to", V.DESCRIBE), "knows_how": ("do you know how to", V.KNOWS_HOW)}
+
+    def _skill(self, words: tuple[str, ...], speaker: str, ctx: DialogueContext, kind: str) -> Compound | None:
+        """The ask of ``kind`` about a skill said as an order or a gerund ("handing over the cup"), read by
+        the grammar in its own form of the ask, with what follows the skill dropped if need be ("... the cup
+        you are holding"); what the person leaves open stays open ("pass the knife": to someone)."""
+        lead, functor = self.ASKED[kind]
+        words = R.strip_openers(tuple(w for w in words if w not in ("how", "you", "to")) if words[:2] in (
+            ("how", "you"), ("how", "to")) else words)
         for n in range(len(words), 0, -1):
-            goal = self._order(words[:n], speaker, ctx, None)
-            if goal is not None:
+            part = words[:n]
+            text = " ".join((lead, verb_lemma(part[0])) + part[1:])
+            try:
+                goal = self.u.understand(text, speaker, _scratch(ctx))
+            except NotUnderstoodError:
+                continue
+            if goal.functor == functor:
                 return goal
         return None
+
+    def _applies(self, goal: Compound, ctx: DialogueContext) -> bool:
+        """A step modification whose old step or anchor is a step of its target (sub-scripts included);
+        anything else is taken as read."""
+        from minidiarc.agent.modification import Remove, Replace, StepLocation, parse_modification
+        try:
+            mod = parse_modification(goal)
+        except Exception:
+            return True
+        if mod.is_like or not isinstance(mod.location, StepLocation) or ctx.scripts is None:
+            return True
+        steps = {r.step for r in steps_of(mod.target, ctx.scripts)}
+        if not steps:
+            return True
+        wanted = [mod.op.old] if isinstance(mod.op, Replace) else [mod.op.item] if isinstance(mod.op, Remove) else []
+        if mod.location.anchor is not None:
+            wanted.append(mod.location.anchor)
+        return all(w in steps or _vars(w) for w in wanted)
 
     def _places(self, words: tuple[str, ...]) -> bool:
         """The words say a direction or a place ("towards me!!", "left of the plate"): after a task, a
@@ -312,10 +361,25 @@ class Pipeline:
                     it = found[0]
                     break
 
+        subject = self.grounder.sense(d.subject, speaker, recipient, it) if d.subject else None
+        if subject is not None:
+            self._complete(subject, None)
+        about = subject.objects[0] if subject is not None and subject.objects else it
+
+        kinds = [k for k, members in self.grounder.kinds().items() if len(members) > 1 and any(
+            Const(m) in r.step.args for r in refs for m in members)]
+        kind = kinds[0] if len(kinds) == 1 else None
+
         def sense(p: R.Phrase) -> Sense:
-            s = self.grounder.sense(p.words, speaker, recipient, it)
+            s = self.grounder.sense(p.words, speaker, recipient, about, kind)
+            if subject is not None and not s.objects and subject.objects and p.role in ("new", "old"):
+                s.objects = list(subject.objects) + s.objects
+            if subject is not None and subject.bodypart is not None and s.bodypart is None:
+                s.bodypart = subject.bodypart
             self._complete(s, container)
             s.strict = self._order(p.words, speaker, ctx, target)
+            if s.strict is not None and s.strict.functor == target.functor:
+                s.target = True                  # "good squat!": the task itself, no step of it
             if s.strict is not None and (s.strict.functor == target.functor or not self._sound(s.strict, scripts)):
                 s.strict = None
             return s
@@ -347,7 +411,7 @@ class Pipeline:
         news = [sense(p) for p in d.of("new")]
         firsts = [sense(p) for p in d.of("then_first")]
         seconds = [sense(p) for p in d.of("then_second")]
-        news = [s for s in news if not s.empty]
+        news = [s for s in news if not s.empty and not getattr(s, "target", False)]
         olds = [s for s in olds if not s.empty]
         states = [s for s in olds if s.state is not None or not (s.verbs or s.strict is not None or s.direction
                                                                     or s.relation)]
@@ -374,13 +438,24 @@ class Pipeline:
         if olds and not news and any(s.direction is not None or s.relation is not None for s in olds) \
                 and d.replace_cue:
             raise _Unread("I could not tell what to do instead")
+        if news and olds and anchors:
+            try:
+                self._old(olds[0], news[0], refs, best, build)
+            except _Unread:                      # "don't throw the cutlery away, take it off before ...":
+                evidence = evidence + olds       # what not to do is what went wrong; the rest is an insert
+                olds = []
         if news and olds:
             s_new = news[0]
             old_ref, sc = self._old(olds[0], s_new, refs, best, build)
             new = build(s_new, old_ref.step)
             if new == old_ref.step:
                 raise _Unread("what you said to do is what I do already")
-            mods.append(_mod(target, Compound("replace", (new, old_ref.step)), Compound("step", ())))
+            if self._same_family(new.functor, old_ref.step.functor):
+                mods.append(_mod(target, Compound("replace", (new, old_ref.step)), Compound("step", ())))
+            else:                                # "instead of dumping it all, take the cutlery off first"
+                new = build(s_new, None)
+                mods.append(_mod(target, Compound("insert", (new,)),
+                                 Compound("step", (Compound("before", (old_ref.step,)),))))
             score += sc + 1
         elif news and anchors:
             for s_new in news:
@@ -438,11 +513,20 @@ class Pipeline:
         groups = self.lexicon.groups
         plain = [o for o in s.objects if type(o) is Const]
         names = {o.name for o in plain}
-        if len(names) >= 2:
+        joined = bool({"and", "&", "n", "both", "plus"} & set(s.words))      # "the fork and the knife"
+        if len(names) >= 2 and joined:
             fits = [g for g, members in groups.items() if names <= members]
             if fits:
                 g = min(fits, key=lambda g: len(groups[g]))
                 s.objects = [Const(g)] + [o for o in s.objects if type(o) is not Const]
+        together = any(tuple(s.words[i:i + len(p)]) == p for p in (("side", "by", "side"), ("each", "other"),
+                                                                   ("together",), ("one", "another"))
+                       for i in range(len(s.words)))
+        if together and s.objects and (s.landmark is None or s.landmark == s.objects[0]):
+            kind = self.grounder._kind_of(s.objects[0])       # "put the forks side by side": the later one
+            members = self.grounder.kinds().get(kind or "", [])    # beside the first
+            if len(members) == 2:
+                s.objects, s.relation, s.landmark = [Const(members[1])], "next_to", Const(members[0])
         if s.landmark is not None and s.objects and s.landmark == s.objects[0] and container is not None:
             s.landmark = container
         takes = "take" in s.verbs or s.relation == "off"
@@ -480,7 +564,7 @@ class Pipeline:
             shared = [o for o in s.objects if o in r.step.args] or (not s.objects and s.direction is not None)
             if not shared:
                 continue
-            sc = self.grounder.match(s, r, groups) + 0.3 * sum(self.grounder.match(e, r, groups) > 3
+            sc = self.grounder.match(s, r, groups) + 0.3 * sum(self.grounder.match(e, r, groups) >= 3
                                                                  for e in evidence) - 0.2 * r.depth
             if s.direction is not None and s.direction.__class__ is Compound and any(
                     type(a) is Const and a.name in ("up", "down") for a in r.step.args):
@@ -488,9 +572,9 @@ class Pipeline:
             candidates.append((sc, r, new))
         candidates.sort(key=lambda c: -c[0])
         if candidates and (len(candidates) == 1 or candidates[0][0] > candidates[1][0] + 0.05
-                                          or candidates[0][2] == candidates[1][2]):
+                           or candidates[0][2] == candidates[1][2]):
             sc, r, new = candidates[0]
-            if sc >= 2:
+            if sc >= (2 if s.verbs else 0):          # "toward me": a direction alone edits the step it fits
                 return _mod(target, Compound("replace", (new, r.step)), Compound("step", ())), sc
         new = build(s, None)
         if any(r.step == new for r in refs):
@@ -580,6 +664,13 @@ class _Unread(Exception):
 
 def _mod(target: Compound, op: Compound, loc: Compound) -> Compound:
     return Compound(V.MODIFY, (target, op, loc))
+
+
+def _pleasantry(words: tuple[str, ...]) -> bool:
+    """"that is great", "good job", "well done": said in passing."""
+    return len(words) <= 4 and bool(set(words) & {"great", "good", "nice", "perfect", "awesome", "cool", "fine",
+                                                  "lovely", "done", "job", "okay", "ok"}) and \
+        not set(words) & {"not", "wrong", "bad"}
 
 
 def _slot(words: tuple[str, ...], pattern: tuple[str, ...]) -> tuple[str, ...] | None:

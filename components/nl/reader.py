@@ -73,6 +73,7 @@ class Phrase:
 class Draft:
     phrases: list[Phrase] = field(default_factory=list)
     evidence: list[tuple[str, ...]] = field(default_factory=list)    # descriptions: what went wrong
+    subject: tuple[str, ...] = ()          # "the second fork should ...": what the phrases are about
     first: bool = False
     last: bool = False
     also: bool = False
@@ -126,6 +127,9 @@ def _missed(words: tuple[str, ...]) -> tuple[str, ...]:
 def read(clauses: list[Clause]) -> Draft:
     d = Draft()
     for c in clauses:
+        if c.kind == "question":              # "why are your arms still up?": said of what went wrong
+            d.evidence.append(c.words)
+            continue
         if c.kind == "description":
             missed = _missed(c.words)
             if missed:
@@ -158,6 +162,29 @@ def _without_markers(words: tuple[str, ...]) -> list[str]:
     return out
 
 
+SUBJECT_VERBS = frozenset("should must needs need has have ought is are goes go was were belongs belong "
+                          "has to shouldnt can could would will".split())
+
+
+def _subject_taken(ws: list[str], d: Draft) -> list[str]:
+    """"The second fork should not be placed on the first fork but beside it": the thing said first is what
+    the phrases after it are about (kept in ``d.subject``), not a phrase of its own."""
+    if not ws or ws[0] in ("you", "it", "i", "he", "she", "they", "we", "robot", "please", "then", "when"):
+        return ws
+    if ws[:2] == ["the", "robot"]:
+        return ws
+    for k in range(1, min(len(ws), 5)):
+        if ws[k] in SUBJECT_VERBS:
+            head = ws[:k]
+            if head and head[0] in ("the", "a", "both", "your", "my", "all") or len(head) <= 3 and k > 0:
+                if any(w in _VERBISH for w in head):
+                    return ws
+                d.subject = tuple(head)
+                return ws[k:]
+            return ws
+    return ws
+
+
 def _pieces(words: tuple[str, ...]) -> list[tuple[str, ...]]:
     out, cur = [], []
     for w in words:
@@ -185,6 +212,7 @@ def _read_clause(words: tuple[str, ...], d: Draft) -> None:
         else:
             kept.extend(piece + (",",))
     ws = _without_markers(tuple(kept[:-1]))
+    ws = _subject_taken(ws, d)
     lower = set(ws)
     d.first |= bool(lower & FIRST) or _has(ws, ("at", "the", "start")) or _has(ws, ("at", "the", "beginning"))
     d.last |= bool(lower & LAST) or _has(ws, ("at", "the", "end"))
@@ -295,6 +323,8 @@ def _clean(words: tuple[str, ...]) -> tuple[str, ...]:
                                   "lol", "now", "on"):
         if words[-1] == "on" and len(words) >= 3 and words[-3:] != ("from", "now", "on"):
             break
+        if words[-1] in ("first", "next", "other") and len(words) >= 2 and words[-2] in ("the", "a", "to"):
+            break                                  # "next to the first": a thing, not a time
         if words[-3:] == ("from", "now", "on"):
             words = words[:-3]
             continue

@@ -74,8 +74,9 @@ def test_an_interruption_stops_what_is_being_done_then_gives_the_new_order(bus, 
 
 def test_no_before_an_order_and_a_change_after_stop_are_not_cut_as_an_interruption(bus, db_dir):
     with robot(bus, db_dir) as body:
-        assert not hear(bus, "No, pick up the cup.")["ok"]
-        assert not hear(bus, "stop, when you squat raise your arms")["ok"]
+        # neither is done at once: refused, or (the order after "No,") asked about first
+        assert hear(bus, "No, pick up the cup.")["status"] in ("not-understood", "asked")
+        assert hear(bus, "stop, when you squat raise your arms")["status"] in ("not-understood", "asked")
         assert body.performed == []
 
 
