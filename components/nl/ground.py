@@ -48,6 +48,7 @@ class Sense:
     state: str | None = None                                # "up" / "down" said of a body part
     strict: Compound | None = None                          # the grammar's reading of the phrase as an order
     pronouns: set = field(default_factory=set)              # things named only by "it", "them"
+    bare: set = field(default_factory=set)                  # things named by their kind alone ("the fork")
 
     @property
     def empty(self) -> bool:
@@ -212,6 +213,8 @@ class Grounder:
             if np is not None:
                 term, ln = np
                 pronoun = term is None
+                if term is not None and ln >= 1 and self._bare_kind(words[i:i + ln], term):
+                    s.bare.add(term)
                 if term is None:                       # a pronoun for a thing
                     term = last_obj
                     if term is not None:
@@ -275,6 +278,15 @@ class Grounder:
         if implied_rel is not None and s.relation is None:
             s.relation = implied_rel
         return s
+
+    def _bare_kind(self, said: tuple[str, ...], t: Term) -> bool:
+        """``said`` names ``t`` by its kind alone, where the task has several of that kind ("the fork",
+        "the forks" with two forks there): which one is meant is the one of the step it is said of."""
+        kind = self._kind_of(t)
+        if kind is None or len(self.kinds().get(kind, ())) < 2:
+            return False
+        nouns = [w for w in said if w not in DETERMINERS]
+        return len(nouns) == 1 and lemma(nouns[0], "NOUN") == kind
 
     def _kind_of(self, t: Term | None) -> str | None:
         if type(t) is not Const:
@@ -407,7 +419,7 @@ class Grounder:
             score += 3
         args = set(_flat(step.args))
         for o in s.objects:
-            if o in args:
+            if o in args or o in s.bare and any(self._kind_of(a) == self._kind_of(o) for a in step.args[1:2]):
                 score += 2
             elif type(o) is Const and any(type(a) is Const and a.name in groups.get(o.name, ()) for a in args):
                 score += 1.5
@@ -501,6 +513,9 @@ class Grounder:
             t_action = self.v.lexicon.actions[template.functor]
             t_roles = dict(zip(t_action.roles, template.args))
         objects = [o for o in s.objects if o != s.landmark]
+        mine = t_roles.get("object")
+        if objects and objects[0] in s.bare and mine is not None and self._kind_of(mine) == self._kind_of(objects[0]):
+            objects[0] = mine                    # "the fork on top should go ...": the fork of that step
         args = []
         for role in action.roles:
             if role == "actor":

@@ -18,6 +18,21 @@ from dataclasses import dataclass
 from typing import Iterable
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)*|[.!?;,:]")
+_CASED = re.compile(r"[A-Za-z0-9]+(?:'[A-Za-z]+)*|[.!?;,:]")
+
+
+def _named(cased: list[str], k: int) -> bool:
+    """The word at ``k`` is said as a name: capitalized inside a sentence, or called out at either end of
+    one ("Kasper, ...", "..., kasper")."""
+    w = cased[k]
+    if not w[:1].isalpha():
+        return False
+    first = k == 0 or cased[k - 1] in (".", "!", "?", ";")
+    if w[:1].isupper() and not first and w.lower() not in ("i",):
+        return True
+    after = cased[k + 1] if k + 1 < len(cased) else None
+    before = cased[k - 1] if k > 0 else None
+    return (first and after == ",") or (before == "," and (after is None or after in (".", "!", "?")))
 _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u201c": '"', "\u201d": '"'})
 
 #: contractions and their missing apostrophes, opened (no guesses: each has one reading)
@@ -162,10 +177,11 @@ class Normalizer:
         self.speller = Speller(vocabulary, content)
 
     def __call__(self, text: str) -> Normalized:
-        raw = _TOKEN.findall(text.translate(_APOSTROPHES).lower())
+        cased = _CASED.findall(text.translate(_APOSTROPHES))
+        raw = [w.lower() for w in cased]
         words: list[str] = []
         corrections: list[tuple[str, str]] = []
-        for w in raw:
+        for k, w in enumerate(raw):
             w = w.strip("'")
             if not w:
                 continue
@@ -174,6 +190,9 @@ class Normalizer:
                 opened = w[:-2] + " 's"
             if opened is not None:
                 words.extend(opened.split())
+                continue
+            if _named(cased, k):                 # "Kasper, lower your arms": a name, never a typo
+                words.append(w)
                 continue
             fix = self.speller.correct(w)
             if fix is not None:

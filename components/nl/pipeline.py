@@ -59,6 +59,8 @@ class Reading:
     goals: tuple[Compound, ...]
     confirm: bool = False
     guesses: tuple[str, ...] = ()
+    score: float = 0.0
+    """How well the robust reading's phrases fit the steps it names (0 for the grammar's readings)."""
 
     def line(self) -> str:
         """As ``minidiarc parse`` prints it."""
@@ -280,7 +282,7 @@ class Pipeline:
         if best is None:
             raise self._refusal(norm, strict_error, draft, problem=problem, target=targets[0])
         guesses = tuple(f"{a} -> {b}" for a, b in norm.corrections) + ("read by likeness",)
-        return Reading(tuple(best[1]), True, guesses)
+        return Reading(tuple(best[1]), True, guesses, best[0])
 
     def _targets(self, draft: R.Draft, speaker: str, ctx: DialogueContext, task: Compound | None,
                  scripts: ScriptLookup) -> list[Compound]:
@@ -404,9 +406,16 @@ class Pipeline:
             return step
 
         whens = [sense(p) for p in d.of("when")]
-        anchors = [(sense(p), p.side) for p in d.of("anchor")]
+        anchors = []
+        for p in d.of("anchor"):
+            a = sense(p)
+            if getattr(a, "target", False):      # "after the squat": at the end of it
+                d.last, d.first = (True, d.first) if p.side == "after" else (d.last, True)
+                continue
+            anchors.append((a, p.side))
         for s in whens:
-            anchors.append((s, "after"))
+            if not getattr(s, "target", False):
+                anchors.append((s, "after"))
         olds = [sense(p) for p in d.of("old")]
         news = [sense(p) for p in d.of("new")]
         firsts = [sense(p) for p in d.of("then_first")]
@@ -480,7 +489,15 @@ class Pipeline:
             score += sc
         else:
             raise _Unread("I could not tell what to change")
-        return score, mods
+        kept: list[Compound] = []
+        for m in mods:                            # the same change said twice is one; the task is no step of itself
+            step = m.args[1].args[0]
+            if m in kept or (type(step) is Compound and step.functor == target.functor):
+                continue
+            kept.append(m)
+        if not kept:
+            raise _Unread("I could not tell what to change")
+        return score, kept
 
     def _sound(self, step: Compound, scripts: ScriptLookup) -> bool:
         """A step the robot could take: a known action, its arguments of the parameters' types, no thing

@@ -109,6 +109,14 @@ MISSED = tuple(tuple(p.split()) for p in ("forgot to", "forget to", "did not", "
                                           "forgot the", "is missing", "was missing", "missed"))
 
 
+def _imperative(words: tuple[str, ...]) -> bool:
+    """A piece that gives an order: it opens (after "please", "so", "then" ...) with a verb."""
+    from .wordforms import verb_lemma
+    ws = strip_openers(words)
+    return bool(ws) and (ws[0] in _VERBISH or verb_lemma(ws[0]) in _VERBISH) \
+        and ws[0] not in ("go", "do", "keep", "make", "turn")
+
+
 def _missed(words: tuple[str, ...]) -> tuple[str, ...]:
     for i in range(len(words)):
         for m in MISSED:
@@ -134,6 +142,15 @@ def read(clauses: list[Clause]) -> Draft:
             missed = _missed(c.words)
             if missed:
                 _read_clause(missed, d)
+                continue
+            pieces = _pieces(c.words)          # "once you are upright again, lower your arms": an order in it
+            orders = [p for p in pieces if _imperative(p)]
+            if orders and len(pieces) > 1:
+                for p in pieces:
+                    if p in orders:
+                        _read_clause(p, d)
+                    else:
+                        d.evidence.append(p)
             else:
                 d.evidence.append(c.words)
             continue

@@ -79,6 +79,11 @@ def kind_of(words: tuple[str, ...], asked: bool, verbs: frozenset[str]) -> str:
         2 if content[:2] in (("the", "robot"), ("this", "robot")) else 0
     if subject and len(content) > subject and content[subject] not in MODALS:
         return "description"                     # "you put the fork on the fork", "the robot put ..."
+    if first == "i" and not any(_has(words, c) for c in (("want", "you"), ("would", "like", "you"), ("need", "you"),
+                                                          ("think", "you"), ("think", "it"), ("think", "the"),
+                                                          ("want", "the"), ("want", "it"), ("want", "both"),
+                                                          ("would", "prefer"), ("prefer",), ("want", "my"))):
+        return "description"                     # "I have to get up to reach it": the person, not the robot
     if first in verbs:                         # an imperative: "put the second fork ..."
         return "instruction"
     past = any(is_past(w) for w in content[:6] if w not in ("put", "set", "let", "cut", "read"))
