@@ -14,6 +14,7 @@ from pathlib import Path
 from rich.console import Console
 
 from minidiarc.app.interrupt import wait_for_interrupt
+from minidiarc.app.stores import given_store, given_team_stores
 from minidiarc.agent.errors import MinidiarcError
 
 console = Console(highlight=False)
@@ -37,7 +38,7 @@ def cmd_modify(args) -> int:
     if not predicates:
         return fail("no modification predicate given (as arguments or with --from FILE)")
     failed = 0
-    with ScriptStore.open(args.db) as store:
+    with ScriptStore.open(given_store(args.db)) as store:
         for text in predicates:
             try:
                 outcome = store.modify(parse_modification(text), {"source": "minidiarc modify"})
@@ -63,7 +64,7 @@ def cmd_scripts(args) -> int:
     from minidiarc.agent import codec
     from minidiarc.app.describe import script_table
     from minidiarc.agent.store import ScriptStore, shipped_db_path
-    db = args.db or shipped_db_path()
+    db = given_store(args.db) if args.db else shipped_db_path()
     if args.action == "export":
         return _export(args, db)
     if args.pddl or args.goal or args.fact or args.world:
@@ -175,6 +176,8 @@ def cmd_up(args) -> int:
                         "router is on a port of its own)")
         from minidiarc.agent.bus import loopback_config
         zconf = loopback_config("router", listen=[args.listen])
+    if args.db:
+        given_store(args.db, args.robot)
     agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
     try:
         where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
@@ -206,6 +209,7 @@ def _up_team(args) -> int:
     team = load_team(args.team)
     if args.listen and args.zenoh_config:
         return fail("give --listen (the team's own router) or --zenoh-config FILE, not both")
+    given_team_stores(team, args.db)
     dialogue = TeamDialogue.open(team, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
                                  listen=args.listen or "tcp/127.0.0.1:7447", bodies=not args.no_bodies)
     front_bus = None
@@ -241,7 +245,8 @@ def _component_host(args) -> int:
     dbs = {}
     if args.name == "store":
         from minidiarc.app.team import prepare_stores
-        base = Path(args.db) if args.db else (Path(team.db) if team.db else None)
+        given_team_stores(team, args.db)
+        base = Path(args.db).expanduser() if args.db else (Path(team.db) if team.db else None)
         dbs = {r: str(d) for r, d in prepare_stores(team, base, None).items()}
     where = {"file": args.zenoh_config} if args.zenoh_config else {"connect": args.connect}
     stop = _stop_on_signals()
@@ -341,7 +346,9 @@ def cmd_component(args) -> int:
     config = {"robot": args.robot, "facts": initial_facts(args.robot)}
     if args.name == "actiondb":
         from minidiarc.components.actiondb import default_db_dir
-        config["db"] = args.db or str(default_db_dir(args.robot))
+        config["db"] = str(given_store(args.db, args.robot) if args.db else default_db_dir(args.robot))
+    elif args.db:
+        return fail(f"--db is for the component that holds the store (actiondb), not {args.name}")
     zconf = config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect)
     component = build_component(args.name, config)
     import signal
@@ -433,18 +440,6 @@ def _open_repl_team(args):
     return TeamDialogue.open(load_team(args.team), db=args.db, processes=args.processes)
 
 
-def seed_store(db: Path) -> int:
-    """A missing or empty store directory is created and given the shipped scripts (a first run); the
-    number of scripts given, 0 when it already held a store."""
-    from minidiarc.agent.store import copy_store, shipped_db_path
-    if db.exists() and not db.is_dir():
-        raise MinidiarcError(f"{db} is a file, not a store directory")
-    if db.is_dir() and (any(db.glob("*.yaml")) or (db / ".minidiarc").exists()):
-        return 0
-    copy_store(shipped_db_path(), db)
-    return len([p for p in db.glob("*.yaml") if p.stem != "types"])
-
-
 def cmd_repl(args) -> int:
     import signal
     from minidiarc.app.dialogue import Dialogue
@@ -452,10 +447,11 @@ def cmd_repl(args) -> int:
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
-    if args.db is not None:
-        seeded = seed_store(Path(args.db))
-        if seeded:
-            print(f"{args.db} had no scripts: it now holds the robot's {seeded} shipped scripts.")
+    if args.team:
+        from minidiarc.app.team import load_team
+        given_team_stores(load_team(args.team), args.db)
+    elif args.db is not None:
+        given_store(args.db, args.robot)
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         dialogue = _open_repl_team(args) if args.team else \

@@ -41,7 +41,7 @@ from minidiarc.agent.bus import Bus, client_config, config_from_file, free_port,
 from minidiarc.agent.component import Component, ComponentProcess
 from minidiarc.agent.errors import BusError, MinidiarcError, ScriptFileError
 from minidiarc.agent.pool import ComponentPool
-from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
+from minidiarc.agent.store import ScriptStore, copy_store, seed_store, shipped_db_path
 from minidiarc.agent.terms import Compound, Const, parse_term
 from minidiarc.app.launcher import (CONFIG_ENV, FACTORY, ORDER, Agent, build_component, initial_facts,
                                           initial_roles, spawn_component)
@@ -217,18 +217,24 @@ def _agent_types(db: Path, robots: Iterable[str]) -> None:
         path.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
 
 
+def store_dirs(team: TeamConfig, base: Path | None) -> dict[str, Path]:
+    """Where each robot's store lives: ``base`` for all (shared skills) or ``base/<robot>`` each (own);
+    ``base`` is by default ``~/.local/share/minidiarc/team-<robots>/``."""
+    names = list(team.robots)
+    if base is None:
+        base = Path.home() / ".local" / "share" / "minidiarc" / ("team-" + "-".join(names))
+    return {n: Path(base) if team.skills == "shared" else Path(base) / n for n in names}
+
+
 def prepare_stores(team: TeamConfig, base: Path | None, scratch: Path | None,
                    scripts: Iterable = ()) -> dict[str, Path]:
     """The store directory of each robot: one for all (shared) or one each (own). With ``scratch``, fresh
     copies of ``base`` (or the shipped scripts) there, with ``scripts`` added."""
     names = list(team.robots)
     if scratch is None:
-        if base is None:
-            base = Path.home() / ".local" / "share" / "minidiarc" / ("team-" + "-".join(names))
-        dirs = {n: Path(base) if team.skills == "shared" else Path(base) / n for n in names}
+        dirs = store_dirs(team, base)
         for d in set(dirs.values()):
-            if not d.is_dir() or not any(d.glob("*.yaml")):
-                copy_store(shipped_db_path(), d)
+            seed_store(d)
             _agent_types(d, names)
         return dirs
     scripts = list(scripts)

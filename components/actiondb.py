@@ -72,7 +72,7 @@ from minidiarc.agent.decision import Decision, decide
 from minidiarc.agent.errors import MessageError, MinidiarcError, NotFoundError, StoreError, TypeCheckError
 from minidiarc.agent.messages import Message
 from minidiarc.agent.script import ActionScript, Param
-from minidiarc.agent.store import ScriptStore, Version, copy_store, shipped_db_path, with_new_version
+from minidiarc.agent.store import ScriptStore, Version, seed_store, with_new_version
 from minidiarc.agent.terms import NAME_RE, Compound, Term, Var
 from minidiarc.agent.types import TypeSystem
 from minidiarc.agent.vocabulary import ACTIONDB, BODY
@@ -87,8 +87,7 @@ def default_db_dir(robot: str) -> Path:
     """``~/.local/share/minidiarc/<robot>/``, seeded from the shipped scripts (the common ones and the
     robot's own) on first use."""
     d = Path.home() / ".local" / "share" / "minidiarc" / robot
-    if not d.is_dir() or not any(d.glob("*.yaml")):
-        copy_store(shipped_db_path(), d, robot)
+    seed_store(d, robot)
     return d
 
 

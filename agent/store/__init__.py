@@ -52,7 +52,8 @@ from .journal import CLEAN, JOURNAL, Journal, Replay, cut_torn_tail, encode, rep
 from .writer import FileWriter, atomic_write, fsync_dir, remove_stale_temporaries, sync_files
 
 __all__ = ["CLEAN", "JOURNAL", "META_DIR", "Catalog", "MemoryCatalog", "StoredChange", "ScriptStore", "Version",
-           "atomic_write", "copy_store", "fsync_dir", "resolve", "shipped_db_path", "with_new_version"]
+           "atomic_write", "copy_store", "fsync_dir", "resolve", "seed_store", "shipped_db_path",
+           "with_new_version"]
 
 META_DIR = ".minidiarc"
 
@@ -503,3 +504,21 @@ def copy_store(src: str | Path, dst: str | Path, robot: str | None = None) -> Pa
         for p in (src / robot).glob("*.yaml"):
             shutil.copyfile(p, dst / p.name)
     return dst
+
+
+def seed_store(db: str | Path, robot: str | None = None) -> int:
+    """Make ``db`` a store, the one way every command that takes ``--db`` does it: a missing or empty
+    directory is created and given the shipped scripts (the common ones, and with ``robot`` that robot's
+    own); the number of scripts given, 0 when ``db`` already held a store (script files or a journal).
+    A file, or a directory holding other things and no store, is refused: scripts are never scattered
+    among someone's files."""
+    d = Path(db).expanduser()
+    if d.exists() and not d.is_dir():
+        raise StoreError(f"{d} is a file, not a store directory")
+    if d.is_dir():
+        if any(d.glob("*.yaml")) or (d / META_DIR).exists():
+            return 0
+        if any(d.iterdir()):
+            raise StoreError(f"{d} holds no scripts but is not empty: give a new or empty directory for a store")
+    copy_store(shipped_db_path(), d, robot)
+    return len([p for p in d.glob("*.yaml") if p.stem != "types"])

@@ -27,6 +27,7 @@ def run(args, out) -> int:
     """Serve until interrupted; ``out`` is the rich console the command line prints on."""
     from minidiarc.app.interrupt import wait_for_interrupt
     from minidiarc.app.launcher import Agent
+    from minidiarc.app.stores import given_store, given_team_stores
     from minidiarc.agent.bus import Bus, config_from_file
     from minidiarc.agent import vocabulary as V
     from .console import Console
@@ -51,6 +52,7 @@ def run(args, out) -> int:
             if robot not in config.robots:
                 raise MinidiarcError(f"--agent: there is no robot called {robot} in {args.team} "
                                      f"(its robots: {', '.join(config.robots)})")
+            given_team_stores(config, args.db)
             team = TeamDialogue.open(config, db=args.db, processes=args.processes)
             args.agent = robot
             console = Console(team.team.agent(robot).bus)
@@ -68,6 +70,8 @@ def run(args, out) -> int:
             where = f"joined through {args.zenoh_config}"
         else:
             args.agent = args.agent or "robot"
+            if args.db:
+                given_store(args.db, args.robot)
             agent = Agent.start(robot=args.robot, db=args.db, processes=args.processes, agent=args.agent)
             console = Console(agent.bus)
             where = (f"{args.robot}, {'one process per component' if args.processes else 'one process'}, "

@@ -19,7 +19,7 @@ def test_a_missing_or_empty_store_is_seeded_once_with_the_shipped_scripts(tmp_pa
         t = Terminal([sys.executable, "-m", "minidiarc.app.cli", "repl", "--db", str(db)], env)
         try:
             screen = t.read_until(r"brad> ")
-            assert ("now holds the robot's" in screen) == (run == 1), screen
+            assert ("now holds the pr2 robot's" in screen) == (run == 1), screen
             assert "pybullet build time" not in screen and "argv[0]=" not in screen
             t.type("Describe how to pass me the knife.\n")
             assert "To pass you the knife, I find it" in t.read_until(r"brad> ")
