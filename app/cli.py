@@ -452,10 +452,16 @@ def cmd_repl(args) -> int:
         given_team_stores(load_team(args.team), args.db)
     elif args.db is not None:
         given_store(args.db, args.robot)
+    scene = None
+    if args.scene:
+        from minidiarc.app.launcher import named_scene
+        if args.team:
+            return fail("--scene names one robot's scene; a team's scene is its file's")
+        scene = named_scene(args.robot, args.scene)
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         dialogue = _open_repl_team(args) if args.team else \
-            Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
+            Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui, scene=scene)
     finally:
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     with dialogue:
@@ -509,7 +515,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--seed", type=int, default=0)
 
     u = sub.add_parser("up", help="run the whole agent until Ctrl-C")
-    u.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    u.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao, kinova)")
     u.add_argument("--processes", action="store_true", help="each component in its own OS process")
     u.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     u.add_argument("--agent", default="robot", help="the agent's name on the bus")
@@ -522,11 +528,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a team's bodies run elsewhere ('minidiarc component bodies --team FILE')")
 
     r = sub.add_parser("repl", help="talk to the robot on the simulated body")
-    r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    r.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao, kinova)")
     r.add_argument("--speaker", default="brad", help="who is talking")
     r.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")
     r.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
+    r.add_argument("--scene", metavar="NAME", help="start with a named scene of the robot's (kinova: set-the-table, "
+                                                   "clear-the-plate)")
     r.add_argument("--processes", action="store_true", help="each component in its own OS process")
     r.add_argument("--team", metavar="FILE", help="talk to a team of robots (YAML: robots, skills, ...)")
 

@@ -22,6 +22,11 @@ from minidiarc.agent.store import ScriptStore, copy_store, shipped_db_path
 from minidiarc.agent.terms import Compound, parse_term
 
 
+RESET = "Ok. Everything is back where it was at the start."
+"""The scene laid out again (:meth:`Dialogue.reset_scene`), in words: the REPL's ``/reset`` and the web
+console's button say it."""
+
+
 @dataclass(frozen=True)
 class Reply:
     text: str
@@ -191,9 +196,23 @@ class Dialogue(Conversation):
     def snapshot(self, path: Path) -> None:
         self.agent.snapshot(path)
 
-    def reset_scene(self) -> None:
-        """Set the scene up again as it was at the start (the robot's skills and beliefs stay)."""
-        self.agent.call(V.BODY, "reset", {})
+    def picture(self, width: int, height: int) -> tuple[bytes, list[dict]]:
+        """The body's camera picture now (PNG) and where each thing it sees shows in it."""
+        import base64
+        shot = self.agent.call(V.BODY, "snapshot", {"width": width, "height": height}, timeout=60.0).body
+        return base64.b64decode(shot["png"]), list(shot.get("labels") or [])
+
+    def reset_scene(self, scene: str | None = None) -> None:
+        """Set the scene up again as it was at the start, or as the robot configuration's scene named
+        ``scene`` lays it out (the robot's skills and beliefs stay)."""
+        from minidiarc.app.launcher import named_scene
+        body = {"scene": named_scene(self.agent.config["robot"], scene)} if scene else {}
+        self.agent.call(V.BODY, "reset", body, timeout=60.0)
+
+    def scene_names(self) -> list[str]:
+        """The scenes :meth:`reset_scene` can lay out by name."""
+        from minidiarc.app.launcher import scene_names
+        return scene_names(self.agent.config["robot"])
 
     def _stop(self) -> None:
         self.agent.stop()

@@ -151,6 +151,25 @@ def initial_facts(robot: str, facts: Iterable[Compound | str] = ()) -> list[str]
     return out
 
 
+def scene_names(robot: str) -> list[str]:
+    """The named scenes of a robot configuration (``scenes:``), ``default`` (its own scene) first."""
+    from minidiarc.sim.config import load_robot
+    return ["default", *[n for n in (load_robot(robot).extra.get("scenes") or {}) if n != "default"]]
+
+
+def named_scene(robot: str, name: str) -> dict:
+    """The scene overrides a robot configuration names ``name`` (``default``: none, its own scene)."""
+    from minidiarc.sim.config import load_robot
+    scenes = {"default": {}, **(load_robot(robot).extra.get("scenes") or {})}
+    if name not in scenes:
+        raise MinidiarcError(f"the {robot} robot has no scene called {name!r}; its scenes: "
+                             f"{', '.join(scene_names(robot))}")
+    scene = scenes[name]
+    if not isinstance(scene, Mapping):
+        raise MinidiarcError(f"robots/{robot}.yaml: scenes: {name}: expected a mapping of scene overrides")
+    return dict(scene)
+
+
 def known_people(robot: str, scene: Mapping | None, roles: Mapping | None, extra: Iterable[str] = ()) -> list[str]:
     """The people the robot knows by name: its scene's (the configuration's and the overrides'), those its
     roles name, and ``extra``; lower case, sorted."""

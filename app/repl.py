@@ -23,6 +23,7 @@ from rich.markup import escape
 from rich.theme import Theme
 
 from minidiarc.app.describe import diff, script_table
+from minidiarc.app.dialogue import RESET
 from minidiarc.agent.errors import MinidiarcError
 
 THEME = Theme({"person": "bold cyan", "robot": "magenta", "robot.fail": "bold red", "hint": "dim",
@@ -40,7 +41,9 @@ Commands:
   /diff               the last change, before and after
   /beliefs            what the robot believes
   /world              what is true in the simulator
-  /picture [FILE]     a picture of the scene (PNG)
+  /picture [FILE]     a picture of the scene, what it shows labelled (PNG)
+  /reset [SCENE]      lay the scene out again, or a named one of the robot's
+                      (kinova: set-the-table, clear-the-plate); skills and beliefs stay
   /speaker NAME       who is talking (now: {speaker})
   /help               this text
   /quit               leave (or Ctrl-D)
@@ -73,7 +76,7 @@ class Repl:
                                                            initializer=_block_sigint)
         self.commands = {"scripts": self.cmd_scripts, "show": self.cmd_show, "history": self.cmd_history,
                          "diff": self.cmd_diff, "beliefs": self.cmd_beliefs, "world": self.cmd_world,
-                         "picture": self.cmd_picture, "speaker": self.cmd_speaker, "help": self.cmd_help}
+                         "picture": self.cmd_picture, "reset": self.cmd_reset, "speaker": self.cmd_speaker, "help": self.cmd_help}
 
     # --- the loop -----------------------------------------------------------------------------------
 
@@ -165,24 +168,37 @@ class Repl:
             kind = "primitive" if s.primitive else f"{len(s.steps)} steps"
             self.console.print(f"  {escape(str(s.head))}  [hint]{kind}[/hint]")
 
+    def script_name(self, words: list[str]) -> str | None:
+        """The script ``words`` name, in any case and with or without spaces ("pickup", "pick up" and
+        "PICKUP" are pickUp); None, after saying which names come close, when there is none."""
+        wanted = "".join(words)
+        names = sorted({s.name for s in self.dialogue.scripts()})
+        if wanted in names:
+            return wanted
+        lowered = {n.lower(): n for n in names}
+        if wanted.lower() in lowered:
+            return lowered[wanted.lower()]
+        import difflib
+        close = [lowered[c] for c in difflib.get_close_matches(wanted.lower(), lowered, n=3, cutoff=0.6)]
+        hint = f" Did you mean {' or '.join(close)}?" if close else " /scripts lists the ones I know."
+        self.console.print(f"[robot.fail]I know no script called {escape(' '.join(words))}.{escape(hint)}[/robot.fail]")
+        return None
+
     def cmd_show(self, args) -> None:
-        if len(args) != 1:
+        if not args:
             self.console.print("[robot.fail]/show takes the name of one script, e.g. /show pass[/robot.fail]")
             return
-        s = self.dialogue.script(args[0])
-        if s is None:
-            self.console.print(f"[robot.fail]I know no script called {escape(args[0])}.[/robot.fail]")
-            return
-        self.console.print(script_table(s))
+        name = self.script_name(args)
+        s = self.dialogue.script(name) if name else None
+        if s is not None:
+            self.console.print(script_table(s))
 
     def cmd_history(self, args) -> None:
-        if len(args) != 1:
+        if not args:
             self.console.print("[robot.fail]/history takes the name of one script[/robot.fail]")
             return
-        rows = self.dialogue.versions(args[0])
-        if not rows:
-            self.console.print(f"[robot.fail]I know no script called {escape(args[0])}.[/robot.fail]")
-        for v in rows:
+        name = self.script_name(args)
+        for v in self.dialogue.versions(name) if name else []:
             mark = "current" if getattr(v, "current", False) else "live" if getattr(v, "live", False) else "replaced"
             when = v.meta.get("time")
             stamp = time.strftime("%Y-%m-%d %H:%M", time.localtime(when)) if isinstance(when, (int, float)) else ""
@@ -215,9 +231,28 @@ class Repl:
             self.console.print(f"  {escape(str(f))}")
 
     def cmd_picture(self, args) -> None:
+        from minidiarc.app.picture import SIZE, labelled
         path = Path(args[0]) if args else Path("minidiarc-scene.png")
-        self.dialogue.snapshot(path)
-        self.console.print(f"[hint]wrote {escape(str(path))}[/hint]")
+        png, labels = self.dialogue.picture(*SIZE)
+        try:
+            path.write_bytes(labelled(png, labels))
+        except OSError as e:
+            self.console.print(f"[robot.fail]Cannot write {escape(str(path))}: {escape(e.strerror or str(e))}[/robot.fail]")
+            return
+        self.console.print(f"[hint]wrote {escape(str(path))} ({SIZE[0]}×{SIZE[1]}, "
+                           f"{len(labels)} things labelled)[/hint]")
+
+    def cmd_reset(self, args) -> None:
+        name = "-".join(args).lower() or None          # "/reset clear the plate" names clear-the-plate
+        if name is not None:
+            names = self.dialogue.scene_names()
+            if name not in names:
+                known = f"the scenes I know: {', '.join(names)}" if names else "here there is only the one scene"
+                self.console.print(f"[robot.fail]I know no scene called {escape(' '.join(args))}; "
+                                   f"{escape(known)}.[/robot.fail]")
+                return
+        self.dialogue.reset_scene(name)
+        self.console.print(f"[robot]robot: {escape(RESET)}[/robot]")
 
     def cmd_speaker(self, args) -> None:
         if len(args) != 1:

@@ -192,6 +192,10 @@ class TeamDialogue(Conversation):
     def script(self, name: str, robot: str | None = None) -> ActionScript | None:
         return self.views[robot or self.answered].script(name)
 
+    def scene_names(self) -> list[str]:
+        """A team shares one scene, laid out as its file says: none to choose by name."""
+        return []
+
     def __getattr__(self, name: str):
         """The other views (scripts, versions, history, last change, beliefs, facts, snapshot) are those
         of the robot that answered last."""

@@ -31,6 +31,7 @@ CONFINED = {
     "pybullet_utils": "minidiarc.sim",
     "unified_planning": "minidiarc.agent.planning",
     "up_pyperplan": "minidiarc.agent.planning",
+    "PIL": "minidiarc.app.picture",
 }
 
 

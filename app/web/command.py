@@ -9,7 +9,7 @@ from minidiarc.agent.errors import MinidiarcError
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     which = p.add_mutually_exclusive_group()
-    which.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao)")
+    which.add_argument("--robot", default="pr2", help="the robot configuration (pr2, nao, kinova)")
     which.add_argument("--team", metavar="FILE", help="a team of robots; the page talks to the robot --agent names "
                                                       "(default the team's first)")
     p.add_argument("--port", type=int, default=8765, help="the port to serve on (0: any free one)")

@@ -24,6 +24,7 @@ from typing import Any, Callable, Mapping
 
 from minidiarc.agent import codec, vocabulary as V
 from minidiarc.app.describe import diff, script_rows
+from minidiarc.app.dialogue import RESET
 from minidiarc.agent.bus import Bus
 from minidiarc.agent.component import event_key, rpc_key
 from minidiarc.agent.errors import MinidiarcError, NotFoundError, RemoteError
@@ -125,6 +126,14 @@ class Console:
     def stop(self) -> list[str]:
         """Cancel the running goal and the queue."""
         return list(self.call(V.GOALS, "cancel", {}).get("cancelled") or [])
+
+    def reset(self) -> dict:
+        """Lay the scene out again as it was at the start, as a transcript's ``reset: true`` does (the
+        running goal and the queue are cancelled first; skills and beliefs stay)."""
+        cancelled = self.stop()
+        facts = self.call(V.BODY, "reset", {}, timeout=60.0).get("facts") or []
+        self._wake.set()
+        return {"text": RESET, "cancelled": cancelled, "facts": len(facts)}
 
     def role(self, speaker: str) -> dict:
         return self.call(V.GOALS, "role", {"speaker": speaker})

@@ -226,6 +226,7 @@ class WebServer:
             ("GET", "/", self.page), ("GET", "/static/{file}", self.static),
             ("GET", "/api/info", self.info), ("GET", "/api/role", self.role),
             ("POST", "/api/say", self.say), ("POST", "/api/stop", self.stop_goal),
+            ("POST", "/api/reset", self.reset_scene),
             ("POST", "/api/undo", self.undo), ("POST", "/api/use-old", self.use_old),
             ("GET", "/api/scripts", self.scripts), ("GET", "/api/scripts/{name}", self.script),
             ("GET", "/api/history/{name}", self.history), ("GET", "/api/beliefs", self.beliefs),
@@ -332,6 +333,10 @@ class WebServer:
     async def stop_goal(self, request: web.Request) -> web.Response:
         await read_json(request)
         return web.json_response({"cancelled": await self._bus(self.console.stop)})
+
+    async def reset_scene(self, request: web.Request) -> web.Response:
+        await read_json(request)
+        return web.json_response(await self._wait_for_goal(self.console.reset))
 
     async def undo(self, request: web.Request) -> web.Response:
         return await self._restore(request, "undo")

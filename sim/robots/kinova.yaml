@@ -16,6 +16,17 @@ scene:
     trash_bin: [-0.30, 0.36]
   people: {brad: [-0.4, -0.8]}
   undetectable: []
+scenes:                          # named layouts over the scene above (the REPL's /reset NAME, repl --scene NAME)
+  set-the-table: {}              # the study's first task: the scene above
+  clear-the-plate:               # its second: the fork, the knife and the leftovers on the plate
+    objects:
+      plate: [-0.15, 0.0]
+      fork: [-0.15, 0.06]
+      knife: [-0.15, -0.06]
+      bread: [-0.09, 0.0]
+      cheese: [-0.06, 0.032]
+      carrot: [-0.065, -0.03]
+      trash_bin: [-0.30, 0.36]
 primitives: [findObj, graspObj, moveObj, releaseObj, placeOn, locate, placeLeftOf, placeRightOf, takeOff, tipInto]
 roles: {brad: supervisor}        # who may change skills (modify, teach, undo); a transcript may override
 default_role: user               # anyone else may ask and command, not change

@@ -264,6 +264,21 @@ def test_stop_cancels_the_running_action(served):
     assert goal["english"] == result["text"] and not re.search(r"[a-z]\(", goal["english"])
 
 
+def test_reset_lays_the_scene_out_again(served):
+    c = served.client
+    start = served.agent.world_facts()
+    assert c.post("/api/say", {"speaker": "brad", "text": "Pass me the knife."}).json["ok"]
+    assert served.agent.world("not(on(knife,table))") or served.agent.world_facts() != start
+    seq = c.get("/api/picture").json["seq"]
+    reset = c.post("/api/reset", {})
+    assert reset.status == 200 and reset.json["text"] == "Ok. Everything is back where it was at the start."
+    assert served.agent.world_facts() == start
+    wait_until(lambda: c.get("/api/picture").json["seq"] > seq)     # the camera shows it at once
+    assert c.get("/api/reset").status == 405
+    page = c.get("/").body.decode()
+    assert 'id="reset"' in page and "Put everything back" in page
+
+
 # --- bad input ------------------------------------------------------------------------------------
 
 def test_bad_requests_get_a_reason_and_the_console_keeps_serving(served):

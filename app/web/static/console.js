@@ -89,6 +89,12 @@ async function stop() {
   chatLine("note", "", r.ok ? "(stopping)" : (r.data.error || "could not stop"));
 }
 
+async function resetScene() {
+  const r = await api("POST", "/api/reset", {});
+  chatLine("note", "", r.ok ? r.data.text : (r.data.error || "could not put everything back"));
+  loadPicture();
+}
+
 // --- camera ---------------------------------------------------------------------------------------
 
 function showPicture(seq, labels, width, height) {
@@ -295,6 +301,7 @@ async function start() {
   $("speaker").addEventListener("change", e => setSpeaker(e.target.value));
   $("say-form").addEventListener("submit", say);
   $("stop").addEventListener("click", stop);
+  $("reset").addEventListener("click", resetScene);
   $("undo").addEventListener("click", () => restore("undo"));
   $("use-old").addEventListener("click", () => restore("use-old"));
   $("version").addEventListener("change", e => openScript(state.selected, Number(e.target.value)));
