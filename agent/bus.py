@@ -210,8 +210,8 @@ def config_from_file(path: str | os.PathLike) -> zenoh.Config:
     """A user's own zenoh config file (JSON5), for a deployment across machines.
 
     It is taken as the user wrote it: it may name other hosts, enable multicast scouting or leave the
-    listen endpoints at zenoh's default (all interfaces) -- that is the user's choice, and a warning is
-    logged for the last two. The loopback rule of this project binds the built-in defaults, not a file
+    listen endpoints of a peer or router at zenoh's default (all interfaces; a client listens nowhere) --
+    that is the user's choice, and a warning is logged for the last two. The loopback rule of this project binds the built-in defaults, not a file
     the user passes on purpose.
     """
     p = Path(path)
@@ -225,7 +225,8 @@ def config_from_file(path: str | os.PathLike) -> zenoh.Config:
     if (info.get("scouting") or {}).get("multicast", {}).get("enabled") is not False:
         log.warning("%s: multicast scouting is enabled (zenoh's default); this session will send "
                     "UDP multicast scouting packets", p)
-    if not isinstance((info.get("listen") or {}).get("endpoints"), list):
+    if info.get("mode", "peer") != "client" and not isinstance((info.get("listen") or {}).get("endpoints"), list):
+        # a client opens no listener: only a peer or a router would take zenoh's default, every interface
         log.warning("%s: no explicit listen endpoints; zenoh will listen on all interfaces", p)
     return config
 
@@ -778,6 +779,12 @@ class Bus:
         """The names of the live tokens matching ``pattern``."""
         return frozenset(self._alive_query(_check_key(pattern, "liveliness pattern", True), timeout, False))
 
+    def agents_alive(self, name: str, timeout: float = _ALIVE_CHECK_TIMEOUT) -> frozenset[str]:
+        """The agents on the network (any, not only this session's) whose token ``name`` is alive: who
+        answers when nobody is named (``minidiarc say`` finding the one agent that runs)."""
+        keys = self._live_keys(f"{ROOT}/*/{ALIVE}/{_check_key(name, 'liveliness name')}", timeout, False)
+        return frozenset(k.split("/")[1] for k in keys)
+
     def wait_alive(self, name: str, timeout: float = 5.0) -> bool:
         """Wait until the token ``name`` is alive; False after ``timeout`` s."""
         _check_key(name, "liveliness name")
@@ -785,27 +792,31 @@ class Bus:
         return tracker.wait(name, 0) or self.alive(name) or tracker.wait(name, timeout)
 
     def _alive_query(self, rel: str, timeout: float, first: bool) -> list[str]:
+        return [self._alive_name(k) for k in self._live_keys(self.key(f"{ALIVE}/{rel}", wildcards=True),
+                                                             timeout, first)]
+
+    def _live_keys(self, keyexpr: str, timeout: float, first: bool) -> list[str]:
+        """The keys of the live tokens matching ``keyexpr`` (a full key expression); the first only."""
         self._check_open()
         box: queue.SimpleQueue = queue.SimpleQueue()
         try:
-            self._session.liveliness().get(self.key(f"{ALIVE}/{rel}", wildcards=True),
-                                           Callback(box.put, lambda: box.put(_DONE), indirect=False),
+            self._session.liveliness().get(keyexpr, Callback(box.put, lambda: box.put(_DONE), indirect=False),
                                            timeout=timeout)
         except zenoh.ZError as e:
-            raise BusError(f"liveliness query {rel} failed: {e}") from None
-        names = []
+            raise BusError(f"liveliness query {keyexpr} failed: {e}") from None
+        keys = []
         deadline = time.monotonic() + timeout + 0.5
         while True:
             try:
                 item = box.get(timeout=max(deadline - time.monotonic(), 0))
             except queue.Empty:
-                return names
+                return keys
             if item is _DONE:
-                return names
+                return keys
             if item.ok is not None:
-                names.append(self._alive_name(str(item.ok.key_expr)))
+                keys.append(str(item.ok.key_expr))
                 if first:
-                    return names
+                    return keys
 
     def _alive_tracker(self) -> _AliveTracker:
         with self._lock:

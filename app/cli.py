@@ -303,21 +303,21 @@ def cmd_say(args) -> int:
     try:
         bus = Bus(TEAM_AGENT, zconf())
     except BusError:
-        return fail(f"nothing answers at {where}: is a team ('minidiarc up --team FILE') running there?")
+        return fail(f"nothing answers at {where}: is an agent or a team ('minidiarc up') running there?")
     with bus:
-        try:
-            # a session just opened may not have heard of the team's front yet: give it a moment
-            if not bus.wait_alive(FRONT, timeout=3.0 if args.robot else 5.0):
-                raise BusTimeoutError(rpc_key(FRONT), 5.0)
+        team, agents = _who_answers(bus, args.robot, FRONT, V.NL, TEAM_AGENT)
+        if team:
             out = bus.request(rpc_key(FRONT), "say", {"text": args.text, "speaker": speaker, "robot": args.robot},
                               timeout=args.timeout, require_alive=FRONT).body
-        except BusTimeoutError:
-            if not args.robot:
-                return fail(f"no team answers at {where} (is 'minidiarc up --team FILE' running there?); "
-                            f"to talk to one agent, name it with --robot")
-            out = None
-    if out is None:   # no team here: one agent, named by --robot
-        with Bus(args.robot, zconf()) as bus:
+    if not team:
+        others = f" (agents here: {', '.join(sorted(agents))})" if agents else ""
+        if args.robot is not None and args.robot not in agents:
+            return fail(f"neither a team nor an agent called {args.robot} answers at {where}{others}")
+        if args.robot is None and len(agents) != 1:
+            return fail(f"several agents answer at {where}{others}: name one with --robot" if agents else
+                        f"nothing answers at {where}: is an agent or a team ('minidiarc up') running there?")
+        name = args.robot or next(iter(agents))
+        with Bus(name, zconf()) as bus:
             try:
                 if not bus.wait_alive(V.NL, timeout=5.0):
                     raise BusTimeoutError(rpc_key(V.NL), 5.0)
@@ -325,9 +325,25 @@ def cmd_say(args) -> int:
                                                           "timeout": args.timeout},
                                   timeout=args.timeout + 5.0, require_alive=V.NL).body
             except BusTimeoutError:
-                return fail(f"neither a team nor an agent called {args.robot} answers at {where}")
+                return fail(f"the agent {name} at {where} did not answer")
     console.print(out["text"], markup=False, soft_wrap=True)
     return 0 if out.get("ok") else 1
+
+
+def _who_answers(bus, robot: str | None, front: str, language: str, team_agent: str,
+                 timeout: float = 5.0) -> tuple[bool, frozenset[str]]:
+    """Who ``say`` talks to: a team (its front is alive; it addresses the robots itself), else the agents
+    whose language component is alive. Asked again until one of them is there (a session just opened may
+    not have heard of them yet) or ``timeout`` s pass; ``robot``, when given, must be among the agents."""
+    import time
+    deadline = time.monotonic() + timeout
+    while True:
+        if bus.alive(front):
+            return True, frozenset()
+        agents = bus.agents_alive(language) - {team_agent}
+        if (robot in agents if robot else agents) or time.monotonic() > deadline:
+            return bus.alive(front), agents
+        time.sleep(0.1)
 
 
 def cmd_component(args) -> int:

@@ -85,11 +85,25 @@ def test_inconsistent_configs_are_refused(kwargs, match):
 
 def test_a_users_file_may_name_other_hosts_and_is_warned_about(tmp_path, caplog):
     path = tmp_path / "deploy.json5"
-    path.write_text('{ mode: "client", connect: { endpoints: ["tcp/10.1.2.3:7447"] } }')
+    path.write_text('{ mode: "peer", connect: { endpoints: ["tcp/10.1.2.3:7447"] } }')
     with caplog.at_level(logging.WARNING, logger="minidiarc.agent.bus"):
         conf = config_json(config_from_file(path))
     assert conf["connect"]["endpoints"] == ["tcp/10.1.2.3:7447"]
     assert "multicast scouting is enabled" in caplog.text and "all interfaces" in caplog.text
+
+
+def test_a_client_file_without_listen_endpoints_is_not_said_to_listen(tmp_path, caplog):
+    """README's ws.json5: a client opens no listener, so nothing listens on all interfaces."""
+    path = tmp_path / "ws.json5"
+    path.write_text('{ mode: "client", connect: { endpoints: ["tcp/127.0.0.1:7447"], timeout_ms: 20000 },\n'
+                    '  scouting: { multicast: { enabled: false } } }')
+    with caplog.at_level(logging.WARNING, logger="minidiarc.agent.bus"):
+        config_from_file(path)
+    assert caplog.text == ""
+    path.write_text('{ mode: "client", connect: { endpoints: ["tcp/10.1.2.3:7447"] } }')
+    with caplog.at_level(logging.WARNING, logger="minidiarc.agent.bus"):
+        config_from_file(path)
+    assert "multicast scouting is enabled" in caplog.text and "all interfaces" not in caplog.text
 
 
 def test_a_loopback_file_is_not_warned_about(tmp_path, caplog):

@@ -87,10 +87,24 @@ def test_say_to_one_agent_by_its_name(tmp_path):
     try:
         r = cli("say", "do a squat", "--robot", "nao1", "--connect", ep)
         assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
-        r = cli("say", "do a squat", "--connect", ep)             # no team there, and no agent named
-        assert r.returncode == 1 and r.stderr.startswith("error: no team answers at"), r.stderr
+        r = cli("say", "do a squat", "--connect", ep)             # no team there: the one agent answers
+        assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
         r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
         assert r.returncode == 1 and r.stderr.startswith("error: neither a team nor an agent called nao2"), r.stderr
+        assert "(agents here: nao1)" in r.stderr
+        # a second agent on the same network (a client of the first's router): now one must be named
+        conf = tmp_path / "client.json5"
+        conf.write_text('{ mode: "client", connect: { endpoints: ["%s"] }, scouting: { multicast: { enabled: false } } }'
+                        % ep)
+        other = up("--robot", "nao", "--agent", "nao2", "--db", str(tmp_path / "db2"), "--zenoh-config", str(conf))
+        try:
+            r = cli("say", "do a squat", "--connect", ep)
+            assert r.returncode == 1 and "several agents answer at" in r.stderr and "nao1, nao2" in r.stderr, r.stderr
+            r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
+            assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
+        finally:
+            other.terminate()
+            assert other.wait(30) == 0
     finally:
         agent.terminate()
         assert agent.wait(30) == 0
