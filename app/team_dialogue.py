@@ -9,7 +9,8 @@ While a speaker teaches a robot a lesson, a teammate named in an utterance to it
 lesson's next step ("shafer, raise your arms": dempster records and has shafer perform raise(shafer,arms)).
 "Both of you raise your arms" (a team of two; "all of you" for more) is the step done by the listener and
 its teammates at the same time: together(raise(self,arms),raise(shafer,arms)).
-Every reply starts with who answers ("Shafer: OK."). Formulas asked of the world or of beliefs name the
+Every reply starts with who answers ("Shafer: OK."); an order done by several at once is answered by each
+("Dempster: Ok." and "Shafer: Ok.", a line each) when it went well, and by the one that led it when not. Formulas asked of the world or of beliefs name the
 robot (``standing(shafer)``); each is put to that robot as ``self``.
 """
 
@@ -116,13 +117,14 @@ class TeamDialogue(Conversation):
         named = a.robot is not None and not a.trailing
         together = _EVERY.match(a.text if named else text)
         group = _named_robots(text, self.robots) if together is None else None
+        mates: list[str] = []
         if together and (" ".join(together.group(1).lower().split()) not in _PAIR or len(self.robots) == 2):
             listener = (robot.lower() if robot else None) or (a.robot if named else listener)
             mates = [r for r in self.robots if r != listener]    # "both of you raise your arms": at once
             text = _at_once(together.group(2), mates)
             a = address(text, ())
         elif group is not None:                                  # "Dempster and Shafer, crouch"
-            listener, mates, order = group[0][0], group[0][1:], group[1]
+            listener, mates, order = group[0][0], list(group[0][1:]), group[1]
             text = _at_once(order, mates)
             a = address(text, ())
         to, said = None, text
@@ -149,7 +151,10 @@ class TeamDialogue(Conversation):
             self._teaching[speaker] = to
         elif self._teaching.get(speaker) == to:
             del self._teaching[speaker]
-        return replace(reply, text=f"{proper(to)}: {reply.text}", robot=to)
+        text = f"{proper(to)}: {reply.text}"
+        if reply.ok and mates and to == listener:    # each robot that did its part at once says so
+            text += "".join(f"\n{proper(m)}: Ok." for m in mates)
+        return replace(reply, text=text, robot=to)
 
     def _understood(self, robot: str, text: str, speaker: str) -> bool:
         return self._goal(robot, text, speaker) is not None

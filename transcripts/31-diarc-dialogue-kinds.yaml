@@ -92,13 +92,13 @@ turns:
     goal: "knowsHow(self,crouch(self))"
     reply: "^Dempster: Yes, I know how to crouch down\\.$"
   - say: "Everyone, raise your arms."
-    reply: "^Dempster: Ok\\.$"
+    reply: "^Dempster: Ok\\.\\nShafer: Ok\\.$"
     world: ["raised(dempster,arms)", "raised(shafer,arms)"]
   - say: "Shafer, are your hands up?"
     goal: "queryState(self,raised(self,arms))"
     reply: "^Shafer: Yes\\.$"
   - say: "Dempster and Shafer, lower your arms."
-    reply: "^Dempster: Ok\\.$"
+    reply: "^Dempster: Ok\\.\\nShafer: Ok\\.$"
     world: ["not(raised(dempster,arms))", "not(raised(shafer,arms))"]
   - say: "Shafer, raise your right arm."
     world: ["raised(shafer,right_arm)"]

@@ -195,6 +195,9 @@ def test_an_order_to_every_robot_or_to_those_named_is_done_by_each_at_once(team,
     r = team.say(text, "brad")
     assert r.ok and str(r.goal).startswith("together(raise(self,arms),raise(") and r.robot == (listener or r.robot)
     assert team.holds(parse_term("raised(shafer,arms)")) and team.holds(parse_term("raised(dempster,arms)"))
+    first = r.robot.capitalize()
+    other = "Shafer" if first == "Dempster" else "Dempster"
+    assert r.text == f"{first}: Ok.\n{other}: Ok."          # each robot that acted answers
 
 
 def test_can_a_robot_by_name_is_asked_of_that_robot(team):
