@@ -231,6 +231,18 @@ def config_from_file(path: str | os.PathLike) -> zenoh.Config:
     return config
 
 
+def connect_within(config: zenoh.Config, seconds: float) -> zenoh.Config:
+    """``config`` opening within ``seconds`` or failing: its ``connect/timeout_ms`` lowered to that (a one-off
+    client such as ``minidiarc say`` should not wait a deployment's long start-up timeout on a dead router)."""
+    if seconds < 0:
+        raise BusConfigError(f"the wait must be >= 0 seconds, found {seconds!r}")
+    given = (config_json(config).get("connect") or {}).get("timeout_ms")
+    wanted = int(seconds * 1000)
+    if not isinstance(given, (int, float)) or given < 0 or given > wanted:
+        config.insert_json5("connect/timeout_ms", json.dumps(wanted))
+    return config
+
+
 def config_json(config: zenoh.Config) -> dict:
     """The whole of ``config`` as a plain dict (for inspection and tests)."""
     return json.loads(str(config))

@@ -291,19 +291,22 @@ def cmd_router(args) -> int:
 
 def cmd_say(args) -> int:
     from minidiarc.agent import vocabulary as V
-    from minidiarc.agent.bus import Bus, client_config, config_from_file
+    from minidiarc.agent.bus import Bus, client_config, config_from_file, connect_within
     from minidiarc.agent.component import rpc_key
     from minidiarc.agent.errors import BusError, BusTimeoutError
     from minidiarc.app.team import FRONT, TEAM_AGENT
 
     def zconf():
-        return config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
+        if not args.zenoh_config:
+            return client_config(args.connect, wait=args.wait)
+        return connect_within(config_from_file(args.zenoh_config), args.wait)
     speaker = args.speaker.lower()
     where = args.zenoh_config or args.connect
     try:
         bus = Bus(TEAM_AGENT, zconf())
     except BusError:
-        return fail(f"nothing answers at {where}: is an agent or a team ('minidiarc up') running there?")
+        return fail(f"nothing answers at {where}: no zenoh router answered within {args.wait:g} s (is "
+                    f"'minidiarc router' or 'minidiarc up' running there?)")
     with bus:
         team, agents = _who_answers(bus, args.robot, FRONT, V.NL, TEAM_AGENT)
         if team:
@@ -565,6 +568,8 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file (a client of the team's router)")
     sa.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="EP", help="the team's loopback router")
     sa.add_argument("--timeout", type=float, default=600.0, help="seconds to wait for the reply")
+    sa.add_argument("--wait", type=float, default=5.0,
+                    help="seconds to wait for the network (a router; with --zenoh-config, at most its timeout_ms)")
 
     pl = sub.add_parser("play", help="run transcripts; non-zero if any check fails")
     pl.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")

@@ -52,6 +52,8 @@ def test_up_a_team_and_say_to_it(team_file, tmp_path):
         assert r.returncode == 0 and r.stdout == "Dempster: Ok.\n", r.stdout + r.stderr
         r = cli("say", "describe how to do a squat", "--speaker", "tyler", "--robot", "shafer", "--connect", ep)
         assert r.returncode == 0 and "and I lower my arms." in r.stdout         # the shared store, at once
+        r = cli("say", "everyone, raise your arms", "--connect", ep)          # both act: both answer
+        assert (r.returncode, r.stdout) == (0, "Dempster: Ok.\nShafer: Ok.\n"), r.stdout + r.stderr
         r = cli("say", "kasper, do a squat", "--connect", ep)
         assert (r.returncode, r.stdout) == (1, "There is no robot called Kasper here.\n")
         r = cli("say", "blorp", "--connect", ep)
@@ -108,3 +110,17 @@ def test_say_to_one_agent_by_its_name(tmp_path):
     finally:
         agent.terminate()
         assert agent.wait(30) == 0
+
+
+def test_say_through_a_dead_router_says_so_within_its_wait(tmp_path):
+    """README's ws.json5 waits 20 s for its router (components may start first); a one-off `say` through
+    it gives up after its --wait and says what is missing, instead of hanging 20 s."""
+    import time
+    conf = tmp_path / "ws.json5"
+    conf.write_text('{ mode: "client", connect: { endpoints: ["tcp/127.0.0.1:%d"], timeout_ms: 20000 },\n'
+                    '  scouting: { multicast: { enabled: false } } }' % free_port())
+    t0 = time.monotonic()
+    r = cli("say", "shafer, do a squat", "--zenoh-config", str(conf), "--wait", "2")
+    took = time.monotonic() - t0
+    assert r.returncode == 1 and r.stderr.startswith(f"error: nothing answers at {conf}: no zenoh router answered"), r.stderr
+    assert "all interfaces" not in r.stderr and took < 15, took
