@@ -96,7 +96,7 @@ def store(db_dir):
 
 
 LONGEST_FIRST = (
-    "bench/test_command.py", "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py",
+    "test_readme.py::test_the_setup", "bench/test_command.py", "assembly/test_play.py", "sim/test_table_transcripts.py", "sim/test_table_flaws.py",
     "sim/test_gui.py",
     "team/", "robustness/", "planning/test_planner_model.py", "components/test_paper_cases.py", "web/",
 )
