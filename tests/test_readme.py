@@ -154,9 +154,10 @@ class Shell:
         assert r.returncode == exit, f"README's {command!r} exited {r.returncode}:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
         return r.stdout + r.stderr
 
-    def run_for(self, command: str, seconds: float) -> str:
+    def run_for(self, command: str, seconds: float, said: bool = True) -> str:
         """Run ``command`` for at most ``seconds`` (then Ctrl-C): it must have exited 0 by then, or be
-        still at work with no error said. Its output."""
+        still at work with no error said (``said``: as far as its output shows; the caller judges it
+        otherwise). Its output."""
         proc = subprocess.Popen(["bash", "-c", self._as_run(command)], cwd=self.cwd, env=self.env,
                                 stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True, start_new_session=True)
@@ -166,9 +167,10 @@ class Shell:
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGINT)
             out, _ = proc.communicate(timeout=60)
-            said = out.split("KeyboardInterrupt")[0].split("error: interrupted")[0]
-            errors = [ln for ln in said.splitlines() if ln.lstrip().lower().startswith("error")]
-            assert said.strip() and not errors and "Traceback" not in said, out[-3000:]
+            before = out.split("KeyboardInterrupt")[0].split("error: interrupted")[0]
+            errors = [ln for ln in before.splitlines() if ln.lstrip().lower().startswith("error")]
+            assert before.strip(), out[-3000:]
+            assert not said or (not errors and "Traceback" not in before), out[-3000:]
         return out
 
     def start(self, command: str, ready: str, timeout: float = 180.0) -> list[str]:
@@ -257,7 +259,7 @@ def test_the_setup_and_the_test_suite_run_as_written_in_a_fresh_copy(tmp_path):
         assert " 0 failed" in out.split("transcripts: ")[1], out[-2000:]
     (suite,) = block_starting(".venv/bin/python -m pytest").commands()
     shell.env["MINIDIARC_README_RUN"] = "1"
-    out = shell.run_for(suite, 90)
+    out = shell.run_for(suite, 90, said=False)    # the interrupt may land in a test: its traceback is no failure
     assert "bringing up nodes" in out and "ERROR" not in out and "FAILED" not in out, out[-3000:]
     progress = "".join(ln.split(" [")[0] for ln in out.splitlines() if ln and set(ln.split(" [")[0]) <= set(".sxXFE"))
     assert "F" not in progress and "E" not in progress, out[-3000:]
