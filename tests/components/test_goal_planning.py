@@ -157,8 +157,8 @@ def test_a_goal_over_unknown_names_is_refused_naming_the_name(bus, db_dir, body)
         assert body.performed == [] and beliefs(bus) == before
 
 
-@pytest.mark.parametrize("config,error,words", [
-    (PlannerConfig(engine="fast-downward"), "PlannerUnavailableError", "'fast-downward' is not installed"),
+@pytest.mark.parametrize("config,error,words", [      # enhsp: a planner unified-planning knows, not installed
+    (PlannerConfig(engine="enhsp"), "PlannerUnavailableError", "'enhsp' is not installed"),
     (PlannerConfig(engine="slow", timeout=0.2), "PlannerTimeoutError", "'slow' found no answer within 0.2 s"),
     (PlannerConfig(engine="crashing"), "PlannerFailedError", "stopped with an error: RuntimeError: segment table"),
 ])
