@@ -14,6 +14,7 @@ from pathlib import Path
 from rich.console import Console
 
 from minidiarc.app.interrupt import wait_for_interrupt
+from minidiarc.app.stores import given_store, given_team_stores
 from minidiarc.agent.errors import MinidiarcError
 
 console = Console(highlight=False)
@@ -37,7 +38,7 @@ def cmd_modify(args) -> int:
     if not predicates:
         return fail("no modification predicate given (as arguments or with --from FILE)")
     failed = 0
-    with ScriptStore.open(args.db) as store:
+    with ScriptStore.open(given_store(args.db)) as store:
         for text in predicates:
             try:
                 outcome = store.modify(parse_modification(text), {"source": "minidiarc modify"})
@@ -63,7 +64,7 @@ def cmd_scripts(args) -> int:
     from minidiarc.agent import codec
     from minidiarc.app.describe import script_table
     from minidiarc.agent.store import ScriptStore, shipped_db_path
-    db = args.db or shipped_db_path()
+    db = given_store(args.db) if args.db else shipped_db_path()
     if args.action == "export":
         return _export(args, db)
     if args.pddl or args.goal or args.fact or args.world:
@@ -175,6 +176,8 @@ def cmd_up(args) -> int:
                         "router is on a port of its own)")
         from minidiarc.agent.bus import loopback_config
         zconf = loopback_config("router", listen=[args.listen])
+    if args.db:
+        given_store(args.db, args.robot)
     agent = Robot.start(robot=args.robot, db=args.db, processes=args.processes, zenoh_config=zconf, agent=args.agent)
     try:
         where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
@@ -206,6 +209,7 @@ def _up_team(args) -> int:
     team = load_team(args.team)
     if args.listen and args.zenoh_config:
         return fail("give --listen (the team's own router) or --zenoh-config FILE, not both")
+    given_team_stores(team, args.db)
     dialogue = TeamDialogue.open(team, db=args.db, processes=args.processes, zenoh_config=args.zenoh_config,
                                  listen=args.listen or "tcp/127.0.0.1:7447", bodies=not args.no_bodies)
     front_bus = None
@@ -241,7 +245,8 @@ def _component_host(args) -> int:
     dbs = {}
     if args.name == "store":
         from minidiarc.app.team import prepare_stores
-        base = Path(args.db) if args.db else (Path(team.db) if team.db else None)
+        given_team_stores(team, args.db)
+        base = Path(args.db).expanduser() if args.db else (Path(team.db) if team.db else None)
         dbs = {r: str(d) for r, d in prepare_stores(team, base, None).items()}
     where = {"file": args.zenoh_config} if args.zenoh_config else {"connect": args.connect}
     stop = _stop_on_signals()
@@ -286,33 +291,36 @@ def cmd_router(args) -> int:
 
 def cmd_say(args) -> int:
     from minidiarc.agent import vocabulary as V
-    from minidiarc.agent.bus import Bus, client_config, config_from_file
+    from minidiarc.agent.bus import Bus, client_config, config_from_file, connect_within
     from minidiarc.agent.component import rpc_key
     from minidiarc.agent.errors import BusError, BusTimeoutError
     from minidiarc.app.team import FRONT, TEAM_AGENT
 
     def zconf():
-        return config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect, wait=3.0)
+        if not args.zenoh_config:
+            return client_config(args.connect, wait=args.wait)
+        return connect_within(config_from_file(args.zenoh_config), args.wait)
     speaker = args.speaker.lower()
     where = args.zenoh_config or args.connect
     try:
         bus = Bus(TEAM_AGENT, zconf())
     except BusError:
-        return fail(f"nothing answers at {where}: is a team ('minidiarc up --team FILE') running there?")
+        return fail(f"nothing answers at {where}: no zenoh router answered within {args.wait:g} s (is "
+                    f"'minidiarc router' or 'minidiarc up' running there?)")
     with bus:
-        try:
-            # a session just opened may not have heard of the team's front yet: give it a moment
-            if not bus.wait_alive(FRONT, timeout=3.0 if args.robot else 5.0):
-                raise BusTimeoutError(rpc_key(FRONT), 5.0)
+        team, agents = _who_answers(bus, args.robot, FRONT, V.NL, TEAM_AGENT)
+        if team:
             out = bus.request(rpc_key(FRONT), "say", {"text": args.text, "speaker": speaker, "robot": args.robot},
                               timeout=args.timeout, require_alive=FRONT).body
-        except BusTimeoutError:
-            if not args.robot:
-                return fail(f"no team answers at {where} (is 'minidiarc up --team FILE' running there?); "
-                            f"to talk to one agent, name it with --robot")
-            out = None
-    if out is None:   # no team here: one agent, named by --robot
-        with Bus(args.robot, zconf()) as bus:
+    if not team:
+        others = f" (agents here: {', '.join(sorted(agents))})" if agents else ""
+        if args.robot is not None and args.robot not in agents:
+            return fail(f"neither a team nor an agent called {args.robot} answers at {where}{others}")
+        if args.robot is None and len(agents) != 1:
+            return fail(f"several agents answer at {where}{others}: name one with --robot" if agents else
+                        f"nothing answers at {where}: is an agent or a team ('minidiarc up') running there?")
+        name = args.robot or next(iter(agents))
+        with Bus(name, zconf()) as bus:
             try:
                 if not bus.wait_alive(V.NL, timeout=5.0):
                     raise BusTimeoutError(rpc_key(V.NL), 5.0)
@@ -320,9 +328,25 @@ def cmd_say(args) -> int:
                                                           "timeout": args.timeout},
                                   timeout=args.timeout + 5.0, require_alive=V.NL).body
             except BusTimeoutError:
-                return fail(f"neither a team nor an agent called {args.robot} answers at {where}")
+                return fail(f"the agent {name} at {where} did not answer")
     console.print(out["text"], markup=False, soft_wrap=True)
     return 0 if out.get("ok") else 1
+
+
+def _who_answers(bus, robot: str | None, front: str, language: str, team_agent: str,
+                 timeout: float = 5.0) -> tuple[bool, frozenset[str]]:
+    """Who ``say`` talks to: a team (its front is alive; it addresses the robots itself), else the agents
+    whose language component is alive. Asked again until one of them is there (a session just opened may
+    not have heard of them yet) or ``timeout`` s pass; ``robot``, when given, must be among the agents."""
+    import time
+    deadline = time.monotonic() + timeout
+    while True:
+        if bus.alive(front):
+            return True, frozenset()
+        agents = bus.agents_alive(language) - {team_agent}
+        if (robot in agents if robot else agents) or time.monotonic() > deadline:
+            return bus.alive(front), agents
+        time.sleep(0.1)
 
 
 def cmd_component(args) -> int:
@@ -341,7 +365,9 @@ def cmd_component(args) -> int:
     config = {"robot": args.robot, "facts": initial_facts(args.robot)}
     if args.name == "actiondb":
         from minidiarc.components.actiondb import default_db_dir
-        config["db"] = args.db or str(default_db_dir(args.robot))
+        config["db"] = str(given_store(args.db, args.robot) if args.db else default_db_dir(args.robot))
+    elif args.db:
+        return fail(f"--db is for the component that holds the store (actiondb), not {args.name}")
     zconf = config_from_file(args.zenoh_config) if args.zenoh_config else client_config(args.connect)
     component = build_component(args.name, config)
     import signal
@@ -433,18 +459,6 @@ def _open_repl_team(args):
     return TeamDialogue.open(load_team(args.team), db=args.db, processes=args.processes)
 
 
-def seed_store(db: Path) -> int:
-    """A missing or empty store directory is created and given the shipped scripts (a first run); the
-    number of scripts given, 0 when it already held a store."""
-    from minidiarc.agent.store import copy_store, shipped_db_path
-    if db.exists() and not db.is_dir():
-        raise MinidiarcError(f"{db} is a file, not a store directory")
-    if db.is_dir() and (any(db.glob("*.yaml")) or (db / ".minidiarc").exists()):
-        return 0
-    copy_store(shipped_db_path(), db)
-    return len([p for p in db.glob("*.yaml") if p.stem != "types"])
-
-
 def cmd_repl(args) -> int:
     import signal
     from minidiarc.app.dialogue import Dialogue
@@ -452,14 +466,21 @@ def cmd_repl(args) -> int:
     from rich.console import Console
     # Ctrl-C must reach the thread reading the terminal: the zenoh and simulator threads started now
     # inherit a mask that blocks SIGINT, so the kernel can deliver it only to this (main) thread.
-    if args.db is not None:
-        seeded = seed_store(Path(args.db))
-        if seeded:
-            print(f"{args.db} had no scripts: it now holds the robot's {seeded} shipped scripts.")
+    if args.team:
+        from minidiarc.app.team import load_team
+        given_team_stores(load_team(args.team), args.db)
+    elif args.db is not None:
+        given_store(args.db, args.robot)
+    scene = None
+    if args.scene:
+        from minidiarc.app.launcher import named_scene
+        if args.team:
+            return fail("--scene names one robot's scene; a team's scene is its file's")
+        scene = named_scene(args.robot, args.scene)
     signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         dialogue = _open_repl_team(args) if args.team else \
-            Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui)
+            Dialogue.open(robot=args.robot, db=args.db, processes=args.processes, gui=args.gui, scene=scene)
     finally:
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     with dialogue:
@@ -537,6 +558,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--db", help="the store directory (default ~/.local/share/minidiarc/ROBOT/)")
     r.add_argument("--gui", action="store_true", help="open the pybullet window (needs a display)")
     r.add_argument("--snapshots", metavar="DIR", help="write a PNG of the scene after each turn")
+    r.add_argument("--scene", metavar="NAME", help="start with a named scene of the robot's (kinova: set-the-table, "
+                                                   "clear-the-plate)")
     r.add_argument("--processes", action="store_true", help="each component in its own OS process")
     r.add_argument("--team", metavar="FILE", help="talk to a team of robots (YAML: robots, skills, ...)")
 
@@ -551,6 +574,8 @@ def build_parser() -> argparse.ArgumentParser:
     sa.add_argument("--zenoh-config", metavar="FILE", help="a zenoh config file (a client of the team's router)")
     sa.add_argument("--connect", default="tcp/127.0.0.1:7447", metavar="EP", help="the team's loopback router")
     sa.add_argument("--timeout", type=float, default=600.0, help="seconds to wait for the reply")
+    sa.add_argument("--wait", type=float, default=5.0,
+                    help="seconds to wait for the network (a router; with --zenoh-config, at most its timeout_ms)")
 
     pl = sub.add_parser("play", help="run transcripts; non-zero if any check fails")
     pl.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")

@@ -52,6 +52,8 @@ def test_up_a_team_and_say_to_it(team_file, tmp_path):
         assert r.returncode == 0 and r.stdout == "Dempster: Ok.\n", r.stdout + r.stderr
         r = cli("say", "describe how to do a squat", "--speaker", "tyler", "--robot", "shafer", "--connect", ep)
         assert r.returncode == 0 and "and I lower my arms." in r.stdout         # the shared store, at once
+        r = cli("say", "everyone, raise your arms", "--connect", ep)          # both act: both answer
+        assert (r.returncode, r.stdout) == (0, "Dempster: Ok.\nShafer: Ok.\n"), r.stdout + r.stderr
         r = cli("say", "kasper, do a squat", "--connect", ep)
         assert (r.returncode, r.stdout) == (1, "There is no robot called Kasper here.\n")
         r = cli("say", "blorp", "--connect", ep)
@@ -87,10 +89,38 @@ def test_say_to_one_agent_by_its_name(tmp_path):
     try:
         r = cli("say", "do a squat", "--robot", "nao1", "--connect", ep)
         assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
-        r = cli("say", "do a squat", "--connect", ep)             # no team there, and no agent named
-        assert r.returncode == 1 and r.stderr.startswith("error: no team answers at"), r.stderr
+        r = cli("say", "do a squat", "--connect", ep)             # no team there: the one agent answers
+        assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
         r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
         assert r.returncode == 1 and r.stderr.startswith("error: neither a team nor an agent called nao2"), r.stderr
+        assert "(agents here: nao1)" in r.stderr
+        # a second agent on the same network (a client of the first's router): now one must be named
+        conf = tmp_path / "client.json5"
+        conf.write_text('{ mode: "client", connect: { endpoints: ["%s"] }, scouting: { multicast: { enabled: false } } }'
+                        % ep)
+        other = up("--robot", "nao", "--agent", "nao2", "--db", str(tmp_path / "db2"), "--zenoh-config", str(conf))
+        try:
+            r = cli("say", "do a squat", "--connect", ep)
+            assert r.returncode == 1 and "several agents answer at" in r.stderr and "nao1, nao2" in r.stderr, r.stderr
+            r = cli("say", "do a squat", "--robot", "nao2", "--connect", ep)
+            assert (r.returncode, r.stdout) == (0, "Ok.\n"), r.stdout + r.stderr
+        finally:
+            other.terminate()
+            assert other.wait(30) == 0
     finally:
         agent.terminate()
         assert agent.wait(30) == 0
+
+
+def test_say_through_a_dead_router_says_so_within_its_wait(tmp_path):
+    """README's ws.json5 waits 20 s for its router (components may start first); a one-off `say` through
+    it gives up after its --wait and says what is missing, instead of hanging 20 s."""
+    import time
+    conf = tmp_path / "ws.json5"
+    conf.write_text('{ mode: "client", connect: { endpoints: ["tcp/127.0.0.1:%d"], timeout_ms: 20000 },\n'
+                    '  scouting: { multicast: { enabled: false } } }' % free_port())
+    t0 = time.monotonic()
+    r = cli("say", "shafer, do a squat", "--zenoh-config", str(conf), "--wait", "2")
+    took = time.monotonic() - t0
+    assert r.returncode == 1 and r.stderr.startswith(f"error: nothing answers at {conf}: no zenoh router answered"), r.stderr
+    assert "all interfaces" not in r.stderr and took < 15, took
