@@ -29,8 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable
 
-import yaml
-
+from minidiarc.agent import yamlsafe
 from minidiarc.agent.errors import MinidiarcError
 from minidiarc.agent.modification import parse_modification
 from minidiarc.agent.operators import apply_modification
@@ -64,7 +63,7 @@ class Item:
 def load_items(folder: Path) -> list[Item]:
     items: list[Item] = []
     for path in sorted(folder.glob("*.yaml")):
-        doc = yaml.load(path.read_text(encoding="utf-8"), Loader=yaml.CSafeLoader)
+        doc = yamlsafe.load(path.read_text(encoding="utf-8"), str(path))
         for it in doc["items"]:
             exp = it["expect"]
             expect = None if exp == "refuse" else tuple(
@@ -227,3 +226,73 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+# --- minidiarc bench -------------------------------------------------------------------------------
+
+def _specs():
+    from .figures import Spec, at_least, at_most
+    return (
+        Spec("nl.corpus.right", "%", "the frozen test corpus (tests/nl/corpus): understood at once, or asked "
+             "about and what was asked is right", None, (at_least(90.0),), higher_is_better=True),
+        Spec("nl.corpus.wrong", "%", "the frozen test corpus: done at once and not what was meant, or asked "
+             "about a reading that is not what was meant", None, (at_most(2.0),)),
+        Spec("nl.pipeline.ms", "ms", "one participant's sentence normalized through composed (the frozen "
+             "corpus, in dialogue, after a warm-up)", "the grammar alone on the paper's exact sentences",
+             (at_most(2.0),)),
+    )
+
+
+def _measure(ctx) -> dict:
+    from minidiarc.components.nl.pipeline import default_pipeline, robot_scripts
+    from minidiarc.components.nl.understanding import DialogueContext, default_understander
+    from minidiarc.agent.errors import NotUnderstoodError
+    from .figures import Measurement
+    from .stats import Summary
+    root = corpus_root()
+    if root is None:
+        return {s.name: "no tests/nl/corpus beside the package" for s in SPECS}
+    items = load_items(root)
+    if ctx.smoke:
+        items = items[::10]
+    report = score(items)
+    c = report.counts()
+    n = sum(c.values())
+    p, u = default_pipeline(), default_understander()
+    times, formal = [], []
+    exact = ["When you pass me the knife replace move the knife forward with move the knife toward me.",
+             "When you do a squat make sure you lower your arms after you stand up.",
+             "When you set the table put the second fork left of the plate instead of on the fork."]
+    for _ in range(ctx.reps(3, 1)):
+        for item in items:
+            dctx = DialogueContext(scripts=robot_scripts(item.robot))
+            for line in item.before:
+                try:
+                    p.read(line, item.speaker, dctx)
+                except NotUnderstoodError:
+                    pass
+            t0 = time.perf_counter()
+            try:
+                p.read(item.say, item.speaker, dctx)
+            except NotUnderstoodError:
+                pass
+            times.append(time.perf_counter() - t0)
+        for text in exact:
+            t0 = time.perf_counter()
+            u.understand(text, "brad", DialogueContext())
+            formal.append(time.perf_counter() - t0)
+    note = (f"{n} items: understood {c['understood']}, confirmed {c['confirmed']}, refused {c['refused']}, "
+            f"wrong {c['wrong']}")
+    return {"nl.corpus.right": Measurement(100 * (c["understood"] + c["confirmed"]) / n, n=n, note=note),
+            "nl.corpus.wrong": Measurement(100 * c["wrong"] / n, n=n, note=note),
+            "nl.pipeline.ms": Measurement.of(Summary.of(times), Summary.of(formal), scale=1e3,
+                                             note=f"{len(items)} sentences")}
+
+
+def _family():
+    from .runner import Family
+    return Family("corpus", "Corpora of what people write", SPECS, _measure)
+
+
+SPECS = _specs()
+FAMILY = _family()

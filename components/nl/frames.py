@@ -334,9 +334,15 @@ class Matcher:
     # --- suggestions ------------------------------------------------------------------------------
 
     def suggest(self, word: str) -> str | None:
-        vocab = self._vocabulary()
-        close = difflib.get_close_matches(word, vocab, n=1, cutoff=0.8)
-        return close[0] if close else None
+        memo = getattr(self, "_suggested", None)
+        if memo is None:
+            memo = {}
+            object.__setattr__(self, "_suggested", memo)
+        if word not in memo:                 # a refusal's suggestion is asked for again and again: once a word
+            vocab = self._vocabulary()
+            close = difflib.get_close_matches(word, vocab, n=1, cutoff=0.8)
+            memo[word] = close[0] if close else None
+        return memo[word]
 
     def _vocabulary(self) -> list[str]:
         cached = getattr(self, "_vocab", None)

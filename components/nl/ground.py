@@ -101,6 +101,10 @@ class Vocabulary:
         self.perceive = frozenset(syn.get("perceive") or ())
         self.phrases = sorted(lexicon.constant_phrases.items(), key=lambda kv: -len(kv[0]))
         self.max_phrase = max((len(k) for k, _ in self.phrases), default=1)
+        self.phrases_at: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+        """first word -> the names' phrases that begin with it, longest first"""
+        for phrase, name in self.phrases:
+            self.phrases_at.setdefault(phrase[0], []).append((phrase, name))
 
     def canonical_verbs(self, word: str) -> list[str]:
         """The lexicon verbs ``word`` may stand for: itself, and what the synonyms make of it ("drop" is
@@ -389,12 +393,15 @@ class Grounder:
             return Const(speaker), 1
         if w in ("yourself",):
             return SELF, j - i + 1
-        for phrase, name in self.v.phrases:
+        for phrase, name in self.v.phrases_at.get(w, ()):
             k = len(phrase)
             if tuple(words[j:j + k]) == phrase:
                 return Const(name), j - i + k
-            if k == 1 and lemma(w, "NOUN") == phrase[0] and w != phrase[0]:
-                return Const(name), j - i + 1
+        base = lemma(w, "NOUN")
+        if base != w:                                # "forks", "knives"
+            for phrase, name in self.v.phrases_at.get(base, ()):
+                if len(phrase) == 1:
+                    return Const(name), j - i + 1
         if w in self.v.people and recipient is not None and w not in ("them",):
             return recipient, j - i + 1
         if w == "brad" or w == speaker:

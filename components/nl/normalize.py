@@ -78,6 +78,8 @@ class Normalized:
     words: tuple[str, ...]
     corrections: tuple[tuple[str, str], ...] = ()
     """(as typed, as read) for each word corrected by guess."""
+    names: tuple[str, ...] = ()
+    """Words said as names that neither the robot nor English knows ("Kasper, ..."): left as they are."""
 
     @property
     def text(self) -> str:
@@ -181,6 +183,7 @@ class Normalizer:
         raw = [w.lower() for w in cased]
         words: list[str] = []
         corrections: list[tuple[str, str]] = []
+        names: list[str] = []
         for k, w in enumerate(raw):
             w = w.strip("'")
             if not w:
@@ -193,6 +196,8 @@ class Normalizer:
                 continue
             if _named(cased, k):                 # "Kasper, lower your arms": a name, never a typo
                 words.append(w)
+                if not self.speller.known(w):
+                    names.append(w)
                 continue
             fix = self.speller.correct(w)
             if fix is not None:
@@ -200,7 +205,7 @@ class Normalizer:
                 words.extend(fix.split())
             else:
                 words.append(w)
-        return Normalized(_joined(words), tuple(corrections))
+        return Normalized(_joined(words), tuple(corrections), tuple(names))
 
 
 #: two words typed for one, or a word typed for another after a modal ("should of" is "should have")

@@ -95,6 +95,7 @@ class Pipeline:
             raise NotUnderstoodError(e.utterance if hasattr(e, "utterance") else text, UNREAD) from None
 
     def _read(self, text: str, speaker: str, ctx: DialogueContext) -> Reading:
+        self._orders: dict = {}             # phrases read as orders in this utterance (read once each)
         if not isinstance(text, str):
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         norm = self.normalize(text)
@@ -206,22 +207,21 @@ class Pipeline:
         return None
 
     def _applies(self, goal: Compound, ctx: DialogueContext) -> bool:
-        """A step modification whose old step or anchor is a step of its target (sub-scripts included);
-        anything else is taken as read."""
-        from minidiarc.agent.modification import Remove, Replace, StepLocation, parse_modification
+        """A step modification whose steps are steps the robot could take ("not on the other fork" read as
+        the second fork on itself is not); one naming a step its target does not have is taken as read, for
+        the modifier to say so ("When I pass you the knife I never pick it up")."""
+        from minidiarc.agent.modification import Insert, Remove, Replace, StepLocation, parse_modification
         try:
             mod = parse_modification(goal)
         except Exception:
             return True
         if mod.is_like or not isinstance(mod.location, StepLocation) or ctx.scripts is None:
             return True
-        steps = {r.step for r in steps_of(mod.target, ctx.scripts)}
-        if not steps:
-            return True
-        wanted = [mod.op.old] if isinstance(mod.op, Replace) else [mod.op.item] if isinstance(mod.op, Remove) else []
+        op = mod.op
+        steps = [op.new, op.old] if isinstance(op, Replace) else [op.item]
         if mod.location.anchor is not None:
-            wanted.append(mod.location.anchor)
-        return all(w in steps or _vars(w) for w in wanted)
+            steps.append(mod.location.anchor)
+        return all(_vars(st) or self._sound(st, ctx.scripts) for st in steps if type(st) is Compound)
 
     def _places(self, words: tuple[str, ...]) -> bool:
         """The words say a direction or a place ("towards me!!", "left of the plate"): after a task, a
@@ -257,7 +257,7 @@ class Pipeline:
         said_change = bool(CHANGE_CUES & set(norm.words)) or (
             task is not None and any(c.kind == "description" for c in clauses) and len(clauses) > 1) or (
             task is not None and self._places(norm.words))
-        if not said_change or (ctx.session or {}).get("learning"):
+        if not said_change or (ctx.session or {}).get("learning") or norm.names:   # "Kasper, ...": whom?
             if strict_error is not None:
                 raise strict_error
             raise NotUnderstoodError(norm.text, "Sorry, I didn't hear anything I could understand.")
@@ -318,6 +318,17 @@ class Pipeline:
     def _order(self, words: tuple[str, ...], speaker: str, ctx: DialogueContext,
                task: Compound | None) -> Compound | None:
         """The phrase read by the grammar as an order ("handing me the knife" as "hand me the knife")."""
+        key = (words, speaker, task, ctx.last_object)
+        memo = getattr(self, "_orders", None)
+        if memo is not None and key in memo:
+            return memo[key]
+        goal = self._read_order(words, speaker, ctx, task)
+        if memo is not None:
+            memo[key] = goal
+        return goal
+
+    def _read_order(self, words: tuple[str, ...], speaker: str, ctx: DialogueContext,
+                    task: Compound | None) -> Compound | None:
         words = R.strip_openers(words)
         if not words:
             return None
@@ -376,6 +387,7 @@ class Pipeline:
             s = self.grounder.sense(p.words, speaker, recipient, about, kind)
             if subject is not None and not s.objects and subject.objects and p.role in ("new", "old"):
                 s.objects = list(subject.objects) + s.objects
+                s.bare |= subject.bare & set(subject.objects)
             if subject is not None and subject.bodypart is not None and s.bodypart is None:
                 s.bodypart = subject.bodypart
             self._complete(s, container)

@@ -44,8 +44,9 @@ class Clause:
 
 
 def _has(words: tuple[str, ...], cue: tuple[str, ...]) -> bool:
-    n = len(cue)
-    return any(words[i:i + n] == cue for i in range(len(words) - n + 1))
+    if len(cue) == 1:
+        return cue[0] in words
+    return f" {' '.join(cue)} " in f" {' '.join(words)} "
 
 
 def sentences(norm: Normalized) -> list[tuple[tuple[str, ...], bool]]:
@@ -86,8 +87,9 @@ def kind_of(words: tuple[str, ...], asked: bool, verbs: frozenset[str]) -> str:
         return "description"                     # "I have to get up to reach it": the person, not the robot
     if first in verbs:                         # an imperative: "put the second fork ..."
         return "instruction"
-    past = any(is_past(w) for w in content[:6] if w not in ("put", "set", "let", "cut", "read"))
-    state = any(w in ("was", "were", "is", "are", "got", "ended", "went", "stayed", "kept") for w in content)
+    past = any(is_past(w) for w in content[:6] if w not in ("put", "set", "let", "cut", "read", "left", "right"))
+    state = any(w in ("was", "were", "is", "are", "got", "ended", "went", "stayed", "kept", "looks", "look",
+                      "seems", "seem", "sits", "sitting", "lies", "lying", "stays") for w in content)
     if past or state:
         return "description"
     return "instruction"

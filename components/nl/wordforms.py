@@ -71,6 +71,7 @@ def inflect(verb: str, form: str) -> str:
     return out[0] if out else verb
 
 
+@lru_cache(maxsize=65536)
 def is_past(word: str) -> bool:
     """``word`` is a past form of a verb ("pushed", "threw", "put" is ambiguous and counts)."""
     if not word.isalpha():
