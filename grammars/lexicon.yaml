@@ -145,7 +145,9 @@ asks:
              "what is the procedure for X", "how does X work", "how do you do X", "show me how you X",
              "describe how you X", "describe X", "give me the steps for X", "list the steps for X",
              "list the steps of X", "what is your process for X", "what is the process for X",
-             "break down X", "break down how you X", "explain the steps of X", "how is X done"]
+             "break down X", "break down how you X", "explain the steps of X", "how is X done",
+             "explain what you do when you X", "explain what you do to X", "what happens when you X",
+             "tell me what happens when you X", "what exactly do you do to X", "what do you do exactly to X"]
   knows_how: ["is X something you know how to do", "is X something you can do", "do you know how to X",
               "are you able to X", "do you know X",
               "is X something you are able to do", "do you have a way to X", "are you capable of X",
@@ -214,6 +216,9 @@ synonyms:
     come up: stand
     come back up: stand
     stand back up: stand
+    be back up: stand
+    back up: stand
+    back on your feet: stand
     straighten up: stand
     be upright: stand
     bring down: lower
@@ -254,6 +259,10 @@ synonyms:
   toward_possessive: [direction, way, side, hand, hands, reach]
   away: [forward, forwards, ahead, away, out, straight, far, further, farther, front, in front of you, in front of yourself]
   people: [him, her, them, person, man, woman, human, guy, lady, user, partner, someone, somebody]
+  # how a body part's state is said: up or down
+  states:
+    up: [in the air, up high, up in the air, above your head, over your head, raised, lifted, still up, stuck up]
+    down: [by your sides, at your sides, by your side, at your side, to your sides, lowered, down again, back down]
   perceive: [findObj, locate]
 
 verbs:

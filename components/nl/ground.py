@@ -88,6 +88,8 @@ class Vocabulary:
         self.toward = sorted((tuple(p.split()) for p in syn.get("toward") or ()), key=len, reverse=True)
         self.away = sorted((tuple(p.split()) for p in syn.get("away") or ()), key=len, reverse=True)
         self.people = frozenset(syn.get("people") or ())
+        self.states = sorted(((tuple(p.split()), k) for k, ps in (syn.get("states") or {}).items() for p in ps),
+                             key=lambda kv: -len(kv[0]))
         self.toward_me = sorted((tuple(p.split()) for p in syn.get("toward_me") or ()), key=len, reverse=True)
         self.possessive = frozenset(syn.get("toward_possessive") or ())
         self.phrasal = sorted(((tuple(k.split()), v) for k, v in (syn.get("phrasal") or {}).items()),
@@ -164,6 +166,11 @@ class Grounder:
                 i += ln
                 continue
             # a relation ("to the left of", "next to", "on top of") or a direction phrase
+            state = self._longest(words, i, v.states)
+            if state is not None and (s.bodypart is not None or self._bodypart_ahead(words, i)):
+                s.state = state[0]                       # "your arms in the air", "arms by your sides"
+                i += state[1]
+                continue
             mine = self._longest_plain(words, i, v.toward_me)
             if mine is not None and s.direction is None:      # "over here", "in my direction", "my way"
                 s.direction = Compound("toward", (Const(speaker),))
@@ -213,7 +220,7 @@ class Grounder:
                 i += away
                 continue
             np = self._peek_np(words, i, speaker, recipient, self._kind_of(last_obj) or self._default_kind,
-                               last_obj)
+                               last_obj if (s.objects or pending_rel) else None)
             if np is not None:
                 term, ln = np
                 pronoun = term is None
@@ -307,6 +314,14 @@ class Grounder:
         if len(members) == 2 and type(t) is Const:
             return Const(members[1] if members[0] == t.name else members[0])
         return None
+
+    def _bodypart_ahead(self, words, i) -> bool:
+        """A body part is said just after ("... by your sides, your arms")."""
+        for j in range(i, min(len(words), i + 5)):
+            for phrase, name in self.v.phrases_at.get(words[j], ()):
+                if self.v.type_of(name) == "bodypart":
+                    return True
+        return False
 
     def _phrasal(self, words, i) -> tuple[str, int] | None:
         for phrase, verb in self.v.phrasal:

@@ -217,6 +217,9 @@ class Pipeline:
             return True
         if mod.is_like or not isinstance(mod.location, StepLocation) or ctx.scripts is None:
             return True
+        target = ctx.scripts(mod.target.functor) if type(mod.target) is Compound else None
+        if target is not None and target.primitive:      # "put your arms down when you stand up": standing up
+            return False                                 # has no steps; the task just done has
         op = mod.op
         steps = [op.new, op.old] if isinstance(op, Replace) else [op.item]
         if mod.location.anchor is not None:
@@ -299,6 +302,8 @@ class Pipeline:
                             p.words = p.words[:n]
                             draft.phrases.insert(draft.phrases.index(p) + 1, R.Phrase("new", rest))
                         break
+        news = [p for p in draft.phrases if p.role == "new"]
+        whens = any(p.role == "when" for p in draft.phrases)
         for p in draft.phrases:
             if p.role != "when" and p.role != "new":
                 continue
@@ -306,11 +311,18 @@ class Pipeline:
             if goal is None:
                 continue
             script = scripts(goal.functor)
-            if script is not None and not script.primitive and goal not in out:
-                if task is not None and goal.functor == task.functor:
-                    goal = task if _vars(goal) else goal
-                out.append(goal)
-                p.role = "target"
+            if script is None or script.primitive or goal in out:
+                continue
+            # a phrase said as an order names the task only when it is the task just done, or it opens the
+            # sentence before what to change ("next time you pass me the knife, move it ..."); else it is
+            # what to do ("hand it to me, not ...")
+            if p.role == "new" and not (task is not None and goal.functor == task.functor) and not (
+                    not whens and news and p is news[0] and len(news) > 1):
+                continue
+            if task is not None and goal.functor == task.functor:
+                goal = task if _vars(goal) else goal
+            out.append(goal)
+            p.role = "target"
         if task is not None and task not in out:
             out.append(task)
         return out
@@ -390,6 +402,9 @@ class Pipeline:
                 s.bare |= subject.bare & set(subject.objects)
             if subject is not None and subject.bodypart is not None and s.bodypart is None:
                 s.bodypart = subject.bodypart
+            if p.role in ("new", "old") and not s.objects and about is not None and s.bodypart is None \
+                    and (s.relation or s.verbs) and self.lexicon.type_of(_name_of(about)) == "object":
+                s.objects, s.pronouns = [about], s.pronouns | {about}   # "it should be placed left of ..."
             self._complete(s, container)
             s.strict = self._order(p.words, speaker, ctx, target)
             if s.strict is not None and s.strict.functor == target.functor:
@@ -479,8 +494,9 @@ class Pipeline:
                                  Compound("step", (Compound("before", (old_ref.step,)),))))
             score += sc + 1
         elif news and anchors:
+            paired = self._pairs(d, news, anchors, sense)
             for s_new in news:
-                a_sense, side = anchors[0]
+                a_sense, side = paired.get(id(s_new), anchors[0])
                 a_ref, sc = best(a_sense, refs)
                 new = build(s_new, None)
                 siblings = [r for r in refs if r.path == a_ref.path]
@@ -554,8 +570,9 @@ class Pipeline:
         if together and s.objects and (s.landmark is None or s.landmark == s.objects[0]):
             kind = self.grounder._kind_of(s.objects[0])       # "put the forks side by side": the later one
             members = self.grounder.kinds().get(kind or "", [])    # beside the first
-            if len(members) == 2:
-                s.objects, s.relation, s.landmark = [Const(members[1])], "next_to", Const(members[0])
+            if len(members) == 2:                 # "on top of each other" keeps its "on"
+                s.objects, s.landmark = [Const(members[1])], Const(members[0])
+                s.relation = s.relation or "next_to"
         if s.landmark is not None and s.objects and s.landmark == s.objects[0] and container is not None:
             s.landmark = container
         takes = "take" in s.verbs or s.relation == "off"
@@ -564,6 +581,26 @@ class Pipeline:
             s.relation, s.landmark = "off", container
         if s.relation == "off" and s.objects and s.objects[0] == container and s.landmark == container:
             s.objects = s.objects[1:]
+
+    @staticmethod
+    def _pairs(d: R.Draft, news: list[Sense], anchors: list, sense) -> dict:
+        """Each new step with the anchor said right after it, or else right before it ("take the cutlery off
+        before emptying, and put it back after"), by the order the phrases were said."""
+        order = [p for p in d.phrases if p.role in ("new", "anchor")]
+        by_words_new = {s.words: s for s in news}
+        by_words_anchor = {a.words: (a, side) for a, side in anchors}
+        out = {}
+        for k, p in enumerate(order):
+            s = by_words_new.get(p.words)
+            if s is None:
+                continue
+            after = order[k + 1] if k + 1 < len(order) else None
+            before = order[k - 1] if k > 0 else None
+            for q in (after, before):
+                if q is not None and q.role == "anchor" and q.words in by_words_anchor:
+                    out[id(s)] = by_words_anchor[q.words]
+                    break
+        return out
 
     def _old(self, s_old: Sense, s_new: Sense, refs, best, build):
         """The step not to do: the phrase alone ("pushing it forward"), or a direction or place only ("not
@@ -617,7 +654,11 @@ class Pipeline:
                              for i, r in enumerate(shared or acting)), reverse=True)
             if (shared or acting) and (d.first or blamed and blamed[0][0] > 3):
                 pick = (shared or acting)[blamed[0][1]] if blamed and blamed[0][0] > 3 else (shared or acting)[0]
-                loc = Compound("step", (Compound("before", (pick.step,)),))
+                # a step blamed goes after the new one only when the new one takes something off what the
+                # blamed one handles (the cutlery off the plate that is emptied); else the person said first
+                takes_off = len(new.args) > 2 and len(pick.step.args) > 1 and new.args[2] == pick.step.args[1]
+                if d.first or takes_off:
+                    loc = Compound("step", (Compound("before", (pick.step,)),))
         return _mod(target, Compound("insert", (new,)), loc), 2.0
 
     def _same_family(self, a: str, b: str) -> bool:
@@ -711,6 +752,10 @@ def _slot(words: tuple[str, ...], pattern: tuple[str, ...]) -> tuple[str, ...] |
     if tail and words[len(words) - len(tail):] != tail:
         return None
     return words[len(head):len(words) - len(tail)]
+
+
+def _name_of(t: Term) -> str:
+    return t.name if type(t) is Const else ""
 
 
 def _vars(t: Term) -> bool:

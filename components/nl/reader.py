@@ -35,7 +35,7 @@ _cue("new", None, "but", "but rather", "but instead", "instead", "with", "by", "
 _cue("anchor", "before", "before", "prior to", "until", "ahead of", "before you", "first before")
 _cue("anchor", "after", "after", "once", "as soon as", "following", "when done", "after you",
      "once you", "when you are done", "when you have finished", "when you finish", "after you have")
-_cue("when", None, "when", "while", "whenever", "each time", "every time", "if", "during", "as")
+_cue("when", None, "when", "while", "whenever", "each time", "every time", "if", "during")
 _cue("then", None, "then", "and then", "after that", "afterwards", "afterward", "and after that")
 _cue("drop", None, "so that", "because", "since", "so i can", "so that i can", "as i", "or else")
 
