@@ -72,9 +72,10 @@ class Run:
 
 def families() -> tuple[Family, ...]:
     """Every family, in the order they run (cheap and self-contained first)."""
-    from . import bus_rtt, dialogue, ops, planning, reaction, simulation, startup, store_scale, team, understanding
+    from . import (bus_rtt, dialogue, grasping, ops, planning, reaction, simulation, startup, store_scale, team,
+                   understanding)
     return (ops.FAMILY, understanding.FAMILY, store_scale.FAMILY, planning.FAMILY, bus_rtt.FAMILY,
-            dialogue.FAMILY, startup.FAMILY, simulation.FAMILY, reaction.FAMILY, team.FAMILY)
+            dialogue.FAMILY, startup.FAMILY, simulation.FAMILY, grasping.FAMILY, reaction.FAMILY, team.FAMILY)
 
 
 def all_specs() -> list[Spec]:

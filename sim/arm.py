@@ -1,10 +1,13 @@
 """The arm robot's body ("pr2"): a Franka Panda at the table edge, and the primitives it performs.
 
 Motion is Cartesian and bounded: the gripper (link 11, ``panda_grasptarget``, pointing down with Euler
-``[pi, 0, yaw]``) follows a straight line in 1 cm waypoints, each solved by null-space IK and tracked by
-position control through physics. A grasp closes the fingers — across an object's middle, or across a
-dish's rim wall, one finger inside and one outside — checks that *both* touch the object, and only then
-fixes the object to the hand (see :mod:`minidiarc.sim.grip`). Directions are in the robot's
+``[pi, 0, yaw]``) follows a straight line in 1 cm waypoints, each solved exactly (:mod:`minidiarc.sim.
+kinematics`) and tracked by position control through physics, as far as the arm can follow it. A grasp
+comes down onto the object on a posture chosen where the hand must end (:meth:`ArmBody._descent`), closes
+the fingers — across an object's middle where it is narrowest, or across a dish's rim wall, one finger
+inside and one outside — checks that *both* touch the object, and only then fixes the object to the hand
+(see :mod:`minidiarc.sim.grip`). Where the hand can get down to is what the world calls within the
+robot's reach (:meth:`ArmBody.within_reach`). Directions are in the robot's
 frame (``forward`` is where its base faces). Failures are :class:`Outcome` values whose reason is the
 formula that did not hold (``not(within_reach(knife,self))``).
 """
@@ -17,10 +20,11 @@ from minidiarc.agent.terms import Compound, Const, pred
 from minidiarc.agent.vocabulary import SELF
 from minidiarc.sim.grip import attach, detach, settle
 from minidiarc.sim.contact import resting_on
+from minidiarc.sim.kinematics import ArmKinematics
 from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, Kitchen, clamp_to_table, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.tableware import BASE_THICKNESS, rim_point
+from minidiarc.sim.tableware import BASE_THICKNESS, rim_points
 from minidiarc.sim.bullet import pybullet
 
 ARM_JOINTS = tuple(range(7))
@@ -32,15 +36,25 @@ FINGERTIP_BELOW = 0.011  # the fingertips reach this far below the grasp target 
 PALM_ABOVE = 0.030       # the palm is this far above it, less a margin
 LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671, 0.0, 0.0]
 UPPER = [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671, 0.04, 0.04]
-RANGES = [u - l for l, u in zip(LOWER, UPPER)]
+
 REST = [0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785, FINGER_OPEN, FINGER_OPEN]
 SHOULDER_HEIGHT = 0.333  # joint 2 above the base
-REACH = 0.82             # the robot can grasp what is this close to its shoulder
+REACH = 0.82             # the robot can grasp what is this close to its shoulder ...
+INNER_REACH = 0.27       # ... and no nearer its base's axis (horizontally): nearer, the arm cannot bring the
+#                          gripper down to the table pointing down (joint 4 would fold past its limit; measured)
 MAX_EE_RADIUS = 0.80     # Cartesian targets are kept this close to the shoulder ...
-MIN_EE_RADIUS = 0.25     # ... and this far from the base axis (horizontally)
+MIN_EE_RADIUS = 0.30     # ... and this far from the base axis (horizontally): what is put down stays in reach
 MAX_EE_HEIGHT = 0.70     # ... and this high above the base
+BASE_CLEARANCE = 0.17    # ... and a held object's footprint this far from the base's axis (the base's size)
 HANDOVER_ABOVE_SHOULDER = 0.15  # moving toward someone, the gripper is at most this far above the shoulder
+#: (joint 2, joint 4, joint 6) of postures tried, turned toward the object, for reaching down to it: the
+#: rest posture, leaning out, and folded with the wrist bent back (low and near the base)
+POSTURES = ((-0.5, -2.2, 1.7), (0.3, -2.2, 1.7), (-0.5, -2.8, 3.0), (0.3, -2.8, 3.0), (-0.5, -2.9, 2.2),
+            (0.3, -2.9, 2.2))
+CLOSING_CANDIDATES = 36  # directions (in half a turn) tried for closing the fingers across an object
 STEP_LENGTH = 0.01       # metres per waypoint
+LINE_SLACK = 0.004       # a line is followed while each waypoint's posture puts the hand this close to it ...
+LINE_TURN_SLACK = 0.05   # ... turned at most this far (radians) from the way it should point
 STEPS_PER_WAYPOINT = 4
 ARM_FORCE = 240.0
 FINGER_FORCE = 40.0
@@ -68,6 +82,7 @@ class ArmBody:
             c.resetJointState(self.arm, j, q)
         self._drive(REST)
         self._drive_fingers(FINGER_OPEN)
+        self.kinematics = ArmKinematics(c, self.arm, EE_LINK, ARM_JOINTS + FINGERS, LOWER, UPPER, REST)
         self.grip_yaw = 0.0       # the gripper's yaw relative to the robot's frame
         self.held: str | None = None
         self._grip: int | None = None
@@ -80,11 +95,19 @@ class ArmBody:
     def shoulder(self) -> tuple[float, float, float]:
         return (self.base[0], self.base[1], self.base[2] + SHOULDER_HEIGHT)
 
-    @property
-    def reach_point(self) -> tuple[float, float, float]:
-        return self.shoulder
+    def within_reach(self, name: str) -> bool:
+        """The hand can take the object ``name`` where it is: a dish at some side of its rim, anything
+        else at its middle."""
+        model = OBJECT_MODELS.get(name)
+        if model is not None and model.shape == "dish":
+            return any(self.reaches(p) for p in rim_points(self.client, self.kitchen.objects[name], model.size[0]))
+        return self.reaches(self.kitchen.position(name))
 
-    reach = REACH
+    def reaches(self, where) -> bool:
+        """The hand can take what is at ``where``: within :data:`REACH` of the shoulder, and no nearer the
+        base's axis than :data:`INNER_REACH`."""
+        return (math.dist(where, self.shoulder) <= REACH
+                and math.hypot(where[0] - self.base[0], where[1] - self.base[1]) >= INNER_REACH)
 
     def holding(self, obj: str) -> bool:
         return self.held == obj
@@ -150,12 +173,12 @@ class ArmBody:
         if other is not None:
             return Outcome.failure(pred("holding", other, name), f"{other} is holding the {name}")
         body = self.kitchen.objects[name]
-        if math.dist(self.kitchen.position(name), self.shoulder) > REACH:
+        if not self.within_reach(name):
             return Outcome.failure(pred("not", pred("within_reach", name, SELF)), f"the {name} is out of my reach")
         c = self.client
         pos, orn = c.getBasePositionAndOrientation(body)
         lo, hi = c.getAABB(body)
-        yaw = _half_turn(c.getEulerFromQuaternion(orn)[2] - self.yaw)
+        yaw = _half_turn(_closing_angle(c, orn, model) - math.pi / 2 - self.yaw)
         ground = TABLE_TOP if over_table(pos[0], pos[1]) else 0.0
         # fingertips a little below the object's centre, clear of the table, and the palm above its top
         grasp_z = max(pos[2] - 0.008, ground + 0.004) + FINGERTIP_BELOW
@@ -163,24 +186,35 @@ class ArmBody:
         self._open()
         self.grip_yaw = yaw
         above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
-        self._move_ee(above)
-        self._move_ee((pos[0], pos[1], grasp_z))
+        low = (pos[0], pos[1], grasp_z)
+        self._reach_down(above, low, self._descent(above, low))
         return self._close_on(name, body, above)
 
     def _grasp_rim(self, name: str, radius: float) -> Outcome:
         c = self.client
         body = self.kitchen.objects[name]
-        if math.dist(self.kitchen.position(name), self.shoulder) > self.reach + radius:
+        # the side of the rim nearest the shoulder that the hand gets down to
+        rims = sorted((p for p in rim_points(c, body, radius) if self.reaches(p)),
+                      key=lambda p: math.dist(p, self.shoulder))
+        if not rims:
             return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
-        rx, ry, rz = rim_point(c, body, radius, self.shoulder[:2])
         px, py, _ = self.kitchen.position(name)
-        # fingers close across the wall, along the line from the plate's centre to the rim
-        self.grip_yaw = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
-        grasp_z = rz + BASE_THICKNESS + 0.002 + FINGERTIP_BELOW   # fingertips just over the base
+        ee_z = self.ee_position()[2]
         self._open()
-        above = (rx, ry, max(grasp_z + 0.12, self.ee_position()[2] - 0.1))
-        self._move_ee(above)
-        self._move_ee((rx, ry, grasp_z))
+        tries = []
+        for rx, ry, rz in rims:
+            # fingers close across the wall, along the line from the plate's centre to the rim
+            grip = _half_turn(math.atan2(ry - py, rx - px) + math.pi / 2 - self.yaw)
+            low = (rx, ry, rz + BASE_THICKNESS + 0.002 + FINGERTIP_BELOW)   # fingertips just over the base
+            tries.append((grip, (rx, ry, max(low[2] + 0.12, ee_z - 0.1)), low))
+        for grip, above, low in tries:
+            self.grip_yaw = grip
+            path = self._descent(above, low)
+            if path is not None:
+                break
+        else:                   # no side to reach down to exactly: the nearest, along the line
+            self.grip_yaw, above, low = tries[0]
+        self._reach_down(above, low, path)
         return self._close_on(name, body, above)
 
     def _close_on(self, name: str, body: int, above) -> Outcome:
@@ -300,6 +334,15 @@ class ArmBody:
             hold_dz = self.ee_position()[2] - c.getAABB(body)[0][2]
             ground = floor if floor is not None else (TABLE_TOP if over_table(x, y) else 0.0)
             z = max(z, ground + hold_dz + 0.005)
+            # and clear of the robot's own base: let go there, and it would come to rest on it
+            ee, (ox, oy, _) = self.ee_position(), self.kitchen.position(held)
+            model = OBJECT_MODELS.get(held)
+            half = model.half_extents if model is not None else (0.0, 0.0, 0.0)
+            clear = BASE_CLEARANCE + math.hypot(half[0], half[1])
+            cx, cy = x + ox - ee[0] - sx, y + oy - ee[1] - sy        # the object's middle from the base's axis
+            r = math.hypot(cx, cy)
+            if 1e-9 < r < clear:
+                x, y = x + cx * (clear / r - 1), y + cy * (clear / r - 1)
         z = min(max(z, self.base[2] + 0.02), self.base[2] + MAX_EE_HEIGHT)
         hx, hy = x - sx, y - sy
         h = math.hypot(hx, hy)
@@ -317,26 +360,96 @@ class ArmBody:
         return self.client.getQuaternionFromEuler([math.pi, 0.0, self.yaw + self.grip_yaw])
 
     def _move_ee(self, target, settle_steps: int = 150) -> float:
-        """Follow a straight line to ``target``; return the remaining error in metres."""
-        start = self.ee_position()
+        """Follow a straight line to ``target``, the hand turning on the way to :meth:`_orientation`, as far
+        as the arm can follow it exactly (it stops where it cannot, rather than reach for a posture that
+        puts the hand elsewhere); return the remaining distance to ``target`` in metres."""
+        k = self.kinematics
+        q = k.current()
+        start, start_turn = k.pose(q)
         n = max(1, math.ceil(math.dist(start, target) / STEP_LENGTH))
         orn = self._orientation()
-        for k in range(1, n + 1):
-            t = k / n
-            self._drive(self._ik(tuple(a + (b - a) * t for a, b in zip(start, target)), orn))
+        reached = None
+        for i in range(1, n + 1):
+            t = i / n
+            point = tuple(a + (b - a) * t for a, b in zip(start, target))
+            turn = self.client.getQuaternionSlerp(start_turn, orn, t)
+            step = k.solve(point, turn, q, passes=1, closing=2)
+            if not k.reaches(step, point, turn, LINE_SLACK, LINE_TURN_SLACK):
+                break
+            q, reached = step, (point, turn)
+            self._drive(q)
             self.physics.step(STEPS_PER_WAYPOINT)
-        q = self._ik(target, orn)
-        self._drive(q)
+        if reached is None:
+            return math.dist(self.ee_position(), target)
+        point, turn = reached
+        self._drive(k.solve(point, turn, q))
         for _ in range(0, settle_steps, 10):
-            if math.dist(self.ee_position(), target) < 0.003:
+            if math.dist(self.ee_position(), point) < 0.003:
                 break
             self.physics.step(10)
         return math.dist(self.ee_position(), target)
 
+    def _reach_down(self, above, low, path: list | None) -> None:
+        """Bring the open hand over ``above`` and straight down to ``low``: along ``path`` (a
+        :meth:`_descent`), turned into its top posture over ``above`` first; with none, along the line."""
+        self._move_ee(above)
+        if path is None:
+            self._move_ee(low)
+            return
+        self._move_joints(path[0])
+        for q in path[1:]:
+            self._drive(q)
+            self.physics.step(STEPS_PER_WAYPOINT)
+        for _ in range(0, 150, 10):
+            if math.dist(self.ee_position(), low) < 0.003:
+                break
+            self.physics.step(10)
+
+    def _descent(self, above, low) -> list | None:
+        """Postures from ``above`` down to ``low`` at 1 cm, each reaching its point exactly; None when there
+        is none (the grip's yaw is left as the descent needs it).
+
+        Low and near the base only some elbow and wrist postures put the gripper down pointing down, and
+        a line followed down from whatever posture the arm has may end at a joint's limit short of it. So
+        the descent is solved upward from a posture that reaches ``low`` (solved from the present one, else
+        from each of :data:`POSTURES` turned toward it; with the grip also turned half a turn, which holds
+        the same).
+        """
+        k = self.kinematics
+        bearing = math.atan2(low[1] - self.base[1], low[0] - self.base[0]) - self.yaw
+        seeds = [k.current()] + [_posture(bearing, *p) for p in POSTURES]
+        yaw = self.grip_yaw
+        for grip in (yaw, yaw - math.copysign(math.pi, yaw or 1.0)):
+            self.grip_yaw = grip
+            orn = self._orientation()
+            for seed in seeds:
+                q = k.solve(low, orn, seed)
+                if not k.reaches(q, low, orn):
+                    continue
+                path = [q]
+                n = max(1, math.ceil(math.dist(low, above) / STEP_LENGTH))
+                for i in range(n - 1, -1, -1):
+                    point = tuple(b + (a - b) * i / n for a, b in zip(low, above))
+                    q = k.solve(point, orn, q, passes=1, closing=2)
+                    if not k.reaches(q, point, orn):
+                        break
+                    path.append(q)
+                else:
+                    return path[::-1]
+        self.grip_yaw = yaw
+        return None
+
+    def _move_joints(self, q, most: float = 0.02) -> None:
+        """Drive the arm to the posture ``q`` along a straight line in joint space (``most`` radians per
+        waypoint at the joint that moves most)."""
+        start = self.kinematics.current()
+        n = max(1, math.ceil(max(abs(b - a) for a, b in zip(start[:7], q[:7])) / most))
+        for i in range(1, n + 1):
+            self._drive([a + (b - a) * i / n for a, b in zip(start, q)])
+            self.physics.step(STEPS_PER_WAYPOINT)
+
     def _ik(self, position, orientation):
-        return self.client.calculateInverseKinematics(
-            self.arm, EE_LINK, position, orientation, lowerLimits=LOWER, upperLimits=UPPER,
-            jointRanges=RANGES, restPoses=REST, maxNumIterations=20, residualThreshold=1e-4)
+        return self.kinematics.solve(position, orientation)
 
     def _drive(self, q) -> None:
         self.client.setJointMotorControlArray(self.arm, ARM_JOINTS, pybullet.POSITION_CONTROL,
@@ -349,6 +462,31 @@ class ArmBody:
     def _open(self) -> None:
         self._drive_fingers(FINGER_OPEN)
         self.physics.step(30)
+
+
+def _closing_angle(client, orientation, model) -> float:
+    """The horizontal direction (an angle in the world) in which the object, turned as it lies, is
+    narrowest across its middle: the fingers close along it. An upright cup is as narrow every way and
+    keeps its own; a cup on its side is taken across, a mug not by its handle, a knife across its blade."""
+    axes = client.getMatrixFromQuaternion(orientation)        # row-major: column i is the body's axis i
+    half = model.half_extents if model is not None else (0.0, 0.0, 0.0)
+    own = math.atan2(axes[3 + 1], axes[1])                      # the body's own y axis
+    best, narrowest = own, None
+    for k in range(CLOSING_CANDIDATES):
+        a = own + math.pi * k / CLOSING_CANDIDATES
+        d = (math.cos(a), math.sin(a))
+        width = sum(abs(d[0] * axes[i] + d[1] * axes[3 + i]) * half[i] for i in range(3))
+        if narrowest is None or width < narrowest - 1e-4:
+            best, narrowest = a, width
+    return best
+
+
+def _posture(bearing: float, shoulder: float, elbow: float, wrist: float) -> list[float]:
+    """The rest posture turned to ``bearing`` at the base, with joints 2, 4 and 6 at the values given."""
+    q = list(REST)
+    q[0] = math.remainder(bearing, 2 * math.pi)
+    q[1], q[3], q[5] = shoulder, elbow, wrist
+    return q
 
 
 def _half_turn(angle: float) -> float:

@@ -92,6 +92,9 @@ class HumanoidBody:
         x, y, z = self.client.getBasePositionAndOrientation(self.body)[0]
         return (x, y, z + 0.15)
 
+    def within_reach(self, name: str) -> bool:
+        return math.dist(self.kitchen.position(name), self.reach_point) <= self.reach
+
     def holding(self, obj: str) -> bool:
         return False
 

@@ -27,8 +27,6 @@ TIP_HOLD = 360                  # simulation steps held turned, for what is on i
 TIP_ABOVE = 0.16                # the container's middle is this far above the target's top while tipping
 TIP_LEAD = 0.045                # ... and this far uphill of the target's middle
 CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
-REACH_TOLERANCE = 0.003         # metres from a target the hand is taken to be there
-REACH_TRIES = 20                # ... closing in for at most this many 60-step holds
 CLEAR_SPOT = (0.30, 0.0)        # (forward, left) of the shoulder where the empty hand waits
 CLEAR_BELOW_SHOULDER = 0.05     # ... this far below the shoulder
 RELATION = {"left": "left_of", "right": "right_of"}
@@ -208,19 +206,6 @@ class KinovaBody(ArmBody):
             self.arm, EE_LINK, position, orientation, maxNumIterations=40, residualThreshold=1e-5)
         self._drive(q)
         self.physics.step(steps)
-
-    def _move_ee(self, target, settle_steps: int = 150) -> float:
-        """The arm's straight line, then closing in on the target where the null-space IK fell short
-        (low and near the base, where a grasp at the rim or of a fork close by needs the last centimetre)."""
-        error = super()._move_ee(target, settle_steps)
-        if error > REACH_TOLERANCE:
-            orientation = self._orientation()
-            for _ in range(REACH_TRIES):
-                self._hold_pose(target, orientation, 60)
-                error = math.dist(self.ee_position(), target)
-                if error < REACH_TOLERANCE:
-                    break
-        return error
 
     def _let_go(self) -> None:
         super()._let_go()

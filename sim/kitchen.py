@@ -42,6 +42,20 @@ class ObjectModel:
     mass: float
     colour: tuple[float, float, float, float] = (0.7, 0.7, 0.7, 1.0)
     urdf: str = ""
+    extents: tuple[float, float, float] = (0.0, 0.0, 0.0)   # a URDF's half extents about its origin (measured)
+
+    @property
+    def half_extents(self) -> tuple[float, float, float]:
+        """Half the object's size along its own x, y and z axes."""
+        if self.shape == "box":
+            return tuple(self.size)
+        if self.shape == "cylinder":
+            return (self.size[0], self.size[0], self.size[1] / 2)
+        if self.shape == "sphere":
+            return (self.size[0],) * 3
+        if self.shape == "dish":
+            return (self.size[0], self.size[0], self.size[1] / 2)
+        return self.extents
 
 
 OBJECT_MODELS: dict[str, ObjectModel] = {
@@ -51,7 +65,8 @@ OBJECT_MODELS: dict[str, ObjectModel] = {
     "spoon": ObjectModel("box", (0.080, 0.013, 0.012), 0.05, (0.85, 0.80, 0.55, 1)),
     "plate": ObjectModel("dish", (0.12, 0.022), 0.25, (0.95, 0.95, 0.92, 1)),
     "cup": ObjectModel("cylinder", (0.03, 0.09), 0.08, (0.20, 0.45, 0.90, 1)),
-    "mug": ObjectModel("urdf", (0.75,), 0.15, urdf="objects/mug.urdf"),
+    # the mug's handle sticks out along its y axis
+    "mug": ObjectModel("urdf", (0.75,), 0.15, urdf="objects/mug.urdf", extents=(0.034, 0.049, 0.041)),
     "ball": ObjectModel("sphere", (0.035,), 0.06, (0.95, 0.35, 0.10, 1)),
     "trash_bin": ObjectModel("urdf", (0.4,), 0.0, urdf="tray/traybox.urdf"),
     # leftovers on a plate: small, flat, so they stay put on a plate carried level

@@ -48,12 +48,11 @@ def dish_shapes(client, radius: float, rim_height: float, colour):
     return col, vis
 
 
-def rim_point(client, body: int, radius: float, toward: tuple[float, float]) -> tuple[float, float, float]:
-    """The middle of the rim segment on the side of the plate facing the point ``toward`` (x, y): a
-    segment's middle, not a joint between two, so the fingers close on one straight wall."""
+def rim_points(client, body: int, radius: float) -> list[tuple[float, float, float]]:
+    """The middles of the rim's segments (not the joints between two, so the fingers close on one straight
+    wall), at the height of the plate's bottom face."""
     (x, y, z), orn = client.getBasePositionAndOrientation(body)
     yaw = client.getEulerFromQuaternion(orn)[2]
-    step = 2 * math.pi / RIM_SEGMENTS
-    a = yaw + round((math.atan2(toward[1] - y, toward[0] - x) - yaw) / step) * step
     r = radius - RIM_THICKNESS / 2
-    return (x + r * math.cos(a), y + r * math.sin(a), z)
+    angles = [yaw + 2 * math.pi * k / RIM_SEGMENTS for k in range(RIM_SEGMENTS)]
+    return [(x + r * math.cos(a), y + r * math.sin(a), z) for a in angles]

@@ -3,8 +3,8 @@
 Each predicate is an entry of one explicit registry (name → arity, test); :meth:`GroundTruth.holds`
 accepts ground formulas and ``not(...)``, and refuses unknown predicates with the list of known ones.
 ``on`` is decided by contacts whose normal points up from the lower body, ``left_of``, ``right_of`` and
-``in`` by where the bodies' boxes are (:mod:`minidiarc.sim.relations`), ``within_reach`` by distance
-from the agent's hand (a person's hand point, the robot's shoulder) to where the object *is*, so every
+``in`` by where the bodies' boxes are (:mod:`minidiarc.sim.relations`), ``within_reach`` by where the
+object *is*: near a person's hand point, or where the robot's body says its hand gets to, so every
 answer follows from where things came to rest, not from a flag set by a primitive.
 """
 
@@ -117,9 +117,9 @@ class GroundTruth:
         w = self.world
         if obj not in w.kitchen.objects:
             return False
-        where = w.kitchen.position(obj)
         if agent == ME:
-            return math.dist(w.body.reach_point, where) <= w.body.reach
+            return w.body.within_reach(obj)
+        where = w.kitchen.position(obj)
         person = w.kitchen.people.get(agent)
         return person is not None and math.dist(person.hand, where) <= person.reach
 
