@@ -24,7 +24,7 @@ from minidiarc.sim.kinematics import ArmKinematics
 from minidiarc.sim.kitchen import OBJECT_MODELS, TABLE_TOP, Kitchen, clamp_to_table, over_table
 from minidiarc.sim.outcome import Outcome
 from minidiarc.sim.physics import Physics
-from minidiarc.sim.tableware import BASE_THICKNESS, rim_points
+from minidiarc.sim.tableware import BASE_THICKNESS, RIM_THICKNESS, rim_points
 from minidiarc.sim.bullet import pybullet
 
 ARM_JOINTS = tuple(range(7))
@@ -32,6 +32,7 @@ FINGERS = (9, 10)
 HAND_LINK = 8            # panda_hand: the link objects are fixed to
 EE_LINK = 11             # panda_grasptarget: the IK target
 FINGER_OPEN = 0.04
+PRESHAPE_MARGIN = 0.008  # coming down on an object, each finger is this much clear of its side
 FINGERTIP_BELOW = 0.011  # the fingertips reach this far below the grasp target (measured)
 PALM_ABOVE = 0.030       # the palm is this far above it, less a margin
 LOWER = [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671, 0.0, 0.0]
@@ -47,6 +48,7 @@ MIN_EE_RADIUS = 0.30     # ... and this far from the base axis (horizontally): w
 MAX_EE_HEIGHT = 0.70     # ... and this high above the base
 BASE_CLEARANCE = 0.17    # ... and a held object's footprint this far from the base's axis (the base's size)
 HANDOVER_ABOVE_SHOULDER = 0.15  # moving toward someone, the gripper is at most this far above the shoulder
+ALREADY_THERE = 0.03     # ... and an object this near (horizontally) the point it goes to is there already
 #: (joint 2, joint 4, joint 6) of postures tried, turned toward the object, for reaching down to it: the
 #: rest posture, leaning out, and folded with the wrist bent back (low and near the base)
 POSTURES = ((-0.5, -2.2, 1.7), (0.3, -2.2, 1.7), (-0.5, -2.8, 3.0), (0.3, -2.8, 3.0), (-0.5, -2.9, 2.2),
@@ -178,12 +180,13 @@ class ArmBody:
         c = self.client
         pos, orn = c.getBasePositionAndOrientation(body)
         lo, hi = c.getAABB(body)
-        yaw = _half_turn(_closing_angle(c, orn, model) - math.pi / 2 - self.yaw)
+        across, width = _closing_angle(c, orn, model)
+        yaw = _half_turn(across - math.pi / 2 - self.yaw)
         ground = TABLE_TOP if over_table(pos[0], pos[1]) else 0.0
         # fingertips a little below the object's centre, clear of the table, and the palm above its top
         grasp_z = max(pos[2] - 0.008, ground + 0.004) + FINGERTIP_BELOW
         grasp_z = max(grasp_z, hi[2] - PALM_ABOVE)
-        self._open()
+        self._open(width / 2 + PRESHAPE_MARGIN if model is not None else FINGER_OPEN)
         self.grip_yaw = yaw
         above = (pos[0], pos[1], max(hi[2] + 0.12, self.ee_position()[2] - 0.1))
         low = (pos[0], pos[1], grasp_z)
@@ -200,7 +203,7 @@ class ArmBody:
             return Outcome.failure(pred("not", pred("within_reach", name, "self")), f"the {name} is out of my reach")
         px, py, _ = self.kitchen.position(name)
         ee_z = self.ee_position()[2]
-        self._open()
+        self._open(RIM_THICKNESS / 2 + PRESHAPE_MARGIN)
         tries = []
         for rx, ry, rz in rims:
             # fingers close across the wall, along the line from the plate's centre to the rim
@@ -240,6 +243,7 @@ class ArmBody:
         if self.held != name:
             return Outcome.failure(pred("not", pred("holding", "self", name)), f"I am not holding the {name}")
         ee = self.ee_position()
+        there = False
         if type(direction) is Const and direction.name in DIRECTIONS:
             (f, l, u), length = DIRECTIONS[direction.name]
             cy, sy = math.cos(self.yaw), math.sin(self.yaw)
@@ -263,17 +267,21 @@ class ArmBody:
             z = min(ee[2], self.shoulder[2] + HANDOVER_ABOVE_SHOULDER)
             target = (ee[0] + goal[0] - obj_xy[0], ee[1] + goal[1] - obj_xy[1], z)
             what = f"toward {who}"
+            there = math.dist(obj_xy, goal) < ALREADY_THERE
         else:
             return Outcome.failure(pred("not", Compound("capable", (SELF, Compound("moveObj", (SELF, obj, direction))))),
                                    f"I do not know the direction {direction}")
         target = self._clip(target, name)
-        if math.dist(target, ee) < 0.02:
-            return Outcome.failure(pred("not", Compound("reachable", (SELF, direction))),
-                                   f"I cannot move the {name} any farther {what}")
         before = self.kitchen.position(name)
-        self._move_ee(target)
-        after = self.kitchen.position(name)
-        return Outcome.success(f"moved the {name} {what} by {math.dist(before, after):.2f} m")
+        if math.dist(target, ee) >= 0.02:
+            self._move_ee(target)
+        moved = math.dist(before, self.kitchen.position(name))
+        if moved >= 0.02:
+            return Outcome.success(f"moved the {name} {what} by {moved:.2f} m")
+        if there:               # asked again where it was done: it is where it was to go
+            return Outcome.success(f"the {name} is already {what}")
+        return Outcome.failure(pred("not", Compound("reachable", (SELF, direction))),
+                               f"I cannot move the {name} any farther {what}")
 
     def release(self, obj: Const) -> Outcome:
         name = obj.name
@@ -459,15 +467,18 @@ class ArmBody:
         self.client.setJointMotorControlArray(self.arm, FINGERS, pybullet.POSITION_CONTROL,
                                               targetPositions=[opening, opening], forces=[FINGER_FORCE] * 2)
 
-    def _open(self) -> None:
-        self._drive_fingers(FINGER_OPEN)
+    def _open(self, opening: float = FINGER_OPEN) -> None:
+        """Open the fingers, each ``opening`` from the middle (at most all the way): coming down on an object
+        they open only as wide as it is and a little more, clear of what lies beside it."""
+        self._drive_fingers(min(opening, FINGER_OPEN))
         self.physics.step(30)
 
 
-def _closing_angle(client, orientation, model) -> float:
+def _closing_angle(client, orientation, model) -> tuple[float, float]:
     """The horizontal direction (an angle in the world) in which the object, turned as it lies, is
-    narrowest across its middle: the fingers close along it. An upright cup is as narrow every way and
-    keeps its own; a cup on its side is taken across, a mug not by its handle, a knife across its blade."""
+    narrowest across its middle, and its width that way: the fingers close along it. An upright cup is as
+    narrow every way and keeps its own; a cup on its side is taken across, a mug not by its handle, a
+    knife across its blade."""
     axes = client.getMatrixFromQuaternion(orientation)        # row-major: column i is the body's axis i
     half = model.half_extents if model is not None else (0.0, 0.0, 0.0)
     own = math.atan2(axes[3 + 1], axes[1])                      # the body's own y axis
@@ -478,7 +489,7 @@ def _closing_angle(client, orientation, model) -> float:
         width = sum(abs(d[0] * axes[i] + d[1] * axes[3 + i]) * half[i] for i in range(3))
         if narrowest is None or width < narrowest - 1e-4:
             best, narrowest = a, width
-    return best
+    return best, 2 * narrowest
 
 
 def _posture(bearing: float, shoulder: float, elbow: float, wrist: float) -> list[float]:

@@ -66,7 +66,7 @@ class KinovaBody(ArmBody):
             return cannot
         c = self.client
         body, ref = self.kitchen.objects[name], self.kitchen.objects[where]
-        spot = free_spot(c, self.kitchen, body, ref, side, self.yaw)
+        spot = free_spot(c, self.kitchen, body, ref, side, self.yaw, self._taken_from)
         if spot is None or not over_table(spot[0], spot[1], 0.03):
             return Outcome.failure(pred("not", pred(RELATION[side], name, where)),
                                    f"there is no room {side} of the {where}")

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+from minidiarc.sim.contact import resting_on
+
 SIDE_GAP = 0.02        # metres between a thing and what it is put beside
 SIDE_REACH = 0.30      # "left of the plate" is at most this far beyond the plate's edge
 ALIGN_SLACK = 0.10     # ... and at most this far in front of or behind the plate's ends
@@ -75,27 +77,41 @@ def inside(client, thing: int, container: int) -> bool:
     return wider and lx <= x <= hx and ly <= y <= hy and lz - 0.01 <= tlz < hz - WITHIN
 
 
-def free_spot(client, kitchen, held: int, ref: int, side: str, yaw: float) -> tuple[float, float] | None:
+def free_spot(client, kitchen, held: int, ref: int, side: str, yaw: float,
+              taken_from: tuple[float, float] | None = None) -> tuple[float, float] | None:
     """Where to put ``held``'s centre (x, y) so that it lies on ``side`` of ``ref`` touching nothing.
 
     The search starts just past ``ref``'s edge, level with ``ref``'s middle, and goes outward until the
-    footprint (``held``'s box as it is held now, plus a clearance) overlaps no other object's box; None
-    when the spot would be farther than :data:`SIDE_REACH` beyond the edge.
+    footprint (``held``'s box as it is held now, plus a clearance) overlaps no other object's box (what
+    rides on ``held`` goes with it). When
+    there is no such spot within :data:`SIDE_REACH` beyond the edge, the place ``held`` was taken from
+    (``taken_from``, x and y) will do if it is on that side and still free: asked to set a table that is
+    set, the fork goes back where it lay. None when neither is.
     """
-    _, to_world = _frame(yaw)
+    to_robot, to_world = _frame(yaw)
     (hf0, hf1), (hl0, hl1), _ = extent(client, held, yaw)
     half_f, half_l = (hf1 - hf0) / 2, (hl1 - hl0) / 2
     (rf0, rf1), (rl0, rl1), _ = extent(client, ref, yaw)
     f = (rf0 + rf1) / 2
     sign = 1.0 if side == "left" else -1.0
     edge = rl1 if side == "left" else rl0
-    boxes = [extent(client, b, yaw) for b in kitchen.objects.values() if b != held]
+    riding = {b for b in kitchen.objects.values() if b != held and resting_on(client, b, held)}   # go with it
+    boxes = [extent(client, b, yaw) for b in kitchen.objects.values() if b != held and b not in riding]
+
+    def free(f: float, l: float) -> bool:
+        lo_f, hi_f = f - half_f - CLEARANCE, f + half_f + CLEARANCE
+        lo_l, hi_l = l - half_l - CLEARANCE, l + half_l + CLEARANCE
+        return not any(bf0 < hi_f and lo_f < bf1 and bl0 < hi_l and lo_l < bl1 for (bf0, bf1), (bl0, bl1), _ in boxes)
+
     d = SIDE_GAP + half_l
     while d <= SIDE_REACH - half_l + 1e-9:
         l = edge + sign * d
-        lo_f, hi_f = f - half_f - CLEARANCE, f + half_f + CLEARANCE
-        lo_l, hi_l = l - half_l - CLEARANCE, l + half_l + CLEARANCE
-        if not any(bf0 < hi_f and lo_f < bf1 and bl0 < hi_l and lo_l < bl1 for (bf0, bf1), (bl0, bl1), _ in boxes):
+        if free(f, l):
             return to_world(f, l)
         d += SEARCH_STEP
+    if taken_from is not None:
+        tf, tl = to_robot(*taken_from)
+        on_side = rl1 < tl <= rl1 + SIDE_REACH if side == "left" else rl0 - SIDE_REACH <= tl < rl0
+        if on_side and rf0 - ALIGN_SLACK <= tf <= rf1 + ALIGN_SLACK and free(tf, tl):
+            return taken_from
     return None

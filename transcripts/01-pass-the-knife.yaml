@@ -33,3 +33,8 @@ turns:
     goal: "pass(self,brad,knife)"
     reply: "(?i)^ok"
     world: ["within_reach(knife,brad)", "not(holding(self,knife))"]
+  # asked again where it is done: the knife lies by Brad; it is lifted and let go where it already was
+  - say: "Pass me the knife."
+    goal: "pass(self,brad,knife)"
+    reply: "(?i)^ok"
+    world: ["within_reach(knife,brad)", "on(knife,table)", "not(holding(self,knife))"]

@@ -31,3 +31,9 @@ turns:
     reply: "(?i)^ok"
     world: ["not(on(fork2,fork))", "on(fork2,table)", "left_of(fork2,plate)", "left_of(fork,plate)",
             "on(fork,table)", "right_of(knife,plate)", "on(plate,table)"]
+  # asked again on the table just set: it is set again, each piece taken up and put back beside the plate
+  - say: "Set the table."
+    goal: "setTable(self)"
+    reply: "(?i)^ok"
+    world: ["not(on(fork2,fork))", "on(fork2,table)", "left_of(fork2,plate)", "left_of(fork,plate)",
+            "on(fork,table)", "right_of(knife,plate)", "on(plate,table)"]
