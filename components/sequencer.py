@@ -24,9 +24,15 @@ Requests:
             ({"?var": "term"}), ``as_of`` (the script's since-seq)       ``justification``, ``reason``,
                                                                         ``failed_step``, ``path``, ``trace``,
                                                                         ``reactions`` (seconds from the body's
-                                                                        detection of a violation to here)
+                                                                        detection of a violation to here);
+                                                                        failed: ``put_down`` ({``object``,
+                                                                        ``on``} or null) and ``holding``
 ``cancel``  ``id`` (optional: the running goal)                          ``cancelled`` (ids)
 ==========  ==========================================================  ========================================
+
+**After a failure** the body is made safe: what the robot held is set down on what is under it rather
+than left hanging in the air (the body's ``secure``), and the reply says what was put down on what and
+what the robot still holds.
 
 A ``together(S1,...,Sn)`` step runs its parts at once (for different robots: each body does its part at
 the same time) and waits for all; it fails when any part fails.
@@ -54,6 +60,9 @@ PERFORM_TIMEOUT = 300.0
 """Seconds one primitive may take (the body's liveliness ends a wait for a dead body at once)."""
 
 MAX_DEPTH = 32
+
+SECURE_TIMEOUT = 120.0
+"""Seconds the body may take to set down what a failed run left in its hand."""
 
 
 class _Failure(Exception):
@@ -134,7 +143,8 @@ class Sequencer(Component):
                     self._script(run, script, binding, as_of, [], (), 0)
             except _Failure as f:
                 just = V.cannot(goal, f.reason)
-                return self._reply(run, "failed", just, f.reason, f.step, f.path)
+                lost = f.reason == V.not_responding(self.body_name)
+                return self._reply(run, "failed", just, f.reason, f.step, f.path, {} if lost else self._secure())
             except _Cancelled as c:
                 return self._reply(run, "cancelled", V.cancelled(goal), V.CANCELLED_REASON, c.step, ())
             return self._reply(run, "succeeded", V.succeeded(goal), None, None, ())
@@ -173,11 +183,32 @@ class Sequencer(Component):
                 log.info("sequencer: could not cancel the body's primitive: %s", e)
         return {"cancelled": [r.id for r in runs]}
 
-    def _reply(self, run: _Run, status: str, justification, reason, step, path):
+    def _reply(self, run: _Run, status: str, justification, reason, step, path, secured: dict | None = None):
         return {"id": run.id, "goal": str(run.goal), "status": status, "justification": str(justification),
                 "reason": str(reason) if reason is not None else None,
                 "failed_step": str(step) if step is not None else None, "path": list(path),
-                "trace": run.trace, "reactions": run.reactions}
+                "trace": run.trace, "reactions": run.reactions, **(secured or {})}
+
+    def _secure(self) -> dict:
+        """After a failed run the body is made safe (``secure``: what the hand held is set down, not left
+        hanging in the air) and the reply says so: ``put_down`` ({object, on} or None) and ``holding``
+        (what the hand still holds). The belief that the robot holds what it put down is retracted. A body
+        that cannot be asked leaves the reply without them."""
+        try:
+            got = self.call(self.body_name, "secure", timeout=SECURE_TIMEOUT).body
+        except MinidiarcError as e:
+            log.info("sequencer: could not make the body safe after a failure: %s", e)
+            return {}
+        put = got.get("put_down")
+        if isinstance(put, dict) and isinstance(put.get("object"), str):
+            try:
+                self.call(self.goals, "believe", {"formulas": [f"not(holding({V.SELF},{put['object']}))"]},
+                          timeout=5.0)
+            except MinidiarcError as e:
+                log.info("sequencer: could not retract holding(self,%s): %s", put["object"], e)
+        else:
+            put = None
+        return {"put_down": put, "holding": [h for h in got.get("holding", []) if isinstance(h, str)]}
 
     # --- running --------------------------------------------------------------------------------
 

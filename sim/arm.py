@@ -48,6 +48,7 @@ MIN_EE_RADIUS = 0.30     # ... and this far from the base axis (horizontally): w
 MAX_EE_HEIGHT = 0.70     # ... and this high above the base
 BASE_CLEARANCE = 0.17    # ... and a held object's footprint this far from the base's axis (the base's size)
 HANDOVER_ABOVE_SHOULDER = 0.15  # moving toward someone, the gripper is at most this far above the shoulder
+SET_DOWN_MARGIN = 0.10   # after a failed task, what is held is set down at least this far inside the table's edge
 ALREADY_THERE = 0.03     # ... and an object this near (horizontally) the point it goes to is there already
 #: (joint 2, joint 4, joint 6) of postures tried, turned toward the object, for reaching down to it: the
 #: rest posture, leaning out, and folded with the wrist bent back (low and near the base)
@@ -317,6 +318,62 @@ class ArmBody:
         if not resting_on(self.client, body, self.kitchen.body_of(where)):
             return Outcome.failure(pred("not", pred("on", name, where)), f"the {name} did not stay on the {where}")
         return Outcome.success(f"put the {name} on the {where}")
+
+    # --- after a failed task -------------------------------------------------------------------------
+
+    def secure(self) -> dict:
+        """Make the body safe after a failed task: what the hand holds is set down on what is under it
+        (brought back over the table first), not left hanging in the air. Returns what was put down on
+        what (``put_down``: ``{object, on}`` or None) and what the hand still holds (``holding``)."""
+        name = self.held
+        if name is None:
+            return {"put_down": None, "holding": []}
+        x, y, _ = self.kitchen.position(name)
+        spot = clamp_to_table(x, y, SET_DOWN_MARGIN)
+        self._put_down_at(name, spot, self._surface_under(name, spot))
+        if self.held is not None:
+            return {"put_down": None, "holding": [self.held]}
+        return {"put_down": {"object": name, "on": self._lying_on(name)}, "holding": []}
+
+    def _surface_under(self, name: str, spot: tuple[float, float]) -> float:
+        """The height of the highest thing under the held ``name``'s footprint moved to ``spot``, else the
+        table's (what rides on it goes with it and is not under it)."""
+        c = self.client
+        body = self.kitchen.objects[name]
+        (lx, ly, _), (hx, hy, _) = c.getAABB(body)
+        (ox, oy, _) = self.kitchen.position(name)
+        lx, hx, ly, hy = lx - ox + spot[0], hx - ox + spot[0], ly - oy + spot[1], hy - oy + spot[1]
+        top = TABLE_TOP
+        for other in self.kitchen.objects.values():
+            if other == body or resting_on(c, other, body):
+                continue
+            (ax, ay, _), (bx, by, bz) = c.getAABB(other)
+            if ax < hx and lx < bx and ay < hy and ly < by:
+                top = max(top, bz)
+        return top
+
+    def _lying_on(self, name: str) -> str | None:
+        """What ``name`` has come to rest on: another object, the table or the floor."""
+        c, k = self.client, self.kitchen
+        body = k.objects[name]
+        for other, b in [*k.objects.items(), ("table", k.table), ("floor", k.floor)]:
+            if b != body and resting_on(c, body, b):
+                return other
+        return None
+
+    def _put_down_at(self, name: str, spot: tuple[float, float], floor: float) -> None:
+        """Carry the held object over ``spot`` at a safe height, lower it onto ``floor`` and let go."""
+        c = self.client
+        body = self.kitchen.objects[name]
+        ee = self.ee_position()
+        held = self.kitchen.position(name)
+        hold_dz = ee[2] - c.getAABB(body)[0][2]
+        dx, dy = ee[0] - held[0], ee[1] - held[1]
+        safe = max(ee[2], floor + hold_dz + 0.10)
+        self._move_ee(self._clip((ee[0], ee[1], safe), name))
+        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, safe), name))
+        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, floor + hold_dz + 0.01), name, floor=floor))
+        self._let_go()
 
     # --- motion -------------------------------------------------------------------------------------
 

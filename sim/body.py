@@ -34,6 +34,9 @@ Requests (body fields; replies):
                                                                [{``name``, ``x``, ``y``, ``pixels``}] (visible
                                                                objects and people, in pixels)
 ``reset``      ``scene`` (optional overrides)                  ``facts``
+``secure``     --                                              ``put_down`` ({``object``, ``on``} or null),
+                                                               ``holding`` (names): after a failed task, what
+                                                               the hand held set down on what is under it
 ``cancel``     --                                              ``cancelled`` (whether a primitive was running)
 ``inject``     ``action`` (drop|hide), ``object``,             ``scheduled``
                ``after_steps``
@@ -245,7 +248,7 @@ class Body(Component):
 
     def requests(self):
         return {"info": self.info, "perform": self.perform, "holds": self.holds, "facts": self.facts,
-                "snapshot": self.snapshot, "reset": self.reset, "cancel": self.cancel,
+                "snapshot": self.snapshot, "reset": self.reset, "secure": self.secure, "cancel": self.cancel,
                 "inject": self.inject, "configure": self.configure}
 
     def _run(self, fn, *args, timeout: float | None = 120.0):
@@ -384,6 +387,9 @@ class Body(Component):
             world.reset(scene)
             return [str(f) for f in world.facts()]
         return {"facts": self._run(do)}
+
+    def secure(self, msg: Message):
+        return self._run(lambda world: world.secure())
 
     def cancel(self, msg: Message):
         job = self._current

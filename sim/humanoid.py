@@ -98,6 +98,10 @@ class HumanoidBody:
     def holding(self, obj: str) -> bool:
         return False
 
+    def secure(self) -> dict:
+        """Nothing to make safe after a failed task: the humanoid holds nothing."""
+        return {"put_down": None, "holding": []}
+
     def raised(self, part: str) -> bool:
         spec = PARTS.get(part)
         return spec is not None and all(self.angle(j) > spec.raised_above for j in spec.joints)

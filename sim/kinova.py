@@ -85,18 +85,8 @@ class KinovaBody(ArmBody):
         return None
 
     def _put_down_at(self, name: str, spot: tuple[float, float], floor: float) -> None:
-        """Carry the held object over ``spot`` at a safe height, lower it onto ``floor`` and let go."""
-        c = self.client
-        body = self.kitchen.objects[name]
-        ee = self.ee_position()
-        held = self.kitchen.position(name)
-        hold_dz = ee[2] - c.getAABB(body)[0][2]
-        dx, dy = ee[0] - held[0], ee[1] - held[1]
-        safe = max(ee[2], floor + hold_dz + 0.10)
-        self._move_ee(self._clip((ee[0], ee[1], safe), name))
-        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, safe), name))
-        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, floor + hold_dz + 0.01), name, floor=floor))
-        self._let_go()
+        """The arm's put-down, then the hand out of the way (:meth:`_stand_clear`)."""
+        super()._put_down_at(name, spot, floor)
         self._stand_clear()
 
     def _stand_clear(self) -> None:

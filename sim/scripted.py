@@ -1,11 +1,12 @@
 """A body without physics: the robot's primitives performed by a script of outcomes.
 
-:class:`ScriptedBody` is a real component on the real bus, answering ``info``, ``perform`` and
-``cancel`` as :class:`~minidiarc.sim.body.Body` does, shipped beside it for whatever is about the
-architecture (sequencing, goals, modification, trust) and not about the simulator: today the tests. Every step it is
-asked to perform succeeds, except those the script says fail, with the reason given; it records what it
-performed and the operating conditions it was told to watch. :meth:`hold` makes the next performs wait
-until :meth:`release` (or a ``cancel``), so a test can act while a step is running.
+:class:`ScriptedBody` is a real component on the real bus, answering ``info``, ``perform``, ``secure``
+and ``cancel`` as :class:`~minidiarc.sim.body.Body` does, shipped beside it for whatever is about the
+architecture (sequencing, goals, modification, trust) and not about the simulator: today the tests. Every
+step it is asked to perform succeeds, except those the script says fail, with the reason given; it
+records what it performed, the operating conditions it was told to watch and what it holds (which
+``secure`` puts down). :meth:`hold` makes the next performs wait until :meth:`release` (or a ``cancel``),
+so a test can act while a step is running.
 """
 
 from __future__ import annotations
@@ -36,6 +37,9 @@ def shipped_primitives(names: Sequence[str] | None = None) -> dict[str, list[str
     return found
 
 
+LETTING_GO = ("releaseObj", "placeOn", "placeLeftOf", "placeRightOf")
+
+
 class ScriptedBody(Component):
     """Performs ground primitive steps by a script: ``fail`` maps a step's text to the reason (a ground
     formula's text, ``not(see(self,fork))``) it fails with; every other step succeeds."""
@@ -59,6 +63,10 @@ class ScriptedBody(Component):
         self.watched: list[list[str]] = []
         self.entered = threading.Event()
         """Set when a perform has begun (and, held, is waiting)."""
+        self.held: str | None = None
+        """What the last successful ``graspObj(self,X)`` took and nothing has let go of since."""
+        self.secured = 0
+        """How many ``secure`` requests came."""
         self._turn = threading.Condition()
         self._held = False
         self._cancels = 0
@@ -69,7 +77,7 @@ class ScriptedBody(Component):
         return cls(shipped_primitives(sorted(load_robot(robot).primitives)), robot=robot, **kw)
 
     def requests(self):
-        return {"info": self.info, "perform": self.perform, "cancel": self.cancel}
+        return {"info": self.info, "perform": self.perform, "secure": self.secure, "cancel": self.cancel}
 
     # --- what a test does ---------------------------------------------------------------------------
 
@@ -107,7 +115,17 @@ class ScriptedBody(Component):
             return {**reply, "ok": False, "reason": None, "message": "stopped: cancelled"}
         if text in self.fail:
             return {**reply, "ok": False, "reason": self.fail[text], "message": "scripted to fail"}
+        if step.functor == "graspObj" and str(step.args[0]) == "self":
+            self.held = str(step.args[1])
+        elif step.functor in LETTING_GO and str(step.args[0]) == "self" and str(step.args[1]) == self.held:
+            self.held = None
         return {**reply, "ok": True, "reason": None, "message": "done"}
+
+    def secure(self, msg: Message):
+        """What a failed task left in the hand, put down on the table (as the simulated arm does)."""
+        self.secured += 1
+        put, self.held = self.held, None
+        return {"put_down": {"object": put, "on": "table"} if put else None, "holding": []}
 
     def cancel(self, msg: Message):
         with self._turn:

@@ -149,6 +149,11 @@ class World:
         settle(self.physics, self.kitchen.objects[obj])
         return Outcome.success(f"{who} let go of the {obj}")
 
+    def secure(self) -> dict:
+        """Leave the body safe after a failed task (what the hand holds set down, not hanging in the air);
+        what was put down on what, and what is still held (:meth:`ArmBody.secure`)."""
+        return self.body.secure()
+
     # --- what is true ---------------------------------------------------------------------------------
 
     def holds(self, formula: Compound) -> bool:

@@ -71,6 +71,10 @@ log = logging.getLogger(__name__)
 RUN_TIMEOUT = 3600.0
 """Seconds the manager waits for the sequencer (its liveliness ends the wait at once if it dies)."""
 
+RUN_FIELDS = ("failed_step", "path", "trace", "reactions", "reason", "put_down", "holding")
+"""What of the sequencer's reply goes into a goal's reply: where it failed, what was done, and, after a
+failure, what the body set down on what and what it still holds."""
+
 KEEP = 1000
 """Finished goals remembered for ``result``."""
 
@@ -360,7 +364,7 @@ class GoalManager(Component):
                                                  "as_of": None}, timeout=RUN_TIMEOUT).body
         except MinidiarcError as e:
             return V.Status.FAILED, from_error(goal, e, V.SEQUENCER), error_reply(e)
-        info = {k: ran.get(k) for k in ("failed_step", "path", "trace", "reactions", "reason")}
+        info = {k: ran.get(k) for k in RUN_FIELDS}
         status = V.Status(ran["status"])
         if status is V.Status.FAILED:
             return status, V.cannot(goal, V.reason_of(parse_term(ran["justification"]))), info
@@ -391,7 +395,7 @@ class GoalManager(Component):
                                                  "as_of": found.get("since")}, timeout=RUN_TIMEOUT).body
         except MinidiarcError as e:
             return V.Status.FAILED, from_error(top, e, V.SEQUENCER), {**info, **error_reply(e)}
-        info.update({k: ran.get(k) for k in ("failed_step", "path", "trace", "reactions", "reason")})
+        info.update({k: ran.get(k) for k in RUN_FIELDS})
         status = V.Status(ran["status"])
         if status is V.Status.SUCCEEDED:
             self._effects(script.post, binding, info, "asserted")

@@ -55,7 +55,8 @@ def run(bus, goal, timeout=10.0):
 @pytest.fixture
 def body():
     return ScriptedBody.of_robot("pr2", fail={"findObj(self,fork)": "not(see(self,fork))",
-                                              "findObj(self,spoon)": "not(capable(self,findObj))"},
+                                              "findObj(self,spoon)": "not(capable(self,findObj))",
+                                              "moveObj(self,cup,forward)": "not(reachable(self,forward))"},
                                  predicates=("holding", "see", "on"))
 
 
@@ -94,6 +95,18 @@ def test_a_failing_step_is_reported_with_the_bodys_reason(bus, parts, body):
     assert body.performed == ["findObj(self,fork)"]
     nope = run(bus, "pass(self,brad,spoon)")
     assert nope["reason"] == "not(capable(self,findObj))"
+
+
+def test_a_failed_run_leaves_the_body_safe_and_says_what_it_put_down_and_still_holds(bus, parts, body):
+    ask(bus, "goals", "believe", {"formulas": ["holding(self,cup)"]})
+    out = run(bus, "pass(self,brad,cup)")                  # fails with the cup in the hand, up in the air
+    assert out["status"] == "failed" and out["failed_step"] == "moveObj(self,cup,forward)"
+    assert body.secured == 1 and body.held is None
+    assert out["put_down"] == {"object": "cup", "on": "table"} and out["holding"] == []
+    assert "holding(self,cup)" not in beliefs(bus)        # it knows it let go
+    nothing = run(bus, "pass(self,brad,fork)")             # fails before taking anything
+    assert nothing["put_down"] is None and nothing["holding"] == [] and body.secured == 2
+    assert "put_down" not in run(bus, "pass(self,brad,knife)") and body.secured == 2   # succeeded: left as it is
 
 
 def test_a_sub_script_without_the_effect_leaves_the_next_pre_condition_unmet(bus, parts, body):
