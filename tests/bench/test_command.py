@@ -21,6 +21,7 @@ MEASURED_ALWAYS = {
     "bus.local.raw.us", "bus.local.us", "bus.remote.raw.us", "bus.remote.us",
     "bus.relay.raw.us", "bus.relay.us",
     "sim.rtf", "sim.total.s",
+    "grasp.placed.pr2.pct", "grasp.again.pr2.pct", "grasp.placed.kinova.pct", "grasp.again.kinova.pct",
 }
 
 
