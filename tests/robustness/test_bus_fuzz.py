@@ -72,6 +72,7 @@ VALID = [
     ("body", "configure", {"pace": None, "check_every": 1}, False),
     ("body", "inject", {"action": "drop", "object": "knife", "after_steps": 0}, False),
     ("body", "reset", {"scene": {}}, False),
+    ("body", "secure", {}, False),
     ("nl", "parse", {"text": "pass me the knife", "speaker": "brad"}, True),
     ("nl", "hear", {"text": "describe how to pass me the knife", "speaker": "brad", "timeout": 10}, True),
     ("goals", "role", {"speaker": "andy"}, True),
@@ -199,7 +200,8 @@ KINDS = {  # the kinds each component accepts (checked against ping below)
     "modifier": ["learn", "like", "modify", "ping"],
     "goals": ["believe", "believes", "beliefs", "cancel", "ping", "result", "role", "submit"],
     "sequencer": ["cancel", "ping", "run"],
-    "body": ["cancel", "configure", "facts", "holds", "info", "inject", "perform", "ping", "reset", "snapshot"],
+    "body": ["cancel", "configure", "facts", "holds", "info", "inject", "perform", "ping", "reset", "secure",
+             "snapshot"],
     "nl": ["hear", "parse", "ping"],
 }
 
