@@ -92,8 +92,15 @@ class HumanoidBody:
         x, y, z = self.client.getBasePositionAndOrientation(self.body)[0]
         return (x, y, z + 0.15)
 
+    def within_reach(self, name: str) -> bool:
+        return math.dist(self.kitchen.position(name), self.reach_point) <= self.reach
+
     def holding(self, obj: str) -> bool:
         return False
+
+    def secure(self) -> dict:
+        """Nothing to make safe after a failed task: the humanoid holds nothing."""
+        return {"put_down": None, "holding": []}
 
     def raised(self, part: str) -> bool:
         spec = PARTS.get(part)

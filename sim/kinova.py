@@ -27,8 +27,6 @@ TIP_HOLD = 360                  # simulation steps held turned, for what is on i
 TIP_ABOVE = 0.16                # the container's middle is this far above the target's top while tipping
 TIP_LEAD = 0.045                # ... and this far uphill of the target's middle
 CARRY_STEPS = 8                 # simulation steps per 1 cm waypoint with a container held level (gentle)
-REACH_TOLERANCE = 0.003         # metres from a target the hand is taken to be there
-REACH_TRIES = 20                # ... closing in for at most this many 60-step holds
 CLEAR_SPOT = (0.30, 0.0)        # (forward, left) of the shoulder where the empty hand waits
 CLEAR_BELOW_SHOULDER = 0.05     # ... this far below the shoulder
 RELATION = {"left": "left_of", "right": "right_of"}
@@ -68,7 +66,7 @@ class KinovaBody(ArmBody):
             return cannot
         c = self.client
         body, ref = self.kitchen.objects[name], self.kitchen.objects[where]
-        spot = free_spot(c, self.kitchen, body, ref, side, self.yaw)
+        spot = free_spot(c, self.kitchen, body, ref, side, self.yaw, self._taken_from)
         if spot is None or not over_table(spot[0], spot[1], 0.03):
             return Outcome.failure(pred("not", pred(RELATION[side], name, where)),
                                    f"there is no room {side} of the {where}")
@@ -87,18 +85,8 @@ class KinovaBody(ArmBody):
         return None
 
     def _put_down_at(self, name: str, spot: tuple[float, float], floor: float) -> None:
-        """Carry the held object over ``spot`` at a safe height, lower it onto ``floor`` and let go."""
-        c = self.client
-        body = self.kitchen.objects[name]
-        ee = self.ee_position()
-        held = self.kitchen.position(name)
-        hold_dz = ee[2] - c.getAABB(body)[0][2]
-        dx, dy = ee[0] - held[0], ee[1] - held[1]
-        safe = max(ee[2], floor + hold_dz + 0.10)
-        self._move_ee(self._clip((ee[0], ee[1], safe), name))
-        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, safe), name))
-        self._move_ee(self._clip((spot[0] + dx, spot[1] + dy, floor + hold_dz + 0.01), name, floor=floor))
-        self._let_go()
+        """The arm's put-down, then the hand out of the way (:meth:`_stand_clear`)."""
+        super()._put_down_at(name, spot, floor)
         self._stand_clear()
 
     def _stand_clear(self) -> None:
@@ -208,19 +196,6 @@ class KinovaBody(ArmBody):
             self.arm, EE_LINK, position, orientation, maxNumIterations=40, residualThreshold=1e-5)
         self._drive(q)
         self.physics.step(steps)
-
-    def _move_ee(self, target, settle_steps: int = 150) -> float:
-        """The arm's straight line, then closing in on the target where the null-space IK fell short
-        (low and near the base, where a grasp at the rim or of a fork close by needs the last centimetre)."""
-        error = super()._move_ee(target, settle_steps)
-        if error > REACH_TOLERANCE:
-            orientation = self._orientation()
-            for _ in range(REACH_TRIES):
-                self._hold_pose(target, orientation, 60)
-                error = math.dist(self.ee_position(), target)
-                if error < REACH_TOLERANCE:
-                    break
-        return error
 
     def _let_go(self) -> None:
         super()._let_go()
