@@ -309,7 +309,7 @@ class Language(Component):
             return offer(justification, [parse_term(a) for a in reply["offer"]], speaker, lex)
         if reply.get("error") == "NoMatchError" and goal.functor == V.MODIFY:
             reply = {**reply, **self.nearest_step(goal, ctx)}
-        return explain(justification, speaker, lex, details=reply)
+        return explain(justification, speaker, lex, details=reply) + after_failure(reply, speaker, lex)
 
     def nearest_step(self, goal: Compound, ctx: DialogueContext | None) -> dict:
         """For a change whose step was not there: whether the anchor or the step itself was missing, and
@@ -386,6 +386,8 @@ class Language(Component):
             return social(reply.get("social") or "hello", speaker, lex, robot=reply.get("robot"))
         if kind == V.THANK:
             return you_are_welcome(speaker, lex)
+        if kind == V.RESET_SCENE:
+            return "Ok. Everything is back where it was at the start."
         if kind == V.DESCRIBE:
             script = codec.from_dict(reply["script"])
             target = parse_term(reply["goal"]) if reply.get("goal") else None
@@ -438,6 +440,22 @@ class Language(Component):
         if reply.get("plan"):                 # a state goal planned and carried out: the plan said back
             return said_plan([parse_term(a) for a in reply["plan"]], speaker)
         return acknowledge(goal)
+
+
+def after_failure(reply: dict, speaker: str, lexicon: Lexicon | None = None) -> str:
+    """What the body did to be safe after a failed task, and what it still holds: " I put the knife down on
+    the table." / " I am still holding the knife." (the sequencer's ``put_down`` and ``holding``)."""
+    v = robot_voice(speaker, lexicon)
+    out = ""
+    put = reply.get("put_down")
+    if isinstance(put, dict) and isinstance(put.get("object"), str):
+        thing = v.np(parse_term(put["object"]), salient=False)
+        where = f" on {v.np(parse_term(put['on']), salient=False)}" if isinstance(put.get("on"), str) else ""
+        out += f" I put {thing} down{where}."
+    held = [h for h in reply.get("holding") or () if isinstance(h, str)]
+    if held:
+        out += f" I am still holding {' and '.join(v.np(parse_term(h), salient=False) for h in held)}."
+    return out
 
 
 def say_outcome(outcome: dict, speaker: str, lexicon: Lexicon | None = None, confirming: bool = True) -> str:
