@@ -75,6 +75,9 @@ KNOWS_HOW = "knowsHow"
 """``knowsHow(self,GOAL)``: "do you know how to X", "can you X"."""
 FORGET = "forgetAction"
 """``forgetAction(self,NAME)``: "forget how to X"."""
+RESET_SCENE = "resetScene"
+"""``resetScene(self)``: "put everything back" — the body lays its scene out again as at the start; skills
+and beliefs stay."""
 GREET = "greet"
 THANK = "thank"
 WHERE = "whereIs"
@@ -96,7 +99,7 @@ TOGETHER = "together"
 """A script step ``together(S1,...,Sn)``: its parts (steps for different robots) at the same time."""
 SPECIAL_GOALS = (DESCRIBE, MODIFY, LEARN, LIST, QUERY, EXPLAIN, WHAT_CHANGED, UNDO, USE_OLD, ANSWER, CANCEL,
                  BEGIN_LEARNING, END_LEARNING, STOP_LEARNING, LIKE, DONE, KNOWS_HOW, FORGET, GREET, THANK,
-                 WHAT_DOING, WHERE, TOLD, TRUSTS, PERFORM_LEARNING)
+                 WHAT_DOING, WHERE, TOLD, TRUSTS, PERFORM_LEARNING, RESET_SCENE)
 ADMIN_GOALS = (MODIFY, LEARN, UNDO, USE_OLD, BEGIN_LEARNING, END_LEARNING, LIKE, FORGET)
 """Goals that change the robot's skills: only a supervisor may give them (DIARC's admin goals)."""
 YES = Const("yes")

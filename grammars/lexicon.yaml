@@ -175,6 +175,13 @@ synonyms:
     send: move
     swing: move
     offer: move
+    movement: move
+    motion: move
+    travel: move
+    direct: move
+    aim: move
+    come: move
+    head: move
     stack: put on
     pile: put on
     set: put
@@ -247,7 +254,7 @@ synonyms:
     next_to: [next to, beside, besides, alongside, by, near, close to, adjacent to, nearby, beside of, at the side of,
               to the side of, next by, side by side with, by the side of, with]
     "on": [on top of, on, onto, atop, over, upon]
-    "off": [off of, off, from, out of, away from, aside, to one side, to the side]
+    "off": [off of, off, from, out of, aside, to one side, to the side]
     into: [into, in, inside]
   toward: [toward, towards, to, closer to, near, nearer to, over to, in front of, at, within reach of, in reach of, where,
            in the direction of, in direction of, for, up to]
@@ -257,8 +264,9 @@ synonyms:
               closer, nearer, to where i am, to where i stand, where i am, where i can reach it, within my reach,
               in my reach, so i can reach it, so i can grab it, so that i can reach it, so that i can grab it]
   toward_possessive: [direction, way, side, hand, hands, reach]
-  away: [forward, forwards, ahead, away, out, straight, far, further, farther, front, in front of you, in front of yourself]
-  people: [him, her, them, person, man, woman, human, guy, lady, user, partner, someone, somebody]
+  away: [forward, forwards, ahead, away, out, straight, far, further, farther, front, in front of you, in front of yourself,
+         away from me, away from you, away from him, away from her, straight ahead, straight out, far away, fwd]
+  people: [him, her, them, person, man, woman, human, guy, lady, user, partner, someone, somebody, receiver, recipient]
   # how a body part's state is said: up or down
   states:
     up: [in the air, up high, up in the air, above your head, over your head, raised, lifted, still up, stuck up]
@@ -414,6 +422,16 @@ phrases:
   what was the last thing i taught you: whatChanged(self)
   what was the last thing you learned: whatChanged(self)
   what is the last thing you learned: whatChanged(self)
+  put everything back: resetScene(self)
+  put everything back where it was: resetScene(self)
+  put everything back the way it was: resetScene(self)
+  put it all back: resetScene(self)
+  put things back: resetScene(self)
+  reset the scene: resetScene(self)
+  reset the table: resetScene(self)
+  lay the table out again: resetScene(self)
+  set everything up again: resetScene(self)
+  start again from the beginning: resetScene(self)
   undo: undo(self)
   undo that: undo(self)
   undo it: undo(self)

@@ -23,6 +23,9 @@ turns:
     reset: true
     goal: "setTable(self)"
     world: ["not(on(fork2,fork))", "left_of(fork2,plate)", "right_of(knife,plate)"]
+  - say: "Put everything back, please."      # the scene laid out again, by voice as by /reset
+    reply: "^Ok\\. Everything is back where it was at the start\\.$"
+    world: ["not(left_of(fork2,plate))", "not(left_of(fork,plate))"]
   - say: "Clear the plate."
     reset: true
     goal: "clearPlate(self)"

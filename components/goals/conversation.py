@@ -170,7 +170,8 @@ class Conversation:
                    V.STOP_LEARNING: self._stop_learning, V.LIKE: self._like, V.DONE: self._done,
                    V.KNOWS_HOW: self._knows_how, V.FORGET: self._forget, V.GREET: self._greet,
                    V.THANK: self._thank, V.WHAT_DOING: self._doing, V.WHERE: self._where, V.TOLD: self._told,
-                   V.TRUSTS: self._trusts, V.PERFORM_LEARNING: self._perform_learning}[goal.functor]
+                   V.TRUSTS: self._trusts, V.PERFORM_LEARNING: self._perform_learning,
+                   V.RESET_SCENE: self._reset_scene}[goal.functor]
         roles = self.manager.roles
         if goal.functor in V.ADMIN_GOALS and not roles.may_change(rec.speaker):
             return (V.Status.FAILED, V.cannot(goal, V.not_permitted(rec.speaker)),
@@ -550,6 +551,15 @@ class Conversation:
         reply = {"answered": "repair", "goal": str(question.goal), "plan": [str(a) for a in question.plan],
                  "run": run.id, **(run.reply or {})}
         return run.status, run.justification, reply
+
+    def _reset_scene(self, goal: Compound, rec: "Goal"):
+        """"Put everything back": what runs is stopped, then the body lays the scene out again."""
+        self.manager.cancel_goals(None)
+        try:
+            self._call(V.BODY, "reset", {}, timeout=60.0)
+        except MinidiarcError as e:
+            return self._fail(goal, e, V.BODY)
+        return self._ok(goal, {"reset": True})
 
     def _cancel_goal(self, goal: Compound, rec: "Goal"):
         self.interrupted("cancelled")
