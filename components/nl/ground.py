@@ -100,6 +100,8 @@ class Vocabulary:
             for frame in action.frames:
                 words = [i for i in frame.items if isinstance(i, str)]
                 self.particles.setdefault(frame.verb, set()).update(words[1:])
+        for phrase, verb in self.phrasal:        # "throw the food away": the "away" of throwing away
+            self.particles.setdefault(verb, set()).update(phrase[1:])
         self.perceive = frozenset(syn.get("perceive") or ())
         self.phrases = sorted(lexicon.constant_phrases.items(), key=lambda kv: -len(kv[0]))
         self.max_phrase = max((len(k) for k, _ in self.phrases), default=1)
@@ -188,6 +190,10 @@ class Grounder:
                 if tow2 is not None:
                     tow = tow2 + 1
             away = self._longest_plain(words, i, v.away)
+            if away is not None and any(words[i] in v.particles.get(vb, ()) for vb in s.verbs) \
+                    and any(vb in ("empty", "take") for vb in s.verbs):
+                i += 1                                   # "throw the leftovers away": a particle
+                continue
             if away is not None and away > 1 and s.direction is None:
                 s.direction = Const("forward")
                 i += away

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 _TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)*|[.!?;,:]")
+_CAMEL = re.compile(r"(?<=[a-z])([a-z])([A-Z])")
 _CASED = re.compile(r"[A-Za-z0-9]+(?:'[A-Za-z]+)*|[.!?;,:]")
 
 
@@ -179,6 +180,7 @@ class Normalizer:
         self.speller = Speller(vocabulary, content)
 
     def __call__(self, text: str) -> Normalized:
+        text = _CAMEL.sub(lambda m: m.group(1) + " " + m.group(2).lower(), text)   # "standUp": stand up
         cased = _CASED.findall(text.translate(_APOSTROPHES))
         raw = [w.lower() for w in cased]
         words: list[str] = []

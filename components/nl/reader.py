@@ -235,16 +235,20 @@ def _read_clause(words: tuple[str, ...], d: Draft) -> None:
     d.last |= bool(lower & LAST) or _has(ws, ("at", "the", "end"))
     d.also |= bool(lower & ALSO)
     # "replace X with Y" / "swap X for Y" / "change X to Y"
+    from .wordforms import verb_lemma
+    lemmas = [verb_lemma(w) for w in ws]
     for verb, joint in (("replace", ("with", "by", "for")), ("swap", ("for", "with")), ("substitute", ("for",)),
                         ("change", ("to", "into"))):
-        if verb in ws:
-            i = ws.index(verb)
+        if verb in lemmas:
+            i = lemmas.index(verb)
             j = next((k for k in range(i + 1, len(ws)) if ws[k] in joint), None)
             if j is not None:
                 head = tuple(ws[:i])
                 old = _clean(tuple(w for w in ws[i + 1:j] if w not in ("that", "it", "this")))
-                if not old and head:                # "the part where you move it forward, change that to ..."
-                    old, head = _clean(tuple(w for w in head if w not in ("the", "part", "where", "bit"))), ()
+                if not old and head:                # "the part where you move it forward, change that to ...",
+                    old, head = _clean(tuple(w for w in head if w not in _PART)), ()   # "... should be replaced"
+                    while old and old[-1] in ("should", "be", "must", "needs", "to", "has", "is"):
+                        old = old[:-1]
                 if head:
                     _split(head, d)
                 d.phrases.append(Phrase("old", old))
@@ -303,8 +307,14 @@ def _split(ws: tuple[str, ...], d: Draft) -> None:
         i += 1
     if cur:
         pieces.append(Phrase(role, tuple(cur), side))
-    for p in pieces:
+    for k, p in enumerate(pieces):
         words = _clean(p.words)
+        if p.role == "anchor" and words in (("that",), ("this",), ("it",), ("then",)) and k > 0:
+            prev = d.phrases.pop() if d.phrases and d.phrases[-1].words == _clean(pieces[k - 1].words) else None
+            if prev is not None:                # "the part where you dump the plate - before that, ..."
+                d.phrases.append(Phrase("anchor", tuple(w for w in prev.words if w not in _PART) or prev.words,
+                                        p.side))
+            continue
         if not words or p.role == "drop":
             continue
         d.phrases.append(Phrase(p.role, words, p.side))
@@ -324,6 +334,9 @@ def _starts_vp(ws, i) -> bool:
         return w == "then"
     return w in _VERBISH or verb_lemma(w) in _VERBISH
 
+
+_PART = frozenset(("the", "part", "where", "bit", "step", "in", "which", "that", "you", "when"))
+"""Words that point at a step ("the step where you ..."), dropped from the step's phrase."""
 
 _INSTRUCTING = frozenset(("should", "must", "need", "needs", "have", "has", "ought", "instead", "rather",
                          "not", "never", "please", "sure", "always", "better", "supposed"))
