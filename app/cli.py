@@ -183,9 +183,8 @@ def cmd_up(args) -> int:
         where = (f"router tcp/127.0.0.1:{agent.config['router']}" if agent.config.get("router")
                  else f"one process, listening on {args.listen}" if args.listen else
                  "one process" if not args.processes else f"the network of {args.zenoh_config}")
-        console.print(f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) "
-                      f"is up; Ctrl-C stops it", markup=False, soft_wrap=True)
-        wait_for_interrupt()
+        said = f"minidiarc agent {args.agent!r} ({args.robot}, {where}, store {agent.config['db']}) is up; Ctrl-C stops it"
+        wait_for_interrupt(lambda: console.print(said, markup=False, soft_wrap=True))
     finally:
         agent.stop()
     return 0
@@ -222,10 +221,10 @@ def _up_team(args) -> int:
         front = TeamFront(dialogue)
         front.start(front_bus)
         where = dialogue.team.endpoint or f"the network of {args.zenoh_config}"
-        console.print(f"minidiarc team {', '.join(dialogue.robots)} ({'processes' if args.processes else 'one process'}, "
-                      f"skills {team.skills}) is up on {where}; Ctrl-C stops it", markup=False, soft_wrap=True)
+        said = (f"minidiarc team {', '.join(dialogue.robots)} ({'processes' if args.processes else 'one process'}, "
+                f"skills {team.skills}) is up on {where}; Ctrl-C stops it")
         try:
-            wait_for_interrupt()
+            wait_for_interrupt(lambda: console.print(said, markup=False, soft_wrap=True))
         finally:
             front.stop()
     finally:

@@ -142,7 +142,7 @@ SPECS = tuple(Spec(f"grasp.{kind}.{robot}.pct", "%", f"{robot}: objects picked u
 
 
 def measure(ctx: Context) -> dict:
-    from minidiarc.sim import World
+    from minidiarc.sim.world import World
     out = {}
     for robot in ROBOTS:
         with World(robot) as world:

@@ -7,7 +7,7 @@ grasps and lifts it. What the world says is out of reach must be refused as such
 import pytest
 
 from minidiarc.bench import grasping
-from minidiarc.sim import World
+from minidiarc.sim.world import World
 
 RATE = 0.99
 
