@@ -22,6 +22,8 @@ import yaml
 
 from minidiarc.agent.terms import Compound, parse_term
 
+from .wordforms import inflect
+
 ROLE_TYPES_DEFAULT = {"actor": "agent"}
 CATEGORY_OF_TYPE = {"agent": "AGENT", "object": "OBJ", "direction": "DIR", "bodypart": "BODY"}
 
@@ -95,6 +97,7 @@ class Predicate:
     name: str
     types: tuple[str, ...]
     templates: tuple[Template, ...]
+
 
 
 class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
@@ -234,24 +237,14 @@ class Lexicon:
     # --- morphology ---------------------------------------------------------------------------------
 
     def s_form(self, verb: str) -> str:
+        """"passes": the lexicon's own form where it gives one, else lemminflect's (:mod:`.wordforms`)."""
         extra = self.verb_forms_extra.get(verb, {})
-        if "s" in extra:
-            return extra["s"]
-        if re.search(r"(s|sh|ch|x|z|o)$", verb):
-            return verb + "es"
-        if re.search(r"[^aeiou]y$", verb):
-            return verb[:-1] + "ies"
-        return verb + "s"
+        return extra["s"] if "s" in extra else inflect(verb, "s")
 
     def ing_form(self, verb: str) -> str:
+        """"passing", "nodding": as :meth:`s_form`."""
         extra = self.verb_forms_extra.get(verb, {})
-        if "ing" in extra:
-            return extra["ing"]
-        if verb.endswith("ie"):
-            return verb[:-2] + "ying"
-        if verb.endswith("e") and not verb.endswith("ee") and len(verb) > 2:
-            return verb[:-1] + "ing"
-        return verb + "ing"
+        return extra["ing"] if "ing" in extra else inflect(verb, "ing")
 
     # --- questions ----------------------------------------------------------------------------------
 
