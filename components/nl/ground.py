@@ -27,7 +27,6 @@ DETERMINERS = frozenset("the a an my your his her its their this that these thos
                         "any our".split())
 """Skipped before a noun ("the other fork" is read by its ordinal first)."""
 ME = frozenset(("me", "i", "my", "myself", "mine"))
-ROBOT = frozenset(("you", "yourself", "robot", "it"))
 THING_PRONOUNS = frozenset(("it", "them", "that", "this", "one", "ones", "they"))
 VERTICAL = frozenset(("up", "down"))
 ORDINALS = {"first": 1, "1st": 1, "second": 2, "2nd": 2, "other": 2, "another": 2, "extra": 2, "third": 3}
@@ -104,7 +103,6 @@ class Vocabulary:
             self.particles.setdefault(verb, set()).update(phrase[1:])
         self.perceive = frozenset(syn.get("perceive") or ())
         self.phrases = sorted(lexicon.constant_phrases.items(), key=lambda kv: -len(kv[0]))
-        self.max_phrase = max((len(k) for k, _ in self.phrases), default=1)
         self.phrases_at: dict[str, list[tuple[tuple[str, ...], str]]] = {}
         """first word -> the names' phrases that begin with it, longest first"""
         for phrase, name in self.phrases:

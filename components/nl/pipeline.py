@@ -102,8 +102,6 @@ class Pipeline:
         task = self._task_done(ctx)
         strict_error: NotUnderstoodError | None = None
         for said, guessed in ((text, ()), (norm.text, tuple(f"{a} -> {b}" for a, b in norm.corrections))):
-            if guessed == () and said is not text:
-                guessed = ()
             try:
                 scratch = _scratch(ctx) if said is not text else ctx
                 goal = self.u.understand(said, speaker, scratch)
@@ -468,7 +466,7 @@ class Pipeline:
                         continue
                 except _Unread:
                     pass
-                rb, sb = best(b, refs)
+                best(b, refs)                    # the second must be a step there, else nothing fits
                 news.append(a)
                 anchors.append((b, "before"))
         if olds and not news and any(s.direction is not None or s.relation is not None for s in olds) \
