@@ -103,6 +103,12 @@ class Vocabulary:
             self.particles.setdefault(verb, set()).update(phrase[1:])
         self.perceive = frozenset(syn.get("perceive") or ())
         self.phrases = sorted(lexicon.constant_phrases.items(), key=lambda kv: -len(kv[0]))
+        self.relations_at = _index(self.relations)
+        self.toward_at = _index((p, None) for p in self.toward)
+        self.away_at = _index((p, None) for p in self.away)
+        self.toward_me_at = _index((p, None) for p in self.toward_me)
+        self.states_at = _index(self.states)
+        self.phrasal_at = _index(self.phrasal)
         self.phrases_at: dict[str, list[tuple[tuple[str, ...], str]]] = {}
         """first word -> the names' phrases that begin with it, longest first"""
         for phrase, name in self.phrases:
@@ -121,6 +127,15 @@ class Vocabulary:
 
     def type_of(self, name: str) -> str | None:
         return self.lexicon.type_of(name)
+
+
+def _index(pairs) -> dict[str, list]:
+    """(phrase, value) pairs, longest first, indexed by the phrase's first word: a look-up at one position
+    tries only the phrases that can begin there."""
+    out: dict[str, list] = {}
+    for phrase, value in sorted(pairs, key=lambda pv: -len(pv[0])):
+        out.setdefault(phrase[0], []).append((phrase, value))
+    return out
 
 
 def _relation_words(frame) -> str | None:
@@ -166,12 +181,12 @@ class Grounder:
                 i += ln
                 continue
             # a relation ("to the left of", "next to", "on top of") or a direction phrase
-            state = self._longest(words, i, v.states)
+            state = self._longest(words, i, v.states_at)
             if state is not None and (s.bodypart is not None or self._bodypart_ahead(words, i)):
                 s.state = state[0]                       # "your arms in the air", "arms by your sides"
                 i += state[1]
                 continue
-            mine = self._longest_plain(words, i, v.toward_me)
+            mine = self._longest_plain(words, i, v.toward_me_at)
             if mine is not None and s.direction is None:      # "over here", "in my direction", "my way"
                 s.direction = Compound("toward", (Const(speaker),))
                 i += mine
@@ -182,12 +197,12 @@ class Grounder:
                     s.direction = Compound("toward", (who[0],))
                     i += 3
                     continue
-            tow = self._longest_plain(words, i, v.toward)
+            tow = self._longest_plain(words, i, v.toward_at)
             if tow is None and w == "over" and i + 1 < n:
-                tow2 = self._longest_plain(words, i + 1, v.toward)
+                tow2 = self._longest_plain(words, i + 1, v.toward_at)
                 if tow2 is not None:
                     tow = tow2 + 1
-            away = self._longest_plain(words, i, v.away)
+            away = self._longest_plain(words, i, v.away_at)
             if away is not None and any(words[i] in v.particles.get(vb, ()) for vb in s.verbs) \
                     and any(vb in ("empty", "take") for vb in s.verbs):
                 i += 1                                   # "throw the leftovers away": a particle
@@ -196,7 +211,7 @@ class Grounder:
                 s.direction = Const("forward")
                 i += away
                 continue
-            rel = self._longest(words, i, v.relations)
+            rel = self._longest(words, i, v.relations_at)
             if rel is not None and rel[1] > 0:
                 key, ln = rel
                 nxt = self._peek_np(words, i + ln, speaker, recipient)
@@ -218,7 +233,7 @@ class Grounder:
                     pending_toward = True
                     i += tow
                     continue
-            away = self._longest_plain(words, i, v.away)
+            away = self._longest_plain(words, i, v.away_at)
             if away is not None and s.direction is None:
                 s.direction = Const("forward")
                 i += away
@@ -328,25 +343,25 @@ class Grounder:
         return False
 
     def _phrasal(self, words, i) -> tuple[str, int] | None:
-        for phrase, verb in self.v.phrasal:
+        for phrase, verb in self.v.phrasal_at.get(verb_lemma(words[i]), ()):
             k = len(phrase)
             got = words[i:i + k]
             if len(got) == k and verb_lemma(got[0]) == phrase[0] and tuple(got[1:]) == phrase[1:]:
                 return verb, k
         return None
 
-    def _longest(self, words, i, table):
-        for phrase, key in table:
+    @staticmethod
+    def _longest(words, i, index):
+        """The longest phrase of ``index`` said at ``i``: (its value, its length), or None."""
+        for phrase, key in index.get(words[i], ()) if i < len(words) else ():
             if tuple(words[i:i + len(phrase)]) == phrase:
                 return key, len(phrase)
         return None
 
-    @staticmethod
-    def _longest_plain(words, i, table):
-        for phrase in table:
-            if tuple(words[i:i + len(phrase)]) == phrase:
-                return len(phrase)
-        return None
+    @classmethod
+    def _longest_plain(cls, words, i, index):
+        hit = cls._longest(words, i, index)
+        return None if hit is None else hit[1]
 
     def kinds(self) -> dict[str, list[str]]:
         """kind word -> the objects of that kind, first first ("fork" -> fork, fork2)."""

@@ -128,13 +128,20 @@ class Pipeline:
             return asked
         return self._robust(norm, speaker, ctx, task, strict_error)
 
+    def _clauses(self, norm: Normalized) -> list:
+        """The utterance's clauses (stage 2), made once per utterance."""
+        cached = getattr(self, "_segmented", None)
+        if cached is None or cached[0] is not norm:
+            cached = self._segmented = (norm, segment(norm, self.verbs))
+        return cached[1]
+
     # --- questions the grammar does not read ----------------------------------------------------
 
     def _asks(self, norm: Normalized, speaker: str, ctx: DialogueContext) -> Reading | None:
         """A sentence that asks how the robot does a skill, or whether it knows one, said in one of the
         lexicon's ``asks`` ways ("talk me through how you pass the knife"); or the one sentence of several
         that is not politeness, read by the grammar alone ("Thanks, that's great." is thanks)."""
-        clauses = [c for c in segment(norm, self.verbs) if c.kind != "filler"]
+        clauses = [c for c in self._clauses(norm) if c.kind != "filler"]
         pieces = [Clause(p, kind_of(p, False, self.verbs)) for c in clauses for p in R._pieces(c.words)]
         if len(pieces) > len(clauses):                   # "Thanks, that's great.": the parts between commas
             kept = [p for p in pieces if p.kind != "filler" and not _pleasantry(p.words)]
@@ -162,7 +169,7 @@ class Pipeline:
                 goal = self._skill(x, speaker, ctx, kind)
                 if goal is not None:
                     return Reading((goal,), False, tuple(f"{a} -> {b}" for a, b in norm.corrections))
-        if len(clauses) == 1 and (len(segment(norm, self.verbs)) > 1 or "," in norm.words):   # the rest: politeness
+        if len(clauses) == 1 and (len(self._clauses(norm)) > 1 or "," in norm.words):   # the rest: politeness
             for c in clauses:
                 text = " ".join(w for w in c.words if w != ",")
                 try:
@@ -254,7 +261,7 @@ class Pipeline:
 
     def _robust(self, norm: Normalized, speaker: str, ctx: DialogueContext, task: Compound | None,
                 strict_error: NotUnderstoodError | None = None) -> Reading:
-        clauses = segment(norm, self.verbs)
+        clauses = self._clauses(norm)
         said_change = bool(CHANGE_CUES & set(norm.words)) or (
             task is not None and any(c.kind == "description" for c in clauses) and len(clauses) > 1) or (
             task is not None and self._places(norm.words))
