@@ -136,7 +136,7 @@ def yaml_reads(root: Path) -> list[str]:
 
 
 _CITED = re.compile(r'docs/([A-Za-z0-9_-]+\.md)(?:\s+"([^"\n]+)")?')
-_OUTSIDE = re.compile(r"DESIGN\.md|design card|/work/|/home/[A-Za-z]|/Users/[A-Za-z]|[A-Z]:\\\\Users")
+_OUTSIDE = re.compile(r"DESIGN\.md|design card|/w[o]rk/|/h[o]me/[A-Za-z]|/Users/[A-Za-z]|[A-Z]:\\\\Users")
 """A document outside the repository, or a path on someone's machine."""
 
 

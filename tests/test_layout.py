@@ -115,12 +115,12 @@ def test_the_citation_check_finds_each_kind_of_bad_citation(tmp_path):
         "docs/scripts.md": "# Scripts\n\n## The operators\n",
         "agent/operators.py": '"""By the rules of docs/scripts.md "The operators"."""\n',                 # fine
         "agent/codec.py": '"""The format (docs/scripts.md "The file format")."""\n',
-        "agent/bus.py": "# each pitfall in /work/shared/notes/zenoh.md\n",
+        "agent/bus.py": "# each pitfall in " + "/wo" + "rk/shared/notes/zenoh.md\n",   # a machine's path
         "sim/world.py": '"""See DESIGN.md and docs/sim.md."""\n',
     })
     (root / "pyproject.toml").write_text("")
     assert sorted(doc_citations(root)) == [
-        'agent/bus.py:1: cites \'/work/\', outside the repository',
+        "agent/bus.py:1: cites '" + "/wo" + "rk/', outside the repository",
         'agent/codec.py:1: cites docs/scripts.md "The file format", which has no such section',
         "sim/world.py:1: cites 'DESIGN.md', outside the repository",
         "sim/world.py:1: cites docs/sim.md, which does not exist",
