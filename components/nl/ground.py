@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
 from minidiarc.agent.script import ActionScript
-from minidiarc.agent.terms import Compound, Const, Term, Var, substitute
+from minidiarc.agent.terms import Compound, Const, Term, substitute
 from minidiarc.agent.vocabulary import SELF
 
 from .lexicon import Lexicon

@@ -215,7 +215,7 @@ class Pipeline:
         """A step modification whose steps are steps the robot could take ("not on the other fork" read as
         the second fork on itself is not); one naming a step its target does not have is taken as read, for
         the modifier to say so ("When I pass you the knife I never pick it up")."""
-        from minidiarc.agent.modification import Insert, Remove, Replace, StepLocation, parse_modification
+        from minidiarc.agent.modification import Replace, StepLocation, parse_modification
         try:
             mod = parse_modification(goal)
         except Exception:
