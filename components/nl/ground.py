@@ -337,7 +337,7 @@ class Grounder:
     def _bodypart_ahead(self, words, i) -> bool:
         """A body part is said just after ("... by your sides, your arms")."""
         for j in range(i, min(len(words), i + 5)):
-            for phrase, name in self.v.phrases_at.get(words[j], ()):
+            for _, name in self.v.phrases_at.get(words[j], ()):
                 if self.v.type_of(name) == "bodypart":
                     return True
         return False

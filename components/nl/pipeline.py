@@ -20,6 +20,7 @@ understood, and what is missing.
 from __future__ import annotations
 
 import copy
+import threading
 from dataclasses import dataclass
 from typing import Callable, Iterable
 
@@ -79,6 +80,9 @@ class Pipeline:
         self.vocab = Vocabulary(lexicon)
         self.grounder = Grounder(self.vocab)
         self.verbs = frozenset(self.vocab.verb_actions) | frozenset(self.vocab.verb_of)
+        self._turn = threading.local()
+        """What one reading keeps while it runs (phrases read, clauses, the script lookup): per thread, since
+        the language component reads several speakers' utterances at once with one pipeline."""
 
     @property
     def lexicon(self) -> Lexicon:
@@ -95,7 +99,7 @@ class Pipeline:
             raise NotUnderstoodError(e.utterance if hasattr(e, "utterance") else text, UNREAD) from None
 
     def _read(self, text: str, speaker: str, ctx: DialogueContext) -> Reading:
-        self._orders: dict = {}             # phrases read as orders in this utterance (read once each)
+        self._turn.orders = {}              # phrases read as orders in this utterance (read once each)
         if not isinstance(text, str):
             raise NotUnderstoodError(repr(text), "Sorry, I don't understand: that is not something said.")
         norm = self.normalize(text)
@@ -130,9 +134,9 @@ class Pipeline:
 
     def _clauses(self, norm: Normalized) -> list:
         """The utterance's clauses (stage 2), made once per utterance."""
-        cached = getattr(self, "_segmented", None)
+        cached = getattr(self._turn, "segmented", None)
         if cached is None or cached[0] is not norm:
-            cached = self._segmented = (norm, segment(norm, self.verbs))
+            cached = self._turn.segmented = (norm, segment(norm, self.verbs))
         return cached[1]
 
     # --- questions the grammar does not read ----------------------------------------------------
@@ -241,7 +245,7 @@ class Pipeline:
                                                   "off", "where", "over", "near", "up"))
 
     def _task_done(self, ctx: DialogueContext) -> Compound | None:
-        self._scripts = ctx.scripts or (lambda name: None)
+        self._turn.scripts = ctx.scripts or (lambda name: None)
         last = ctx.last_order
         if last is None or ctx.scripts is None or (ctx.session or {}).get("learning"):
             return None                    # in a lesson an order is a step taught, not a correction
@@ -255,7 +259,7 @@ class Pipeline:
             return False
         if CORRECTION_CUES & set(norm.words):
             return True
-        return any(self._same_family(goal.functor, r.step.functor) for r in steps_of(task, self._scripts))
+        return any(self._same_family(goal.functor, r.step.functor) for r in steps_of(task, self._turn.scripts))
 
     # --- the robust path ------------------------------------------------------------------------
 
@@ -336,7 +340,7 @@ class Pipeline:
                task: Compound | None) -> Compound | None:
         """The phrase read by the grammar as an order ("handing me the knife" as "hand me the knife")."""
         key = (words, speaker, task, ctx.last_object)
-        memo = getattr(self, "_orders", None)
+        memo = getattr(self._turn, "orders", None)
         if memo is not None and key in memo:
             return memo[key]
         goal = self._read_order(words, speaker, ctx, task)
